@@ -1,0 +1,1 @@
+"""agents layer of defix_sumo."""

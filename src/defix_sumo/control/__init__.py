@@ -1,0 +1,1 @@
+"""control layer of defix_sumo."""

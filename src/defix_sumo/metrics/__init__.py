@@ -1,0 +1,1 @@
+"""metrics layer of defix_sumo."""

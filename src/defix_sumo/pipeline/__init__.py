@@ -1,0 +1,1 @@
+"""pipeline layer of defix_sumo."""

@@ -1,0 +1,1 @@
+"""sensors layer of defix_sumo."""
