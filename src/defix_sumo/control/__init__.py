@@ -1,1 +1,21 @@
-"""control layer of defix_sumo."""
+"""control layer of defix_sumo: the PID controllers, route planner and ego vehicle model.
+
+Every agent only decides *whether to brake* and *which lane to aim for*; these shared pieces turn
+that into steer/throttle/brake, so agents differ only in their decisions (as in the paper).
+"""
+
+from defix_sumo.control.low_level import ControlConfig, LowLevelController, angle_to_deg
+from defix_sumo.control.pid import PIDController
+from defix_sumo.control.planner import LANE_WIDTH_M, RoutePlanner, to_ego_frame
+from defix_sumo.control.vehicle_model import KinematicBicycle
+
+__all__ = [
+    "LANE_WIDTH_M",
+    "ControlConfig",
+    "KinematicBicycle",
+    "LowLevelController",
+    "PIDController",
+    "RoutePlanner",
+    "angle_to_deg",
+    "to_ego_frame",
+]

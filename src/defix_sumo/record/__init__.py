@@ -1,1 +1,20 @@
-"""record layer of defix_sumo."""
+"""Record layer: one MCAP file per evaluated route, viewable in Foxglove, read back for Stage 2.
+
+See :mod:`defix_sumo.record.writer` for the channels and :mod:`defix_sumo.record.reader` for
+reading complete or damaged files.
+"""
+
+from defix_sumo.record.reader import EpisodeLog, LogMessage, LogReadError, iter_messages, read_log
+from defix_sumo.record.schemas import FOXGLOVE_SCHEMAS_VERSION
+from defix_sumo.record.writer import TOPICS, EpisodeRecorder
+
+__all__ = [
+    "FOXGLOVE_SCHEMAS_VERSION",
+    "TOPICS",
+    "EpisodeLog",
+    "EpisodeRecorder",
+    "LogMessage",
+    "LogReadError",
+    "iter_messages",
+    "read_log",
+]

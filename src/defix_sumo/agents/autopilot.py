@@ -1,0 +1,256 @@
+"""The privileged rule-based expert: brake or go, from the simulator's full state.
+
+It ports the brake rules of the authors' CARLA autopilot (the IL labels and the DAgger expert):
+
+* **red light**: the next light on the route is red/yellow and the ego is inside its trigger
+  area, here: the stop line is closer than ``max(6 m, v²/(2·4 m/s²) + 4 m)`` and not already
+  behind the front bumper (SUMO reports the *next* light, so one left behind disappears anyway).
+  Not in CARLA: a yellow that would need more than ``yellow_max_decel_mps2`` to stop for is
+  driven through, instead of an emergency stop on the stop line.
+* **pedestrian**: a walker's path segment (3 m behind it to 8 m along its heading) crosses the
+  ego's 10 m heading segment drawn from its front bumper, or the walker stands within a small
+  disc of that segment. The disc replaces CARLA's zero-length segment for standing walkers and
+  also catches a walker moving *along* the ego's lane, whose parallel segment never crosses.
+* **vehicle**: another vehicle within ``max(10 m, 3 s · v)``, bearing < 30° from the ego heading
+  and heading difference < 60°, i.e. same-direction traffic ahead, stopped or not. Static
+  obstacles are included without the heading test (their heading means nothing).
+
+Honest consequences, kept on purpose because the paper's expert had them:
+
+* The bearing cone is not a lane test. A car in the *adjacent* same-direction lane 20 m ahead and
+  3.5 m aside has bearing ≈ 10°, so the expert brakes for it whenever it is within range
+  (``max(10, 3·v)`` = 21 m at 7 m/s). Set ``AutopilotConfig.vehicle_max_lateral_m`` (e.g. 2.0)
+  to restrict the rule to the ego's own lane corridor; the default ``None`` keeps CARLA's rule.
+* Oncoming and crossing vehicles are ignored (SUMO's own drivers yield to the ego; the expert
+  does not yield to them).
+* The expert never changes lanes: behind a stuck vehicle it waits forever. That is the failure
+  DeFIX's RL agents later fix; :func:`hazard_flags` reports it (``is_stuck_vehicle_hazard``) for
+  the reward's ξ term and for labels.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from defix_sumo.agents.base import AgentInputs, Decision
+from defix_sumo.sim.state import ActorState, PrivilegedState
+
+STUCK_ROLES = ("stuck_vehicle", "static_obstacle")
+"""Actor roles whose blocking counts as a stuck-vehicle hazard (the ξ term of the reward)."""
+
+
+@dataclass(frozen=True, slots=True)
+class AutopilotConfig:
+    """Thresholds of the brake rules (defaults = the authors' autopilot, see module docs)."""
+
+    light_min_stop_m: float = 6.0
+    """Minimum trigger distance before a red/yellow stop line [m]."""
+    light_decel_mps2: float = 4.0
+    """Comfortable deceleration used to size the trigger distance v²/(2a) [m/s²]."""
+    light_margin_m: float = 4.0
+    """Added to the braking distance of the trigger [m]."""
+    light_past_tolerance_m: float = 1.0
+    """Keep stopping while the front bumper is at most this far past the stop line [m]."""
+    yellow_max_decel_mps2: float | None = 6.0
+    """Drive through a yellow needing more than this to stop before the line [m/s²];
+    ``None`` = always stop (CARLA)."""
+    walker_behind_m: float = 3.0
+    """Walker segment starts this far behind the walker [m]."""
+    walker_ahead_m: float = 8.0
+    """Walker segment ends this far ahead of the walker along its heading [m]."""
+    walker_moving_mps: float = 0.05
+    """Below this speed a walker is standing: only the disc test applies [m/s]."""
+    walker_disc_radius_m: float = 1.0
+    """A walker this close to the ego's heading segment is a hazard, moving or not [m]."""
+    ego_ray_m: float = 10.0
+    """Length of the ego's heading segment, from its front bumper [m]."""
+    vehicle_min_range_m: float = 10.0
+    """Minimum vehicle look-ahead [m]."""
+    vehicle_headway_s: float = 3.0
+    """Vehicle look-ahead per m/s of ego speed [s]."""
+    vehicle_max_bearing_deg: float = 30.0
+    """Vehicles whose centre is more than this off the ego heading are ignored [deg]."""
+    vehicle_max_heading_diff_deg: float = 60.0
+    """Vehicles heading more than this away from the ego heading are ignored [deg]."""
+    vehicle_max_lateral_m: float | None = None
+    """Not in CARLA: when set, ignore vehicles farther than this from the ego's axis [m]."""
+
+
+def _wrap(a: np.ndarray) -> np.ndarray:
+    """Wrap angles to (-π, π]."""
+    return np.arctan2(np.sin(a), np.cos(a))
+
+
+def hazard_flags(state: PrivilegedState, config: AutopilotConfig | None = None) -> dict[str, Any]:
+    """Evaluate every brake rule and say which fired and for whom.
+
+    Args:
+        state: The privileged world state.
+        config: Rule thresholds (defaults when ``None``).
+
+    Returns:
+        ``brake`` (any rule fired), ``red_light``, ``pedestrian``, ``vehicle`` (bools),
+        ``red_light_id`` (tls id), ``pedestrian_id``, ``vehicle_id`` (the nearest actor that
+        triggered the rule, ``""`` if none), ``vehicle_role`` (its role) and
+        ``is_stuck_vehicle_hazard`` (the vehicle rule fired for an actor whose role is in
+        :data:`STUCK_ROLES`; a background car queued behind a stuck one does not count).
+    """
+    c = config or AutopilotConfig()
+    ego = state.ego
+    v = max(0.0, ego.speed)
+    cy, sy = math.cos(ego.yaw), math.sin(ego.yaw)
+
+    red_id = ""
+    tls = state.next_tls
+    if tls is not None and tls.is_red_or_yellow:
+        trigger = max(c.light_min_stop_m, v * v / (2.0 * c.light_decel_mps2) + c.light_margin_m)
+        d = tls.distance_m
+        if -c.light_past_tolerance_m < d < trigger:
+            stoppable = True
+            if tls.state in ("y", "Y") and c.yellow_max_decel_mps2 is not None and v > 0.0:
+                stoppable = v * v / (2.0 * max(d, 1e-3)) <= c.yellow_max_decel_mps2
+            if stoppable:
+                red_id = tls.tls_id
+
+    ped_id = ""
+    veh_id = ""
+    veh_role = ""
+    # Cheap pure-Python pre-filter: only actors that could satisfy a rule reach numpy, whose
+    # per-call overhead dominates for a handful of actors.
+    rng = max(c.vehicle_min_range_m, c.vehicle_headway_s * v)
+    walker_reach = (
+        0.5 * ego.length
+        + c.ego_ray_m
+        + c.walker_ahead_m
+        + c.walker_behind_m
+        + c.walker_disc_radius_m
+    )
+    walker_reach2 = walker_reach * walker_reach
+    walkers: list[ActorState] = []
+    vehicles: list[ActorState] = []
+    for a in state.actors:
+        dx = a.x - ego.x
+        dy = a.y - ego.y
+        d2 = dx * dx + dy * dy
+        if a.kind == "pedestrian":
+            if d2 < walker_reach2:
+                walkers.append(a)
+        elif a.kind in ("vehicle", "static"):
+            reach = rng + max(0.0, 0.5 * a.length - 0.5 * ego.length)
+            if d2 < reach * reach:
+                vehicles.append(a)
+
+    ped_id = _walker_hazard(c, ego.x, ego.y, ego.length, cy, sy, walkers) if walkers else ""
+    veh_id = ""
+    veh_role = ""
+    if vehicles:
+        arr = np.array([(a.x, a.y, a.yaw, a.length) for a in vehicles], dtype=np.float64)
+        rx = arr[:, 0] - ego.x
+        ry = arr[:, 1] - ego.y
+        dist = np.hypot(rx, ry)
+        lon = cy * rx + sy * ry
+        lat = -sy * rx + cy * ry
+        # Distance as CARLA measures it (centre to centre) for cars of the ego's length;
+        # longer vehicles (buses) count from their rear instead of their far-away centre.
+        eff = dist - np.maximum(0.0, 0.5 * arr[:, 3] - 0.5 * ego.length)
+        bearing = np.degrees(np.arctan2(np.abs(lat), lon))
+        hdiff = np.degrees(np.abs(_wrap(arr[:, 2] - ego.yaw)))
+        is_static = np.array([a.kind == "static" for a in vehicles])
+        hit = (eff < rng) & (bearing < c.vehicle_max_bearing_deg)
+        hit &= is_static | (hdiff < c.vehicle_max_heading_diff_deg)
+        if c.vehicle_max_lateral_m is not None:
+            hit &= np.abs(lat) < c.vehicle_max_lateral_m
+        if hit.any():
+            cand = np.flatnonzero(hit)
+            best = vehicles[int(cand[int(np.argmin(eff[cand]))])]
+            veh_id = best.actor_id
+            veh_role = best.role
+
+    return {
+        "brake": bool(red_id or ped_id or veh_id),
+        "red_light": bool(red_id),
+        "pedestrian": bool(ped_id),
+        "vehicle": bool(veh_id),
+        "red_light_id": red_id,
+        "pedestrian_id": ped_id,
+        "vehicle_id": veh_id,
+        "vehicle_role": veh_role,
+        "is_stuck_vehicle_hazard": bool(veh_id) and veh_role in STUCK_ROLES,
+    }
+
+
+def _walker_hazard(
+    c: AutopilotConfig,
+    ex: float,
+    ey: float,
+    elen: float,
+    cy: float,
+    sy: float,
+    walkers: list[ActorState],
+) -> str:
+    """Id of the nearest walker (by distance to the ego front) that is a hazard, or ``""``."""
+    arr = np.array([(a.x, a.y, a.yaw, a.speed) for a in walkers], dtype=np.float64)
+    px = ex + 0.5 * elen * cy  # ego segment p + t·u, t in [0, 1]
+    py = ey + 0.5 * elen * sy
+    ux, uy = c.ego_ray_m * cy, c.ego_ray_m * sy
+    wx, wy, wyaw, wspeed = arr[:, 0], arr[:, 1], arr[:, 2], arr[:, 3]
+
+    # Disc test: distance from the walker to the ego segment.
+    t = np.clip(((wx - px) * ux + (wy - py) * uy) / (c.ego_ray_m**2), 0.0, 1.0)
+    near = np.hypot(wx - (px + t * ux), wy - (py + t * uy)) < c.walker_disc_radius_m
+
+    # Segment test for moving walkers: q + s·w, s in [0, 1].
+    hx, hy = np.cos(wyaw), np.sin(wyaw)
+    qx = wx - c.walker_behind_m * hx
+    qy = wy - c.walker_behind_m * hy
+    vx = (c.walker_behind_m + c.walker_ahead_m) * hx
+    vy = (c.walker_behind_m + c.walker_ahead_m) * hy
+    denom = ux * vy - uy * vx
+    ok = (np.abs(denom) > 1e-6) & (wspeed >= c.walker_moving_mps)
+    safe = np.where(ok, denom, 1.0)
+    dx, dy = qx - px, qy - py
+    tt = (dx * vy - dy * vx) / safe
+    ss = (dx * uy - dy * ux) / safe
+    cross = ok & (tt >= 0.0) & (tt <= 1.0) & (ss >= 0.0) & (ss <= 1.0)
+
+    hit = near | cross
+    if not hit.any():
+        return ""
+    cand = np.flatnonzero(hit)
+    d = np.hypot(wx[cand] - px, wy[cand] - py)
+    return walkers[int(cand[int(np.argmin(d))])].actor_id
+
+
+class Autopilot:
+    """Privileged expert: brakes by :func:`hazard_flags`, never shifts lanes.
+
+    ``last_flags`` keeps the flags of the last decision for logging and labelling.
+    """
+
+    name = "autopilot"
+
+    def __init__(self, config: AutopilotConfig | None = None) -> None:
+        """Store the rule thresholds (defaults when ``None``)."""
+        self.config = config or AutopilotConfig()
+        self.last_flags: dict[str, Any] = {}
+
+    def reset(self) -> None:
+        """Clear the logged flags (the rules themselves are memoryless)."""
+        self.last_flags = {}
+
+    def hazard_flags(self, state: PrivilegedState) -> dict[str, Any]:
+        """:func:`hazard_flags` with this agent's thresholds."""
+        return hazard_flags(state, self.config)
+
+    def is_stuck_vehicle_hazard(self, state: PrivilegedState) -> bool:
+        """Whether the expert brakes because of a stuck vehicle / static obstacle (ξ)."""
+        return bool(self.hazard_flags(state)["is_stuck_vehicle_hazard"])
+
+    def decide(self, inputs: AgentInputs) -> Decision:
+        """Brake iff any rule fires on ``inputs.privileged``; lane shift is always 0."""
+        self.last_flags = self.hazard_flags(inputs.privileged)
+        return Decision(brake=self.last_flags["brake"], lane_shift=0, policy=self.name)

@@ -1,0 +1,48 @@
+"""Agents by name, so stages and the CLI build them from a picklable :class:`AgentSpec`."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+from defix_sumo.agents.base import Agent
+
+
+@dataclass(frozen=True, slots=True)
+class AgentSpec:
+    """How to build an agent inside a worker process."""
+
+    kind: str
+    checkpoint: str | None = None
+    options: tuple[tuple[str, object], ...] = ()
+
+
+def _autopilot(spec: AgentSpec) -> Agent:
+    from defix_sumo.agents.autopilot import Autopilot
+
+    return Autopilot()
+
+
+def _il(spec: AgentSpec) -> Agent:
+    from defix_sumo.agents.il_agent import ILAgent
+
+    if not spec.checkpoint:
+        raise ValueError("--agent il needs --checkpoint CKPT")
+    return ILAgent(Path(spec.checkpoint), **dict(spec.options))
+
+
+AGENTS: dict[str, Callable[[AgentSpec], Agent]] = {
+    "autopilot": _autopilot,
+    "il": _il,
+}
+"""Agent kind → factory."""
+
+
+def build_agent(spec: AgentSpec) -> Agent:
+    """Instantiate the agent a spec describes."""
+    try:
+        factory = AGENTS[spec.kind]
+    except KeyError as exc:
+        raise ValueError(f"unknown agent {spec.kind!r}; expected one of {sorted(AGENTS)}") from exc
+    return factory(spec)

@@ -1,0 +1,229 @@
+"""The scenario director: releases each adversarial actor when its trigger fires.
+
+Triggers are distances along the ego route, so a scenario plays out the same way whatever the
+agent's speed up to the trigger. Each kind is a small class in :data:`DIRECTORS` (a registry, not
+an if/elif chain), and every actor it spawns is registered in ``world.roles`` so privileged state,
+infractions and logs can say which scenario an actor belongs to.
+"""
+
+from __future__ import annotations
+
+import abc
+import logging
+import math
+from dataclasses import dataclass
+
+import libsumo
+
+from defix_sumo.sim.scenario_file import ActorSpec
+from defix_sumo.sim.world import World
+
+logger = logging.getLogger(__name__)
+
+_IGNORE_ALL_RULES = 0b00110
+"""speedMode: respect accel/decel limits, ignore safe speed, right of way and red lights."""
+_IGNORE_LIGHTS_AND_PRIORITY = 0b00111
+"""speedMode: keep safe following distance, ignore right of way and red lights."""
+
+
+@dataclass(slots=True)
+class ActorDirector(abc.ABC):
+    """Base: one adversarial actor and its trigger."""
+
+    spec: ActorSpec
+    released: bool = False
+    done: bool = False
+
+    def conflict_s(self, world: World) -> float:
+        """Arc length along the ego route of the point the trigger refers to [m]."""
+        edge = self.spec.edges[0]
+        return world.route.edge_start_s.get(edge, 0.0) + self.spec.depart_pos_m
+
+    def trigger_m(self) -> float:
+        """Remaining ego distance to the conflict point that releases the actor [m]."""
+        return self.spec.numeric.get("trigger_m", math.inf)
+
+    def update(self, world: World, ego_progress_m: float, ego_speed: float) -> None:
+        """Called every step; releases the actor when the trigger fires."""
+        if self.done:
+            return
+        if not self.released:
+            remaining = self.conflict_s(world) - (ego_progress_m + 0.5 * world.ego_length_m)
+            if remaining <= self.trigger_m():
+                self.release(world, remaining, ego_speed)
+                self.released = True
+                logger.debug("released %s (%s) at %.1f m", self.spec.actor_id, self.spec.kind, remaining)
+        else:
+            self.after_release(world, ego_progress_m)
+
+    @abc.abstractmethod
+    def release(self, world: World, remaining_m: float, ego_speed: float) -> None:
+        """Spawn the actor."""
+
+    def after_release(self, world: World, ego_progress_m: float) -> None:
+        """Per-step behaviour once released (default: nothing)."""
+        self.done = True
+
+    def _add_vehicle(self, world: World, depart_pos: float, lane: int | None, speed: float) -> None:
+        spec = self.spec
+        route_id = f"__route_{spec.actor_id}"
+        libsumo.route.add(route_id, list(spec.edges))
+        vtype = spec.vtype or "DEFAULT_VEHTYPE"
+        libsumo.vehicle.add(
+            spec.actor_id,
+            route_id,
+            typeID=vtype,
+            depart="now",
+            departPos=f"{max(0.0, depart_pos):.2f}",
+            departLane=str(lane) if lane is not None else "best",
+            departSpeed=f"{max(0.0, speed):.2f}",
+        )
+        world.roles[spec.actor_id] = spec.kind
+
+
+class StuckVehicle(ActorDirector):
+    """A vehicle stopped in the ego's lane for good: it never moves on and never teleports."""
+
+    def trigger_m(self) -> float:
+        return math.inf  # present from the start
+
+    def release(self, world: World, remaining_m: float, ego_speed: float) -> None:
+        self._add_vehicle(world, self.spec.depart_pos_m, self.spec.depart_lane, 0.0)
+        libsumo.vehicle.setSpeedMode(self.spec.actor_id, 0)
+        libsumo.vehicle.setLaneChangeMode(self.spec.actor_id, 0)
+        libsumo.vehicle.setSpeed(self.spec.actor_id, 0.0)
+
+
+class StaticObstacle(StuckVehicle):
+    """A static object in the lane (a SUMO vehicle that never moves, scored as static)."""
+
+    def release(self, world: World, remaining_m: float, ego_speed: float) -> None:
+        super().release(world, remaining_m, ego_speed)
+        libsumo.vehicle.setLength(self.spec.actor_id, self.spec.numeric["length_m"])
+        libsumo.vehicle.setWidth(self.spec.actor_id, self.spec.numeric["width_m"])
+        world.static_ids.add(self.spec.actor_id)
+
+
+class RedLightRunner(ActorDirector):
+    """A vehicle that enters a signalised junction against red across the ego's path.
+
+    Released when the ego is ``trigger_m`` from the junction, at the distance from the junction
+    that makes both arrive together at the runner's speed and the ego's current (or cruise) speed.
+    """
+
+    def conflict_s(self, world: World) -> float:
+        return world.route.junction_s.get(self.spec.text["junction"], math.inf)
+
+    def release(self, world: World, remaining_m: float, ego_speed: float) -> None:
+        speed = self.spec.numeric["speed_mps"]
+        ego_v = max(ego_speed, 4.0)
+        runner_gap = speed * max(remaining_m, 0.0) / ego_v
+        first = self.spec.edges[0]
+        length = world.network.edge_length(first)
+        pos = min(max(length - runner_gap, 1.0), length - 1.0)
+        self._add_vehicle(world, pos, self.spec.depart_lane, speed)
+        libsumo.vehicle.setSpeedMode(self.spec.actor_id, _IGNORE_LIGHTS_AND_PRIORITY)
+        libsumo.vehicle.setSpeed(self.spec.actor_id, speed)
+        libsumo.vehicle.setLaneChangeMode(self.spec.actor_id, 0)
+
+
+class OncomingLeftTurn(RedLightRunner):
+    """An oncoming vehicle through the junction where the ego turns left (it does not yield)."""
+
+
+class LeadingBrake(ActorDirector):
+    """A vehicle ahead of the ego on its route that brakes hard when the ego closes in."""
+
+    _braking_since: float | None = None
+
+    def trigger_m(self) -> float:
+        return math.inf  # spawned at start; braking has its own trigger
+
+    def release(self, world: World, remaining_m: float, ego_speed: float) -> None:
+        self._add_vehicle(world, self.spec.depart_pos_m, self.spec.depart_lane, 0.0)
+        libsumo.vehicle.setLaneChangeMode(self.spec.actor_id, 0)
+
+    def after_release(self, world: World, ego_progress_m: float) -> None:
+        vid = self.spec.actor_id
+        if vid not in libsumo.vehicle.getIDList():
+            self.done = True
+            return
+        if self._braking_since is None:
+            lead_s = self._lead_progress(world)
+            gap = lead_s - (ego_progress_m + 0.5 * world.ego_length_m)
+            if 0.0 < gap <= self.spec.numeric["trigger_m"] and libsumo.vehicle.getSpeed(vid) > 1.0:
+                decel = self.spec.numeric["decel_mps2"]
+                libsumo.vehicle.setSpeedMode(vid, 0)
+                libsumo.vehicle.setDecel(vid, decel)
+                libsumo.vehicle.slowDown(vid, 0.0, libsumo.vehicle.getSpeed(vid) / decel)
+                self._braking_since = world.time_s
+        elif world.time_s - self._braking_since > 6.0:
+            libsumo.vehicle.setSpeedMode(vid, 31)
+            libsumo.vehicle.setSpeed(vid, -1)
+            self.done = True
+
+    def _lead_progress(self, world: World) -> float:
+        vid = self.spec.actor_id
+        road = libsumo.vehicle.getRoadID(vid)
+        base = world.route.edge_start_s.get(road)
+        if base is None:
+            return math.inf
+        return base + libsumo.vehicle.getLanePosition(vid) - 0.5 * libsumo.vehicle.getLength(vid)
+
+
+class Jaywalker(ActorDirector):
+    """A pedestrian who steps onto the road in front of the ego, ignoring vehicles and signals."""
+
+    def conflict_s(self, world: World) -> float:
+        edge = self.spec.text["cross_edge"]
+        pos = self.spec.numeric["cross_pos_m"]
+        if pos < 0:
+            pos = self.spec.depart_pos_m
+        return world.route.edge_start_s.get(edge, 0.0) + pos
+
+    def release(self, world: World, remaining_m: float, ego_speed: float) -> None:
+        spec = self.spec
+        vtype = spec.vtype or "DEFAULT_PEDTYPE"
+        libsumo.person.add(spec.actor_id, spec.edges[0], spec.depart_pos_m, typeID=vtype)
+        if len(spec.edges) >= 2:
+            stages = libsumo.simulation.findIntermodalRoute(
+                spec.edges[0], spec.edges[-1], pType=vtype, departPos=spec.depart_pos_m
+            )
+            for stage in stages:
+                libsumo.person.appendStage(spec.actor_id, stage)
+        else:
+            libsumo.person.appendWalkingStage(spec.actor_id, list(spec.edges), -1)
+        libsumo.person.setSpeed(spec.actor_id, spec.numeric["speed_mps"])
+        world.roles[spec.actor_id] = spec.kind
+
+
+DIRECTORS: dict[str, type[ActorDirector]] = {
+    "stuck_vehicle": StuckVehicle,
+    "static_obstacle": StaticObstacle,
+    "red_light_runner": RedLightRunner,
+    "oncoming_left_turn": OncomingLeftTurn,
+    "leading_brake": LeadingBrake,
+    "jaywalker": Jaywalker,
+}
+"""Scenario kind → director class."""
+
+
+class ScenarioDirector:
+    """All adversaries of one scenario."""
+
+    def __init__(self, world: World) -> None:
+        self.world = world
+        self.actors = [DIRECTORS[spec.kind](spec) for spec in world.scenario.actors]
+
+    def update(self, ego_progress_m: float, ego_speed: float) -> None:
+        """Fire due triggers; run released actors' behaviours."""
+        for actor in self.actors:
+            try:
+                actor.update(self.world, ego_progress_m, ego_speed)
+            except libsumo.TraCIException as exc:
+                logger.warning("scenario actor %s (%s) failed: %s", actor.spec.actor_id, actor.spec.kind, exc)
+                actor.done = True
+
+    def specs_by_id(self) -> dict[str, ActorSpec]:
+        """Actor id → its spec (for infraction details)."""
+        return {a.spec.actor_id: a.spec for a in self.actors}

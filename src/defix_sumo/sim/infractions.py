@@ -1,0 +1,230 @@
+"""Infraction detection for the ego, step by step.
+
+Collisions are found with our own oriented-box overlap (separating axis test, vectorised over all
+actors): SUMO misses contacts off its lane model — an ego shifted into the opposite lane, a
+head-on, a walker on a crossing. Red lights are judged at the moment the ego's front crosses a
+stop line of its route. Route-ending checks follow the CARLA leaderboard (deviation > 30 m,
+blocked < 0.1 m/s for 180 s, timeout).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from defix_sumo.metrics.leaderboard import (
+    BLOCKED_SPEED_MPS,
+    BLOCKED_TIME_S,
+    ROUTE_DEVIATION_M,
+    route_timeout_s,
+)
+from defix_sumo.sim.state import ActorState, EgoState, Infraction, PrivilegedState
+
+COLLISION_TYPE_BY_KIND = {
+    "vehicle": "collision_vehicle",
+    "pedestrian": "collision_pedestrian",
+    "static": "collision_static",
+}
+
+
+def box_corners(x: np.ndarray, y: np.ndarray, yaw: np.ndarray, length: np.ndarray, width: np.ndarray) -> np.ndarray:
+    """Corners (N, 4, 2) of oriented boxes centred at (x, y)."""
+    c, s = np.cos(yaw), np.sin(yaw)
+    hl, hw = 0.5 * length, 0.5 * width
+    local = np.array([[1, 1], [1, -1], [-1, -1], [-1, 1]], dtype=np.float64)
+    dx = local[None, :, 0] * hl[:, None]
+    dy = local[None, :, 1] * hw[:, None]
+    cx = x[:, None] + dx * c[:, None] - dy * s[:, None]
+    cy = y[:, None] + dx * s[:, None] + dy * c[:, None]
+    return np.stack([cx, cy], axis=-1)
+
+
+def overlapping(ego: EgoState, actors: tuple[ActorState, ...], margin_m: float = 0.0) -> np.ndarray:
+    """Boolean mask: which actors' boxes overlap the ego's box (separating axis theorem)."""
+    if not actors:
+        return np.zeros(0, dtype=bool)
+    ax = np.array([a.x for a in actors])
+    ay = np.array([a.y for a in actors])
+    ayaw = np.array([a.yaw for a in actors])
+    alen = np.array([max(a.length, 0.5) for a in actors]) + margin_m
+    awid = np.array([max(a.width, 0.5) for a in actors]) + margin_m
+    near = (ax - ego.x) ** 2 + (ay - ego.y) ** 2 < (0.5 * (ego.length + alen) + 0.5 * (ego.width + awid)) ** 2
+    result = np.zeros(len(actors), dtype=bool)
+    if not near.any():
+        return result
+    idx = np.nonzero(near)[0]
+    a_corners = box_corners(ax[idx], ay[idx], ayaw[idx], alen[idx], awid[idx])
+    e_corners = box_corners(
+        np.array([ego.x]), np.array([ego.y]), np.array([ego.yaw]), np.array([ego.length]), np.array([ego.width])
+    )[0]
+    axes_e = np.array([[math.cos(ego.yaw), math.sin(ego.yaw)], [-math.sin(ego.yaw), math.cos(ego.yaw)]])
+    sep = np.zeros(len(idx), dtype=bool)
+    # ego axes
+    for axis in axes_e:
+        pa = a_corners @ axis
+        pe = e_corners @ axis
+        sep |= (pa.max(axis=1) < pe.min()) | (pa.min(axis=1) > pe.max())
+    # actor axes
+    c, s = np.cos(ayaw[idx]), np.sin(ayaw[idx])
+    for axes in (np.stack([c, s], -1), np.stack([-s, c], -1)):
+        pa = np.einsum("nkd,nd->nk", a_corners, axes)
+        pe = np.einsum("kd,nd->nk", e_corners, axes)
+        sep |= (pa.max(axis=1) < pe.min(axis=1)) | (pa.min(axis=1) > pe.max(axis=1))
+    result[idx] = ~sep
+    return result
+
+
+@dataclass(slots=True)
+class MonitorResult:
+    """What one step produced."""
+
+    events: list[Infraction] = field(default_factory=list)
+    collided: bool = False
+    terminated: str = ""
+    """Reason the route ends now (an infraction type, or ``"completed"``), or ``""``."""
+
+
+class InfractionMonitor:
+    """Watches the ego over one route and emits :class:`Infraction` events."""
+
+    def __init__(
+        self,
+        route_length_m: float,
+        stop_lines_s: list[tuple[str, int, float]],
+        step_length_s: float,
+        scenario_actor_ids: frozenset[str] = frozenset(),
+    ) -> None:
+        self.route_length_m = route_length_m
+        self.timeout_s = route_timeout_s(route_length_m)
+        self._stop_lines = sorted(stop_lines_s, key=lambda t: t[2])
+        self._next_stop = 0
+        self._dt = step_length_s
+        self._touching: set[str] = set()
+        self._slow_since: float | None = None
+        self._still_time_s = 0.0
+        self.outside_m = 0.0
+        """Distance driven outside the route lanes [m] (for the IS lane factor)."""
+        self._scenario_ids = scenario_actor_ids
+        self._last_xy: tuple[float, float] | None = None
+        self._start_time: float | None = None
+        self._was_inside = True
+
+    @property
+    def outside_lanes_pct(self) -> float:
+        """Percentage of the route length driven outside route lanes."""
+        if self.route_length_m <= 0:
+            return 0.0
+        return min(100.0, 100.0 * self.outside_m / self.route_length_m)
+
+    @property
+    def stopped_60s(self) -> bool:
+        """The reward's τ: the ego has stood still (< 0.1 m/s) for 60 s."""
+        return self._still_time_s >= 60.0
+
+    def update(self, state: PrivilegedState, signal_of: Callable[[str, int], str]) -> MonitorResult:
+        """Check one step. ``signal_of(tls, link)`` gives a link's signal state at this step."""
+        out = MonitorResult()
+        ego = state.ego
+        t = state.time_s
+        if self._start_time is None:
+            self._start_time = t
+        # collisions (rising edge per actor; the leaderboard rules deduplicate further)
+        mask = overlapping(ego, state.actors)
+        touching_now: set[str] = set()
+        for actor, hit in zip(state.actors, mask, strict=False):
+            if not hit:
+                continue
+            touching_now.add(actor.actor_id)
+            out.collided = True
+            if actor.actor_id not in self._touching:
+                out.events.append(
+                    Infraction(
+                        type=COLLISION_TYPE_BY_KIND.get(actor.kind, "collision_vehicle"),
+                        time_s=t,
+                        x=ego.x,
+                        y=ego.y,
+                        other=actor.actor_id,
+                        details={"other_state": _actor_dict(actor), "scenario_kind": actor.role},
+                    )
+                )
+        self._touching = touching_now
+        # red lights: front bumper crossing a stop line of the route
+        front_s = state.route_progress_m + 0.5 * ego.length
+        while self._next_stop < len(self._stop_lines) and front_s >= self._stop_lines[self._next_stop][2]:
+            tls, link, _s = self._stop_lines[self._next_stop]
+            self._next_stop += 1
+            sig = signal_of(tls, link)
+            if sig in ("r", "R") and state.distance_to_route_m < 5.0:
+                out.events.append(
+                    Infraction("red_light", t, ego.x, ego.y, other=tls, details={"link_index": link, "signal": sig})
+                )
+        # outside route lanes
+        if self._last_xy is not None:
+            moved = math.hypot(ego.x - self._last_xy[0], ego.y - self._last_xy[1])
+            if not state.on_route_lanes:
+                self.outside_m += moved
+        if self._was_inside and not state.on_route_lanes:
+            out.events.append(Infraction("outside_lanes", t, ego.x, ego.y, other=ego.lane_id))
+        self._was_inside = state.on_route_lanes
+        self._last_xy = (ego.x, ego.y)
+        # still-standing clocks
+        if ego.speed < BLOCKED_SPEED_MPS:
+            self._slow_since = t if self._slow_since is None else self._slow_since
+            self._still_time_s = t - self._slow_since
+        else:
+            self._slow_since = None
+            self._still_time_s = 0.0
+        # route-ending conditions
+        if state.distance_to_route_m > ROUTE_DEVIATION_M:
+            out.events.append(Infraction("route_deviation", t, ego.x, ego.y))
+            out.terminated = "route_deviation"
+        elif self._still_time_s >= BLOCKED_TIME_S:
+            blocker = _closest_ahead(ego, state.actors)
+            out.events.append(
+                Infraction(
+                    "agent_blocked",
+                    t,
+                    ego.x,
+                    ego.y,
+                    other=blocker.actor_id if blocker else "",
+                    details={"scenario_kind": blocker.role if blocker else "background",
+                             "other_state": _actor_dict(blocker) if blocker else None},
+                )
+            )
+            out.terminated = "agent_blocked"
+        elif t - self._start_time > self.timeout_s:
+            out.events.append(Infraction("route_timeout", t, ego.x, ego.y))
+            out.terminated = "route_timeout"
+        return out
+
+
+def _actor_dict(actor: ActorState | None) -> dict | None:
+    if actor is None:
+        return None
+    return {
+        "id": actor.actor_id,
+        "kind": actor.kind,
+        "role": actor.role,
+        "x": round(actor.x, 3),
+        "y": round(actor.y, 3),
+        "yaw": round(actor.yaw, 4),
+        "speed": round(actor.speed, 3),
+        "length": actor.length,
+        "width": actor.width,
+        "lane_id": actor.lane_id,
+    }
+
+
+def _closest_ahead(ego: EgoState, actors: tuple[ActorState, ...]) -> ActorState | None:
+    best, best_d = None, math.inf
+    c, s = math.cos(ego.yaw), math.sin(ego.yaw)
+    for a in actors:
+        dx, dy = a.x - ego.x, a.y - ego.y
+        fwd = dx * c + dy * s
+        lat = -dx * s + dy * c
+        if 0 < fwd < 25 and abs(lat) < 3.0 and fwd < best_d:
+            best, best_d = a, fwd
+    return best

@@ -1,0 +1,215 @@
+"""The road network as the rest of the package sees it: a thin adapter over sumolib.
+
+sumolib's camelCase stops here. The adapter answers the few questions the pipeline asks of a
+network: does an edge exist and connect to the next, which lane does a route drive, what is the
+route's centre line, and where along it are the signalised stop lines.
+"""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass
+from functools import cached_property
+from pathlib import Path
+
+import numpy as np
+import sumolib
+
+logger = logging.getLogger(__name__)
+
+
+class NetworkError(ValueError):
+    """A network file cannot be used; the message names the file."""
+
+
+@dataclass(frozen=True, slots=True)
+class StopLine:
+    """A signalised link on the ego route."""
+
+    tls_id: str
+    link_index: int
+    s_m: float
+    """Arc length along the route polyline of the stop line [m]."""
+    lane_id: str
+    junction_id: str
+
+
+@dataclass(frozen=True, slots=True)
+class RouteGeometry:
+    """The centre line of the lanes a route drives, and what lies along it."""
+
+    xy: np.ndarray
+    """(N, 2) polyline [m]."""
+    s: np.ndarray
+    """(N,) arc length of each vertex [m]."""
+    lanes: tuple[str, ...]
+    """Lane (normal or internal) each polyline segment ``i → i+1`` belongs to."""
+    stop_lines: tuple[StopLine, ...]
+    junction_s: dict[str, float]
+    """Junction id → arc length of the junction's centre projection on the route [m]."""
+    edge_start_s: dict[str, float]
+    """Normal edge id → arc length where the route enters it (first occurrence) [m]."""
+
+    @property
+    def length_m(self) -> float:
+        """Route length along the polyline [m]."""
+        return float(self.s[-1])
+
+
+class NetworkMap:
+    """A loaded SUMO network."""
+
+    def __init__(self, net_file: Path | str) -> None:
+        self.path = Path(net_file)
+        if not self.path.is_file():
+            raise NetworkError(f"{self.path}: network file not found")
+        try:
+            self._net = sumolib.net.readNet(str(self.path), withInternal=True, withPedestrianConnections=True)
+        except Exception as exc:  # sumolib raises bare SAX/Value errors
+            raise NetworkError(f"{self.path}: not a readable SUMO network ({exc})") from exc
+
+    @property
+    def sumolib_net(self) -> sumolib.net.Net:
+        """The underlying sumolib object, for sensors that pre-render geometry."""
+        return self._net
+
+    def has_edge(self, edge_id: str) -> bool:
+        """Whether a normal (non-internal) edge exists."""
+        return self._net.hasEdge(edge_id) and not edge_id.startswith(":")
+
+    def has_junction(self, node_id: str) -> bool:
+        """Whether a junction (node) exists."""
+        return self._net.hasNode(node_id)
+
+    def edge_length(self, edge_id: str) -> float:
+        """Length of an edge [m]."""
+        return float(self._net.getEdge(edge_id).getLength())
+
+    def connected(self, from_edge: str, to_edge: str) -> bool:
+        """Whether vehicles can drive from one edge straight onto the next."""
+        edge = self._net.getEdge(from_edge)
+        return any(e.getID() == to_edge for e in edge.getOutgoing())
+
+    def junction_xy(self, node_id: str) -> tuple[float, float]:
+        """Centre of a junction [m]."""
+        x, y = self._net.getNode(node_id).getCoord()
+        return float(x), float(y)
+
+    def edge_to_node(self, edge_id: str) -> str:
+        """The junction an edge ends at."""
+        return str(self._net.getEdge(edge_id).getToNode().getID())
+
+    def lane_shape(self, lane_id: str) -> np.ndarray:
+        """(N, 2) centre line of a lane [m]."""
+        return np.asarray(self._net.getLane(lane_id).getShape(), dtype=np.float64)
+
+    @cached_property
+    def driving_edges(self) -> tuple[str, ...]:
+        """Normal edges that passenger cars may use, sorted by id (deterministic sampling)."""
+        return tuple(
+            sorted(
+                e.getID()
+                for e in self._net.getEdges(withInternal=False)
+                if e.allows("passenger") and e.getFunction() == ""
+            )
+        )
+
+    @cached_property
+    def walking_edges(self) -> tuple[str, ...]:
+        """Normal edges with a sidewalk, sorted by id."""
+        return tuple(
+            sorted(
+                e.getID()
+                for e in self._net.getEdges(withInternal=False)
+                if e.getFunction() == "" and any(ln.allows("pedestrian") and not ln.allows("passenger") for ln in e.getLanes())
+            )
+        )
+
+    def driving_lane_indices(self, edge_id: str) -> list[int]:
+        """Indices of the lanes of an edge that passenger cars may use."""
+        return [ln.getIndex() for ln in self._net.getEdge(edge_id).getLanes() if ln.allows("passenger")]
+
+    def _lanes_to(self, from_edge: str, to_edge: str) -> dict[int, sumolib.net.connection.Connection]:
+        edge = self._net.getEdge(from_edge)
+        target = self._net.getEdge(to_edge)
+        conns = edge.getConnections(target) if target in edge.getOutgoing() else []
+        return {c.getFromLane().getIndex(): c for c in conns if c.getFromLane().allows("passenger")}
+
+    def route_geometry(self, edges: tuple[str, ...], depart_lane: int | None = None) -> RouteGeometry:
+        """Centre line and signal stop lines of the lanes a route drives.
+
+        On each edge the route keeps the lane closest to the one it came from among those with a
+        connection to the next edge, so the polyline never jumps lanes except where it must.
+        """
+        points: list[np.ndarray] = []
+        seg_lanes: list[str] = []
+        stop_lines: list[StopLine] = []
+        edge_start: dict[str, float] = {}
+        junction_s: dict[str, float] = {}
+        prev_index = depart_lane
+        s_total = 0.0
+
+        def append(shape: np.ndarray, lane_id: str) -> None:
+            nonlocal s_total
+            if points:
+                last = points[-1][-1]
+                if np.hypot(*(shape[0] - last)) < 1e-6:
+                    shape = shape[1:]
+                if len(shape) == 0:
+                    return
+                s_total += float(np.hypot(*(shape[0] - last)))
+                seg_lanes.append(lane_id)
+            for a, b in zip(shape[:-1], shape[1:], strict=False):
+                s_total += float(np.hypot(*(b - a)))
+                seg_lanes.append(lane_id)
+            points.append(shape)
+
+        for i, edge_id in enumerate(edges):
+            lanes = self.driving_lane_indices(edge_id)
+            if not lanes:
+                raise NetworkError(f"{self.path}: edge {edge_id!r} has no lane for passenger cars")
+            conns = self._lanes_to(edge_id, edges[i + 1]) if i + 1 < len(edges) else {}
+            candidates = sorted(conns) if conns else lanes
+            ref = prev_index if prev_index is not None else candidates[0]
+            index = min(candidates, key=lambda k: (abs(k - ref), k))
+            lane = self._net.getEdge(edge_id).getLane(index)
+            edge_start.setdefault(edge_id, s_total if points else 0.0)
+            append(np.asarray(lane.getShape(), dtype=np.float64), lane.getID())
+            s_lane_end = s_total
+            if i + 1 < len(edges):
+                conn = conns.get(index)
+                if conn is None:
+                    raise NetworkError(
+                        f"{self.path}: no connection from edge {edge_id!r} to {edges[i + 1]!r}"
+                    )
+                node = self._net.getEdge(edge_id).getToNode()
+                if conn.getTLSID():
+                    stop_lines.append(
+                        StopLine(conn.getTLSID(), int(conn.getTLLinkIndex()), s_lane_end, lane.getID(), node.getID())
+                    )
+                via = conn.getViaLaneID()
+                if via:
+                    # internal lanes may be split in several pieces; follow them through
+                    lane_obj = self._net.getLane(via)
+                    while lane_obj is not None:
+                        append(np.asarray(lane_obj.getShape(), dtype=np.float64), lane_obj.getID())
+                        outs = lane_obj.getOutgoing()
+                        nxt = outs[0].getViaLaneID() if outs else ""
+                        lane_obj = self._net.getLane(nxt) if nxt else None
+                junction_s.setdefault(node.getID(), s_lane_end)
+                prev_index = conn.getToLane().getIndex()
+        xy = np.concatenate(points, axis=0)
+        seg = np.hypot(*np.diff(xy, axis=0).T)
+        s = np.concatenate([[0.0], np.cumsum(seg)])
+        return RouteGeometry(
+            xy=xy,
+            s=s,
+            lanes=tuple(seg_lanes),
+            stop_lines=tuple(stop_lines),
+            junction_s=junction_s,
+            edge_start_s=edge_start,
+        )
+
+    def route_length(self, edges: tuple[str, ...]) -> float:
+        """Sum of edge lengths [m] (cheap; the polyline length is in :meth:`route_geometry`)."""
+        return float(sum(self._net.getEdge(e).getLength() for e in edges))

@@ -1,0 +1,60 @@
+"""The paper's reward, Eq. (reward_function), as named terms.
+
+    R = δ + (1 − ξ)·[(1 − φ)·V + 50·φ·β − φ·V] + ξ·V − 100·τ − 1500·ζ
+
+* δ — distance from the ego to the latest passed route waypoint [m] (progress within a segment);
+* V — ego speed [m/s]; β — brake command (0/1);
+* φ — a hazard the rule-based expert reacts to: red/yellow light, a vehicle or walker in its field
+  of influence (:func:`defix_sumo.agents.autopilot` hazard rules);
+* ξ — the paper's ``ĉ(s_i) = 2`` case. The paper does not define it further; we read it as "the
+  hazard is a stuck vehicle or static obstacle", the one situation in which driving on (around
+  it) is the right thing, so speed is rewarded despite φ;
+* τ — standing still (< 0.1 m/s) for 60 consecutive seconds; ζ — any collision this step.
+
+The terms are returned separately (HighwayEnv's ``_rewards`` habit) so logs and labels can say why
+a reward was negative.
+"""
+
+from __future__ import annotations
+
+REWARD_TERMS = (
+    "progress",
+    "speed_free",
+    "brake_hazard",
+    "speed_hazard",
+    "speed_stuck",
+    "blocked",
+    "collision",
+)
+"""Names of the reward terms, in a fixed order (datasets store them as a vector)."""
+
+
+def reward_terms(
+    *,
+    progress_m: float,
+    speed_mps: float,
+    brake: bool,
+    hazard: bool,
+    stuck_hazard: bool,
+    stopped_60s: bool,
+    collided: bool,
+) -> dict[str, float]:
+    """Every term of the reward for one step; the reward is their sum."""
+    xi = 1.0 if stuck_hazard else 0.0
+    phi = 1.0 if hazard else 0.0
+    beta = 1.0 if brake else 0.0
+    v = float(speed_mps)
+    return {
+        "progress": float(progress_m),
+        "speed_free": (1.0 - xi) * (1.0 - phi) * v,
+        "brake_hazard": (1.0 - xi) * 50.0 * phi * beta,
+        "speed_hazard": -(1.0 - xi) * phi * v,
+        "speed_stuck": xi * v,
+        "blocked": -100.0 if stopped_60s else 0.0,
+        "collision": -1500.0 if collided else 0.0,
+    }
+
+
+def total_reward(terms: dict[str, float]) -> float:
+    """Sum of the terms."""
+    return float(sum(terms.values()))

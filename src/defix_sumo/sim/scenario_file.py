@@ -1,0 +1,424 @@
+"""Read and validate scenario files: ordinary SUMO route XML with ``defix.*`` params.
+
+The reader is strict on purpose: a scenario is a test case, and a silently ignored typo would make
+a failed evaluation look like a fixed one. Every error names the file, the element (tag, id and
+line) and what was expected. The format is documented in ``docs/scenarios.md``.
+"""
+
+from __future__ import annotations
+
+import math
+import xml.parsers.expat
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from defix_sumo.sim.network import NetworkMap
+
+
+class ScenarioError(ValueError):
+    """A scenario file is malformed; the message names file, element and expectation."""
+
+    def __init__(self, path: Path | str, element: str, expected: str) -> None:
+        self.path = str(path)
+        self.element = element
+        self.expected = expected
+        super().__init__(f"{path}: {element}: {expected}")
+
+
+@dataclass(slots=True)
+class XmlNode:
+    """A parsed XML element that remembers its source line (ElementTree does not)."""
+
+    tag: str
+    attrib: dict[str, str]
+    line: int
+    children: list[XmlNode] = field(default_factory=list)
+
+    def describe(self) -> str:
+        """``<vehicle id="x"> (line 12)`` — how errors point at an element."""
+        ident = self.attrib.get("id")
+        ident_text = f' id="{ident}"' if ident is not None else ""
+        return f"<{self.tag}{ident_text}> (line {self.line})"
+
+    def params(self) -> dict[str, str]:
+        """The element's ``<param key=... value=...>`` children."""
+        return {
+            c.attrib.get("key", ""): c.attrib.get("value", "") for c in self.children if c.tag == "param"
+        }
+
+    def to_xml(self, indent: str = "    ") -> str:
+        """Serialise back to XML (used to hand non-scenario elements to SUMO unchanged)."""
+        from xml.sax.saxutils import quoteattr
+
+        attrs = "".join(f" {k}={quoteattr(v)}" for k, v in self.attrib.items())
+        if not self.children:
+            return f"{indent}<{self.tag}{attrs}/>"
+        inner = "\n".join(c.to_xml(indent + "    ") for c in self.children)
+        return f"{indent}<{self.tag}{attrs}>\n{inner}\n{indent}</{self.tag}>"
+
+
+def parse_xml(path: Path) -> XmlNode:
+    """Parse ``path`` into an :class:`XmlNode` tree, or raise :class:`ScenarioError`."""
+    try:
+        data = path.read_bytes()
+    except OSError as exc:
+        raise ScenarioError(path, "file", f"a readable route file ({exc.strerror})") from exc
+    parser = xml.parsers.expat.ParserCreate()
+    stack: list[XmlNode] = []
+    root: list[XmlNode] = []
+
+    def start(tag: str, attrib: dict[str, str]) -> None:
+        node = XmlNode(tag, dict(attrib), parser.CurrentLineNumber)
+        if stack:
+            stack[-1].children.append(node)
+        else:
+            root.append(node)
+        stack.append(node)
+
+    def end(_tag: str) -> None:
+        stack.pop()
+
+    parser.StartElementHandler = start
+    parser.EndElementHandler = end
+    try:
+        parser.Parse(data, True)
+    except xml.parsers.expat.ExpatError as exc:
+        raise ScenarioError(
+            path, f"XML (line {exc.lineno}, column {exc.offset})", f"well-formed XML ({exc})"
+        ) from exc
+    if not root:
+        raise ScenarioError(path, "document", "a <routes> root element")
+    return root[0]
+
+
+@dataclass(frozen=True, slots=True)
+class ParamSpec:
+    """One ``defix.*`` param of a scenario kind."""
+
+    default: float | None
+    """None = required."""
+    minimum: float = 0.0
+
+
+@dataclass(frozen=True, slots=True)
+class KindSpec:
+    """What a scenario kind needs from its element."""
+
+    tag: str
+    numeric: dict[str, ParamSpec]
+    text: tuple[str, ...] = ()
+    """Required string params (node or edge ids)."""
+
+
+SCENARIO_KINDS: dict[str, KindSpec] = {
+    "stuck_vehicle": KindSpec("vehicle", {}),
+    "static_obstacle": KindSpec(
+        "vehicle", {"length_m": ParamSpec(2.0, 0.1), "width_m": ParamSpec(1.5, 0.1)}
+    ),
+    "red_light_runner": KindSpec(
+        "vehicle",
+        {"trigger_m": ParamSpec(45.0, 1.0), "speed_mps": ParamSpec(12.0, 0.5)},
+        ("junction",),
+    ),
+    "jaywalker": KindSpec(
+        "person",
+        {
+            "trigger_m": ParamSpec(25.0, 1.0),
+            "speed_mps": ParamSpec(1.6, 0.1),
+            "cross_pos_m": ParamSpec(-1.0, -1.0),
+        },
+        ("cross_edge",),
+    ),
+    "leading_brake": KindSpec(
+        "vehicle", {"trigger_m": ParamSpec(20.0, 1.0), "decel_mps2": ParamSpec(7.0, 0.5)}
+    ),
+    "oncoming_left_turn": KindSpec(
+        "vehicle",
+        {"trigger_m": ParamSpec(40.0, 1.0), "speed_mps": ParamSpec(11.0, 0.5)},
+        ("junction",),
+    ),
+}
+"""Registry of scenario kinds: the element they use and their params."""
+
+
+@dataclass(frozen=True, slots=True)
+class EgoSpec:
+    """The ego's route as the scenario file gives it."""
+
+    edges: tuple[str, ...]
+    depart_pos_m: float
+    depart_lane: int | None
+    vtype: str
+    length_m: float
+    width_m: float
+
+
+@dataclass(frozen=True, slots=True)
+class ActorSpec:
+    """One adversarial actor; the scenario director spawns it when its trigger fires."""
+
+    actor_id: str
+    kind: str
+    tag: str
+    edges: tuple[str, ...]
+    depart_pos_m: float
+    depart_lane: int | None
+    vtype: str
+    numeric: dict[str, float]
+    text: dict[str, str]
+    line: int
+
+
+@dataclass(frozen=True, slots=True)
+class Scenario:
+    """A validated scenario file."""
+
+    path: Path
+    route_id: str
+    description: str
+    ego: EgoSpec
+    actors: tuple[ActorSpec, ...]
+    vtypes: dict[str, dict[str, str]]
+    """vType id → its attributes (ids of the file)."""
+    vtype_xml: tuple[str, ...]
+    traffic_xml: tuple[str, ...]
+    """Elements SUMO drives on its own (plain vehicles, flows, persons)."""
+
+
+def _float_attr(path: Path, node: XmlNode, name: str, default: float) -> float:
+    raw = node.attrib.get(name)
+    if raw is None or raw in ("", "base", "free", "random", "last", "first"):
+        return default
+    try:
+        value = float(raw)
+    except ValueError as exc:
+        raise ScenarioError(path, node.describe(), f"attribute {name}: a number, got {raw!r}") from exc
+    if not math.isfinite(value):
+        raise ScenarioError(path, node.describe(), f"attribute {name}: a finite number, got {raw!r}")
+    return value
+
+
+def _lane_attr(path: Path, node: XmlNode) -> int | None:
+    raw = node.attrib.get("departLane")
+    if raw is None or not raw.lstrip("-").isdigit():
+        return None
+    return int(raw)
+
+
+def _route_edges(path: Path, node: XmlNode, named_routes: dict[str, tuple[str, ...]]) -> tuple[str, ...]:
+    if "route" in node.attrib:
+        rid = node.attrib["route"]
+        if rid not in named_routes:
+            raise ScenarioError(path, node.describe(), f'route="{rid}" to name a <route> defined earlier')
+        return named_routes[rid]
+    for child in node.children:
+        if child.tag == "route":
+            edges = tuple(child.attrib.get("edges", "").split())
+            if edges:
+                return edges
+    for child in node.children:
+        if child.tag == "walk":
+            edges = tuple(child.attrib.get("edges", "").split())
+            if edges:
+                return edges
+    what = "a <walk edges=...>" if node.tag == "person" else 'a <route edges="..."/> child or route='
+    raise ScenarioError(path, node.describe(), f"{what} with at least one edge")
+
+
+def _parse_actor(
+    path: Path, node: XmlNode, kind: str, named_routes: dict[str, tuple[str, ...]]
+) -> ActorSpec:
+    spec = SCENARIO_KINDS.get(kind)
+    if spec is None:
+        raise ScenarioError(
+            path,
+            node.describe(),
+            f"defix.kind one of {sorted(SCENARIO_KINDS)}, got {kind!r}",
+        )
+    if node.tag != spec.tag:
+        raise ScenarioError(path, node.describe(), f"a <{spec.tag}> element for kind {kind!r}")
+    params = node.params()
+    numeric: dict[str, float] = {}
+    for name, pspec in spec.numeric.items():
+        raw = params.get(f"defix.{name}")
+        if raw is None:
+            if pspec.default is None:
+                raise ScenarioError(path, node.describe(), f'a <param key="defix.{name}"> (number)')
+            numeric[name] = pspec.default
+            continue
+        try:
+            value = float(raw)
+        except ValueError as exc:
+            raise ScenarioError(
+                path, node.describe(), f"param defix.{name}: a number, got {raw!r}"
+            ) from exc
+        if not math.isfinite(value) or value < pspec.minimum:
+            raise ScenarioError(
+                path,
+                node.describe(),
+                f"param defix.{name}: a finite number >= {pspec.minimum}, got {raw!r}",
+            )
+        numeric[name] = value
+    text: dict[str, str] = {}
+    for name in spec.text:
+        raw = params.get(f"defix.{name}", "").strip()
+        if not raw:
+            raise ScenarioError(path, node.describe(), f'a <param key="defix.{name}"> (an id)')
+        text[name] = raw
+    known = {f"defix.{n}" for n in (*spec.numeric, *spec.text)} | {"defix.kind"}
+    unknown = sorted(k for k in params if k.startswith("defix.") and k not in known)
+    if unknown:
+        raise ScenarioError(
+            path, node.describe(), f"params of kind {kind!r} among {sorted(known)}, got {unknown}"
+        )
+    actor_id = node.attrib.get("id", "")
+    if not actor_id:
+        raise ScenarioError(path, node.describe(), "an id attribute")
+    return ActorSpec(
+        actor_id=actor_id,
+        kind=kind,
+        tag=node.tag,
+        edges=_route_edges(path, node, named_routes),
+        depart_pos_m=_float_attr(path, node, "departPos", 0.0),
+        depart_lane=_lane_attr(path, node),
+        vtype=node.attrib.get("type", ""),
+        numeric=numeric,
+        text=text,
+        line=node.line,
+    )
+
+
+def load_scenario(path: Path | str, network: NetworkMap | None = None) -> Scenario:
+    """Read a scenario file; with ``network``, also check edges, connectivity and ids.
+
+    Raises:
+        ScenarioError: on any malformed or inconsistent element.
+    """
+    path = Path(path)
+    root = parse_xml(path)
+    if root.tag != "routes":
+        raise ScenarioError(path, root.describe(), "a <routes> root element")
+    named_routes: dict[str, tuple[str, ...]] = {}
+    vtypes: dict[str, dict[str, str]] = {}
+    vtype_xml: list[str] = []
+    traffic_xml: list[str] = []
+    ego_nodes: list[XmlNode] = []
+    actors: list[ActorSpec] = []
+    seen_ids: set[str] = set()
+    for node in root.children:
+        if node.tag == "vType":
+            vtypes[node.attrib.get("id", "")] = dict(node.attrib)
+            vtype_xml.append(node.to_xml())
+            continue
+        if node.tag == "route":
+            rid = node.attrib.get("id", "")
+            edges = tuple(node.attrib.get("edges", "").split())
+            if not rid or not edges:
+                raise ScenarioError(path, node.describe(), 'a <route> with id and non-empty edges=""')
+            named_routes[rid] = edges
+            traffic_xml.append(node.to_xml())
+            continue
+        if node.tag not in ("vehicle", "person", "flow", "trip", "personFlow"):
+            if node.tag in ("param",):
+                continue
+            raise ScenarioError(
+                path, node.describe(), "one of <vType>, <route>, <vehicle>, <person>, <flow>, <trip>"
+            )
+        ident = node.attrib.get("id", "")
+        if ident in seen_ids:
+            raise ScenarioError(path, node.describe(), f"a unique id, {ident!r} is used twice")
+        seen_ids.add(ident)
+        params = node.params()
+        if params.get("defix.role") == "ego":
+            ego_nodes.append(node)
+        elif "defix.kind" in params:
+            actors.append(_parse_actor(path, node, params["defix.kind"], named_routes))
+        else:
+            traffic_xml.append(node.to_xml())
+    if len(ego_nodes) != 1:
+        where = ", ".join(n.describe() for n in ego_nodes) or "none found"
+        raise ScenarioError(
+            path,
+            "<routes>",
+            f'exactly one <vehicle> with <param key="defix.role" value="ego"/> ({where})',
+        )
+    ego_node = ego_nodes[0]
+    if ego_node.tag != "vehicle":
+        raise ScenarioError(path, ego_node.describe(), "the ego to be a <vehicle>")
+    ego_type = ego_node.attrib.get("type", "")
+    type_attrs = vtypes.get(ego_type, {})
+    ego = EgoSpec(
+        edges=_route_edges(path, ego_node, named_routes),
+        depart_pos_m=_float_attr(path, ego_node, "departPos", 0.0),
+        depart_lane=_lane_attr(path, ego_node),
+        vtype=ego_type,
+        length_m=float(type_attrs.get("length", 4.6)),
+        width_m=float(type_attrs.get("width", 1.9)),
+    )
+    for actor in actors:
+        if actor.vtype and actor.vtype not in vtypes:
+            raise ScenarioError(
+                path,
+                f'<{actor.tag} id="{actor.actor_id}"> (line {actor.line})',
+                f'type="{actor.vtype}" to name a <vType> of this file',
+            )
+    ego_params = ego_node.params()
+    scenario = Scenario(
+        path=path,
+        route_id=ego_params.get("defix.route_id", path.name.split(".")[0]),
+        description=ego_params.get("defix.description", ""),
+        ego=ego,
+        actors=tuple(actors),
+        vtypes=vtypes,
+        vtype_xml=tuple(vtype_xml),
+        traffic_xml=tuple(traffic_xml),
+    )
+    if network is not None:
+        validate_against_network(scenario, network, ego_node)
+    return scenario
+
+
+def validate_against_network(
+    scenario: Scenario, network: NetworkMap, ego_node: XmlNode | None = None
+) -> None:
+    """Check that every edge exists, the ego route is connected and ids resolve."""
+    path = scenario.path
+    ego_desc = ego_node.describe() if ego_node is not None else '<vehicle id="ego">'
+    for edge in scenario.ego.edges:
+        if not network.has_edge(edge):
+            raise ScenarioError(path, ego_desc, f"route edges that exist in the network, {edge!r} does not")
+    for a, b in zip(scenario.ego.edges, scenario.ego.edges[1:], strict=False):
+        if not network.connected(a, b):
+            raise ScenarioError(
+                path, ego_desc, f"a connected route: no connection from edge {a!r} to {b!r}"
+            )
+    first_len = network.edge_length(scenario.ego.edges[0])
+    if not 0.0 <= scenario.ego.depart_pos_m <= first_len:
+        raise ScenarioError(
+            path, ego_desc, f"departPos within [0, {first_len:.1f}] m of edge {scenario.ego.edges[0]!r}"
+        )
+    for actor in scenario.actors:
+        desc = f'<{actor.tag} id="{actor.actor_id}"> (line {actor.line})'
+        for edge in actor.edges:
+            if not network.has_edge(edge):
+                raise ScenarioError(path, desc, f"edges that exist in the network, {edge!r} does not")
+        if actor.tag == "vehicle":
+            for a, b in zip(actor.edges, actor.edges[1:], strict=False):
+                if not network.connected(a, b):
+                    raise ScenarioError(path, desc, f"a connected route: no connection {a!r} → {b!r}")
+        if "junction" in actor.text and not network.has_junction(actor.text["junction"]):
+            raise ScenarioError(
+                path, desc, f"defix.junction naming a network junction, {actor.text['junction']!r} is not one"
+            )
+        if "cross_edge" in actor.text and actor.text["cross_edge"] not in scenario.ego.edges:
+            raise ScenarioError(
+                path, desc, f"defix.cross_edge naming an edge of the ego route, {actor.text['cross_edge']!r} is not"
+            )
+        if actor.kind in ("stuck_vehicle", "static_obstacle", "leading_brake"):
+            if actor.edges[0] not in scenario.ego.edges:
+                raise ScenarioError(path, desc, f"an edge of the ego route, {actor.edges[0]!r} is not")
+            length = network.edge_length(actor.edges[0])
+            if not 0.0 <= actor.depart_pos_m <= length:
+                raise ScenarioError(path, desc, f"departPos within [0, {length:.1f}] m of its edge")

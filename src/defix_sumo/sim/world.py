@@ -1,0 +1,399 @@
+"""The one module that talks to libsumo: start a simulation, place the ego, read the world.
+
+The ego is *not* driven by SUMO. Our controllers integrate its motion with a kinematic model and
+``World.step`` places it with ``moveToXY(keepRoute=2)`` every step, so a lateral waypoint shift
+moves it continuously, into the opposite lane if need be; SUMO maps it onto whatever lane it
+covers, so other traffic sees it and reacts. The mapping may replace the ego's SUMO route when it
+lands on another edge; nothing here depends on that route (route progress, stop lines and red
+lights come from our own :class:`~defix_sumo.sim.network.RouteGeometry`), and the route is
+repaired when the ego is back on one of its edges.
+
+libsumo runs one simulation per process: use processes for parallel work.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import os
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import libsumo
+import numpy as np
+from libsumo import constants as tc
+
+from defix_sumo.sim.network import NetworkMap, RouteGeometry
+from defix_sumo.sim.scenario_file import Scenario
+from defix_sumo.sim.state import (
+    ActorState,
+    EgoState,
+    PrivilegedState,
+    TrafficLightState,
+    sumo_angle_to_yaw,
+    yaw_to_sumo_angle,
+)
+
+logger = logging.getLogger(__name__)
+
+EGO_ID = "ego"
+STEP_LENGTH_S = 0.05
+"""Simulation step [s] (20 Hz, as in the paper)."""
+
+_VEH_VARS = [
+    tc.VAR_POSITION,
+    tc.VAR_ANGLE,
+    tc.VAR_SPEED,
+    tc.VAR_LENGTH,
+    tc.VAR_WIDTH,
+    tc.VAR_LANE_ID,
+]
+_PERSON_VARS = [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED]
+_PERSON_SIZE_M = 0.5
+"""Footprint of a walker [m] (libsumo's person context results carry no length/width)."""
+_EGO_VARS = [tc.VAR_LANE_ID, tc.VAR_ROAD_ID, tc.VAR_LANEPOSITION_LAT]
+
+
+class SimulationError(RuntimeError):
+    """SUMO failed while running a route (recorded as a failed route, the evaluation goes on)."""
+
+
+@dataclass(slots=True)
+class WorldConfig:
+    """How a simulation is started."""
+
+    step_length_s: float = STEP_LENGTH_S
+    """Simulation step [s]."""
+    context_radius_m: float = 60.0
+    """Radius of the privileged-state context around the ego [m]."""
+    signal_radius_m: float = 70.0
+    """Signalised lanes within this distance of the ego are reported for sensors [m]."""
+    extra_sumo_args: list[str] = field(default_factory=list)
+
+
+class World:
+    """One SUMO simulation of one scenario.
+
+    Args:
+        network: the loaded network.
+        scenario: the validated scenario file.
+        seed: fixes SUMO's ``--seed``; background traffic and adversaries derive from it too.
+        config: start-up options.
+    """
+
+    def __init__(
+        self,
+        network: NetworkMap,
+        scenario: Scenario,
+        seed: int,
+        config: WorldConfig | None = None,
+    ) -> None:
+        self.network = network
+        self.scenario = scenario
+        self.seed = int(seed)
+        self.config = config or WorldConfig()
+        self.route: RouteGeometry = network.route_geometry(scenario.ego.edges, scenario.ego.depart_lane)
+        self.ego_length_m = scenario.ego.length_m
+        self.ego_width_m = scenario.ego.width_m
+        self.roles: dict[str, str] = {}
+        """Actor id → scenario kind, for actors spawned by the scenario director."""
+        self.static_ids: set[str] = set()
+        self._step = 0
+        self._running = False
+        self._tmpdir: tempfile.TemporaryDirectory[str] | None = None
+        self._ego_lane = ""
+        self._ego_road = ""
+        self._ego_lat = 0.0
+        self._ego_pose = (0.0, 0.0, 0.0, 0.0)
+        self._route_edge_set = frozenset(scenario.ego.edges)
+        self._tls_ids: tuple[str, ...] = ()
+        self._tls_lanes: dict[str, list[tuple[int, str]]] = {}
+        self._sig_lane_ids: tuple[str, ...] = ()
+        self._sig_lane_ends = np.zeros((0, 2))
+
+    # ------------------------------------------------------------------ lifecycle
+    def _write_route_file(self) -> Path:
+        assert self._tmpdir is not None
+        path = Path(self._tmpdir.name) / "scenario_traffic.rou.xml"
+        body = "\n".join((*self.scenario.vtype_xml, *self.scenario.traffic_xml))
+        path.write_text(f'<?xml version="1.0" encoding="UTF-8"?>\n<routes>\n{body}\n</routes>\n')
+        return path
+
+    def start(self) -> PrivilegedState:
+        """Start SUMO, insert the ego at its depart position and return the first state."""
+        if self._running:
+            self.close()
+        self._tmpdir = tempfile.TemporaryDirectory(prefix="defix_sumo_")
+        route_file = self._write_route_file()
+        cmd = [
+            "sumo",
+            "-n",
+            str(self.network.path),
+            "-r",
+            str(route_file),
+            "--step-length",
+            str(self.config.step_length_s),
+            "--seed",
+            str(self.seed),
+            "--no-step-log",
+            "true",
+            "--no-warnings",
+            "true",
+            "--time-to-teleport",
+            "-1",
+            "--collision.action",
+            "warn",
+            "--collision.check-junctions",
+            "true",
+            "--collision.mingap-factor",
+            "0",
+            "--pedestrian.model",
+            "striping",
+            "--default.carfollowmodel",
+            "Krauss",
+            "--log",
+            os.devnull,
+            *self.config.extra_sumo_args,
+        ]
+        try:
+            libsumo.start(cmd)
+        except libsumo.TraCIException as exc:  # pragma: no cover - depends on SUMO install
+            raise SimulationError(f"SUMO failed to start for {self.scenario.path}: {exc}") from exc
+        self._running = True
+        self._step = 0
+        ego = self.scenario.ego
+        libsumo.route.add("__ego_route", list(ego.edges))
+        vtype = ego.vtype if ego.vtype in self.scenario.vtypes else "DEFAULT_VEHTYPE"
+        lane = str(ego.depart_lane) if ego.depart_lane is not None else "best"
+        libsumo.vehicle.add(
+            EGO_ID, "__ego_route", typeID=vtype, depart="now", departPos=str(ego.depart_pos_m), departLane=lane
+        )
+        if vtype == "DEFAULT_VEHTYPE":
+            libsumo.vehicle.setLength(EGO_ID, self.ego_length_m)
+            libsumo.vehicle.setWidth(EGO_ID, self.ego_width_m)
+        libsumo.simulationStep()
+        if EGO_ID not in libsumo.vehicle.getIDList():
+            raise SimulationError(f"{self.scenario.path}: the ego could not be inserted at its depart position")
+        libsumo.vehicle.setSpeedMode(EGO_ID, 0)
+        libsumo.vehicle.setLaneChangeMode(EGO_ID, 0)
+        fx, fy = libsumo.vehicle.getPosition(EGO_ID)
+        yaw = sumo_angle_to_yaw(libsumo.vehicle.getAngle(EGO_ID))
+        cx = fx - 0.5 * self.ego_length_m * math.cos(yaw)
+        cy = fy - 0.5 * self.ego_length_m * math.sin(yaw)
+        self._ego_pose = (cx, cy, yaw, 0.0)
+        r = self.config.context_radius_m
+        libsumo.vehicle.subscribeContext(EGO_ID, tc.CMD_GET_VEHICLE_VARIABLE, r, _VEH_VARS)
+        libsumo.vehicle.subscribeContext(EGO_ID, tc.CMD_GET_PERSON_VARIABLE, r, _PERSON_VARS)
+        libsumo.vehicle.subscribe(EGO_ID, _EGO_VARS)
+        self._setup_signals()
+        self._read_ego_subscription()
+        return self.state()
+
+    def _setup_signals(self) -> None:
+        self._tls_ids = tuple(libsumo.trafficlight.getIDList())
+        self._tls_lanes = {}
+        for tls in self._tls_ids:
+            libsumo.trafficlight.subscribe(tls, [tc.TL_RED_YELLOW_GREEN_STATE])
+            for index, links in enumerate(libsumo.trafficlight.getControlledLinks(tls)):
+                for link in links:
+                    in_lane = link[0]
+                    self._tls_lanes.setdefault(in_lane, []).append((index, tls))
+        self._sig_lane_ids = tuple(sorted(self._tls_lanes))
+        ends = [self.network.lane_shape(lane)[-1] for lane in self._sig_lane_ids]
+        self._sig_lane_ends = np.asarray(ends, dtype=np.float64).reshape(-1, 2)
+
+    def close(self) -> None:
+        """End the simulation (idempotent)."""
+        if self._running:
+            try:
+                libsumo.close()
+            finally:
+                self._running = False
+        if self._tmpdir is not None:
+            self._tmpdir.cleanup()
+            self._tmpdir = None
+
+    def __enter__(self) -> World:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    # ------------------------------------------------------------------ stepping
+    @property
+    def time_s(self) -> float:
+        """Simulation time [s]."""
+        return float(libsumo.simulation.getTime())
+
+    @property
+    def step_index(self) -> int:
+        """Number of steps taken since start."""
+        return self._step
+
+    @property
+    def ego_pose(self) -> tuple[float, float, float, float]:
+        """The ego's centre x, y [m], yaw [rad] and speed [m/s] as last placed."""
+        return self._ego_pose
+
+    def place_ego(self, x: float, y: float, yaw: float, speed: float) -> None:
+        """Put the ego's centre at (x, y) with heading ``yaw`` and ``speed``, from the next step on."""
+        fx = x + 0.5 * self.ego_length_m * math.cos(yaw)
+        fy = y + 0.5 * self.ego_length_m * math.sin(yaw)
+        libsumo.vehicle.moveToXY(EGO_ID, "", -1, fx, fy, yaw_to_sumo_angle(yaw), keepRoute=2)
+        libsumo.vehicle.setSpeed(EGO_ID, max(0.0, speed))
+        self._ego_pose = (x, y, yaw, speed)
+
+    def step(self) -> None:
+        """Advance SUMO by one step."""
+        try:
+            libsumo.simulationStep()
+        except libsumo.TraCIException as exc:
+            raise SimulationError(f"SUMO step failed at t={self.time_s:.2f}s: {exc}") from exc
+        self._step += 1
+        if EGO_ID not in libsumo.vehicle.getIDList():
+            raise SimulationError(f"the ego left the simulation at t={self.time_s:.2f}s")
+        self._read_ego_subscription()
+        self._repair_route()
+
+    def _read_ego_subscription(self) -> None:
+        sub = libsumo.vehicle.getSubscriptionResults(EGO_ID)
+        self._ego_lane = sub.get(tc.VAR_LANE_ID, "")
+        self._ego_road = sub.get(tc.VAR_ROAD_ID, "")
+        lat = sub.get(tc.VAR_LANEPOSITION_LAT, 0.0)
+        self._ego_lat = float(lat) if abs(lat) < 1e6 else 0.0
+
+    def _repair_route(self) -> None:
+        road = self._ego_road
+        if road in self._route_edge_set:
+            current = libsumo.vehicle.getRoute(EGO_ID)
+            if road not in current:
+                edges = self.scenario.ego.edges
+                libsumo.vehicle.setRoute(EGO_ID, list(edges[edges.index(road) :]))
+
+    # ------------------------------------------------------------------ reading
+    def _actors(self) -> tuple[ActorState, ...]:
+        results = libsumo.vehicle.getContextSubscriptionResults(EGO_ID)
+        actors: list[ActorState] = []
+        for actor_id, var in results.items():
+            if actor_id == EGO_ID:
+                continue
+            if tc.VAR_POSITION not in var:
+                continue  # inserted this step, not yet on the network
+            fx, fy = var[tc.VAR_POSITION]
+            yaw = sumo_angle_to_yaw(var[tc.VAR_ANGLE])
+            length = var.get(tc.VAR_LENGTH, _PERSON_SIZE_M)
+            is_vehicle = tc.VAR_LANE_ID in var
+            if is_vehicle:
+                x = fx - 0.5 * length * math.cos(yaw)
+                y = fy - 0.5 * length * math.sin(yaw)
+                kind = "static" if actor_id in self.static_ids else "vehicle"
+            else:
+                x, y, kind = fx, fy, "pedestrian"
+            actors.append(
+                ActorState(
+                    actor_id=actor_id,
+                    kind=kind,
+                    x=x,
+                    y=y,
+                    yaw=yaw,
+                    speed=var[tc.VAR_SPEED],
+                    length=length,
+                    width=var.get(tc.VAR_WIDTH, _PERSON_SIZE_M),
+                    role=self.roles.get(actor_id, "background"),
+                    lane_id=var.get(tc.VAR_LANE_ID, ""),
+                )
+            )
+        actors.sort(key=lambda a: a.actor_id)
+        return tuple(actors)
+
+    def signal_state(self, tls_id: str, link_index: int) -> str:
+        """Current signal character of one link."""
+        state = self._tls_state(tls_id)
+        return state[link_index] if link_index < len(state) else "o"
+
+    def _signal_states(self, ex: float, ey: float) -> dict[str, str]:
+        out: dict[str, str] = {}
+        if not self._sig_lane_ids:
+            return out
+        d2 = (self._sig_lane_ends[:, 0] - ex) ** 2 + (self._sig_lane_ends[:, 1] - ey) ** 2
+        near = np.nonzero(d2 <= self.config.signal_radius_m**2)[0]
+        states: dict[str, str] = {}
+        for k in near:
+            lane_id = self._sig_lane_ids[k]
+            chars = []
+            for index, tls in self._tls_lanes[lane_id]:
+                if tls not in states:
+                    states[tls] = self._tls_state(tls)
+                chars.append(states[tls][index])
+            # a lane with several links shows the most permissive of them (one signal head)
+            out[lane_id] = "G" if "G" in chars else ("g" if "g" in chars else chars[0])
+        return out
+
+    def _tls_state(self, tls_id: str) -> str:
+        state = libsumo.trafficlight.getSubscriptionResults(tls_id).get(tc.TL_RED_YELLOW_GREEN_STATE)
+        return state if state is not None else libsumo.trafficlight.getRedYellowGreenState(tls_id)
+
+    def next_tls(self, progress_m: float) -> TrafficLightState | None:
+        """The first stop line of the route ahead of the ego's front bumper."""
+        front = progress_m + 0.5 * self.ego_length_m
+        for stop in self.route.stop_lines:
+            if stop.s_m >= front - 1.0:
+                return TrafficLightState(
+                    tls_id=stop.tls_id,
+                    link_index=stop.link_index,
+                    distance_m=stop.s_m - front,
+                    state=self.signal_state(stop.tls_id, stop.link_index),
+                )
+        return None
+
+    def state(
+        self,
+        progress_m: float = 0.0,
+        distance_to_route_m: float = 0.0,
+        controls: tuple[float, float, float] = (0.0, 0.0, 0.0),
+    ) -> PrivilegedState:
+        """The privileged state now. Route quantities come from the caller's route tracker."""
+        x, y, yaw, speed = self._ego_pose
+        lane = self._ego_lane
+        on_route = self._on_route_lane(lane)
+        ego = EgoState(
+            x=x,
+            y=y,
+            yaw=yaw,
+            speed=speed,
+            length=self.ego_length_m,
+            width=self.ego_width_m,
+            lane_id=lane,
+            edge_id=self._ego_road,
+            lateral_offset_m=self._ego_lat,
+            steer=controls[0],
+            throttle=controls[1],
+            brake=controls[2],
+        )
+        return PrivilegedState(
+            time_s=self.time_s,
+            step=self._step,
+            ego=ego,
+            actors=self._actors(),
+            next_tls=self.next_tls(progress_m),
+            signal_states=self._signal_states(x, y),
+            route_progress_m=progress_m,
+            route_length_m=self.route.length_m,
+            distance_to_route_m=distance_to_route_m,
+            on_route_lanes=on_route,
+        )
+
+    def _on_route_lane(self, lane: str) -> bool:
+        if not lane:
+            return False
+        if lane.startswith(":"):
+            return True  # inside a junction: the direction is checked on the lanes around it
+        edge = lane.rsplit("_", 1)[0]
+        return edge in self._route_edge_set
+
+    # ------------------------------------------------------------------ helpers for the director
+    def ego_front_xy(self) -> np.ndarray:
+        """The ego's front bumper [m]."""
+        x, y, yaw, _ = self._ego_pose
+        return np.array([x + 0.5 * self.ego_length_m * math.cos(yaw), y + 0.5 * self.ego_length_m * math.sin(yaw)])
