@@ -10,6 +10,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import platform
 import shutil
 import subprocess
@@ -153,7 +154,16 @@ def make_states(net_file: Path, frames: int, n_actors: int, seed: int = 0):
 
 
 def time_frames(fn, states) -> float:
+    """Mean CPU time per frame [ms] of this process (less sensitive to a busy machine)."""
     fn(states[0])  # warm-up
+    t0 = time.process_time()
+    for st in states:
+        fn(st)
+    return (time.process_time() - t0) / len(states) * 1e3
+
+
+def wall_frames(fn, states) -> float:
+    fn(states[0])
     t0 = time.perf_counter()
     for st in states:
         fn(st)
@@ -178,6 +188,7 @@ def main() -> None:
         states, route = make_states(net_file, args.frames, args.actors)
 
         runs = [time_frames(lambda s: raster.render(s, route), states) for _ in range(args.repeats)]
+        wall = [wall_frames(lambda s: raster.render(s, route), states) for _ in range(args.repeats)]
         # worst case: every actor inside the view (a jam right ahead)
         dense = [
             PrivilegedState(
@@ -248,7 +259,10 @@ def main() -> None:
             "frames": len(states),
             "actors_per_frame": args.actors,
             "mean_actors_in_view": round(visible, 1),
+            "timing": "CPU time of this process (time.process_time), best of repeats",
             "ms_per_frame_best": round(min(runs), 4),
+            "ms_per_frame_wall_best": round(min(wall), 4),
+            "load_average_at_end": [round(x, 2) for x in os.getloadavg()],
             "ms_per_frame_median": round(float(np.median(runs)), 4),
             "ms_per_frame_all_in_view_best": round(min(dense_runs), 4),
             "ms_per_frame_with_mixed_degradation_best": round(min(deg_runs), 4),

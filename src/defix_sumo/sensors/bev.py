@@ -14,6 +14,7 @@ coordinates: all actor corners are transformed in one vectorised step, then one
 from __future__ import annotations
 
 import math
+from itertools import chain
 from operator import attrgetter
 from pathlib import Path
 
@@ -222,7 +223,10 @@ class BevRasterizer:
 
     def _draw_actors(self, out: np.ndarray, state: PrivilegedState, m: np.ndarray) -> None:
         actors = state.actors
-        params = np.array(list(map(_ACTOR_FIELDS, actors)), dtype=np.float64)  # (N, 5)
+        n = len(actors)
+        params = np.fromiter(
+            chain.from_iterable(map(_ACTOR_FIELDS, actors)), np.float64, count=5 * n
+        ).reshape(n, 5)
         # centres in view pixels; cull before any per-corner work: an actor whose centre is
         # farther outside the image than its half-diagonal cannot touch it
         centre = params[:, :2] @ m[:, :2].T + m[:, 2]

@@ -111,6 +111,10 @@ class RedLightRunner(ActorDirector):
     that makes both arrive together at the runner's speed and the ego's current (or cruise) speed.
     """
 
+    force_ego_green = True
+    """Switch the junction to a phase where the ego has green and the runner red, so the
+    scenario is what its name says whatever the signal timing when the trigger fires."""
+
     def conflict_s(self, world: World) -> float:
         return world.route.junction_s.get(self.spec.text["junction"], math.inf)
 
@@ -122,6 +126,8 @@ class RedLightRunner(ActorDirector):
         length = world.network.edge_length(first)
         pos = min(max(length - runner_gap, 1.0), length - 1.0)
         self._add_vehicle(world, pos, self.spec.depart_lane, speed)
+        if self.force_ego_green:
+            _give_ego_green(world, self.spec)
         libsumo.vehicle.setSpeedMode(self.spec.actor_id, _IGNORE_LIGHTS_AND_PRIORITY)
         libsumo.vehicle.setSpeed(self.spec.actor_id, speed)
         libsumo.vehicle.setLaneChangeMode(self.spec.actor_id, 0)
@@ -129,6 +135,29 @@ class RedLightRunner(ActorDirector):
 
 class OncomingLeftTurn(RedLightRunner):
     """An oncoming vehicle through the junction where the ego turns left (it does not yield)."""
+
+    force_ego_green = False
+
+
+def _give_ego_green(world: World, spec: ActorSpec) -> None:
+    """Jump the junction's signal program to a phase: ego link green, runner link red."""
+    junction = spec.text["junction"]
+    ego_link = next((s for s in world.route.stop_lines if s.junction_id == junction), None)
+    if ego_link is None or len(spec.edges) < 2:
+        return
+    runner_link = world.network.tls_link(spec.edges[0], spec.edges[1])
+    if runner_link is None or runner_link[0] != ego_link.tls_id:
+        return
+    tls = ego_link.tls_id
+    current = libsumo.trafficlight.getRedYellowGreenState(tls)
+    if current[ego_link.link_index] in "gG" and current[runner_link[1]] in "rR":
+        return
+    logic = libsumo.trafficlight.getAllProgramLogics(tls)[0]
+    for index, phase in enumerate(logic.phases):
+        st = phase.state
+        if st[ego_link.link_index] == "G" and st[runner_link[1]] in "rR":
+            libsumo.trafficlight.setPhase(tls, index)
+            return
 
 
 class LeadingBrake(ActorDirector):

@@ -138,15 +138,15 @@ class NetworkMap:
     def route_geometry(self, edges: tuple[str, ...], depart_lane: int | None = None) -> RouteGeometry:
         """Centre line and signal stop lines of the lanes a route drives.
 
-        On each edge the route keeps the lane closest to the one it came from among those with a
-        connection to the next edge, so the polyline never jumps lanes except where it must.
+        On each edge the route drives the rightmost lane with a connection to the next edge (where
+        the route sets put stuck vehicles); before a turn from the other lane the polyline shifts
+        across within the edge and the controller follows it.
         """
         points: list[np.ndarray] = []
         seg_lanes: list[str] = []
         stop_lines: list[StopLine] = []
         edge_start: dict[str, float] = {}
         junction_s: dict[str, float] = {}
-        prev_index = depart_lane
         s_total = 0.0
 
         def append(shape: np.ndarray, lane_id: str) -> None:
@@ -170,8 +170,11 @@ class NetworkMap:
                 raise NetworkError(f"{self.path}: edge {edge_id!r} has no lane for passenger cars")
             conns = self._lanes_to(edge_id, edges[i + 1]) if i + 1 < len(edges) else {}
             candidates = sorted(conns) if conns else lanes
-            ref = prev_index if prev_index is not None else candidates[0]
-            index = min(candidates, key=lambda k: (abs(k - ref), k))
+            # the rightmost lane that continues the route (the route sets place scenario actors
+            # there); on the first edge the ego's departLane when it continues the route
+            index = candidates[0]
+            if i == 0 and depart_lane in candidates:
+                index = depart_lane
             lane = self._net.getEdge(edge_id).getLane(index)
             edge_start.setdefault(edge_id, s_total if points else 0.0)
             append(np.asarray(lane.getShape(), dtype=np.float64), lane.getID())
@@ -197,7 +200,6 @@ class NetworkMap:
                         nxt = outs[0].getViaLaneID() if outs else ""
                         lane_obj = self._net.getLane(nxt) if nxt else None
                 junction_s.setdefault(node.getID(), s_lane_end)
-                prev_index = conn.getToLane().getIndex()
         xy = np.concatenate(points, axis=0)
         seg = np.hypot(*np.diff(xy, axis=0).T)
         s = np.concatenate([[0.0], np.cumsum(seg)])
@@ -209,6 +211,15 @@ class NetworkMap:
             junction_s=junction_s,
             edge_start_s=edge_start,
         )
+
+    def tls_link(self, from_edge: str, to_edge: str) -> tuple[str, int] | None:
+        """(tls id, link index) of the rightmost signalised connection between two edges."""
+        conns = self._lanes_to(from_edge, to_edge)
+        for index in sorted(conns):
+            conn = conns[index]
+            if conn.getTLSID():
+                return str(conn.getTLSID()), int(conn.getTLLinkIndex())
+        return None
 
     def route_length(self, edges: tuple[str, ...]) -> float:
         """Sum of edge lengths [m] (cheap; the polyline length is in :meth:`route_geometry`)."""
