@@ -1,7 +1,137 @@
-"""CLI verbs of the learning stages (collect, train-il, dagger); registered by ``cli.main``."""
+"""CLI verbs of Stage 1 learning: ``collect``, ``train-il``, ``dagger``; merged by ``cli.main``."""
 
 from __future__ import annotations
 
+import argparse
+import json
 from collections.abc import Callable
+from pathlib import Path
 
-VERBS: dict[str, Callable[[list[str]], int]] = {}
+
+def _route_files(args: argparse.Namespace) -> tuple[str, list[Path]]:
+    from defix_sumo.resources import resolve_routes
+
+    name, files = resolve_routes(args.routes)
+    if args.limit is not None:
+        files = files[: args.limit]
+    return name, files
+
+
+def _train_config(args: argparse.Namespace) -> object:
+    from dataclasses import replace
+
+    from defix_sumo.config import load_yaml
+    from defix_sumo.pipeline.train_il import TrainILConfig, default_config_path
+
+    cfg = load_yaml(TrainILConfig, args.config or default_config_path())
+    if getattr(args, "epochs", None) is not None:
+        cfg = replace(cfg, epochs=args.epochs)
+    return cfg
+
+
+def cmd_collect(argv: list[str]) -> int:
+    """Drive routes with the autopilot and store a dataset sample every 10 steps (D0)."""
+    from defix_sumo.cli import _add_run_args, _episode_config, _progress
+
+    p = argparse.ArgumentParser(prog="defix_sumo collect", description=cmd_collect.__doc__)
+    p.add_argument("--agent", default="autopilot")
+    p.add_argument("--checkpoint", default=None)
+    p.add_argument("--out", required=True, type=Path, help="dataset root")
+    p.add_argument("--part", default="d0", help="dataset part name")
+    p.add_argument("--samples", type=int, default=None, help="stop once the part has N samples")
+    p.add_argument("--no-degradation", action="store_true", help="collect from a perfect raster")
+    _add_run_args(p)
+    p.set_defaults(routes="train")
+    args = p.parse_args(argv)
+    from dataclasses import replace
+
+    from defix_sumo.agents.registry import AgentSpec
+    from defix_sumo.pipeline.collect import COLLECT_DEGRADATION, CollectRequest, collect
+    from defix_sumo.resources import resolve_network
+
+    _name, files = _route_files(args)
+    episode = _episode_config(args)
+    if not args.no_degradation and not episode.degradation:
+        episode = replace(episode, degradation=COLLECT_DEGRADATION)
+    req = CollectRequest(
+        agent=AgentSpec(args.agent, args.checkpoint),
+        net_file=resolve_network(args.net),
+        route_files=files,
+        data_root=args.out,
+        part_name=args.part,
+        seeds=args.seeds,
+        workers=args.workers,
+        episode=episode,
+        max_samples=args.samples,
+        backend=args.backend,
+        ray_address=args.address,
+    )
+    bar = _progress(len(files) * len(args.seeds), f"collect {args.part}")
+    try:
+        stats = collect(req, on_result=lambda _i, _o: bar.update(1))
+    finally:
+        bar.close()
+    print(f"part {args.part}: {stats['part_count']} samples ({stats['samples_added']} new) in {args.out}")
+    return 0
+
+
+def cmd_train_il(argv: list[str]) -> int:
+    """Train the IL brake classifier on a dataset (all parts) with validation on held-out routes."""
+    p = argparse.ArgumentParser(prog="defix_sumo train-il", description=cmd_train_il.__doc__)
+    p.add_argument("--data", required=True, type=Path)
+    p.add_argument("--out", required=True, type=Path, help="checkpoint directory")
+    p.add_argument("--config", default=None, help="YAML (default: configs/il.yaml)")
+    p.add_argument("--epochs", type=int, default=None)
+    args = p.parse_args(argv)
+    from defix_sumo.pipeline.train_il import train_il
+
+    metrics = train_il(args.data, args.out, _train_config(args))
+    print(json.dumps({k: v for k, v in metrics.items() if not isinstance(v, list)}, indent=2))
+    print(f"best checkpoint: {args.out / 'best.pt'}")
+    return 0
+
+
+def cmd_dagger(argv: list[str]) -> int:
+    """DAgger: the IL agent drives, the autopilot corrects; append D1, D2 and retrain each round."""
+    from defix_sumo.cli import _add_run_args, _episode_config
+
+    p = argparse.ArgumentParser(prog="defix_sumo dagger", description=cmd_dagger.__doc__)
+    p.add_argument("--checkpoint", required=True, type=Path, help="IL checkpoint trained on D0")
+    p.add_argument("--data", required=True, type=Path)
+    p.add_argument("--out", required=True, type=Path)
+    p.add_argument("--rounds", type=int, default=2)
+    p.add_argument("--samples", type=int, default=None, help="samples budget per round")
+    p.add_argument("--train-config", dest="train_config", default=None, help="train-il YAML")
+    p.add_argument("--epochs", type=int, default=None)
+    _add_run_args(p)
+    p.set_defaults(routes="train")
+    args = p.parse_args(argv)
+    from defix_sumo.pipeline.dagger import DaggerRequest, dagger
+    from defix_sumo.resources import resolve_network
+
+    _name, files = _route_files(args)
+    ns = argparse.Namespace(config=args.train_config, epochs=args.epochs)
+    req = DaggerRequest(
+        checkpoint=args.checkpoint,
+        data_root=args.data,
+        net_file=resolve_network(args.net),
+        route_files=files,
+        out_dir=args.out,
+        rounds=args.rounds,
+        seeds=args.seeds,
+        workers=args.workers,
+        train_config=_train_config(ns),
+        episode=_episode_config(args),
+        samples_per_round=args.samples,
+    )
+    summary = dagger(req)
+    for r in summary["rounds"]:
+        print(f"round {r['round']}: +{r['samples_added']} samples → {r['checkpoint']}")
+    return 0
+
+
+VERBS: dict[str, Callable[[list[str]], int]] = {
+    "collect": cmd_collect,
+    "train-il": cmd_train_il,
+    "dagger": cmd_dagger,
+}

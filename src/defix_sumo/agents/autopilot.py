@@ -251,6 +251,15 @@ class Autopilot:
         return bool(self.hazard_flags(state)["is_stuck_vehicle_hazard"])
 
     def decide(self, inputs: AgentInputs) -> Decision:
-        """Brake iff any rule fires on ``inputs.privileged``; lane shift is always 0."""
-        self.last_flags = self.hazard_flags(inputs.privileged)
+        """Brake iff any rule fires on ``inputs.privileged``; lane shift is always 0.
+
+        The episode loop computes the default-threshold flags once per step for the reward and
+        passes them in ``inputs.extras["hazard"]``; they are reused when this agent's thresholds
+        are the defaults, so the rules run once a step, not twice.
+        """
+        cached = inputs.extras.get("hazard")
+        if cached is not None and self.config == AutopilotConfig():
+            self.last_flags = cached
+        else:
+            self.last_flags = self.hazard_flags(inputs.privileged)
         return Decision(brake=self.last_flags["brake"], lane_shift=0, policy=self.name)

@@ -58,6 +58,9 @@ class EpisodeConfig:
     """Hard cap on steps (tests, mini-scenarios); ``None`` = until the route ends."""
     degradation: tuple[str, ...] = ()
     """Sensor degradation presets (off at evaluation by default)."""
+    observer_raster_every_n: int = 0
+    """Render the raster every N steps for observers even if the agent needs none (dataset
+    collection samples every 10 steps) [steps]; 0 = only when the agent or the log needs it."""
 
 
 @dataclass(slots=True)
@@ -168,7 +171,11 @@ def run_route(
     t_wall = time.perf_counter()
     world = World(network, scenario, seed, cfg.world)
     agent_needs_raster = bool(getattr(agent, "needs_raster", False))
-    needs_raster = agent_needs_raster or (log_path is not None and cfg.camera_every_n > 0)
+    needs_raster = (
+        agent_needs_raster
+        or (log_path is not None and cfg.camera_every_n > 0)
+        or cfg.observer_raster_every_n > 0
+    )
     rasterizer = get_rasterizer(network.path, getattr(agent, "raster_config", None)) if needs_raster else None
     degradation = None
     if cfg.degradation:
@@ -252,21 +259,23 @@ def run_route(
             sensed = degradation.apply_to_state(state) if degradation is not None else state
             raster = None
             camera_step = log_path is not None and cfg.camera_every_n > 0 and steps % cfg.camera_every_n == 0
-            if rasterizer is not None and (agent_needs_raster or camera_step):
-                raster = rasterizer.render(sensed, planner.waypoints[planner.index :])
+            observer_step = cfg.observer_raster_every_n > 0 and steps % cfg.observer_raster_every_n == 0
+            if rasterizer is not None and (agent_needs_raster or camera_step or observer_step):
+                raster = rasterizer.render(sensed, planner.waypoints)
                 if degradation is not None:
                     raster = degradation.apply_to_raster(raster, state.step)
             near = planner.near_waypoint()
             target_ego = to_ego_frame(near[None, :], x, y, yaw)[0].astype(np.float32)
+            hazard = hazard_flags(state)
             inputs = AgentInputs(
                 privileged=state,
                 raster=raster,
                 target_ego=target_ego,
                 speed_history=np.fromiter(speeds, dtype=np.float32, count=SPEED_HISTORY_LEN),
+                extras={"hazard": hazard},
             )
             decision = agent.decide(inputs)
             control = controller.control(decision, state.ego, planner)
-            hazard = hazard_flags(state)
             terms = reward_terms(
                 progress_m=float(np.hypot(*(np.array([x, y]) - planner.waypoints[planner.index]))),
                 speed_mps=v,

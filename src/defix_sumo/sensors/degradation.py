@@ -28,6 +28,7 @@ import dataclasses
 import zlib
 from collections.abc import Sequence
 from dataclasses import dataclass
+from operator import attrgetter
 
 import numpy as np
 
@@ -84,6 +85,19 @@ PRESETS: dict[str, DegradationParams] = {
 """Preset name → parameters (the registry; add entries here to make new presets available)."""
 
 _TAG_PERIOD, _TAG_JITTER, _TAG_NOISE = 1, 2, 3
+
+_ACTOR_FIELDS = tuple(f.name for f in dataclasses.fields(ActorState))
+_GET_ACTOR = attrgetter(*_ACTOR_FIELDS)
+_IX, _IY, _IYAW = (_ACTOR_FIELDS.index(n) for n in ("x", "y", "yaw"))
+
+
+def _moved(actor: ActorState, dx: float, dy: float, dyaw: float) -> ActorState:
+    """Copy of ``actor`` shifted by the jitter; ~5x cheaper than ``dataclasses.replace``."""
+    values = list(_GET_ACTOR(actor))
+    values[_IX] += dx
+    values[_IY] += dy
+    values[_IYAW] += dyaw
+    return ActorState(*values)
 
 
 @dataclass(frozen=True, slots=True)
@@ -184,7 +198,7 @@ class SensorDegradation:
             noise[:, :2] *= params.jitter_sigma_m
             noise[:, 2] *= params.jitter_yaw_sigma_rad
             actors = [
-                dataclasses.replace(a, x=a.x + dx, y=a.y + dy, yaw=a.yaw + dyaw)
+                _moved(a, dx, dy, dyaw)
                 for a, (dx, dy, dyaw) in zip(actors, noise.tolist(), strict=True)
             ]
         return dataclasses.replace(state, actors=tuple(actors))

@@ -1,0 +1,249 @@
+"""Stage 1 data: drive routes with an agent and store a sample every 10 steps (D0, DAgger parts).
+
+Workers drive route × seed jobs and send their samples back; the main process appends each job's
+samples to the dataset and marks the job done, so the dataset is written by one process only and
+an interrupted collection resumes by skipping the jobs already marked done.
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Callable
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from defix_sumo.agents.base import Agent, AgentInputs, Decision
+from defix_sumo.agents.registry import AgentSpec, build_agent
+from defix_sumo.config import to_dict
+from defix_sumo.pipeline.episode import EpisodeConfig, StepRecord, run_route
+from defix_sumo.pipeline.evaluate import network_for
+from defix_sumo.pipeline.workers import run_jobs
+from defix_sumo.sim.reward import REWARD_TERMS
+from defix_sumo.sim.scenario_file import load_scenario
+
+logger = logging.getLogger(__name__)
+
+SAMPLE_EVERY_N_STEPS = 10
+"""A dataset sample every 10 simulation steps, as in the paper."""
+
+COLLECT_DEGRADATION = ("clear", "jitter", "dropout", "occlusion", "noise")
+"""Sensor "weather" presets cycled every 20 steps during collection (the paper's weather)."""
+
+
+@dataclass(frozen=True, slots=True)
+class CollectJob:
+    """One route × seed of a collection (picklable)."""
+
+    net_file: str
+    route_file: str
+    route_index: int
+    seed: int
+    agent: AgentSpec
+    episode: EpisodeConfig
+    mode: str = "expert"
+    """``"expert"``: every 10th step is a sample; ``"dagger"``: the IL agent drives, the expert
+    watches, and every step where they disagree is a sample (the expert acts there)."""
+    max_samples: int | None = None
+
+
+class DaggerAgent:
+    """The learner drives; where its brake differs from the expert's, the expert acts.
+
+    As in the paper: samples are recorded where ``|π(s) − π*(s)| > 0.5`` and the expert's action
+    is applied in those states.
+    """
+
+    needs_raster = True
+
+    def __init__(self, learner: Agent, expert: Agent) -> None:
+        self.learner = learner
+        self.expert = expert
+        self.name = f"dagger({getattr(learner, 'name', 'il')})"
+        self.raster_config = getattr(learner, "raster_config", None)
+        self.disagreements = 0
+
+    def reset(self) -> None:
+        self.learner.reset()
+        self.expert.reset()
+
+    def decide(self, inputs: AgentInputs) -> Decision:
+        mine = self.learner.decide(inputs)
+        theirs = self.expert.decide(inputs)
+        disagree = mine.brake != theirs.brake
+        inputs.extras["dagger_disagree"] = disagree
+        inputs.extras["expert_brake"] = theirs.brake
+        if disagree:
+            self.disagreements += 1
+            return Decision(theirs.brake, 0, "autopilot")
+        return mine
+
+
+class SampleBuffer:
+    """Observer turning step records into dataset samples."""
+
+    def __init__(self, route_index: int, seed: int, mode: str, max_samples: int | None) -> None:
+        self.route_index = route_index
+        self.seed = seed
+        self.mode = mode
+        self.max_samples = max_samples
+        self.samples: list[dict[str, Any]] = []
+        self._step = 0
+
+    def __call__(self, rec: StepRecord) -> None:
+        step = self._step
+        self._step += 1
+        if self.max_samples is not None and len(self.samples) >= self.max_samples:
+            return
+        if self.mode == "dagger":
+            if not rec.inputs.extras.get("dagger_disagree"):
+                return
+            brake = bool(rec.inputs.extras.get("expert_brake"))
+        else:
+            if step % SAMPLE_EVERY_N_STEPS != 0:
+                return
+            brake = bool(rec.decision.brake)
+        if rec.inputs.raster is None:
+            return
+        ego = rec.state.ego
+        self.samples.append(
+            {
+                "raster": rec.inputs.raster,
+                "target": rec.inputs.target_ego.astype(np.float32),
+                "speed_hist": rec.inputs.speed_history.astype(np.float32),
+                "brake": np.uint8(brake),
+                "reward": np.float32(rec.reward),
+                "reward_terms": np.array([rec.reward_terms[k] for k in REWARD_TERMS], dtype=np.float32),
+                "hazard": np.uint8(bool(rec.hazard.get("brake"))),
+                "stuck_hazard": np.uint8(bool(rec.hazard.get("is_stuck_vehicle_hazard"))),
+                "route_idx": np.int32(self.route_index),
+                "seed": np.int32(self.seed),
+                "step": np.int32(rec.state.step),
+                "time_s": np.float32(rec.state.time_s),
+                "pose": np.array([ego.x, ego.y, ego.yaw], dtype=np.float32),
+                "speed": np.float32(ego.speed),
+                "policy_label": np.int16(0),
+            }
+        )
+
+
+def run_collect_job(job: CollectJob) -> dict[str, Any]:
+    """Drive one job; return its samples and result (runs in a worker)."""
+    network = network_for(job.net_file)
+    scenario = load_scenario(job.route_file, network)
+    agent = build_agent(job.agent)
+    if job.mode == "dagger":
+        from defix_sumo.agents.autopilot import Autopilot
+
+        agent = DaggerAgent(agent, Autopilot())
+    buffer = SampleBuffer(job.route_index, job.seed, job.mode, job.max_samples)
+    episode = job.episode
+    if job.mode != "dagger" and episode.observer_raster_every_n == 0:
+        episode = replace(episode, observer_raster_every_n=SAMPLE_EVERY_N_STEPS)
+    result = run_route(network, scenario, agent, job.seed, episode, observers=(buffer,))
+    return {"key": f"{scenario.route_id}:{job.seed}", "samples": buffer.samples, "result": result.to_json()}
+
+
+@dataclass(slots=True)
+class CollectRequest:
+    """What ``collect`` (or one DAgger round) was asked to do."""
+
+    agent: AgentSpec
+    net_file: Path
+    route_files: list[Path]
+    data_root: Path
+    part_name: str = "d0"
+    seeds: tuple[int, ...] = (0,)
+    workers: int = 1
+    episode: EpisodeConfig = field(default_factory=lambda: EpisodeConfig(degradation=COLLECT_DEGRADATION))
+    mode: str = "expert"
+    max_samples: int | None = None
+    """Budget of samples for the whole part; jobs stop adding once it is reached."""
+    backend: str = "process"
+    ray_address: str | None = None
+
+
+def collect(req: CollectRequest, on_result: Callable[[int, dict[str, Any]], None] | None = None) -> dict[str, Any]:
+    """Collect (or resume collecting) one dataset part; returns counts."""
+    from defix_sumo.data.dataset_store import DatasetWriter
+    from defix_sumo.sensors.raster_config import CHANNELS, RasterConfig
+
+    network = network_for(str(req.net_file))
+    scenarios = [load_scenario(p, network) for p in req.route_files]
+    route_ids = [s.route_id for s in scenarios]
+    raster_cfg = RasterConfig()
+    writer = DatasetWriter(
+        req.data_root,
+        req.part_name,
+        meta={
+            "source": req.agent.kind if req.mode == "expert" else f"dagger:{req.agent.checkpoint}",
+            "config": {"episode": to_dict(req.episode), "mode": req.mode, "seeds": list(req.seeds)},
+            "routes": route_ids,
+            "seeds": list(req.seeds),
+            "raster_channels": list(CHANNELS),
+            "reward_terms": list(REWARD_TERMS),
+            "raster_shape": (len(CHANNELS), raster_cfg.size_px, raster_cfg.size_px),
+        },
+    )
+    done = writer.completed_keys
+    jobs = [
+        CollectJob(
+            net_file=str(req.net_file),
+            route_file=str(path),
+            route_index=i,
+            seed=seed,
+            agent=req.agent,
+            episode=req.episode,
+            mode=req.mode,
+        )
+        for i, path in enumerate(req.route_files)
+        for seed in req.seeds
+        if f"{route_ids[i]}:{seed}" not in done
+    ]
+    if done:
+        logger.info("resuming part %s: %d jobs already stored", req.part_name, len(done))
+    stats = {"jobs": len(jobs), "skipped_jobs": len(done), "samples_added": 0, "results": []}
+
+    waiting: dict[int, dict[str, Any]] = {}
+    next_index = [0]
+
+    def store_in_order(i: int, out: dict[str, Any]) -> None:
+        # workers finish in any order; the dataset is written in job order so that
+        # --workers N gives the same dataset as --workers 1
+        waiting[i] = out
+        while next_index[0] in waiting:
+            store(next_index[0], waiting.pop(next_index[0]))
+            next_index[0] += 1
+
+    def store(i: int, out: dict[str, Any]) -> None:
+        budget_left = None if req.max_samples is None else max(0, req.max_samples - writer.count)
+        samples = out["samples"] if budget_left is None else out["samples"][:budget_left]
+        for sample in samples:
+            writer.add(sample)
+        writer.mark_done(out["key"])
+        stats["samples_added"] += len(samples)
+        stats["results"].append(out["result"])
+        if on_result is not None:
+            on_result(i, out)
+
+    try:
+        if req.max_samples is not None:
+            # sequential budget: stop submitting once the part is full
+            chunk = max(1, req.workers)
+            for start in range(0, len(jobs), chunk):
+                if writer.count >= req.max_samples:
+                    break
+                part = jobs[start : start + chunk]
+                outs = run_jobs(run_collect_job, part, workers=req.workers, backend=req.backend,
+                                ray_address=req.ray_address)
+                for k, out in enumerate(outs):
+                    store(start + k, out)
+        else:
+            run_jobs(run_collect_job, jobs, workers=req.workers, backend=req.backend,
+                     ray_address=req.ray_address, on_result=store_in_order)
+    finally:
+        writer.close()
+    stats["part_count"] = writer.count
+    return stats
