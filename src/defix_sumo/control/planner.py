@@ -125,6 +125,7 @@ class RoutePlanner:
                 len(self._seg_vec) - 1,
             )
         )
+        self._last_xy: tuple[float, float] | None = None
         self.lateral_error_m = 0.0
         """Signed distance of the ego from the route at the last update (left positive) [m]."""
 
@@ -174,6 +175,9 @@ class RoutePlanner:
         Returns:
             The new :attr:`progress_m` [m].
         """
+        if (ego_x, ego_y) == self._last_xy:
+            return self.progress_m  # same position as the last call: nothing can change
+        self._last_xy = (ego_x, ego_y)
         lo = max(0, self._seg - self._behind)
         hi = min(len(self._seg_vec), self._seg + self._ahead + 1)
         return self._advance(ego_x, ego_y, lo, hi)

@@ -237,7 +237,15 @@ def run_route(
         while True:
             progress = planner.update(x, y)
             director.update(progress, v)
-            state = world.state(progress, abs(planner.lateral_error_m), (last_control.steer, last_control.throttle, last_control.brake))
+            camera_step = log_path is not None and cfg.camera_every_n > 0 and steps % cfg.camera_every_n == 0
+            observer_step = cfg.observer_raster_every_n > 0 and steps % cfg.observer_raster_every_n == 0
+            render = rasterizer is not None and (agent_needs_raster or camera_step or observer_step)
+            state = world.state(
+                progress,
+                abs(planner.lateral_error_m),
+                (last_control.steer, last_control.throttle, last_control.brake),
+                with_signals=render,
+            )
             mon = monitor.update(state, world.signal_state)
             for inf in mon.events:
                 raw_events.append(inf)
@@ -258,9 +266,7 @@ def run_route(
                 break
             sensed = degradation.apply_to_state(state) if degradation is not None else state
             raster = None
-            camera_step = log_path is not None and cfg.camera_every_n > 0 and steps % cfg.camera_every_n == 0
-            observer_step = cfg.observer_raster_every_n > 0 and steps % cfg.observer_raster_every_n == 0
-            if rasterizer is not None and (agent_needs_raster or camera_step or observer_step):
+            if render:
                 raster = rasterizer.render(sensed, planner.waypoints)
                 if degradation is not None:
                     raster = degradation.apply_to_raster(raster, state.step)

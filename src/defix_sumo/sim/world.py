@@ -65,10 +65,14 @@ class WorldConfig:
 
     step_length_s: float = STEP_LENGTH_S
     """Simulation step [s]."""
-    context_radius_m: float = 60.0
-    """Radius of the privileged-state context around the ego [m]."""
+    context_radius_m: float = 50.0
+    """Radius of the privileged-state context around the ego [m] (the raster sees ≤ 50 m)."""
     signal_radius_m: float = 70.0
     """Signalised lanes within this distance of the ego are reported for sensors [m]."""
+    driver_action_step_s: float = 0.2
+    """How often SUMO's background drivers revise their decisions [s]. 0.2 s is a short human
+    reaction time; deciding every 0.05 s step instead costs twice the simulation time (measured
+    in docs/benchmarks.md) for no difference an agent can see."""
     extra_sumo_args: list[str] = field(default_factory=list)
 
 
@@ -142,12 +146,12 @@ class World:
             "true",
             "--time-to-teleport",
             "-1",
+            # the ego's contacts are found by our own box test (sim/infractions.py); SUMO's own
+            # check would only cost time, or teleport actors the ego was moved onto
             "--collision.action",
-            "warn",
-            "--collision.check-junctions",
-            "true",
-            "--collision.mingap-factor",
-            "0",
+            "none",
+            "--default.action-step-length",
+            str(self.config.driver_action_step_s),
             "--pedestrian.model",
             "striping",
             "--default.carfollowmodel",
@@ -240,7 +244,13 @@ class World:
         """Put the ego's centre at (x, y) with heading ``yaw`` and ``speed``, from the next step on."""
         fx = x + 0.5 * self.ego_length_m * math.cos(yaw)
         fy = y + 0.5 * self.ego_length_m * math.sin(yaw)
-        libsumo.vehicle.moveToXY(EGO_ID, "", -1, fx, fy, yaw_to_sumo_angle(yaw), keepRoute=2)
+        # the current lane as a hint spares SUMO a search of the network around the ego
+        lane = self._ego_lane
+        if lane and not lane.startswith(":"):
+            edge, _, index = lane.rpartition("_")
+            libsumo.vehicle.moveToXY(EGO_ID, edge, int(index), fx, fy, yaw_to_sumo_angle(yaw), keepRoute=2)
+        else:
+            libsumo.vehicle.moveToXY(EGO_ID, "", -1, fx, fy, yaw_to_sumo_angle(yaw), keepRoute=2)
         libsumo.vehicle.setSpeed(EGO_ID, max(0.0, speed))
         self._ego_pose = (x, y, yaw, speed)
 
@@ -251,13 +261,13 @@ class World:
         except libsumo.TraCIException as exc:
             raise SimulationError(f"SUMO step failed at t={self.time_s:.2f}s: {exc}") from exc
         self._step += 1
-        if EGO_ID not in libsumo.vehicle.getIDList():
-            raise SimulationError(f"the ego left the simulation at t={self.time_s:.2f}s")
         self._read_ego_subscription()
         self._repair_route()
 
     def _read_ego_subscription(self) -> None:
         sub = libsumo.vehicle.getSubscriptionResults(EGO_ID)
+        if not sub:
+            raise SimulationError(f"the ego left the simulation at t={self.time_s:.2f}s")
         self._ego_lane = sub.get(tc.VAR_LANE_ID, "")
         self._ego_road = sub.get(tc.VAR_ROAD_ID, "")
         lat = sub.get(tc.VAR_LANEPOSITION_LAT, 0.0)
@@ -352,8 +362,13 @@ class World:
         progress_m: float = 0.0,
         distance_to_route_m: float = 0.0,
         controls: tuple[float, float, float] = (0.0, 0.0, 0.0),
+        with_signals: bool = True,
     ) -> PrivilegedState:
-        """The privileged state now. Route quantities come from the caller's route tracker."""
+        """The privileged state now. Route quantities come from the caller's route tracker.
+
+        ``with_signals=False`` skips the per-lane signal states that only sensors draw (the
+        ego's own next light is always reported).
+        """
         x, y, yaw, speed = self._ego_pose
         lane = self._ego_lane
         on_route = self._on_route_lane(lane)
@@ -377,7 +392,7 @@ class World:
             ego=ego,
             actors=self._actors(),
             next_tls=self.next_tls(progress_m),
-            signal_states=self._signal_states(x, y),
+            signal_states=self._signal_states(x, y) if with_signals else {},
             route_progress_m=progress_m,
             route_length_m=self.route.length_m,
             distance_to_route_m=distance_to_route_m,

@@ -1,0 +1,134 @@
+"""World steps per second on the bundled town, layer by layer.
+
+Modes (each a fresh simulation, same seed, after a warm-up):
+  bare      libsumo.simulationStep only (with our SUMO options and background traffic)
+  state     + ego placement and the privileged state (context subscriptions)
+  control   + planner, autopilot hazard rules, PID control, kinematic model, infraction monitor
+  agent     + bird's-eye raster and an IL network forward (random weights; the cost is the same)
+
+Usage: python benchmarks/bench_world.py [--vehicles 100] [--pedestrians 30] [--steps 3000]
+Writes benchmarks/results/world.json. Run on a quiet machine; pin to one core with taskset.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import platform
+import time
+from pathlib import Path
+
+import libsumo
+import numpy as np
+
+from defix_sumo.agents.autopilot import Autopilot, hazard_flags
+from defix_sumo.agents.base import AgentInputs
+from defix_sumo.control.low_level import LowLevelController
+from defix_sumo.control.planner import RoutePlanner, to_ego_frame
+from defix_sumo.control.vehicle_model import KinematicBicycle
+from defix_sumo.resources import project_root
+from defix_sumo.sim.director import ScenarioDirector
+from defix_sumo.sim.infractions import InfractionMonitor
+from defix_sumo.sim.network import NetworkMap
+from defix_sumo.sim.scenario_file import load_scenario
+from defix_sumo.sim.traffic import BackgroundTraffic, TrafficConfig
+from defix_sumo.sim.world import World
+
+ROOT = project_root()
+
+
+def run(mode: str, vehicles: int, pedestrians: int, steps: int, warmup: int = 200) -> dict:
+    net = NetworkMap(ROOT / "networks" / "town05.net.xml")
+    scenario = load_scenario(ROOT / "routes" / "long" / "long_00.rou.xml", net)
+    world = World(net, scenario, seed=0)
+    world.start()
+    traffic = BackgroundTraffic(net, TrafficConfig(vehicles=vehicles, pedestrians=pedestrians), 0)
+    director = ScenarioDirector(world)
+    director.update(0.0, 0.0)
+    traffic.populate()
+    planner = RoutePlanner(world.route.xy)
+    controller = LowLevelController()
+    model = KinematicBicycle()
+    agent = Autopilot()
+    monitor = InfractionMonitor(world.route.length_m, [], 0.05)
+    x, y, yaw, v = world.ego_pose
+    planner.localize(x, y)
+    speeds = np.zeros(120, dtype=np.float32)
+    rasterizer = net_model = None
+    if mode == "agent":
+        import torch
+
+        from defix_sumo.agents.il_net import BrakeNet
+        from defix_sumo.sensors.bev import BevRasterizer
+
+        torch.set_num_threads(1)
+        rasterizer = BevRasterizer(net.path)
+        net_model = BrakeNet(in_channels=10, image_size=128).eval()
+    n_actors = []
+    t0 = 0.0
+    for i in range(warmup + steps):
+        if i == warmup:
+            t0 = time.perf_counter()
+        if mode == "bare":
+            libsumo.simulationStep()
+            traffic.top_up()
+            continue
+        progress = planner.update(x, y)
+        director.update(progress, v)
+        state = world.state(progress, abs(planner.lateral_error_m), with_signals=mode == "agent")
+        n_actors.append(len(state.actors))
+        if mode in ("control", "agent"):
+            monitor.update(state, world.signal_state)
+            hazard = hazard_flags(state)
+            raster = None
+            if rasterizer is not None:
+                raster = rasterizer.render(state, planner.waypoints)
+            target = to_ego_frame(planner.near_waypoint()[None], x, y, yaw)[0]
+            inputs = AgentInputs(state, raster, target.astype(np.float32), speeds, {"hazard": hazard})
+            decision = agent.decide(inputs)
+            if net_model is not None:
+                import torch
+
+                with torch.inference_mode():
+                    img = torch.from_numpy(raster).unsqueeze(0).float().div_(255.0)
+                    net_model(img, torch.from_numpy(inputs.target_ego)[None], torch.from_numpy(speeds)[None])
+            control = controller.control(decision, state.ego, planner)
+            x, y, yaw, v = model.step(x, y, yaw, v, control.steer, control.throttle, control.brake, 0.05)
+        world.place_ego(x, y, yaw, v)
+        world.step()
+        traffic.top_up()
+    elapsed = time.perf_counter() - t0
+    counts = (libsumo.vehicle.getIDCount(), libsumo.person.getIDCount())
+    world.close()
+    return {
+        "mode": mode,
+        "vehicles": vehicles,
+        "pedestrians": pedestrians,
+        "steps": steps,
+        "steps_per_s": steps / elapsed,
+        "ms_per_step": 1000 * elapsed / steps,
+        "alive_at_end": {"vehicles": counts[0], "persons": counts[1]},
+        "mean_actors_in_context": float(np.mean(n_actors)) if n_actors else None,
+    }
+
+
+def main() -> None:
+    p = argparse.ArgumentParser()
+    p.add_argument("--vehicles", type=int, default=100)
+    p.add_argument("--pedestrians", type=int, default=30)
+    p.add_argument("--steps", type=int, default=3000)
+    p.add_argument("--modes", default="bare,state,control,agent")
+    p.add_argument("--out", type=Path, default=ROOT / "benchmarks" / "results" / "world.json")
+    args = p.parse_args()
+    rows = []
+    for mode in args.modes.split(","):
+        row = run(mode, args.vehicles, args.pedestrians, args.steps)
+        rows.append(row)
+        print(f"{mode:<8} {row['steps_per_s']:8.0f} steps/s  {row['ms_per_step']:.3f} ms/step  {row['alive_at_end']}")
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    args.out.write_text(json.dumps({"machine": platform.platform(), "processor": platform.processor(),
+                                    "results": rows}, indent=2))
+
+
+if __name__ == "__main__":
+    main()

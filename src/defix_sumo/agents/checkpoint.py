@@ -1,0 +1,239 @@
+"""Self-describing model checkpoints with atomic writes and loud, specific load errors.
+
+Why: checkpoints travel between pipeline stages (IL training → DAgger collection → evaluation →
+RL feature extraction). A checkpoint therefore carries everything needed to rebuild its model
+(kind + constructor kwargs) and to check it fits the sensor it will be fed (raster channel
+names), and a failed load says which file and what is wrong instead of a bare unpickling or
+``size mismatch`` traceback. Writes go to a temp file and ``os.replace`` so a killed trainer never
+leaves a truncated ``best.pt``.
+"""
+
+from __future__ import annotations
+
+import importlib
+import logging
+import os
+import pickle
+import zipfile
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import torch
+from torch import nn
+
+logger = logging.getLogger(__name__)
+
+FORMAT_NAME = "defix_sumo.checkpoint"
+FORMAT_VERSION = 1
+
+MODEL_REGISTRY: dict[str, Callable[..., nn.Module]] = {}
+"""Checkpoint kind → model constructor (filled by :func:`register_model` and lazily below)."""
+
+_BUILTIN_KINDS = {"il_brake_net": "defix_sumo.agents.il_net:BrakeNet"}
+"""Kinds importable on demand, so loading a checkpoint needs no prior import of its module."""
+
+
+class CheckpointError(RuntimeError):
+    """A checkpoint file is missing, unreadable, of the wrong kind or does not fit."""
+
+
+def register_model(kind: str) -> Callable[[Callable[..., nn.Module]], Callable[..., nn.Module]]:
+    """Class decorator registering a model constructor under a checkpoint ``kind``."""
+
+    def deco(cls: Callable[..., nn.Module]) -> Callable[..., nn.Module]:
+        MODEL_REGISTRY[kind] = cls
+        return cls
+
+    return deco
+
+
+def model_class(kind: str) -> Callable[..., nn.Module]:
+    """Return the constructor registered for ``kind``."""
+    if kind not in MODEL_REGISTRY and kind in _BUILTIN_KINDS:
+        mod, name = _BUILTIN_KINDS[kind].split(":")
+        MODEL_REGISTRY[kind] = getattr(importlib.import_module(mod), name)
+    try:
+        return MODEL_REGISTRY[kind]
+    except KeyError:
+        known = sorted(set(MODEL_REGISTRY) | set(_BUILTIN_KINDS))
+        raise KeyError(f"unknown model kind {kind!r}; known: {known}") from None
+
+
+@dataclass
+class Checkpoint:
+    """The decoded content of a checkpoint file."""
+
+    kind: str
+    model_kwargs: dict[str, Any]
+    state_dict: dict[str, torch.Tensor]
+    config: dict[str, Any] = field(default_factory=dict)
+    metrics: dict[str, Any] = field(default_factory=dict)
+    raster_channels: tuple[str, ...] = ()
+    extra: dict[str, Any] = field(default_factory=dict)
+    """Free-form payload, e.g. optimizer state for resuming training."""
+    path: Path | None = None
+    format_version: int = FORMAT_VERSION
+
+
+def save_checkpoint(
+    path: str | os.PathLike[str],
+    model: nn.Module,
+    kind: str,
+    model_kwargs: dict[str, Any],
+    *,
+    config: dict[str, Any] | None = None,
+    metrics: dict[str, Any] | None = None,
+    raster_channels: Sequence[str] = (),
+    extra: dict[str, Any] | None = None,
+) -> Path:
+    """Write a checkpoint atomically (temp file in the same folder, then ``os.replace``).
+
+    Args:
+        path: destination file.
+        model: the model whose ``state_dict`` is saved.
+        kind: registry kind used to rebuild it (e.g. ``"il_brake_net"``).
+        model_kwargs: constructor kwargs (plain Python types).
+        config: resolved training config (plain types).
+        metrics: metrics at save time.
+        raster_channels: names of the raster channels the model was trained on.
+        extra: anything else (plain types and tensors), e.g. optimizer state.
+
+    Returns:
+        The path written.
+    """
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    payload = {
+        "format": FORMAT_NAME,
+        "format_version": FORMAT_VERSION,
+        "kind": kind,
+        "model_kwargs": dict(model_kwargs),
+        "state_dict": {k: v.detach().cpu() for k, v in model.state_dict().items()},
+        "config": config or {},
+        "metrics": metrics or {},
+        "raster_channels": list(raster_channels),
+        "extra": extra or {},
+    }
+    tmp = path.with_name(f".{path.name}.tmp-{os.getpid()}")
+    try:
+        with open(tmp, "wb") as f:
+            torch.save(payload, f)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    finally:
+        if tmp.exists():
+            tmp.unlink()
+    return path
+
+
+def load_checkpoint(
+    path: str | os.PathLike[str],
+    expected_kind: str | None = None,
+    map_location: str | torch.device = "cpu",
+) -> Checkpoint:
+    """Read and validate a checkpoint file (``weights_only``: no arbitrary code is unpickled).
+
+    Raises:
+        CheckpointError: naming ``path``, when the file is missing, not a torch file or
+            truncated, not a defix_sumo checkpoint, newer than this code, or of another kind.
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise CheckpointError(f"{path}: checkpoint file not found")
+    try:
+        raw = torch.load(path, map_location=map_location, weights_only=True)
+    except (RuntimeError, EOFError, OSError, pickle.UnpicklingError, zipfile.BadZipFile) as e:
+        raise CheckpointError(f"{path}: not a readable torch checkpoint (truncated?): {e}") from e
+    if not isinstance(raw, dict) or raw.get("format") != FORMAT_NAME:
+        raise CheckpointError(f"{path}: not a {FORMAT_NAME} file")
+    version = int(raw.get("format_version", -1))
+    if version > FORMAT_VERSION:
+        raise CheckpointError(
+            f"{path}: checkpoint format version {version} is newer than supported {FORMAT_VERSION}"
+        )
+    kind = str(raw.get("kind", ""))
+    if expected_kind is not None and kind != expected_kind:
+        raise CheckpointError(f"{path}: checkpoint kind is {kind!r}, expected {expected_kind!r}")
+    return Checkpoint(
+        kind=kind,
+        model_kwargs=dict(raw.get("model_kwargs", {})),
+        state_dict=raw["state_dict"],
+        config=raw.get("config", {}),
+        metrics=raw.get("metrics", {}),
+        raster_channels=tuple(raw.get("raster_channels", ())),
+        extra=raw.get("extra", {}),
+        path=path,
+        format_version=version,
+    )
+
+
+def build_model(
+    ckpt: Checkpoint,
+    *,
+    expected_kwargs: dict[str, Any] | None = None,
+    expected_raster_channels: Sequence[str] | None = None,
+) -> nn.Module:
+    """Rebuild the model of a checkpoint and load its weights.
+
+    Args:
+        ckpt: a loaded checkpoint.
+        expected_kwargs: constructor kwargs the caller needs (e.g. ``in_channels`` of its
+            sensor); any that differ from the checkpoint's raise.
+        expected_raster_channels: channel names of the caller's raster; must equal the
+            checkpoint's (same order).
+
+    Raises:
+        CheckpointError: naming the file, on mismatched kwargs, channels or tensor shapes.
+    """
+    where = ckpt.path or "<checkpoint>"
+    if expected_kwargs:
+        diff = {
+            k: (ckpt.model_kwargs.get(k), v)
+            for k, v in expected_kwargs.items()
+            if _norm(ckpt.model_kwargs.get(k)) != _norm(v)
+        }
+        if diff:
+            desc = ", ".join(f"{k}: checkpoint {a!r} vs expected {b!r}" for k, (a, b) in diff.items())
+            raise CheckpointError(f"{where}: model mismatch ({desc})")
+    if expected_raster_channels is not None and tuple(expected_raster_channels) != tuple(
+        ckpt.raster_channels
+    ):
+        raise CheckpointError(
+            f"{where}: raster channels {list(ckpt.raster_channels)} != expected "
+            f"{list(expected_raster_channels)}"
+        )
+    try:
+        model = model_class(ckpt.kind)(**ckpt.model_kwargs)
+    except (KeyError, TypeError, ValueError) as e:
+        raise CheckpointError(f"{where}: cannot build {ckpt.kind!r}: {e}") from e
+    try:
+        model.load_state_dict(ckpt.state_dict, strict=True)
+    except RuntimeError as e:
+        raise CheckpointError(f"{where}: weights do not fit {ckpt.kind!r}: {e}") from e
+    return model
+
+
+def load_model(
+    path: str | os.PathLike[str],
+    expected_kind: str,
+    *,
+    expected_kwargs: dict[str, Any] | None = None,
+    expected_raster_channels: Sequence[str] | None = None,
+    map_location: str | torch.device = "cpu",
+) -> tuple[nn.Module, Checkpoint]:
+    """Load a checkpoint and rebuild its model in eval mode; see :func:`build_model`."""
+    ckpt = load_checkpoint(path, expected_kind, map_location=map_location)
+    model = build_model(
+        ckpt, expected_kwargs=expected_kwargs, expected_raster_channels=expected_raster_channels
+    )
+    return model.eval(), ckpt
+
+
+def _norm(v: Any) -> Any:
+    """Compare tuples and lists alike (YAML/JSON round trips turn tuples into lists)."""
+    if isinstance(v, tuple | list):
+        return [_norm(x) for x in v]
+    return v

@@ -1,0 +1,88 @@
+"""The imitation-learning agent: the trained brake net behind the :class:`Agent` protocol.
+
+It decides only whether to brake; steering and throttle come from the shared PID controllers.
+The brake is ``sigmoid(logit) >= threshold`` (the authors' code truncated the sigmoid instead,
+which brakes only at p = 1 and is a known defect).
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+from collections.abc import Sequence
+
+import numpy as np
+import torch
+
+from defix_sumo.agents.base import AgentInputs, Decision
+from defix_sumo.agents.checkpoint import load_model
+from defix_sumo.agents.il_net import KIND, BrakeNet
+
+logger = logging.getLogger(__name__)
+
+
+class ILAgent:
+    """Brake decisions from a :class:`~defix_sumo.agents.il_net.BrakeNet` checkpoint.
+
+    Args:
+        checkpoint_path: a checkpoint of kind ``"il_brake_net"`` (e.g. ``train_il``'s best.pt).
+        device: torch device for inference.
+        threshold: brake when the predicted probability is at least this.
+    """
+
+    name = "il"
+
+    def __init__(
+        self, checkpoint_path: str | os.PathLike[str], device: str = "cpu", threshold: float = 0.5
+    ) -> None:
+        if not 0.0 <= threshold <= 1.0:
+            raise ValueError(f"threshold must be in [0, 1], got {threshold}")
+        self.device = torch.device(device)
+        self.threshold = float(threshold)
+        model, ckpt = load_model(checkpoint_path, KIND, map_location=self.device)
+        assert isinstance(model, BrakeNet)
+        self.model: BrakeNet = model.to(self.device).eval()
+        self.checkpoint = ckpt
+        self.raster_channels = ckpt.raster_channels
+        self._raster_shape = (self.model.in_channels, *self.model.image_size)
+
+    def reset(self) -> None:
+        """Nothing to forget: the net sees the whole speed history in every input."""
+
+    def _tensors(
+        self, batch: Sequence[AgentInputs]
+    ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        rasters = []
+        for inp in batch:
+            if inp.raster is None:
+                raise ValueError("ILAgent needs a bird's-eye raster (inputs.raster is None)")
+            if tuple(inp.raster.shape) != self._raster_shape:
+                raise ValueError(
+                    f"raster shape {tuple(inp.raster.shape)} != model's {self._raster_shape}"
+                )
+            rasters.append(inp.raster)
+        raster = torch.from_numpy(np.stack(rasters)).to(self.device)
+        target = torch.from_numpy(
+            np.stack([np.asarray(i.target_ego, dtype=np.float32) for i in batch])
+        ).to(self.device)
+        speed = torch.from_numpy(
+            np.stack([np.asarray(i.speed_history, dtype=np.float32) for i in batch])
+        ).to(self.device)
+        return raster, target, speed
+
+    def brake_probabilities(self, batch: Sequence[AgentInputs]) -> np.ndarray:
+        """Return the brake probability of each input (one batched forward), float32 ``[N]``."""
+        if len(batch) == 0:
+            return np.zeros(0, dtype=np.float32)
+        with torch.inference_mode():
+            logits = self.model(*self._tensors(batch))
+            return torch.sigmoid(logits).float().cpu().numpy()
+
+    def brake_probability(self, inputs: AgentInputs) -> float:
+        """Return the brake probability for one step."""
+        return float(self.brake_probabilities([inputs])[0])
+
+    def decide(self, inputs: AgentInputs) -> Decision:
+        """Brake iff the predicted probability reaches the threshold."""
+        p = self.brake_probability(inputs)
+        return Decision(brake=p >= self.threshold, lane_shift=0, policy=self.name)
