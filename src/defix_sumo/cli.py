@@ -152,6 +152,7 @@ VERBS: dict[str, Callable[[list[str]], int]] = {
 
 def _register_optional() -> None:
     """Verbs whose modules may be missing in a partial install are added when importable."""
+    from defix_sumo import cli_replay; VERBS.update(cli_replay.VERBS)  # noqa: E702, I001
     from defix_sumo import cli_learning
 
     VERBS.update(cli_learning.VERBS)

@@ -130,7 +130,31 @@ def cmd_dagger(argv: list[str]) -> int:
     return 0
 
 
+def cmd_stage1(argv: list[str]) -> int:
+    """Stage 1 end to end: collect D0, train IL, DAgger ×2, evaluate all agents → Table I."""
+    p = argparse.ArgumentParser(prog="defix_sumo stage1", description=cmd_stage1.__doc__)
+    p.add_argument("--out", required=True, type=Path)
+    p.add_argument("--report", type=Path, default=None, help="write the markdown table here")
+    p.add_argument("--config", default=None, help="YAML Stage1Config (d0_samples, eval_seeds, ...)")
+    p.add_argument("--train-config", default=None, help="train-il YAML")
+    p.add_argument("--workers", type=int, default=None)
+    args = p.parse_args(argv)
+    from dataclasses import replace
+
+    from defix_sumo.config import load_yaml
+    from defix_sumo.pipeline.stage1 import Stage1Config, render_markdown, run_stage1
+
+    cfg = load_yaml(Stage1Config, args.config)
+    if args.workers is not None:
+        cfg = replace(cfg, workers=args.workers)
+    ns = argparse.Namespace(config=args.train_config, epochs=None)
+    table = run_stage1(args.out, cfg, _train_config(ns), report=args.report, progress=print)
+    print(render_markdown(table, args.out))
+    return 0
+
+
 VERBS: dict[str, Callable[[list[str]], int]] = {
+    "stage1": cmd_stage1,
     "collect": cmd_collect,
     "train-il": cmd_train_il,
     "dagger": cmd_dagger,

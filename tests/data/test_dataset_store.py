@@ -169,9 +169,7 @@ def test_killed_writer_keeps_committed_shards_and_resumes(tmp_path: Path) -> Non
     w2.close()
     store = DatasetStore(tmp_path)
     assert store.counts == {"d0": 30} and store.part("d0").closed
-    np.testing.assert_array_equal(
-        store.read("d0", "step"), np.array([s["step"] for s in samples])
-    )
+    np.testing.assert_array_equal(store.read("d0", "step"), np.array([s["step"] for s in samples]))
     assert set(store.part("d0").completed_keys) == {"a:1", "b:1"}
     with pytest.raises(DatasetError, match="resume=False"):
         DatasetWriter(tmp_path, "d0", META, resume=False)

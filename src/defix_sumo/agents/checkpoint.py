@@ -13,8 +13,6 @@ from __future__ import annotations
 import importlib
 import logging
 import os
-import pickle
-import zipfile
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -145,7 +143,7 @@ def load_checkpoint(
         raise CheckpointError(f"{path}: checkpoint file not found")
     try:
         raw = torch.load(path, map_location=map_location, weights_only=True)
-    except (RuntimeError, EOFError, OSError, pickle.UnpicklingError, zipfile.BadZipFile) as e:
+    except Exception as e:  # noqa: BLE001 - torch raises anything from KeyError to BadZipFile
         raise CheckpointError(f"{path}: not a readable torch checkpoint (truncated?): {e}") from e
     if not isinstance(raw, dict) or raw.get("format") != FORMAT_NAME:
         raise CheckpointError(f"{path}: not a {FORMAT_NAME} file")
@@ -196,7 +194,9 @@ def build_model(
             if _norm(ckpt.model_kwargs.get(k)) != _norm(v)
         }
         if diff:
-            desc = ", ".join(f"{k}: checkpoint {a!r} vs expected {b!r}" for k, (a, b) in diff.items())
+            desc = ", ".join(
+                f"{k}: checkpoint {a!r} vs expected {b!r}" for k, (a, b) in diff.items()
+            )
             raise CheckpointError(f"{where}: model mismatch ({desc})")
     if expected_raster_channels is not None and tuple(expected_raster_channels) != tuple(
         ckpt.raster_channels

@@ -28,18 +28,37 @@ class ILAgent:
         checkpoint_path: a checkpoint of kind ``"il_brake_net"`` (e.g. ``train_il``'s best.pt).
         device: torch device for inference.
         threshold: brake when the predicted probability is at least this.
+        raster_channels: channel names of the sensor that will feed the agent; when given, a
+            checkpoint trained on other channels is refused here (CheckpointError) instead of
+            failing at the first ``decide``.
+        raster_shape: ``(C, H, W)`` of that sensor, checked the same way.
     """
 
     name = "il"
 
     def __init__(
-        self, checkpoint_path: str | os.PathLike[str], device: str = "cpu", threshold: float = 0.5
+        self,
+        checkpoint_path: str | os.PathLike[str],
+        device: str = "cpu",
+        threshold: float = 0.5,
+        raster_channels: Sequence[str] | None = None,
+        raster_shape: Sequence[int] | None = None,
     ) -> None:
         if not 0.0 <= threshold <= 1.0:
             raise ValueError(f"threshold must be in [0, 1], got {threshold}")
         self.device = torch.device(device)
         self.threshold = float(threshold)
-        model, ckpt = load_model(checkpoint_path, KIND, map_location=self.device)
+        expected = None
+        if raster_shape is not None:
+            c, h, w = (int(v) for v in raster_shape)
+            expected = {"in_channels": c, "image_size": [h, w]}
+        model, ckpt = load_model(
+            checkpoint_path,
+            KIND,
+            expected_kwargs=expected,
+            expected_raster_channels=raster_channels,
+            map_location=self.device,
+        )
         assert isinstance(model, BrakeNet)
         self.model: BrakeNet = model.to(self.device).eval()
         self.checkpoint = ckpt

@@ -98,9 +98,7 @@ class BrakeNet(nn.Module):
         for w in self.widths[1:]:
             layers.append(_conv_block(c, w, 3, 2, 1))
             c = w
-        self.backbone = nn.Sequential(
-            *layers, nn.AdaptiveAvgPool2d(self.pool_grid), nn.Flatten()
-        )
+        self.backbone = nn.Sequential(*layers, nn.AdaptiveAvgPool2d(self.pool_grid), nn.Flatten())
         self.image_fc = nn.Sequential(
             nn.Linear(c * self.pool_grid**2, IMAGE_FEATURES), nn.ReLU(inplace=True)
         )

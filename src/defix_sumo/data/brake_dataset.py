@@ -164,7 +164,9 @@ def split_by_route(
         ``(train_set, val_set, val_routes)``; ``val_set`` is empty when no routes are held out.
     """
     store = DatasetStore(root)
-    _, val_routes = split_routes(store.all_routes(parts), val_fraction, seed)
+    _, val_routes = split_routes(
+        store.all_routes(None if parts is None else list(parts)), val_fraction, seed
+    )
     train = BrakeDataset(root, parts=parts, exclude_routes=val_routes)
     val = BrakeDataset(root, parts=parts, routes=val_routes)
     return train, val, val_routes

@@ -341,7 +341,8 @@ class DatasetWriter:
             (int(_SHARD_RE.match(s["dir"]).group(1)) for s in existing["shards"]),  # type: ignore[union-attr]
             default=-1,
         )
-        self._manifest = m
+        assert m is not None
+        self._manifest: dict[str, Any] = m
         if self._specs is not None:
             self._alloc()
 

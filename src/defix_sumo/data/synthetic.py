@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import os
 from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 
@@ -26,7 +27,7 @@ def make_sample(
     channels: Sequence[str] = DEFAULT_RASTER_CHANNELS,
     speed_len: int = 120,
     brake: bool | None = None,
-) -> dict[str, np.ndarray]:
+) -> dict[str, Any]:
     """Draw one synthetic sample (``raster``, ``target``, ``speed_hist``, ``brake``).
 
     Args:
@@ -63,9 +64,9 @@ def make_sample(
     ego_r = (3 * size) // 4
     raster[list(channels).index("ego"), ego_r : ego_r + blob, size // 2 - 1 : size // 2 + 1] = 255
     target = np.array([rng.uniform(4.0, 12.0), rng.uniform(-2.0, 2.0)], dtype=np.float32)
-    speed = np.clip(
-        np.cumsum(rng.normal(0.0, 0.1, speed_len)) + rng.uniform(0, 8), 0, 15
-    ).astype(np.float32)
+    speed = np.clip(np.cumsum(rng.normal(0.0, 0.1, speed_len)) + rng.uniform(0, 8), 0, 15).astype(
+        np.float32
+    )
     return {"raster": raster, "target": target, "speed_hist": speed, "brake": np.uint8(brake)}
 
 

@@ -14,7 +14,7 @@ from pathlib import Path
 from typing import Any
 
 from defix_sumo.agents.registry import AgentSpec, build_agent
-from defix_sumo.config import to_dict
+from defix_sumo.config import ConfigError, to_dict
 from defix_sumo.io_utils import atomic_write_json, read_json
 from defix_sumo.metrics.aggregate import count_infractions, summarize
 from defix_sumo.pipeline.episode import EpisodeConfig, run_route
@@ -127,17 +127,31 @@ def evaluate(
     """Run (or resume) an evaluation and write ``summary.json``; returns the summary."""
     req.out_dir.mkdir(parents=True, exist_ok=True)
     todo, done = plan_jobs(req)
+    identity = {
+        "agent": {"kind": req.agent.kind, "checkpoint": req.agent.checkpoint},
+        "net_file": str(req.net_file),
+        "episode": to_dict(req.episode),
+    }
+    previous = read_json(req.out_dir / "request.json")
+    if done and isinstance(previous, dict):
+        changed = [k for k, v in identity.items() if previous.get(k) != v]
+        if changed:
+            raise ConfigError(
+                f"{req.out_dir / 'request.json'}: this directory holds results of a run with a "
+                f"different {', '.join(changed)}; resuming would mix them. Use another --out."
+            )
     if done:
         logger.info("resuming: %d of %d route runs already finished", len(done), len(done) + len(todo))
+        if on_result is not None:
+            for entry in done:
+                on_result(-1, entry)
     atomic_write_json(
         req.out_dir / "request.json",
         {
-            "agent": {"kind": req.agent.kind, "checkpoint": req.agent.checkpoint},
-            "net_file": str(req.net_file),
+            **identity,
             "route_set": req.route_set,
             "route_files": [str(p) for p in req.route_files],
             "seeds": list(req.seeds),
-            "episode": to_dict(req.episode),
         },
     )
     results = run_jobs(

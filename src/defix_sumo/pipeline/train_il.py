@@ -4,7 +4,8 @@
 
 * ``best.pt``: the checkpoint with the highest validation brake F1 (kind ``il_brake_net``);
 * ``last.pt``: the latest epoch, with optimizer/scheduler state to resume from;
-* ``config.yaml``: the resolved config (plus the data root and the validation routes);
+* ``config.yaml``: the resolved config (flat keys, loadable by ``TrainILConfig.from_yaml``);
+* ``run_info.json``: data root, validation routes, sample counts, model kwargs;
 * ``metrics.json``: per-epoch history with namespaced keys.
 
 Metric keys: ``train/loss`` (mean BCE over the epoch, with ``pos_weight``), ``train/accuracy``,
@@ -40,6 +41,7 @@ from tqdm import tqdm
 
 from defix_sumo.agents.checkpoint import load_checkpoint, save_checkpoint
 from defix_sumo.agents.il_net import KIND, BrakeNet
+from defix_sumo.config import ConfigError
 from defix_sumo.data.brake_dataset import split_by_route
 
 logger = logging.getLogger(__name__)
@@ -68,9 +70,9 @@ class TrainILConfig:
     speed_chunk: int = _f("model", 1)
     """Speeds per LSTM step (1 = the paper's 120 steps of one speed)."""
 
-    optimizer: str = _f("optim", "sgd")
-    """``sgd`` (paper) or ``adam``."""
-    lr: float = _f("optim", 1e-2)
+    optimizer: str = _f("optim", "adam")
+    """``adam`` (default: SGD at the paper's settings barely moves in a CPU budget) or ``sgd``."""
+    lr: float = _f("optim", 1e-3)
     """Initial learning rate."""
     momentum: float = _f("optim", 0.9)
     """SGD momentum."""
@@ -108,11 +110,14 @@ class TrainILConfig:
 
     @classmethod
     def from_dict(cls, d: dict[str, Any]) -> TrainILConfig:
-        """Build from a grouped (``{optim: {lr: ...}}``) or flat dict; unknown keys raise.
+        """Build from a flat dict (as in ``configs/il.yaml``) or one grouped by section.
+
+        Flat keys keep the file loadable by :func:`defix_sumo.config.load_yaml` too; the grouped
+        form (``{optim: {lr: ...}}``) is accepted for hand-written overrides.
 
         Raises:
-            ValueError: naming the first unknown key (``section.key``) or a key in the wrong
-                section.
+            ConfigError: naming the first unknown key (``section.key`` when grouped) or a key
+                in the wrong section.
         """
         fields = {f.name: f for f in dataclasses.fields(cls)}
         sections = {f.metadata["section"] for f in fields.values()}
@@ -121,9 +126,9 @@ class TrainILConfig:
             if key in sections and isinstance(value, dict):
                 for sub, v in value.items():
                     if sub not in fields:
-                        raise ValueError(f"unknown TrainILConfig key {key}.{sub!s}")
+                        raise ConfigError(f"unknown TrainILConfig key {key}.{sub!s}")
                     if fields[sub].metadata["section"] != key:
-                        raise ValueError(
+                        raise ConfigError(
                             f"TrainILConfig key {key}.{sub} belongs in section "
                             f"{fields[sub].metadata['section']!r}"
                         )
@@ -131,7 +136,9 @@ class TrainILConfig:
             elif key in fields:
                 flat[key] = value
             else:
-                raise ValueError(f"unknown TrainILConfig key {key!r}")
+                raise ConfigError(
+                    f"unknown TrainILConfig key {key!r}; expected some of {sorted(fields)}"
+                )
         cfg = cls(**flat)
         cfg.validate()
         return cfg
@@ -144,33 +151,35 @@ class TrainILConfig:
 
     @classmethod
     def default(cls) -> TrainILConfig:
-        """The packaged ``configs/il.yaml``."""
-        text = resources.files("defix_sumo").joinpath("configs/il.yaml").read_text("utf-8")
-        return cls.from_dict(yaml.safe_load(text) or {})
+        """Load the packaged ``configs/il.yaml``."""
+        return cls.from_yaml(default_config_path())
 
     def to_dict(self) -> dict[str, Any]:
-        """Grouped plain dict, the inverse of :meth:`from_dict`."""
-        out: dict[str, dict[str, Any]] = {}
-        for f in dataclasses.fields(self):
-            out.setdefault(f.metadata["section"], {})[f.name] = getattr(self, f.name)
-        return out
+        """Return a flat plain dict (lists, not tuples), the inverse of :meth:`from_dict`."""
+        return {
+            f.name: list(v) if isinstance(v := getattr(self, f.name), tuple) else v
+            for f in dataclasses.fields(self)
+        }
 
     def validate(self) -> None:
         """Reject values that would fail late (mid-training) with a cryptic error."""
         if self.optimizer not in _OPTIMIZERS:
-            raise ValueError(f"optimizer must be one of {sorted(_OPTIMIZERS)}: {self.optimizer!r}")
+            raise ConfigError(f"optimizer must be one of {sorted(_OPTIMIZERS)}: {self.optimizer!r}")
         if self.batch_size < 1 or self.epochs < 0:
-            raise ValueError("batch_size must be >= 1 and epochs >= 0")
+            raise ConfigError("batch_size must be >= 1 and epochs >= 0")
         if not 0.0 <= self.val_fraction < 1.0:
-            raise ValueError(f"val_fraction must be in [0, 1): {self.val_fraction}")
+            raise ConfigError(f"val_fraction must be in [0, 1): {self.val_fraction}")
         if isinstance(self.pos_weight, str) and self.pos_weight != "auto":
-            raise ValueError(f"pos_weight must be null, 'auto' or a number: {self.pos_weight!r}")
+            raise ConfigError(f"pos_weight must be null, 'auto' or a number: {self.pos_weight!r}")
+
+
+def default_config_path() -> Path:
+    """Path of the packaged ``configs/il.yaml`` (the defaults, flat keys)."""
+    return Path(str(resources.files("defix_sumo").joinpath("configs/il.yaml")))
 
 
 def _sgd(params: Any, cfg: TrainILConfig) -> torch.optim.Optimizer:
-    return torch.optim.SGD(
-        params, lr=cfg.lr, momentum=cfg.momentum, weight_decay=cfg.weight_decay
-    )
+    return torch.optim.SGD(params, lr=cfg.lr, momentum=cfg.momentum, weight_decay=cfg.weight_decay)
 
 
 def _adam(params: Any, cfg: TrainILConfig) -> torch.optim.Optimizer:
@@ -208,9 +217,9 @@ def evaluate(
     for raster, target, speed, brake in loader:
         logits = model(raster.to(device), target.to(device), speed.to(device))
         brake = brake.to(device)
-        loss_sum += float(nn.functional.binary_cross_entropy_with_logits(
-            logits, brake, reduction="sum"
-        ))
+        loss_sum += float(
+            nn.functional.binary_cross_entropy_with_logits(logits, brake, reduction="sum")
+        )
         n += len(brake)
         probs.append(torch.sigmoid(logits).cpu().numpy())
         labels.append(brake.cpu().numpy())
@@ -264,7 +273,7 @@ def _train(data_root: Path, out: Path, cfg: TrainILConfig, device: torch.device)
     if len(train_set) == 0:
         raise ValueError(f"{data_root}: no training samples (parts={cfg.parts})")
     c, h, w = train_set.raster_shape
-    model_kwargs = {
+    model_kwargs: dict[str, Any] = {
         "in_channels": c,
         "image_size": [h, w],
         "speed_len": train_set.speed_len,
@@ -272,15 +281,19 @@ def _train(data_root: Path, out: Path, cfg: TrainILConfig, device: torch.device)
         "pool_grid": cfg.pool_grid,
         "speed_chunk": cfg.speed_chunk,
     }
-    resolved = {**cfg.to_dict(), "resolved": {
+    resolved = cfg.to_dict()
+    run_info = {
         "data_root": str(data_root),
         "val_routes": val_routes,
         "n_train": len(train_set),
         "n_val": len(val_set),
         "model_kwargs": model_kwargs,
-    }}
+        "raster_channels": list(train_set.raster_channels),
+    }
     with open(out / "config.yaml", "w", encoding="utf-8") as f:
         yaml.safe_dump(resolved, f, sort_keys=False)
+    with open(out / "run_info.json", "w", encoding="utf-8") as f:
+        json.dump(run_info, f, indent=1)
 
     n_pos = float(train_set.labels.sum())
     n_neg = float(len(train_set) - n_pos)
@@ -292,7 +305,10 @@ def _train(data_root: Path, out: Path, cfg: TrainILConfig, device: torch.device)
         pos_weight = float(cfg.pos_weight)
     logger.info(
         "train %d samples (%.1f%% brake, pos_weight %.2f), val %d samples on %d routes",
-        len(train_set), 100 * n_pos / max(1, len(train_set)), pos_weight, len(val_set),
+        len(train_set),
+        100 * n_pos / max(1, len(train_set)),
+        pos_weight,
+        len(val_set),
         len(val_routes),
     )
 
@@ -345,9 +361,7 @@ def _train(data_root: Path, out: Path, cfg: TrainILConfig, device: torch.device)
         for i, (raster, target, speed, brake) in enumerate(bar):
             if i >= n_batches:
                 break
-            raster, target, speed, brake = (
-                t.to(device) for t in (raster, target, speed, brake)
-            )
+            raster, target, speed, brake = (t.to(device) for t in (raster, target, speed, brake))
             logits = model(raster, target, speed)
             loss = loss_fn(logits, brake)
             optimizer.zero_grad(set_to_none=True)
@@ -355,7 +369,7 @@ def _train(data_root: Path, out: Path, cfg: TrainILConfig, device: torch.device)
             if cfg.grad_clip:
                 nn.utils.clip_grad_norm_(model.parameters(), cfg.grad_clip)
             optimizer.step()
-            loss_sum += float(loss) * len(brake)
+            loss_sum += loss.item() * len(brake)
             correct += int(((logits >= 0) == (brake >= 0.5)).sum())
             seen += len(brake)
             bar.set_postfix(loss=f"{loss_sum / seen:.4f}")
@@ -379,15 +393,28 @@ def _train(data_root: Path, out: Path, cfg: TrainILConfig, device: torch.device)
             best = {"score": score, "epoch": epoch, "metrics": row}
         logger.info(
             "epoch %d: train/loss %.4f val/loss %s val/f1 %s",
-            epoch, row["train/loss"], row.get("val/loss"), row.get("val/f1"),
+            epoch,
+            row["train/loss"],
+            row.get("val/loss"),
+            row.get("val/f1"),
         )
         if is_best:
             save_checkpoint(
-                best_path, model, KIND, model_kwargs, config=resolved, metrics=row,
+                best_path,
+                model,
+                KIND,
+                model_kwargs,
+                config={**resolved, **run_info},
+                metrics=row,
                 raster_channels=channels,
             )
         save_checkpoint(
-            last_path, model, KIND, model_kwargs, config=resolved, metrics=row,
+            last_path,
+            model,
+            KIND,
+            model_kwargs,
+            config={**resolved, **run_info},
+            metrics=row,
             raster_channels=channels,
             extra={
                 "epoch": epoch,
@@ -401,7 +428,12 @@ def _train(data_root: Path, out: Path, cfg: TrainILConfig, device: torch.device)
 
     if not best_path.exists():  # epochs == 0 (or all done before): still leave a usable model
         save_checkpoint(
-            best_path, model, KIND, model_kwargs, config=resolved, raster_channels=channels
+            best_path,
+            model,
+            KIND,
+            model_kwargs,
+            config={**resolved, **run_info},
+            raster_channels=channels,
         )
     _write_metrics(out, history, best, val_routes)
     result: dict[str, Any] = {"history": history, "final": history[-1] if history else {}}

@@ -3,15 +3,24 @@
 libsumo runs one simulation per process, so parallelism is processes. Every stage that drives
 routes (evaluate, collect, DAgger, RL data collection) submits picklable jobs here; results come
 back in submission order, so ``--workers 4`` writes the same summary as ``--workers 1``.
+
+The worker pool is kept for the life of the calling process and reused by later calls with the
+same ``workers`` (collection with a sample budget calls :func:`run_jobs` once per chunk, DAgger
+once per round): a fresh ``spawn`` worker costs a Python start, the package imports and parsing
+the town (~2-3 s), and a reused one keeps its parsed network and rasterizer. Idle workers hold
+their memory until :func:`shutdown_workers` or the end of the process. See docs/scaling.md.
 """
 
 from __future__ import annotations
 
+import atexit
 import logging
 import multiprocessing as mp
 import os
-from collections.abc import Callable, Iterator, Sequence
+import sys
+from collections.abc import Callable, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+from concurrent.futures.process import BrokenProcessPool
 from typing import Any, TypeVar
 
 logger = logging.getLogger(__name__)
@@ -19,23 +28,73 @@ logger = logging.getLogger(__name__)
 J = TypeVar("J")
 R = TypeVar("R")
 
+THREAD_ENV_VARS = ("OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS")
+"""Environment variables that size the BLAS / OpenMP thread pools torch and numpy start."""
+
+_pool: ProcessPoolExecutor | None = None
+_pool_workers = 0
+
 
 def limit_threads(threads: int = 1) -> None:
-    """Keep each worker to ``threads`` BLAS/torch threads so N workers don't oversubscribe."""
-    for var in ("OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS"):
-        os.environ[var] = str(threads)
-    try:
-        import torch
+    """Keep each worker to ``threads`` BLAS/torch threads so N workers don't oversubscribe.
 
+    Sets the thread environment variables (read by torch and numpy when they are first imported,
+    so an autopilot worker never pays for importing torch), and, where torch is already imported,
+    its intra-op and inter-op pool sizes.
+    """
+    for var in THREAD_ENV_VARS:
+        os.environ[var] = str(threads)
+    torch = sys.modules.get("torch")
+    if torch is None:
+        return
+    try:
         torch.set_num_threads(threads)
+    except RuntimeError:  # pragma: no cover - torch refuses after some parallel work
+        pass
+    try:
         torch.set_num_interop_threads(threads)
-    except (ImportError, RuntimeError):
+    except RuntimeError:  # only allowed once, before any inter-op work
         pass
 
 
 def _init_worker(threads: int) -> None:
     limit_threads(threads)
     logging.basicConfig(level=logging.WARNING)
+
+
+def _get_pool(workers: int) -> ProcessPoolExecutor:
+    """Return the process-wide pool of ``workers`` spawn processes (started lazily, reused)."""
+    global _pool, _pool_workers
+    if _pool is not None and _pool_workers == workers and not getattr(_pool, "_broken", False):
+        return _pool
+    shutdown_workers()
+    _pool = ProcessPoolExecutor(
+        max_workers=workers,
+        mp_context=mp.get_context("spawn"),
+        initializer=_init_worker,
+        initargs=(1,),
+    )
+    _pool_workers = workers
+    return _pool
+
+
+def shutdown_workers(kill: bool = False) -> None:
+    """Stop the worker pool (it restarts on the next parallel :func:`run_jobs`).
+
+    Args:
+        kill: terminate the workers instead of letting their running jobs finish.
+    """
+    global _pool, _pool_workers
+    pool, _pool, _pool_workers = _pool, None, 0
+    if pool is None:
+        return
+    if kill:
+        for proc in list((getattr(pool, "_processes", None) or {}).values()):
+            proc.terminate()
+    pool.shutdown(wait=not kill, cancel_futures=True)
+
+
+atexit.register(shutdown_workers)
 
 
 def run_jobs(
@@ -52,15 +111,26 @@ def run_jobs(
     Args:
         fn: a module-level (picklable) function.
         jobs: picklable job descriptions.
-        workers: processes (``1`` runs in this process, no pool).
+        workers: processes (``1`` runs in this process, no pool); with ``backend="ray"`` and no
+            address, the CPUs of the local Ray instance (on a cluster the cluster decides).
         backend: ``"process"`` (local processes) or ``"ray"`` (Ray tasks, see docs/scaling.md).
         ray_address: Ray cluster address (``None`` starts or joins a local instance).
-        on_result: called as each job finishes (progress bars, incremental writes).
+        on_result: called as each job finishes (progress bars, incremental writes), in the order
+            jobs finish; ``on_result(i, result)`` gets the job's index.
+
+    A job that raises stops the run: jobs not yet started are cancelled and the exception is
+    raised here (Ctrl-C also stops the running ones).
     """
     if backend == "ray":
         from defix_sumo.pipeline.ray_backend import run_jobs_ray
 
-        return run_jobs_ray(fn, jobs, address=ray_address, on_result=on_result)
+        return run_jobs_ray(
+            fn,
+            jobs,
+            address=ray_address,
+            on_result=on_result,
+            num_cpus=max(1, workers) if ray_address is None else None,
+        )
     if backend != "process":
         raise ValueError(f"backend must be 'process' or 'ray', got {backend!r}")
     results: list[Any] = [None] * len(jobs)
@@ -70,23 +140,21 @@ def run_jobs(
             if on_result is not None:
                 on_result(i, results[i])
         return results
-    ctx = mp.get_context("spawn")
-    with ProcessPoolExecutor(
-        max_workers=min(workers, len(jobs)), mp_context=ctx, initializer=_init_worker, initargs=(1,)
-    ) as pool:
-        for i, result in _as_completed_indexed(pool, fn, jobs):
-            results[i] = result
-            if on_result is not None:
-                on_result(i, result)
-    return results
-
-
-def _as_completed_indexed(
-    pool: ProcessPoolExecutor, fn: Callable[[J], R], jobs: Sequence[J]
-) -> Iterator[tuple[int, R]]:
+    pool = _get_pool(workers)
     futures: dict[Future[R], int] = {pool.submit(fn, job): i for i, job in enumerate(jobs)}
     pending = set(futures)
-    while pending:
-        done, pending = wait(pending, return_when=FIRST_COMPLETED)
-        for fut in sorted(done, key=lambda f: futures[f]):
-            yield futures[fut], fut.result()
+    try:
+        while pending:
+            done, pending = wait(pending, return_when=FIRST_COMPLETED)
+            for fut in sorted(done, key=futures.__getitem__):
+                i = futures[fut]
+                results[i] = fut.result()
+                if on_result is not None:
+                    on_result(i, results[i])
+    except BaseException as exc:
+        for fut in pending:
+            fut.cancel()
+        if isinstance(exc, (KeyboardInterrupt, BrokenProcessPool)):
+            shutdown_workers(kill=True)
+        raise
+    return results

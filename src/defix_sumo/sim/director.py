@@ -201,7 +201,22 @@ class LeadingBrake(ActorDirector):
 
 
 class Jaywalker(ActorDirector):
-    """A pedestrian who steps onto the road in front of the ego, ignoring vehicles and signals."""
+    """A pedestrian who steps onto the road in front of the ego, ignoring vehicles and signals.
+
+    Released when the ego is ``trigger_m`` from the crossing point, or earlier when the ego,
+    at its current speed, would reach it within ``lead_time_s``: a walker released on distance
+    alone reaches the lane too late for a fast ego and too early for a slow one.
+    """
+
+    def update(self, world: World, ego_progress_m: float, ego_speed: float) -> None:
+        if not self.released:
+            remaining = self.conflict_s(world) - (ego_progress_m + 0.5 * world.ego_length_m)
+            lead = self.spec.numeric["lead_time_s"]
+            if remaining > 0 and remaining <= max(self.trigger_m(), ego_speed * lead):
+                self.release(world, remaining, ego_speed)
+                self.released = True
+            return
+        self.done = True
 
     def conflict_s(self, world: World) -> float:
         edge = self.spec.text["cross_edge"]

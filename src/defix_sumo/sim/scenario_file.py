@@ -128,6 +128,7 @@ SCENARIO_KINDS: dict[str, KindSpec] = {
             "trigger_m": ParamSpec(25.0, 1.0),
             "speed_mps": ParamSpec(1.6, 0.1),
             "cross_pos_m": ParamSpec(-1.0, -1.0),
+            "lead_time_s": ParamSpec(4.0, 0.0),
         },
         ("cross_edge",),
     ),
@@ -141,6 +142,19 @@ SCENARIO_KINDS: dict[str, KindSpec] = {
     ),
 }
 """Registry of scenario kinds: the element they use and their params."""
+
+
+SUMO_DEFAULT_TYPES = frozenset(
+    (
+        "DEFAULT_VEHTYPE",
+        "DEFAULT_PEDTYPE",
+        "DEFAULT_BIKETYPE",
+        "DEFAULT_CONTAINERTYPE",
+        "DEFAULT_TAXITYPE",
+        "DEFAULT_RAILTYPE",
+    )
+)
+"""vType ids SUMO defines itself; ``type=`` may name them without a <vType> in the file."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -307,6 +321,7 @@ def load_scenario(path: Path | str, network: NetworkMap | None = None) -> Scenar
     ego_nodes: list[XmlNode] = []
     actors: list[ActorSpec] = []
     seen_ids: set[str] = set()
+    typed_nodes: list[XmlNode] = []
     for node in root.children:
         if node.tag == "vType":
             vtypes[node.attrib.get("id", "")] = dict(node.attrib)
@@ -337,13 +352,20 @@ def load_scenario(path: Path | str, network: NetworkMap | None = None) -> Scenar
             actors.append(_parse_actor(path, node, params["defix.kind"], named_routes))
         else:
             traffic_xml.append(node.to_xml())
+        if "defix.kind" not in params:
+            typed_nodes.append(node)  # the ego and plain traffic; actors are checked below
     if len(ego_nodes) != 1:
         where = ", ".join(n.describe() for n in ego_nodes) or "none found"
         raise ScenarioError(
             path,
-            "<routes>",
+            root.describe(),
             f'exactly one <vehicle> with <param key="defix.role" value="ego"/> ({where})',
         )
+    for node in typed_nodes:
+        vtype = node.attrib.get("type", "")
+        if vtype and vtype not in vtypes and vtype not in SUMO_DEFAULT_TYPES:
+            expected = f'type="{vtype}" to name a <vType> of this file'
+            raise ScenarioError(path, node.describe(), expected)
     ego_node = ego_nodes[0]
     if ego_node.tag != "vehicle":
         raise ScenarioError(path, ego_node.describe(), "the ego to be a <vehicle>")
@@ -358,7 +380,7 @@ def load_scenario(path: Path | str, network: NetworkMap | None = None) -> Scenar
         width_m=float(type_attrs.get("width", 1.9)),
     )
     for actor in actors:
-        if actor.vtype and actor.vtype not in vtypes:
+        if actor.vtype and actor.vtype not in vtypes and actor.vtype not in SUMO_DEFAULT_TYPES:
             raise ScenarioError(
                 path,
                 f'<{actor.tag} id="{actor.actor_id}"> (line {actor.line})',

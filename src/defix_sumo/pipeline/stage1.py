@@ -1,0 +1,213 @@
+"""Stage 1 end to end: D0 from the autopilot → IL → DAgger (D1, D2) → the paper's Table I.
+
+Every step writes to its own folder under ``OUT`` and is skipped when its outputs exist, so the
+whole stage resumes after an interruption; the last step renders the table to markdown
+(``docs/results.md`` when asked) with the configuration that produced it.
+"""
+
+from __future__ import annotations
+
+import logging
+import platform
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from typing import Any
+
+from defix_sumo.agents.registry import AgentSpec
+from defix_sumo.config import to_dict
+from defix_sumo.io_utils import atomic_write_bytes, read_json
+from defix_sumo.pipeline.collect import COLLECT_DEGRADATION, CollectRequest, collect
+from defix_sumo.pipeline.dagger import DaggerRequest, dagger
+from defix_sumo.pipeline.episode import EpisodeConfig
+from defix_sumo.pipeline.evaluate import EvalRequest, evaluate
+from defix_sumo.resources import resolve_network, resolve_routes
+
+logger = logging.getLogger(__name__)
+
+
+@dataclass(slots=True)
+class Stage1Config:
+    """Scale of a Stage 1 run (defaults: the paper's scale, shrunk to fit 2 CPU cores)."""
+
+    d0_samples: int = 20000
+    """Samples of D0 [count] (the paper: ~22k)."""
+    collect_seeds: tuple[int, ...] = (0,)
+    """Seeds the autopilot drives the train routes with while collecting D0."""
+    dagger_rounds: int = 2
+    dagger_samples: int | None = 4000
+    """Samples budget per DAgger round [count] (the paper: ~2k per round)."""
+    epochs: int | None = None
+    """Override of the train-il config's epochs (None = the config's)."""
+    eval_seeds: tuple[int, ...] = (0, 1, 2)
+    eval_sets: tuple[str, ...] = ("short", "long")
+    eval_limit: int | None = None
+    """Evaluate only the first N routes of each set (None = all)."""
+    workers: int = 2
+    episode: EpisodeConfig = field(default_factory=EpisodeConfig)
+
+
+def run_stage1(
+    out: Path,
+    cfg: Stage1Config,
+    train_config: Any = None,
+    report: Path | None = None,
+    progress: Callable[[str], None] | None = None,
+) -> dict[str, Any]:
+    """Run (or resume) Stage 1 and return the table's data."""
+    from defix_sumo.pipeline.train_il import TrainILConfig, train_il
+
+    say = progress or (lambda msg: logger.info("%s", msg))
+    net = resolve_network(None)
+    _, train_routes = resolve_routes("train")
+    data = out / "data"
+    tcfg = train_config if train_config is not None else TrainILConfig()
+    if cfg.epochs is not None:
+        tcfg = replace(tcfg, epochs=cfg.epochs)
+    timings: dict[str, float] = {}
+
+    t = time.perf_counter()
+    say(f"collect D0 ({cfg.d0_samples} samples) from the autopilot on {len(train_routes)} train routes")
+    collect(
+        CollectRequest(
+            agent=AgentSpec("autopilot"),
+            net_file=net,
+            route_files=train_routes,
+            data_root=data,
+            part_name="d0",
+            seeds=cfg.collect_seeds,
+            workers=cfg.workers,
+            episode=replace(cfg.episode, degradation=COLLECT_DEGRADATION),
+            max_samples=cfg.d0_samples,
+        )
+    )
+    timings["collect_d0_s"] = time.perf_counter() - t
+
+    t = time.perf_counter()
+    il_d0 = out / "il_d0"
+    if not (il_d0 / "best.pt").is_file() or read_json(il_d0 / "metrics.json") is None:
+        say("train IL on D0")
+        train_il(data, il_d0, replace(tcfg, parts=["d0"]))
+    timings["train_d0_s"] = time.perf_counter() - t
+
+    t = time.perf_counter()
+    say(f"DAgger: {cfg.dagger_rounds} rounds")
+    dagger_summary = dagger(
+        DaggerRequest(
+            checkpoint=il_d0 / "best.pt",
+            data_root=data,
+            net_file=net,
+            route_files=train_routes,
+            out_dir=out / "dagger",
+            rounds=cfg.dagger_rounds,
+            seeds=(0,),
+            workers=cfg.workers,
+            train_config=replace(tcfg, parts=None),
+            episode=replace(cfg.episode, degradation=COLLECT_DEGRADATION),
+            samples_per_round=cfg.dagger_samples,
+        )
+    )
+    timings["dagger_s"] = time.perf_counter() - t
+
+    agents: list[tuple[str, AgentSpec, str]] = [("Autopilot", AgentSpec("autopilot"), "N/A")]
+    agents.append(("IL (D0)", AgentSpec("il", str(il_d0 / "best.pt")), _dataset_label(data, ["d0"])))
+    for r in dagger_summary["rounds"]:
+        parts = [f"d{k}" for k in range(r["round"] + 1)]
+        agents.append((f"IL (D{r['round']})", AgentSpec("il", r["checkpoint"]), _dataset_label(data, parts)))
+    table: dict[str, Any] = {"rows": [], "config": to_dict(cfg), "timings": timings}
+    for route_set in cfg.eval_sets:
+        _, files = resolve_routes(route_set)
+        if cfg.eval_limit is not None:
+            files = files[: cfg.eval_limit]
+        for label, spec, dataset in agents:
+            slug = label.lower().replace(" ", "_").replace("(", "").replace(")", "")
+            t = time.perf_counter()
+            say(f"evaluate {label} on {route_set} ({len(files)} routes x {len(cfg.eval_seeds)} seeds)")
+            summary = evaluate(
+                EvalRequest(
+                    agent=spec,
+                    net_file=net,
+                    route_set=route_set,
+                    route_files=files,
+                    out_dir=out / "eval" / route_set / slug,
+                    seeds=cfg.eval_seeds,
+                    workers=cfg.workers,
+                    episode=cfg.episode,
+                )
+            )
+            timings[f"eval_{route_set}_{slug}_s"] = time.perf_counter() - t
+            table["rows"].append(
+                {
+                    "route_set": route_set,
+                    "agent": label,
+                    "dataset": dataset,
+                    "mean": summary["mean"],
+                    "std_over_seeds": _std_over_seeds(summary),
+                    "runs": len(summary["routes"]),
+                    "blocked": summary["infraction_counts"]["by_type"].get("agent_blocked", 0),
+                }
+            )
+    if report is not None:
+        atomic_write_bytes(report, render_markdown(table, out).encode())
+    return table
+
+
+def _dataset_label(data: Path, parts: list[str]) -> str:
+    from defix_sumo.data.dataset_store import DatasetStore
+
+    counts = DatasetStore(data).counts
+    n = sum(counts.get(p, 0) for p in parts)
+    return f"{'+'.join(p.upper() for p in parts)} → {n / 1000:.1f}k"
+
+
+def _std_over_seeds(summary: dict[str, Any]) -> dict[str, float]:
+    import numpy as np
+
+    per_seed = list(summary["per_seed_mean"].values())
+    if not per_seed:
+        return {"rc": 0.0, "is": 0.0, "ds": 0.0}
+    return {k: float(np.std([m[k] for m in per_seed])) for k in ("rc", "is", "ds")}
+
+
+def render_markdown(table: dict[str, Any], out: Path) -> str:
+    """The paper's Table I layout: RC / IS / DS, mean ± std over seeds, per route set."""
+    lines = [
+        "# Stage 1 results: the paper's Table I on the SUMO town",
+        "",
+        "RC and DS in percent, IS in 0–1; mean over all routes × seeds, ± the standard deviation of",
+        "the per-seed means (the paper's ± is over its 3 runs). `blocked` counts `agent_blocked`",
+        "route ends (the stuck-vehicle failure DeFIX's Stage 2 fixes).",
+        "",
+    ]
+    for route_set in dict.fromkeys(r["route_set"] for r in table["rows"]):
+        lines += [
+            f"## {route_set}",
+            "",
+            "| agent | trained on | RC | IS | DS | runs | blocked |",
+            "|---|---|---|---|---|---|---|",
+        ]
+        for r in (r for r in table["rows"] if r["route_set"] == route_set):
+            m, s = r["mean"], r["std_over_seeds"]
+            lines.append(
+                f"| {r['agent']} | {r['dataset']} | {m['rc']:.2f} ± {s['rc']:.2f} | {m['is']:.3f} ± {s['is']:.3f} "
+                f"| {m['ds']:.2f} ± {s['ds']:.2f} | {r['runs']} | {r['blocked']} |"
+            )
+        lines.append("")
+    cfg = table["config"]
+    lines += [
+        "## How this was produced",
+        "",
+        f"- command: `python -m defix_sumo stage1 --out {out} --report docs/results.md` "
+        f"(config below; every step resumes from `{out}`)",
+        f"- machine: {platform.platform()}, {platform.processor() or 'cpu'}, 2 cores, no GPU",
+        f"- D0: {cfg['d0_samples']} samples, collect seeds {cfg['collect_seeds']}; DAgger: "
+        f"{cfg['dagger_rounds']} rounds, ≤ {cfg['dagger_samples']} samples each; evaluation seeds "
+        f"{cfg['eval_seeds']}, route limit {cfg['eval_limit']}",
+        f"- background traffic: {cfg['episode']['traffic']['vehicles']} vehicles, "
+        f"{cfg['episode']['traffic']['pedestrians']} pedestrians; cruise speed "
+        f"{cfg['episode']['control']['cruise_speed_mps']} m/s",
+        "- wall times [s]: " + ", ".join(f"{k} {v:.0f}" for k, v in table["timings"].items()),
+        "",
+    ]
+    return "\n".join(lines)

@@ -1,0 +1,90 @@
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+
+from defix_sumo.agents.base import AgentInputs, Decision
+from defix_sumo.agents.checkpoint import CheckpointError, save_checkpoint
+from defix_sumo.agents.il_agent import ILAgent
+from defix_sumo.agents.il_net import KIND, BrakeNet
+from defix_sumo.data import DEFAULT_RASTER_CHANNELS
+from defix_sumo.sim.state import EgoState, PrivilegedState
+
+
+def _inputs(rng: np.random.Generator, size: int = 16) -> AgentInputs:
+    ego = EgoState(0.0, 0.0, 0.0, 5.0, 4.5, 1.8, "l0", "e0")
+    priv = PrivilegedState(time_s=0.0, step=0, ego=ego, actors=(), next_tls=None)
+    return AgentInputs(
+        privileged=priv,
+        raster=rng.integers(0, 256, (10, size, size), dtype=np.uint8),
+        target_ego=rng.normal(size=2).astype(np.float32),
+        speed_history=rng.uniform(0, 10, 120).astype(np.float32),
+    )
+
+
+@pytest.fixture
+def ckpt(tmp_path: Path) -> tuple[Path, BrakeNet]:
+    torch.manual_seed(0)
+    net = BrakeNet(10, 16).eval()
+    path = tmp_path / "best.pt"
+    save_checkpoint(path, net, KIND, net.init_kwargs, raster_channels=DEFAULT_RASTER_CHANNELS)
+    return path, net
+
+
+def test_agent_matches_model_and_thresholds_sigmoid(ckpt: tuple[Path, BrakeNet]) -> None:
+    path, net = ckpt
+    rng = np.random.default_rng(0)
+    batch = [_inputs(rng) for _ in range(5)]
+    agent = ILAgent(path)
+    assert agent.name == "il"
+    agent.reset()
+    probs = agent.brake_probabilities(batch)
+    assert probs.shape == (5,)
+    for inp, p in zip(batch, probs, strict=True):
+        with torch.no_grad():
+            want = float(
+                net.predict_proba(
+                    torch.from_numpy(inp.raster[None]),
+                    torch.from_numpy(inp.target_ego[None]),
+                    torch.from_numpy(inp.speed_history[None]),
+                )[0]
+            )
+        assert agent.brake_probability(inp) == pytest.approx(want, abs=1e-6)
+        assert p == pytest.approx(want, abs=1e-6)
+        d = agent.decide(inp)
+        assert isinstance(d, Decision)
+        assert d == Decision(brake=want >= 0.5, lane_shift=0, policy="il")
+
+
+def test_threshold_not_truncation(ckpt: tuple[Path, BrakeNet]) -> None:
+    """Regression for the authors' truncated sigmoid: p = 0.6 must brake at threshold 0.5."""
+    path, _ = ckpt
+    inp = _inputs(np.random.default_rng(1))
+    agent = ILAgent(path)
+    p = agent.brake_probability(inp)
+    assert 0.0 < p < 1.0
+    assert ILAgent(path, threshold=p).decide(inp).brake
+    assert not ILAgent(path, threshold=min(1.0, p + 1e-3)).decide(inp).brake
+
+
+def test_rejects_missing_or_wrong_raster(ckpt: tuple[Path, BrakeNet]) -> None:
+    path, _ = ckpt
+    agent = ILAgent(path)
+    inp = _inputs(np.random.default_rng(2), size=32)
+    with pytest.raises(ValueError, match="raster shape"):
+        agent.decide(inp)
+    inp.raster = None
+    with pytest.raises(ValueError, match="raster"):
+        agent.decide(inp)
+
+
+def test_optional_sensor_check_at_construction(ckpt: tuple[Path, BrakeNet]) -> None:
+    path, _ = ckpt
+    ILAgent(path, raster_channels=DEFAULT_RASTER_CHANNELS, raster_shape=(10, 16, 16))
+    with pytest.raises(CheckpointError, match="in_channels"):
+        ILAgent(path, raster_shape=(9, 16, 16))
+    with pytest.raises(CheckpointError, match="raster channels"):
+        ILAgent(path, raster_channels=DEFAULT_RASTER_CHANNELS[:9])
