@@ -135,7 +135,8 @@ def main() -> None:
             ("evaluate autopilot", ["evaluate", "--routes", "short", *elim,
                                     "--out", str(work / "eval_ap"), *w]),
             ("evaluate il", ["evaluate", "--agent", "il", "--checkpoint", str(ckpt / "best.pt"),
-                             "--routes", "short", *elim, "--out", str(work / "eval_il"), *w, *il_cfg]),
+                             "--routes", "short", *elim, "--out", str(work / "eval_il"), *w,
+                             *il_cfg]),
         ]  # fmt: skip
         for name, verb_args in stages:
             try:

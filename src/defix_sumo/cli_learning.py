@@ -20,10 +20,9 @@ def _route_files(args: argparse.Namespace) -> tuple[str, list[Path]]:
 def _train_config(args: argparse.Namespace) -> object:
     from dataclasses import replace
 
-    from defix_sumo.config import load_yaml
     from defix_sumo.pipeline.train_il import TrainILConfig, default_config_path
 
-    cfg = load_yaml(TrainILConfig, args.config or default_config_path())
+    cfg = TrainILConfig.from_yaml(args.config or default_config_path())
     if getattr(args, "epochs", None) is not None:
         cfg = replace(cfg, epochs=args.epochs)
     return cfg

@@ -8,14 +8,16 @@ from defix_sumo.sim.network import NetworkError
 from defix_sumo.sim.scenario_file import ScenarioError
 
 
+class CheckpointError(RuntimeError):
+    """A checkpoint file is missing, unreadable, of the wrong kind or does not fit.
+
+    Defined here, not in ``agents/checkpoint.py``, so the CLI can catch it without importing
+    torch (which costs seconds on every verb).
+    """
+
+
 def _optional_errors() -> tuple[type[Exception], ...]:
     found: list[type[Exception]] = []
-    try:
-        from defix_sumo.agents.checkpoint import CheckpointError
-
-        found.append(CheckpointError)
-    except ImportError:
-        pass
     try:
         from defix_sumo.record.reader import LogReadError
 
@@ -26,6 +28,7 @@ def _optional_errors() -> tuple[type[Exception], ...]:
 
 
 USER_ERRORS: tuple[type[Exception], ...] = (
+    CheckpointError,
     ScenarioError,
     NetworkError,
     ResourceError,

@@ -54,10 +54,18 @@ def test_gradient_nonzero_and_input_unmutated() -> None:
     assert torch.equal(raster, r0) and torch.equal(target, t0) and torch.equal(speed, s0)
 
 
+@pytest.fixture(autouse=True)
+def one_thread():
+    # One thread: small ops gain nothing from two, and OpenMP barriers suffer on a busy machine.
+    prev = torch.get_num_threads()
+    torch.set_num_threads(1)
+    yield
+    torch.set_num_threads(prev)
+
+
 def test_learns_vehicle_ahead_rule() -> None:
     """A tiny net must learn brake = vehicle pixels in the box ahead (loss clearly down)."""
     torch.manual_seed(0)
-    torch.set_num_threads(2)
     # short history and narrow convs keep it fast: the rule is in the raster
     net = BrakeNet(10, 32, speed_len=20, widths=(16, 16, 32, 32, 32))
     raster, target, speed, brake = _batch(128, 32, seed=1)

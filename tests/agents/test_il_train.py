@@ -17,7 +17,7 @@ def _cfg(**optim) -> dict:
         "data": {"val_fraction": 0.25},
         "model": {"widths": [8, 16, 16, 32, 32]},
         "optim": {"epochs": 2, "batch_size": 16, **optim},
-        "run": {"torch_threads": 2},
+        "run": {"torch_threads": 1},
     }
 
 

@@ -68,6 +68,22 @@ def test_workers_run_with_one_torch_thread() -> None:
         assert r["torch_threads"] == 1
 
 
+def test_in_process_jobs_also_run_with_one_torch_thread_and_settings_are_restored() -> None:
+    # --workers 1 must compute like a worker (torch results depend on the thread count)
+    import torch
+
+    before = torch.get_num_threads()
+    torch.set_num_threads(2)
+    omp = os.environ.get("OMP_NUM_THREADS")
+    try:
+        (r,) = run_jobs(thread_settings, [0], workers=1)
+        assert r["pid"] == os.getpid() and r["omp"] == "1" and r["torch_threads"] == 1
+        assert torch.get_num_threads() == 2
+        assert os.environ.get("OMP_NUM_THREADS") == omp
+    finally:
+        torch.set_num_threads(before)
+
+
 def test_a_failing_job_raises_in_the_caller() -> None:
     with pytest.raises(ValueError, match="job 2 is bad"):
         run_jobs(fail_on_two, [0, 1, 2, 3, 4, 5], workers=2)

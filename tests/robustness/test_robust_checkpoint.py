@@ -101,7 +101,7 @@ def _variant(payload: dict, name: str) -> dict | object:
         "extra weights": {**payload, "state_dict": {**sd, "bogus.weight": torch.zeros(2)}},
         "unknown constructor arg": {**payload, "model_kwargs": {**KWARGS, "bogus": 1}},
         "weights of another width": {**payload, "model_kwargs": {**KWARGS, "widths": [8, 8]}},
-        # reported bugs (xfail below): these escape as KeyError/ValueError/TypeError/RuntimeError
+        # regressions: these used to escape as KeyError/ValueError/TypeError/RuntimeError
         "format_version not a number": {**payload, "format_version": "abc"},
         "no state_dict": {k: v for k, v in payload.items() if k != "state_dict"},
         "state_dict not a dict": {**payload, "state_dict": [1, 2]},
@@ -122,11 +122,6 @@ GOOD_ERRORS = [
     "unknown constructor arg",
     "weights of another width",
 ]
-RAW_EXCEPTION = pytest.mark.xfail(
-    strict=True,
-    raises=(KeyError, ValueError, TypeError, RuntimeError),
-    reason="BUG in agents/checkpoint.py: raw exception",
-)
 BUGS = [
     "format_version not a number",
     "no state_dict",
@@ -138,7 +133,7 @@ BUGS = [
 
 @pytest.mark.parametrize(
     "name",
-    GOOD_ERRORS + [pytest.param(b, marks=RAW_EXCEPTION) for b in BUGS],
+    GOOD_ERRORS + BUGS,
 )
 def test_malformed_payloads(name: str, payload: dict, tmp_path: Path) -> None:
     path = tmp_path / "m.pt"
@@ -215,16 +210,11 @@ def test_evaluate_with_a_corrupt_checkpoint_is_a_user_error(
     assert f"error: {bad}" in err
 
 
-@pytest.mark.xfail(
-    strict=True,
-    raises=ValueError,
-    reason="BUG: ILAgent does not check the checkpoint against its sensor",
-)
 def test_evaluate_with_a_mismatched_checkpoint_is_a_user_error(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    # today: a 9-channel checkpoint loads, then the first decide() raises ValueError mid-route
-    # ("raster shape (10, 128, 128) != model's (9, 128, 128)") and evaluate dies with a traceback
+    # regression: a 9-channel checkpoint used to load, then the first decide() raised
+    # ValueError mid-route and evaluate died with a traceback
     kw = {**KWARGS, "in_channels": 9}
     path = ckpt_mod.save_checkpoint(
         tmp_path / "c9.pt", il_net.BrakeNet(**kw), KIND, kw, raster_channels=CHANNELS[:9]

@@ -41,11 +41,6 @@ BUNDLED = [
 ]
 
 
-def known_vtype_bug(exc: BaseException) -> bool:
-    """The ego vType's length/width go through a bare ``float()`` (see the xfail below)."""
-    return type(exc) is ValueError and str(exc).startswith("could not convert string to float")
-
-
 def check(data: bytes, network: NetworkMap | None) -> str:
     """Feed ``data`` to the reader; return the outcome or fail on a foreign exception."""
     with tempfile.TemporaryDirectory() as d:
@@ -56,10 +51,6 @@ def check(data: bytes, network: NetworkMap | None) -> str:
         except ScenarioError as exc:
             assert str(path) in str(exc)  # every error names the file
             return "rejected"
-        except ValueError as exc:
-            if known_vtype_bug(exc):
-                return "known bug"
-            raise
         if network is not None:
             try:
                 network.route_geometry(scenario.ego.edges, scenario.ego.depart_lane)
@@ -134,7 +125,8 @@ named_route = st.builds(
     lambda i, e: _el("route", {"id": i, "edges": e}, []), st.sampled_from(["r1", ""]), edges_value
 )
 VALID_EGO = (
-    '<vType id="adversary_car"/><vehicle id="ego" type="ego_car" departPos="10" departLane="1">'
+    '<vType id="ego_car"/><vType id="adversary_car"/>'
+    '<vehicle id="ego" type="ego_car" departPos="10" departLane="1">'
     '<route edges="c3r0_c2r0 c2r0_c2r1"/><param key="defix.role" value="ego"/></vehicle>'
 )
 near_valid_actor = st.builds(
@@ -276,22 +268,16 @@ def test_unreadable_path(tmp_path: Path) -> None:
         load_scenario(tmp_path)  # a directory
 
 
-# ------------------------------------------------------------------------------ known reader bugs
-# Reported, not fixed here (sim/ belongs to another helper). strict=True: when a fix lands these
-# XPASS and fail, so remove the marker (and ``known_vtype_bug`` above) then.
-
-KNOWN = pytest.mark.xfail(
-    strict=True, reason="BUG in sim/scenario_file.py, see docs/replay.md#robustness"
-)
+# ------------------------------------------------------------------------------ reader bugs fixed
+# Regression tests of bugs this suite found: bad ego vType sizes and impossible departLanes.
 
 
-@KNOWN
 @pytest.mark.parametrize("length", ["abc", "-3", "0", "inf"])
 def test_bad_ego_vtype_length_is_a_scenario_error(
     length: str, tmp_path: Path, town: NetworkMap
 ) -> None:
-    # today: "abc" -> bare ValueError from float(); "-3"/"0" accepted, then SUMO refuses to
-    # start ("length must be greater than 0"); "inf" accepted and run with an infinite ego
+    # regression: "abc" gave a bare ValueError from float(); "-3"/"0" were accepted, then SUMO
+    # refused to start; "inf" was accepted and run with an infinite ego
     path = tmp_path / "v.rou.xml"
     path.write_text(
         SHORT.replace(
@@ -303,13 +289,12 @@ def test_bad_ego_vtype_length_is_a_scenario_error(
         load_scenario(path, town)
 
 
-@KNOWN
 @pytest.mark.parametrize("who", ["ego", "actor"])
 def test_departlane_beyond_the_edge_is_a_scenario_error(
     who: str, tmp_path: Path, town: NetworkMap
 ) -> None:
-    # today: accepted; the ego's makes libsumo raise in World.start (a traceback that ends the
-    # whole evaluation), the actor's is logged as a warning and the actor silently never spawns
+    # regression: these were accepted; the ego's made libsumo raise in World.start, and the
+    # actor silently never spawned
     path = tmp_path / "l.rou.xml"
     old = 'departPos="10.0" departLane="1"' if who == "ego" else 'departPos="80.0" departLane="1"'
     path.write_text(SHORT.replace(old, old.replace('departLane="1"', 'departLane="7"'), 1))

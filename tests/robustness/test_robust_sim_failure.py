@@ -19,7 +19,7 @@ from defix_sumo.pipeline.replay import format_summary, summarize
 from defix_sumo.record import read_log
 from defix_sumo.resources import project_root
 from defix_sumo.sim.network import NetworkMap
-from defix_sumo.sim.scenario_file import load_scenario
+from defix_sumo.sim.scenario_file import ScenarioError, load_scenario
 from defix_sumo.sim.world import SimulationError
 
 ROOT = project_root()
@@ -85,8 +85,8 @@ def test_evaluation_goes_on_after_a_failed_route(
         assert read_log(tmp_path / "ev" / "logs" / f"{key}.mcap").complete
 
 
-def test_actor_sumo_rejects_does_not_stop_the_evaluation(tmp_path: Path) -> None:
-    # departLane 7 on a one-lane edge: libsumo raises when the director adds the actor
+def test_impossible_actor_lane_is_rejected_before_any_simulation(tmp_path: Path) -> None:
+    # departLane 7 on a one-lane edge: the network check rejects it before SUMO starts
     bad = tmp_path / "bad_actor.rou.xml"
     text = (SHORT / "short_00.rou.xml").read_text()
     bad.write_text(
@@ -100,13 +100,11 @@ def test_actor_sumo_rejects_does_not_stop_the_evaluation(tmp_path: Path) -> None
         tmp_path / "ev",
         episode=CFG,
     )
-    summary = evaluate(req)
-    assert [e["steps"] for e in summary["routes"]] == [40, 40]
+    with pytest.raises(ScenarioError, match="departLane"):
+        evaluate(req)
+    assert not (tmp_path / "ev" / "routes").exists()
 
 
-@pytest.mark.xfail(
-    strict=True, reason="BUG: a scenario actor SUMO rejects is only a console warning"
-)
 def test_actor_sumo_rejects_is_recorded(tmp_path: Path, town: NetworkMap) -> None:
     bad = tmp_path / "bad_actor.rou.xml"
     text = (SHORT / "short_00.rou.xml").read_text()
@@ -114,23 +112,20 @@ def test_actor_sumo_rejects_is_recorded(tmp_path: Path, town: NetworkMap) -> Non
         text.replace('departPos="80.0" departLane="1"', 'departPos="80.0" departLane="7"', 1)
     )
     log = tmp_path / "a.mcap"
-    result = run_route(town, load_scenario(bad, town), Autopilot(), 0, CFG, log_path=log)
+    # read without the network check (which now rejects the lane up front) so SUMO sees it
+    result = run_route(town, load_scenario(bad), Autopilot(), 0, CFG, log_path=log)
     messages = [m["message"] for _, m in read_log(log).topic("/log")]
-    assert result.failed or any("stuck_vehicle_0" in m for m in messages)
+    assert any("stuck_vehicle_0" in w for w in result.warnings)
+    assert any("stuck_vehicle_0" in m for m in messages)
 
 
-@pytest.mark.xfail(
-    strict=True,
-    raises=libsumo.TraCIException,
-    reason="BUG: run_route catches SimulationError only, not libsumo.TraCIException",
-)
 @pytest.mark.parametrize("how", ["ego removed mid-route", "ego departLane SUMO rejects"])
 def test_sumo_exception_mid_route_is_a_failed_route(
     how: str, tmp_path: Path, town: NetworkMap
 ) -> None:
-    # today: libsumo.TraCIException ("Vehicle 'ego' is not known." from place_ego, or "Invalid
-    # departLane definition for vehicle 'ego'." from World.start) escapes run_route, so
-    # evaluate dies with a traceback and the route gets no result file
+    # regression: libsumo.TraCIException ("Vehicle 'ego' is not known." from place_ego, or
+    # "Invalid departLane definition for vehicle 'ego'." from World.start) used to escape
+    # run_route and end the whole evaluation with a traceback
     route = SHORT / "short_00.rou.xml"
     observers = (fail_at(20),) if how.startswith("ego removed") else ()
     if how.startswith("ego departLane"):
@@ -143,7 +138,7 @@ def test_sumo_exception_mid_route_is_a_failed_route(
         )
     result = run_route(
         town,
-        load_scenario(route, town),
+        load_scenario(route),  # no network check: the lane must reach SUMO
         Autopilot(),
         0,
         CFG,

@@ -21,6 +21,8 @@ from typing import Any
 import torch
 from torch import nn
 
+from defix_sumo.errors import CheckpointError  # defined torch-free, so the CLI imports fast
+
 logger = logging.getLogger(__name__)
 
 FORMAT_NAME = "defix_sumo.checkpoint"
@@ -33,8 +35,6 @@ _BUILTIN_KINDS = {"il_brake_net": "defix_sumo.agents.il_net:BrakeNet"}
 """Kinds importable on demand, so loading a checkpoint needs no prior import of its module."""
 
 
-class CheckpointError(RuntimeError):
-    """A checkpoint file is missing, unreadable, of the wrong kind or does not fit."""
 
 
 def register_model(kind: str) -> Callable[[Callable[..., nn.Module]], Callable[..., nn.Module]]:
@@ -147,7 +147,10 @@ def load_checkpoint(
         raise CheckpointError(f"{path}: not a readable torch checkpoint (truncated?): {e}") from e
     if not isinstance(raw, dict) or raw.get("format") != FORMAT_NAME:
         raise CheckpointError(f"{path}: not a {FORMAT_NAME} file")
-    version = int(raw.get("format_version", -1))
+    try:
+        version = int(raw.get("format_version", -1))
+    except (TypeError, ValueError) as e:
+        raise CheckpointError(f"{path}: format_version is not an integer") from e
     if version > FORMAT_VERSION:
         raise CheckpointError(
             f"{path}: checkpoint format version {version} is newer than supported {FORMAT_VERSION}"
@@ -155,10 +158,16 @@ def load_checkpoint(
     kind = str(raw.get("kind", ""))
     if expected_kind is not None and kind != expected_kind:
         raise CheckpointError(f"{path}: checkpoint kind is {kind!r}, expected {expected_kind!r}")
+    state_dict = raw.get("state_dict")
+    if not isinstance(state_dict, dict):
+        raise CheckpointError(f"{path}: no state_dict mapping of weights")
+    model_kwargs = raw.get("model_kwargs", {})
+    if not isinstance(model_kwargs, dict):
+        raise CheckpointError(f"{path}: model_kwargs is not a mapping")
     return Checkpoint(
         kind=kind,
-        model_kwargs=dict(raw.get("model_kwargs", {})),
-        state_dict=raw["state_dict"],
+        model_kwargs=dict(model_kwargs),
+        state_dict=state_dict,
         config=raw.get("config", {}),
         metrics=raw.get("metrics", {}),
         raster_channels=tuple(raw.get("raster_channels", ())),
@@ -207,11 +216,11 @@ def build_model(
         )
     try:
         model = model_class(ckpt.kind)(**ckpt.model_kwargs)
-    except (KeyError, TypeError, ValueError) as e:
+    except (KeyError, TypeError, ValueError, RuntimeError) as e:
         raise CheckpointError(f"{where}: cannot build {ckpt.kind!r}: {e}") from e
     try:
         model.load_state_dict(ckpt.state_dict, strict=True)
-    except RuntimeError as e:
+    except (RuntimeError, TypeError, KeyError) as e:
         raise CheckpointError(f"{where}: weights do not fit {ckpt.kind!r}: {e}") from e
     return model
 

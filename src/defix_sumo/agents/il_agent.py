@@ -35,6 +35,8 @@ class ILAgent:
     """
 
     name = "il"
+    needs_raster = True
+    """The episode renders the bird's-eye raster every step for this agent."""
 
     def __init__(
         self,

@@ -27,9 +27,13 @@ def _autopilot(spec: AgentSpec) -> Agent:
 def _il(spec: AgentSpec) -> Agent:
     from defix_sumo.agents.il_agent import ILAgent
 
+    from defix_sumo.sensors.raster_config import CHANNELS, RasterConfig
+
     if not spec.checkpoint:
         raise ValueError("--agent il needs --checkpoint CKPT")
-    return ILAgent(Path(spec.checkpoint), **dict(spec.options))
+    # the checkpoint must fit the sensor the episode renders (checked at load, not mid-route)
+    options = {"raster_channels": CHANNELS, "raster_shape": RasterConfig().shape, **dict(spec.options)}
+    return ILAgent(Path(spec.checkpoint), **options)
 
 
 AGENTS: dict[str, Callable[[AgentSpec], Agent]] = {

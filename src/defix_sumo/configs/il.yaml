@@ -34,3 +34,4 @@ device: cpu
 threshold: 0.5           # brake iff sigmoid(logit) >= threshold (metrics)
 resume: true             # continue from out_dir/last.pt if present
 max_batches_per_epoch: null  # cap for smoke runs
+in_memory: true          # load samples into RAM before training (random memmap reads are slow)

@@ -93,6 +93,27 @@ class BrakeDataset(Dataset):
         self.labels: np.ndarray = cat(labels) if labels else np.zeros(0, np.uint8)
         """Expert brake label (0/1) of every selected sample (for class weights, metrics)."""
         self._maps: dict[int, dict[str, np.ndarray]] = {}
+        self._mem: dict[str, np.ndarray] | None = None
+
+    def preload(self) -> BrakeDataset:
+        """Read every selected sample into RAM, shard by shard (sequential reads).
+
+        Random access to memory-mapped shards costs a page fault per sample, which on a slow
+        disk made training ~30× slower than the network itself; D0+D1+D2 at the default scale
+        is ~4 GB of uint8 rasters, which fits. Rasters stay uint8 in memory and in batches
+        (the net scales uint8 input by 1/255 itself), so a batch moves 4× fewer bytes.
+        """
+        chunks: dict[str, list[np.ndarray]] = {f: [] for f in _FIELDS}
+        for shard in range(len(self._shard_dirs)):
+            rows = self._row_of[self._shard_of == shard]
+            arrs = self._arrays(shard)
+            for f in _FIELDS:
+                chunks[f].append(np.asarray(arrs[f])[rows])
+        self._mem = {
+            f: (np.concatenate(v) if v else np.zeros((0,), np.float32)) for f, v in chunks.items()
+        }
+        self._maps = {}
+        return self
 
     def __len__(self) -> int:
         return len(self._row_of)
@@ -112,9 +133,20 @@ class BrakeDataset(Dataset):
         return arrs
 
     def __getitem__(self, i: int) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor, torch.Tensor]:
-        """Return ``(raster [C,H,W] float in [0,1], target [2], speed_hist [L], brake [])``."""
+        """Return ``(raster [C,H,W], target [2], speed_hist [L], brake [])``.
+
+        The raster is float in [0, 1], or uint8 after :meth:`preload`.
+        """
         if i < 0:
             i += len(self)
+        if self._mem is not None:
+            m = self._mem
+            return (
+                torch.from_numpy(m["raster"][i]),
+                torch.from_numpy(m["target"][i].astype(np.float32)),
+                torch.from_numpy(m["speed_hist"][i].astype(np.float32)),
+                torch.tensor(float(m["brake"][i]), dtype=torch.float32),
+            )
         arrs = self._arrays(int(self._shard_of[i]))
         r = int(self._row_of[i])
         raster = torch.from_numpy(np.array(arrs["raster"][r], dtype=np.float32))

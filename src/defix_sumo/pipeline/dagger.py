@@ -43,7 +43,7 @@ def dagger(req: DaggerRequest) -> dict[str, Any]:
     """Run (or resume) the DAgger rounds; returns per-round stats and the final checkpoint."""
     from defix_sumo.pipeline.train_il import TrainILConfig, train_il
 
-    base_cfg = req.train_config if req.train_config is not None else TrainILConfig()
+    base_cfg = req.train_config if req.train_config is not None else TrainILConfig.default()
     req.out_dir.mkdir(parents=True, exist_ok=True)
     checkpoint = Path(req.checkpoint)
     rounds: list[dict[str, Any]] = []

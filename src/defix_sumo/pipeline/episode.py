@@ -17,6 +17,7 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
+import libsumo
 import numpy as np
 
 from defix_sumo.agents.autopilot import hazard_flags
@@ -96,6 +97,8 @@ class RouteResult:
     outside_lanes_pct: float
     failed: str = ""
     """Non-empty when SUMO failed mid-route: the reason (the route is still scored so far)."""
+    warnings: list[str] = field(default_factory=list)
+    """Scenario actors SUMO refused to insert, and similar non-fatal problems."""
 
     def to_json(self) -> dict[str, Any]:
         """The summary.json entry (``is`` is a Python keyword, hence ``is_`` here)."""
@@ -195,6 +198,7 @@ def run_route(
     steps = 0
     rc = 0.0
     monitor: InfractionMonitor | None = None
+    director: ScenarioDirector | None = None
     try:
         world.start()
         traffic = BackgroundTraffic(network, cfg.traffic, seed, avoid_edges=scenario.ego.edges[:1])
@@ -315,8 +319,8 @@ def run_route(
             world.step()
             traffic.top_up()
             steps += 1
-    except SimulationError as exc:
-        failed = str(exc)
+    except (SimulationError, libsumo.TraCIException) as exc:
+        failed = str(exc) if isinstance(exc, SimulationError) else f"SUMO error: {exc}"
         termination = "simulation_error"
         logger.warning("route %s seed %d failed: %s", scenario.route_id, seed, exc)
     finally:
@@ -340,8 +344,11 @@ def run_route(
             wall_s=round(time.perf_counter() - t_wall, 3),
             outside_lanes_pct=round(outside_pct, 3),
             failed=failed,
+            warnings=list(director.warnings) if director is not None else [],
         )
         if recorder is not None:
+            for message in result.warnings:
+                recorder.log(result.sim_time_s, "WARNING", message)
             recorder.result(result.to_json())
             recorder.finish()
     return result

@@ -62,7 +62,7 @@ def run_stage1(
     net = resolve_network(None)
     _, train_routes = resolve_routes("train")
     data = out / "data"
-    tcfg = train_config if train_config is not None else TrainILConfig()
+    tcfg = train_config if train_config is not None else TrainILConfig.default()
     if cfg.epochs is not None:
         tcfg = replace(tcfg, epochs=cfg.epochs)
     timings: dict[str, float] = {}

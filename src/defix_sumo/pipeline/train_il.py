@@ -107,6 +107,8 @@ class TrainILConfig:
     """Continue from ``out_dir/last.pt`` when it exists."""
     max_batches_per_epoch: int | None = _f("run", None)
     """Cap on training batches per epoch (smoke runs)."""
+    in_memory: bool = _f("data", True)
+    """Load the selected samples into RAM before training (see ``BrakeDataset.preload``)."""
 
     @classmethod
     def from_dict(cls, d: dict[str, Any]) -> TrainILConfig:
@@ -272,6 +274,9 @@ def _train(data_root: Path, out: Path, cfg: TrainILConfig, device: torch.device)
     )
     if len(train_set) == 0:
         raise ValueError(f"{data_root}: no training samples (parts={cfg.parts})")
+    if cfg.in_memory:
+        train_set.preload()
+        val_set.preload()
     c, h, w = train_set.raster_shape
     model_kwargs: dict[str, Any] = {
         "in_channels": c,

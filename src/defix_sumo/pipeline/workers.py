@@ -18,9 +18,10 @@ import logging
 import multiprocessing as mp
 import os
 import sys
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
+from contextlib import contextmanager
 from typing import Any, TypeVar
 
 logger = logging.getLogger(__name__)
@@ -55,6 +56,44 @@ def limit_threads(threads: int = 1) -> None:
         torch.set_num_interop_threads(threads)
     except RuntimeError:  # only allowed once, before any inter-op work
         pass
+
+
+@contextmanager
+def job_threads(threads: int = 1) -> Iterator[None]:
+    """Run the body with ``threads`` torch/BLAS threads, then restore this process's settings.
+
+    ``--workers 1`` runs its jobs in the calling process under this, so a job computes with the
+    same thread count wherever it runs: torch's float results depend on the intra-op thread count
+    (an IL brake logit differs in the last bit between 1 and 2 threads), and a second thread per
+    simulation only contends with the other processes on a busy machine.
+    """
+    saved_env = {var: os.environ.get(var) for var in THREAD_ENV_VARS}
+    torch = sys.modules.get("torch")
+    saved_torch = torch.get_num_threads() if torch is not None else None
+    for var in THREAD_ENV_VARS:
+        os.environ[var] = str(threads)
+    if torch is not None:
+        torch.set_num_threads(threads)
+    try:
+        yield
+    finally:
+        for var, value in saved_env.items():
+            if value is None:
+                os.environ.pop(var, None)
+            else:
+                os.environ[var] = value
+        torch = sys.modules.get("torch")
+        if torch is not None:
+            if saved_torch is None:  # imported by a job: give it the size it would have had
+                omp = saved_env["OMP_NUM_THREADS"]
+                saved_torch = int(omp) if omp and omp.isdigit() else _cpu_count()
+            torch.set_num_threads(max(1, saved_torch))
+
+
+def _cpu_count() -> int:
+    if hasattr(os, "sched_getaffinity"):
+        return len(os.sched_getaffinity(0))
+    return os.cpu_count() or 1  # pragma: no cover - non-Linux
 
 
 def _init_worker(threads: int) -> None:
@@ -111,8 +150,9 @@ def run_jobs(
     Args:
         fn: a module-level (picklable) function.
         jobs: picklable job descriptions.
-        workers: processes (``1`` runs in this process, no pool); with ``backend="ray"`` and no
-            address, the CPUs of the local Ray instance (on a cluster the cluster decides).
+        workers: processes (``1`` runs in this process, no pool, under :func:`job_threads`);
+            with ``backend="ray"`` and no address, the CPUs of the local Ray instance (on a
+            cluster the cluster decides).
         backend: ``"process"`` (local processes) or ``"ray"`` (Ray tasks, see docs/scaling.md).
         ray_address: Ray cluster address (``None`` starts or joins a local instance).
         on_result: called as each job finishes (progress bars, incremental writes), in the order
@@ -135,10 +175,11 @@ def run_jobs(
         raise ValueError(f"backend must be 'process' or 'ray', got {backend!r}")
     results: list[Any] = [None] * len(jobs)
     if workers <= 1 or len(jobs) <= 1:
-        for i, job in enumerate(jobs):
-            results[i] = fn(job)
-            if on_result is not None:
-                on_result(i, results[i])
+        with job_threads(1):
+            for i, job in enumerate(jobs):
+                results[i] = fn(job)
+                if on_result is not None:
+                    on_result(i, results[i])
         return results
     pool = _get_pool(workers)
     futures: dict[Future[R], int] = {pool.submit(fn, job): i for i, job in enumerate(jobs)}

@@ -258,6 +258,8 @@ class ScenarioDirector:
     def __init__(self, world: World) -> None:
         self.world = world
         self.actors = [DIRECTORS[spec.kind](spec) for spec in world.scenario.actors]
+        self.warnings: list[str] = []
+        """Actors SUMO refused (the route runs on without them; the result says so)."""
 
     def update(self, ego_progress_m: float, ego_speed: float) -> None:
         """Fire due triggers; run released actors' behaviours."""
@@ -265,7 +267,9 @@ class ScenarioDirector:
             try:
                 actor.update(self.world, ego_progress_m, ego_speed)
             except libsumo.TraCIException as exc:
-                logger.warning("scenario actor %s (%s) failed: %s", actor.spec.actor_id, actor.spec.kind, exc)
+                message = f"scenario actor {actor.spec.actor_id} ({actor.spec.kind}) failed: {exc}"
+                logger.warning("%s", message)
+                self.warnings.append(message)
                 actor.done = True
 
     def specs_by_id(self) -> dict[str, ActorSpec]:

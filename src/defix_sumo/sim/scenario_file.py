@@ -214,6 +214,20 @@ def _float_attr(path: Path, node: XmlNode, name: str, default: float) -> float:
     return value
 
 
+def _size_attr(path: Path, vtype: str, attrs: dict[str, str], name: str, default: float) -> float:
+    """A vType's length or width: a finite positive number [m]."""
+    raw = attrs.get(name)
+    if raw is None:
+        return default
+    try:
+        value = float(raw)
+    except ValueError:
+        value = math.nan
+    if not math.isfinite(value) or value <= 0:
+        raise ScenarioError(path, f'<vType id="{vtype}">', f"attribute {name}: a positive length in m, got {raw!r}")
+    return value
+
+
 def _lane_attr(path: Path, node: XmlNode) -> int | None:
     raw = node.attrib.get("departLane")
     if raw is None or not raw.lstrip("-").isdigit():
@@ -376,8 +390,8 @@ def load_scenario(path: Path | str, network: NetworkMap | None = None) -> Scenar
         depart_pos_m=_float_attr(path, ego_node, "departPos", 0.0),
         depart_lane=_lane_attr(path, ego_node),
         vtype=ego_type,
-        length_m=float(type_attrs.get("length", 4.6)),
-        width_m=float(type_attrs.get("width", 1.9)),
+        length_m=_size_attr(path, ego_type, type_attrs, "length", 4.6),
+        width_m=_size_attr(path, ego_type, type_attrs, "width", 1.9),
     )
     for actor in actors:
         if actor.vtype and actor.vtype not in vtypes and actor.vtype not in SUMO_DEFAULT_TYPES:
@@ -416,6 +430,7 @@ def validate_against_network(
             raise ScenarioError(
                 path, ego_desc, f"a connected route: no connection from edge {a!r} to {b!r}"
             )
+    _check_lane(path, ego_desc, network, scenario.ego.edges[0], scenario.ego.depart_lane)
     first_len = network.edge_length(scenario.ego.edges[0])
     if not 0.0 <= scenario.ego.depart_pos_m <= first_len:
         raise ScenarioError(
@@ -427,6 +442,7 @@ def validate_against_network(
             if not network.has_edge(edge):
                 raise ScenarioError(path, desc, f"edges that exist in the network, {edge!r} does not")
         if actor.tag == "vehicle":
+            _check_lane(path, desc, network, actor.edges[0], actor.depart_lane)
             for a, b in zip(actor.edges, actor.edges[1:], strict=False):
                 if not network.connected(a, b):
                     raise ScenarioError(path, desc, f"a connected route: no connection {a!r} → {b!r}")
@@ -444,3 +460,11 @@ def validate_against_network(
             length = network.edge_length(actor.edges[0])
             if not 0.0 <= actor.depart_pos_m <= length:
                 raise ScenarioError(path, desc, f"departPos within [0, {length:.1f}] m of its edge")
+
+
+def _check_lane(path: Path, desc: str, network: NetworkMap, edge: str, lane: int | None) -> None:
+    if lane is None:
+        return
+    lanes = network.driving_lane_indices(edge)
+    if lane not in lanes:
+        raise ScenarioError(path, desc, f"departLane one of the driving lanes {lanes} of edge {edge!r}, got {lane}")
