@@ -84,16 +84,24 @@ def run(mode: str, vehicles: int, pedestrians: int, steps: int, warmup: int = 20
             if rasterizer is not None:
                 raster = rasterizer.render(state, planner.waypoints)
             target = to_ego_frame(planner.near_waypoint()[None], x, y, yaw)[0]
-            inputs = AgentInputs(state, raster, target.astype(np.float32), speeds, {"hazard": hazard})
+            inputs = AgentInputs(
+                state, raster, target.astype(np.float32), speeds, {"hazard": hazard}
+            )
             decision = agent.decide(inputs)
             if net_model is not None:
                 import torch
 
                 with torch.inference_mode():
                     img = torch.from_numpy(raster).unsqueeze(0).float().div_(255.0)
-                    net_model(img, torch.from_numpy(inputs.target_ego)[None], torch.from_numpy(speeds)[None])
+                    net_model(
+                        img,
+                        torch.from_numpy(inputs.target_ego)[None],
+                        torch.from_numpy(speeds)[None],
+                    )
             control = controller.control(decision, state.ego, planner)
-            x, y, yaw, v = model.step(x, y, yaw, v, control.steer, control.throttle, control.brake, 0.05)
+            x, y, yaw, v = model.step(
+                x, y, yaw, v, control.steer, control.throttle, control.brake, 0.05
+            )
         world.place_ego(x, y, yaw, v)
         world.step()
         traffic.top_up()
@@ -124,10 +132,17 @@ def main() -> None:
     for mode in args.modes.split(","):
         row = run(mode, args.vehicles, args.pedestrians, args.steps)
         rows.append(row)
-        print(f"{mode:<8} {row['steps_per_s']:8.0f} steps/s  {row['ms_per_step']:.3f} ms/step  {row['alive_at_end']}")
+        print(
+            f"{mode:<8} {row['steps_per_s']:8.0f} steps/s  {row['ms_per_step']:.3f} ms/step  "
+            f"{row['alive_at_end']}"
+        )
     args.out.parent.mkdir(parents=True, exist_ok=True)
-    args.out.write_text(json.dumps({"machine": platform.platform(), "processor": platform.processor(),
-                                    "results": rows}, indent=2))
+    args.out.write_text(
+        json.dumps(
+            {"machine": platform.platform(), "processor": platform.processor(), "results": rows},
+            indent=2,
+        )
+    )
 
 
 if __name__ == "__main__":

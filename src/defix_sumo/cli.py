@@ -20,11 +20,15 @@ def _seeds(text: str) -> tuple[int, ...]:
     try:
         return tuple(int(s) for s in text.split(",") if s.strip())
     except ValueError as exc:
-        raise argparse.ArgumentTypeError(f"--seeds: comma-separated integers, got {text!r}") from exc
+        raise argparse.ArgumentTypeError(
+            f"--seeds: comma-separated integers, got {text!r}"
+        ) from exc
 
 
 def _add_run_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--routes", default="short", help="route set (train/short/long), a directory or a .rou.xml")
+    p.add_argument(
+        "--routes", default="short", help="route set (train/short/long), a directory or a .rou.xml"
+    )
     p.add_argument("--net", default=None, help="SUMO network (default: the bundled town)")
     p.add_argument("--limit", type=int, default=None, help="use only the first N routes")
     p.add_argument("--seeds", type=_seeds, default=(0,), help="comma-separated seeds, e.g. 0,1,2")
@@ -56,18 +60,23 @@ def _progress(total: int, desc: str) -> Any:
 
 def format_table(summary: dict[str, Any]) -> str:
     """A plain-text score table: one row per route × seed, then mean ± std."""
-    rows = [f"{'route':<14} {'seed':>4} {'len[m]':>7} {'RC%':>7} {'IS':>6} {'DS%':>7}  end / infractions"]
+    rows = [
+        f"{'route':<14} {'seed':>4} {'len[m]':>7} {'RC%':>7} {'IS':>6} {'DS%':>7}  "
+        "end / infractions"
+    ]
     for e in summary["routes"]:
         kinds = ",".join(sorted({i["type"] for i in e["infractions"]})) or "-"
         rows.append(
-            f"{e['route_id']:<14} {e['seed']:>4} {e['length_m']:>7.0f} {e['rc']:>7.2f} {e['is']:>6.3f} "
+            f"{e['route_id']:<14} {e['seed']:>4} {e['length_m']:>7.0f} {e['rc']:>7.2f} "
+            f"{e['is']:>6.3f} "
             f"{e['ds']:>7.2f}  {e['termination']} / {kinds}"
         )
     m, s = summary["mean"], summary["std"]
     rows.append("-" * 72)
     rows.append(
         f"{summary['agent']} on {summary['route_set']} ({len(summary['routes'])} runs): "
-        f"RC {m['rc']:.2f} ± {s['rc']:.2f}   IS {m['is']:.3f} ± {s['is']:.3f}   DS {m['ds']:.2f} ± {s['ds']:.2f}"
+        f"RC {m['rc']:.2f} ± {s['rc']:.2f}   IS {m['is']:.3f} ± {s['is']:.3f}   "
+        f"DS {m['ds']:.2f} ± {s['ds']:.2f}"
     )
     return "\n".join(rows)
 
@@ -121,7 +130,10 @@ def cmd_build_town(argv: list[str]) -> int:
     from defix_sumo.resources import project_root
 
     root = project_root()
-    out = build_town(args.source or root / "networks" / "town05", args.out or root / "networks" / "town05.net.xml")
+    out = build_town(
+        args.source or root / "networks" / "town05",
+        args.out or root / "networks" / "town05.net.xml",
+    )
     print(f"wrote {out}")
     return 0
 
@@ -136,7 +148,9 @@ def cmd_make_routes(argv: list[str]) -> int:
     from defix_sumo.authoring.route_sets import generate_route_sets
     from defix_sumo.resources import project_root, resolve_network
 
-    sets = generate_route_sets(resolve_network(args.net), args.out or project_root() / "routes", seed=args.seed)
+    sets = generate_route_sets(
+        resolve_network(args.net), args.out or project_root() / "routes", seed=args.seed
+    )
     for name, files in sets.items():
         print(f"{name}: {len(files)} routes")
     return 0
@@ -152,7 +166,9 @@ VERBS: dict[str, Callable[[list[str]], int]] = {
 
 def _register_optional() -> None:
     """Verbs whose modules may be missing in a partial install are added when importable."""
-    from defix_sumo import cli_replay; VERBS.update(cli_replay.VERBS)  # noqa: E702, I001
+    from defix_sumo import cli_replay
+
+    VERBS.update(cli_replay.VERBS)  # noqa: E702, I001
     from defix_sumo import cli_learning
 
     VERBS.update(cli_learning.VERBS)
@@ -183,5 +199,8 @@ def main(argv: list[str] | None = None) -> int:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
-        print("interrupted: finished routes are kept; rerun the same command to continue", file=sys.stderr)
+        print(
+            "interrupted: finished routes are kept; rerun the same command to continue",
+            file=sys.stderr,
+        )
         return 130

@@ -6,6 +6,7 @@ import argparse
 import json
 from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 
 def _route_files(args: argparse.Namespace) -> tuple[str, list[Path]]:
@@ -17,7 +18,7 @@ def _route_files(args: argparse.Namespace) -> tuple[str, list[Path]]:
     return name, files
 
 
-def _train_config(args: argparse.Namespace) -> object:
+def _train_config(args: argparse.Namespace) -> Any:
     from dataclasses import replace
 
     from defix_sumo.pipeline.train_il import TrainILConfig, default_config_path
@@ -70,7 +71,10 @@ def cmd_collect(argv: list[str]) -> int:
         stats = collect(req, on_result=lambda _i, _o: bar.update(1))
     finally:
         bar.close()
-    print(f"part {args.part}: {stats['part_count']} samples ({stats['samples_added']} new) in {args.out}")
+    print(
+        f"part {args.part}: {stats['part_count']} samples ({stats['samples_added']} new) "
+        f"in {args.out}"
+    )
     return 0
 
 

@@ -40,7 +40,10 @@ def resolve_network(name_or_path: str | None) -> Path:
         path = Path(name_or_path)
         if path.is_file():
             return path
-        if path.suffix == "" and (project_root() / "networks" / f"{name_or_path}.net.xml").is_file():
+        if (
+            path.suffix == ""
+            and (project_root() / "networks" / f"{name_or_path}.net.xml").is_file()
+        ):
             return project_root() / "networks" / f"{name_or_path}.net.xml"
         raise ResourceError(f"{name_or_path}: network file not found")
     return project_root() / "networks" / f"{DEFAULT_NETWORK}.net.xml"

@@ -52,7 +52,8 @@ class AgentInputs:
     target_ego: np.ndarray
     """float32 (2,): the near target waypoint in the ego frame (x forward, y left) [m]."""
     speed_history: np.ndarray
-    """float32 (120,): the ego speed at the last 120 simulation steps (6 s at 20 Hz) [m/s], oldest first."""
+    """float32 (120,): ego speed at the last 120 simulation steps (6 s at 20 Hz) [m/s], oldest
+    first."""
     extras: dict = field(default_factory=dict)
 
 

@@ -35,8 +35,6 @@ _BUILTIN_KINDS = {"il_brake_net": "defix_sumo.agents.il_net:BrakeNet"}
 """Kinds importable on demand, so loading a checkpoint needs no prior import of its module."""
 
 
-
-
 def register_model(kind: str) -> Callable[[Callable[..., nn.Module]], Callable[..., nn.Module]]:
     """Class decorator registering a model constructor under a checkpoint ``kind``."""
 

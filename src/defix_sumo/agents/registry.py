@@ -5,6 +5,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 from defix_sumo.agents.base import Agent
 
@@ -26,13 +27,16 @@ def _autopilot(spec: AgentSpec) -> Agent:
 
 def _il(spec: AgentSpec) -> Agent:
     from defix_sumo.agents.il_agent import ILAgent
-
     from defix_sumo.sensors.raster_config import CHANNELS, RasterConfig
 
     if not spec.checkpoint:
         raise ValueError("--agent il needs --checkpoint CKPT")
     # the checkpoint must fit the sensor the episode renders (checked at load, not mid-route)
-    options = {"raster_channels": CHANNELS, "raster_shape": RasterConfig().shape, **dict(spec.options)}
+    options: dict[str, Any] = {
+        "raster_channels": CHANNELS,
+        "raster_shape": RasterConfig().shape,
+        **dict(spec.options),
+    }
     return ILAgent(Path(spec.checkpoint), **options)
 
 

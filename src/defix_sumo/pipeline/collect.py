@@ -66,10 +66,12 @@ class DaggerAgent:
         self.disagreements = 0
 
     def reset(self) -> None:
+        """Forget per-episode state."""
         self.learner.reset()
         self.expert.reset()
 
     def decide(self, inputs: AgentInputs) -> Decision:
+        """Return this step's decision."""
         mine = self.learner.decide(inputs)
         theirs = self.expert.decide(inputs)
         disagree = mine.brake != theirs.brake
@@ -93,6 +95,7 @@ class SampleBuffer:
         self._step = 0
 
     def __call__(self, rec: StepRecord) -> None:
+        """Turn one step record into a sample (every 10th step, or DAgger disagreements)."""
         step = self._step
         self._step += 1
         if self.max_samples is not None and len(self.samples) >= self.max_samples:
@@ -115,7 +118,9 @@ class SampleBuffer:
                 "speed_hist": rec.inputs.speed_history.astype(np.float32),
                 "brake": np.uint8(brake),
                 "reward": np.float32(rec.reward),
-                "reward_terms": np.array([rec.reward_terms[k] for k in REWARD_TERMS], dtype=np.float32),
+                "reward_terms": np.array(
+                    [rec.reward_terms[k] for k in REWARD_TERMS], dtype=np.float32
+                ),
                 "hazard": np.uint8(bool(rec.hazard.get("brake"))),
                 "stuck_hazard": np.uint8(bool(rec.hazard.get("is_stuck_vehicle_hazard"))),
                 "route_idx": np.int32(self.route_index),
@@ -143,7 +148,11 @@ def run_collect_job(job: CollectJob) -> dict[str, Any]:
     if job.mode != "dagger" and episode.observer_raster_every_n == 0:
         episode = replace(episode, observer_raster_every_n=SAMPLE_EVERY_N_STEPS)
     result = run_route(network, scenario, agent, job.seed, episode, observers=(buffer,))
-    return {"key": f"{scenario.route_id}:{job.seed}", "samples": buffer.samples, "result": result.to_json()}
+    return {
+        "key": f"{scenario.route_id}:{job.seed}",
+        "samples": buffer.samples,
+        "result": result.to_json(),
+    }
 
 
 @dataclass(slots=True)
@@ -157,7 +166,9 @@ class CollectRequest:
     part_name: str = "d0"
     seeds: tuple[int, ...] = (0,)
     workers: int = 1
-    episode: EpisodeConfig = field(default_factory=lambda: EpisodeConfig(degradation=COLLECT_DEGRADATION))
+    episode: EpisodeConfig = field(
+        default_factory=lambda: EpisodeConfig(degradation=COLLECT_DEGRADATION)
+    )
     mode: str = "expert"
     max_samples: int | None = None
     """Budget of samples for the whole part; jobs stop adding once it is reached."""
@@ -165,7 +176,9 @@ class CollectRequest:
     ray_address: str | None = None
 
 
-def collect(req: CollectRequest, on_result: Callable[[int, dict[str, Any]], None] | None = None) -> dict[str, Any]:
+def collect(
+    req: CollectRequest, on_result: Callable[[int, dict[str, Any]], None] | None = None
+) -> dict[str, Any]:
     """Collect (or resume collecting) one dataset part; returns counts."""
     from defix_sumo.data.dataset_store import DatasetWriter
     from defix_sumo.sensors.raster_config import CHANNELS, RasterConfig
@@ -204,7 +217,12 @@ def collect(req: CollectRequest, on_result: Callable[[int, dict[str, Any]], None
     ]
     if done:
         logger.info("resuming part %s: %d jobs already stored", req.part_name, len(done))
-    stats = {"jobs": len(jobs), "skipped_jobs": len(done), "samples_added": 0, "results": []}
+    stats: dict[str, Any] = {
+        "jobs": len(jobs),
+        "skipped_jobs": len(done),
+        "samples_added": 0,
+        "results": [],
+    }
 
     waiting: dict[int, dict[str, Any]] = {}
     next_index = [0]
@@ -236,13 +254,24 @@ def collect(req: CollectRequest, on_result: Callable[[int, dict[str, Any]], None
                 if writer.count >= req.max_samples:
                     break
                 part = jobs[start : start + chunk]
-                outs = run_jobs(run_collect_job, part, workers=req.workers, backend=req.backend,
-                                ray_address=req.ray_address)
+                outs = run_jobs(
+                    run_collect_job,
+                    part,
+                    workers=req.workers,
+                    backend=req.backend,
+                    ray_address=req.ray_address,
+                )
                 for k, out in enumerate(outs):
                     store(start + k, out)
         else:
-            run_jobs(run_collect_job, jobs, workers=req.workers, backend=req.backend,
-                     ray_address=req.ray_address, on_result=store_in_order)
+            run_jobs(
+                run_collect_job,
+                jobs,
+                workers=req.workers,
+                backend=req.backend,
+                ray_address=req.ray_address,
+                on_result=store_in_order,
+            )
     finally:
         writer.close()
     stats["part_count"] = writer.count

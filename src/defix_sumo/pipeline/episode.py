@@ -137,10 +137,21 @@ def _infraction_json(inf: Infraction, director: ScenarioDirector) -> dict[str, A
     spec = director.specs_by_id().get(inf.other)
     if spec is not None:
         details.setdefault("scenario_kind", spec.kind)
-        details["scenario_actor"] = {"id": spec.actor_id, "kind": spec.kind, "edges": list(spec.edges),
-                                     "depart_pos_m": spec.depart_pos_m, "params": {**spec.numeric, **spec.text}}
-    return {"type": inf.type, "time_s": round(inf.time_s, 3), "x": round(inf.x, 3), "y": round(inf.y, 3),
-            "other": inf.other, "details": details}
+        details["scenario_actor"] = {
+            "id": spec.actor_id,
+            "kind": spec.kind,
+            "edges": list(spec.edges),
+            "depart_pos_m": spec.depart_pos_m,
+            "params": {**spec.numeric, **spec.text},
+        }
+    return {
+        "type": inf.type,
+        "time_s": round(inf.time_s, 3),
+        "x": round(inf.x, 3),
+        "y": round(inf.y, 3),
+        "other": inf.other,
+        "details": details,
+    }
 
 
 def run_route(
@@ -179,7 +190,11 @@ def run_route(
         or (log_path is not None and cfg.camera_every_n > 0)
         or cfg.observer_raster_every_n > 0
     )
-    rasterizer = get_rasterizer(network.path, getattr(agent, "raster_config", None)) if needs_raster else None
+    rasterizer = (
+        get_rasterizer(network.path, getattr(agent, "raster_config", None))
+        if needs_raster
+        else None
+    )
     degradation = None
     if cfg.degradation:
         from defix_sumo.sensors.degradation import SensorDegradation
@@ -231,8 +246,13 @@ def run_route(
                     "waypoints": planner.waypoints[::2].round(2).tolist(),
                     "ego_edges": list(scenario.ego.edges),
                     "scenario_actors": [
-                        {"id": a.actor_id, "kind": a.kind, "edges": list(a.edges), "depart_pos_m": a.depart_pos_m,
-                         "params": {**a.numeric, **a.text}}
+                        {
+                            "id": a.actor_id,
+                            "kind": a.kind,
+                            "edges": list(a.edges),
+                            "depart_pos_m": a.depart_pos_m,
+                            "params": {**a.numeric, **a.text},
+                        }
                         for a in scenario.actors
                     ],
                 }
@@ -241,8 +261,12 @@ def run_route(
         while True:
             progress = planner.update(x, y)
             director.update(progress, v)
-            camera_step = log_path is not None and cfg.camera_every_n > 0 and steps % cfg.camera_every_n == 0
-            observer_step = cfg.observer_raster_every_n > 0 and steps % cfg.observer_raster_every_n == 0
+            camera_step = (
+                log_path is not None and cfg.camera_every_n > 0 and steps % cfg.camera_every_n == 0
+            )
+            observer_step = (
+                cfg.observer_raster_every_n > 0 and steps % cfg.observer_raster_every_n == 0
+            )
             render = rasterizer is not None and (agent_needs_raster or camera_step or observer_step)
             state = world.state(
                 progress,
@@ -255,10 +279,20 @@ def run_route(
                 raw_events.append(inf)
                 events.append(_infraction_json(inf, director))
                 if recorder is not None:
-                    recorder.infraction(inf, {"route_id": scenario.route_id, "seed": seed, "route_progress_m": progress,
-                                              "ego": asdict(state.ego), **events[-1]["details"]})
+                    recorder.infraction(
+                        inf,
+                        {
+                            "route_id": scenario.route_id,
+                            "seed": seed,
+                            "route_progress_m": progress,
+                            "ego": asdict(state.ego),
+                            **events[-1]["details"],
+                        },
+                    )
             passed = planner.s <= progress + 1e-6
-            rc = route_completion(passed, cumulative_m=planner.s, ego_distance_to_goal_m=planner.remaining_m)
+            rc = route_completion(
+                passed, cumulative_m=planner.s, ego_distance_to_goal_m=planner.remaining_m
+            )
             if mon.terminated:
                 termination = mon.terminated
                 break
@@ -271,6 +305,7 @@ def run_route(
             sensed = degradation.apply_to_state(state) if degradation is not None else state
             raster = None
             if render:
+                assert rasterizer is not None
                 raster = rasterizer.render(sensed, planner.waypoints)
                 if degradation is not None:
                     raster = degradation.apply_to_raster(raster, state.step)
@@ -301,18 +336,26 @@ def run_route(
                     state,
                     {"steer": control.steer, "throttle": control.throttle, "brake": control.brake},
                     terms,
-                    {"name": decision.policy or getattr(agent, "name", ""), "brake": decision.brake,
-                     "lane_shift": decision.lane_shift},
+                    {
+                        "name": decision.policy or getattr(agent, "name", ""),
+                        "brake": decision.brake,
+                        "lane_shift": decision.lane_shift,
+                    },
                 )
                 if raster is not None and camera_step:
                     from defix_sumo.sensors.render import encode_png
 
+                    assert rasterizer is not None
                     recorder.camera(state.time_s, encode_png(raster, rasterizer.channel_names))
             if observers:
-                record = StepRecord(state, inputs, decision, control, terms, reward, hazard, mon.events)
+                record = StepRecord(
+                    state, inputs, decision, control, terms, reward, hazard, mon.events
+                )
                 for observer in observers:
                     observer(record)
-            x, y, yaw, v = model.step(x, y, yaw, v, control.steer, control.throttle, control.brake, dt)
+            x, y, yaw, v = model.step(
+                x, y, yaw, v, control.steer, control.throttle, control.brake, dt
+            )
             speeds.append(v)
             last_control = control
             world.place_ego(x, y, yaw, v)

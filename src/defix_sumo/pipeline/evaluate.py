@@ -141,7 +141,9 @@ def evaluate(
                 f"different {', '.join(changed)}; resuming would mix them. Use another --out."
             )
     if done:
-        logger.info("resuming: %d of %d route runs already finished", len(done), len(done) + len(todo))
+        logger.info(
+            "resuming: %d of %d route runs already finished", len(done), len(done) + len(todo)
+        )
         if on_result is not None:
             for entry in done:
                 on_result(-1, entry)
@@ -168,7 +170,9 @@ def evaluate(
     return summary
 
 
-def build_summary(agent: str, route_set: str, seeds: list[int], entries: list[dict[str, Any]]) -> dict[str, Any]:
+def build_summary(
+    agent: str, route_set: str, seeds: list[int], entries: list[dict[str, Any]]
+) -> dict[str, Any]:
     """The ``summary.json`` document: per-route entries, mean and std over routes × seeds."""
     stats = summarize(entries)
     per_seed = {}
@@ -186,7 +190,9 @@ def build_summary(agent: str, route_set: str, seeds: list[int], entries: list[di
         "mean": stats["mean"],
         "std": stats["std"],
         "per_seed_mean": per_seed,
-        "infractions_per_km": {t: (n / km if km > 0 else 0.0) for t, n in counts["by_type"].items()},
+        "infractions_per_km": {
+            t: (n / km if km > 0 else 0.0) for t, n in counts["by_type"].items()
+        },
         "infraction_counts": counts,
         "failed_routes": [job_key(e["route_id"], e["seed"]) for e in entries if e.get("failed")],
     }

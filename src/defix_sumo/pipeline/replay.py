@@ -808,7 +808,8 @@ def render(
         os.close(fd)
         tmp = Path(tmp_name)
         h, w = first[1].shape[:2]
-        writer = cv2.VideoWriter(str(tmp), cv2.VideoWriter_fourcc(*"mp4v"), fps, (w, h))
+        fourcc = cv2.VideoWriter_fourcc(*"mp4v")  # type: ignore[attr-defined]
+        writer = cv2.VideoWriter(str(tmp), fourcc, fps, (w, h))
         try:
             if not writer.isOpened():
                 raise ReplayError(
@@ -1068,7 +1069,8 @@ def export_scenario(
             return False
         return edge_id != first_edge or new_edges.count(edge_id) > 1 or at_m > depart_pos + 0.5
 
-    specs = ri.get("scenario_actors") if isinstance(ri.get("scenario_actors"), list) else []
+    raw_specs = ri.get("scenario_actors")
+    specs: list[Any] = raw_specs if isinstance(raw_specs, list) else []
     for spec in specs:
         if not isinstance(spec, dict):
             continue

@@ -68,7 +68,10 @@ def run_stage1(
     timings: dict[str, float] = {}
 
     t = time.perf_counter()
-    say(f"collect D0 ({cfg.d0_samples} samples) from the autopilot on {len(train_routes)} train routes")
+    say(
+        f"collect D0 ({cfg.d0_samples} samples) from the autopilot on "
+        f"{len(train_routes)} train routes"
+    )
     collect(
         CollectRequest(
             agent=AgentSpec("autopilot"),
@@ -111,10 +114,14 @@ def run_stage1(
     timings["dagger_s"] = time.perf_counter() - t
 
     agents: list[tuple[str, AgentSpec, str]] = [("Autopilot", AgentSpec("autopilot"), "N/A")]
-    agents.append(("IL (D0)", AgentSpec("il", str(il_d0 / "best.pt")), _dataset_label(data, ["d0"])))
+    agents.append(
+        ("IL (D0)", AgentSpec("il", str(il_d0 / "best.pt")), _dataset_label(data, ["d0"]))
+    )
     for r in dagger_summary["rounds"]:
         parts = [f"d{k}" for k in range(r["round"] + 1)]
-        agents.append((f"IL (D{r['round']})", AgentSpec("il", r["checkpoint"]), _dataset_label(data, parts)))
+        agents.append(
+            (f"IL (D{r['round']})", AgentSpec("il", r["checkpoint"]), _dataset_label(data, parts))
+        )
     table: dict[str, Any] = {"rows": [], "config": to_dict(cfg), "timings": timings}
     for route_set in cfg.eval_sets:
         _, files = resolve_routes(route_set)
@@ -123,7 +130,10 @@ def run_stage1(
         for label, spec, dataset in agents:
             slug = label.lower().replace(" ", "_").replace("(", "").replace(")", "")
             t = time.perf_counter()
-            say(f"evaluate {label} on {route_set} ({len(files)} routes x {len(cfg.eval_seeds)} seeds)")
+            say(
+                f"evaluate {label} on {route_set} "
+                f"({len(files)} routes x {len(cfg.eval_seeds)} seeds)"
+            )
             summary = evaluate(
                 EvalRequest(
                     agent=spec,
@@ -175,9 +185,9 @@ def render_markdown(table: dict[str, Any], out: Path) -> str:
     lines = [
         "# Stage 1 results: the paper's Table I on the SUMO town",
         "",
-        "RC and DS in percent, IS in 0–1; mean over all routes × seeds, ± the standard deviation of",
-        "the per-seed means (the paper's ± is over its 3 runs). `blocked` counts `agent_blocked`",
-        "route ends (the stuck-vehicle failure DeFIX's Stage 2 fixes).",
+        "RC and DS in percent, IS in 0–1; mean over all routes × seeds, ± the standard",
+        "deviation of the per-seed means (the paper's ± is over its 3 runs). `blocked` counts",
+        "`agent_blocked` route ends (the stuck-vehicle failure DeFIX's Stage 2 fixes).",
         "",
     ]
     for route_set in dict.fromkeys(r["route_set"] for r in table["rows"]):
@@ -190,7 +200,8 @@ def render_markdown(table: dict[str, Any], out: Path) -> str:
         for r in (r for r in table["rows"] if r["route_set"] == route_set):
             m, s = r["mean"], r["std_over_seeds"]
             lines.append(
-                f"| {r['agent']} | {r['dataset']} | {m['rc']:.2f} ± {s['rc']:.2f} | {m['is']:.3f} ± {s['is']:.3f} "
+                f"| {r['agent']} | {r['dataset']} | {m['rc']:.2f} ± {s['rc']:.2f} "
+                f"| {m['is']:.3f} ± {s['is']:.3f} "
                 f"| {m['ds']:.2f} ± {s['ds']:.2f} | {r['runs']} | {r['blocked']} |"
             )
         lines.append("")

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import hashlib
 import os
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -61,7 +61,7 @@ class StaticMap:
         return out
 
 
-def _shape(points: Iterable[Iterable[float]]) -> np.ndarray:
+def _shape(points: Iterable[Sequence[float]]) -> np.ndarray:
     """Sumolib shape (possibly 3-D tuples) as an ``(N, 2)`` float array."""
     return np.array([(p[0], p[1]) for p in points], dtype=np.float64).reshape(-1, 2)
 

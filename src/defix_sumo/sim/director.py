@@ -52,7 +52,9 @@ class ActorDirector(abc.ABC):
             if remaining <= self.trigger_m():
                 self.release(world, remaining, ego_speed)
                 self.released = True
-                logger.debug("released %s (%s) at %.1f m", self.spec.actor_id, self.spec.kind, remaining)
+                logger.debug(
+                    "released %s (%s) at %.1f m", self.spec.actor_id, self.spec.kind, remaining
+                )
         else:
             self.after_release(world, ego_progress_m)
 
@@ -85,9 +87,11 @@ class StuckVehicle(ActorDirector):
     """A vehicle stopped in the ego's lane for good: it never moves on and never teleports."""
 
     def trigger_m(self) -> float:
+        """Distance that releases the actor [m]."""
         return math.inf  # present from the start
 
     def release(self, world: World, remaining_m: float, ego_speed: float) -> None:
+        """Spawn the actor."""
         self._add_vehicle(world, self.spec.depart_pos_m, self.spec.depart_lane, 0.0)
         libsumo.vehicle.setSpeedMode(self.spec.actor_id, 0)
         libsumo.vehicle.setLaneChangeMode(self.spec.actor_id, 0)
@@ -98,6 +102,7 @@ class StaticObstacle(StuckVehicle):
     """A static object in the lane (a SUMO vehicle that never moves, scored as static)."""
 
     def release(self, world: World, remaining_m: float, ego_speed: float) -> None:
+        """Spawn the actor."""
         super().release(world, remaining_m, ego_speed)
         libsumo.vehicle.setLength(self.spec.actor_id, self.spec.numeric["length_m"])
         libsumo.vehicle.setWidth(self.spec.actor_id, self.spec.numeric["width_m"])
@@ -116,9 +121,11 @@ class RedLightRunner(ActorDirector):
     scenario is what its name says whatever the signal timing when the trigger fires."""
 
     def conflict_s(self, world: World) -> float:
+        """Arc length of the conflict point on the ego route [m]."""
         return world.route.junction_s.get(self.spec.text["junction"], math.inf)
 
     def release(self, world: World, remaining_m: float, ego_speed: float) -> None:
+        """Spawn the actor."""
         speed = self.spec.numeric["speed_mps"]
         ego_v = max(ego_speed, 4.0)
         runner_gap = speed * max(remaining_m, 0.0) / ego_v
@@ -166,13 +173,16 @@ class LeadingBrake(ActorDirector):
     _braking_since: float | None = None
 
     def trigger_m(self) -> float:
+        """Distance that releases the actor [m]."""
         return math.inf  # spawned at start; braking has its own trigger
 
     def release(self, world: World, remaining_m: float, ego_speed: float) -> None:
+        """Spawn the actor."""
         self._add_vehicle(world, self.spec.depart_pos_m, self.spec.depart_lane, 0.0)
         libsumo.vehicle.setLaneChangeMode(self.spec.actor_id, 0)
 
     def after_release(self, world: World, ego_progress_m: float) -> None:
+        """Per-step behaviour once released."""
         vid = self.spec.actor_id
         if vid not in libsumo.vehicle.getIDList():
             self.done = True
@@ -209,6 +219,7 @@ class Jaywalker(ActorDirector):
     """
 
     def update(self, world: World, ego_progress_m: float, ego_speed: float) -> None:
+        """Release the actor when its trigger fires."""
         if not self.released:
             remaining = self.conflict_s(world) - (ego_progress_m + 0.5 * world.ego_length_m)
             lead = self.spec.numeric["lead_time_s"]
@@ -219,6 +230,7 @@ class Jaywalker(ActorDirector):
         self.done = True
 
     def conflict_s(self, world: World) -> float:
+        """Arc length of the conflict point on the ego route [m]."""
         edge = self.spec.text["cross_edge"]
         pos = self.spec.numeric["cross_pos_m"]
         if pos < 0:
@@ -226,6 +238,7 @@ class Jaywalker(ActorDirector):
         return world.route.edge_start_s.get(edge, 0.0) + pos
 
     def release(self, world: World, remaining_m: float, ego_speed: float) -> None:
+        """Spawn the actor."""
         spec = self.spec
         vtype = spec.vtype or "DEFAULT_PEDTYPE"
         libsumo.person.add(spec.actor_id, spec.edges[0], spec.depart_pos_m, typeID=vtype)

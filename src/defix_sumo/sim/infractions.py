@@ -30,7 +30,9 @@ COLLISION_TYPE_BY_KIND = {
 }
 
 
-def box_corners(x: np.ndarray, y: np.ndarray, yaw: np.ndarray, length: np.ndarray, width: np.ndarray) -> np.ndarray:
+def box_corners(
+    x: np.ndarray, y: np.ndarray, yaw: np.ndarray, length: np.ndarray, width: np.ndarray
+) -> np.ndarray:
     """Corners (N, 4, 2) of oriented boxes centred at (x, y)."""
     c, s = np.cos(yaw), np.sin(yaw)
     hl, hw = 0.5 * length, 0.5 * width
@@ -51,16 +53,24 @@ def overlapping(ego: EgoState, actors: tuple[ActorState, ...], margin_m: float =
     ayaw = np.array([a.yaw for a in actors])
     alen = np.array([max(a.length, 0.5) for a in actors]) + margin_m
     awid = np.array([max(a.width, 0.5) for a in actors]) + margin_m
-    near = (ax - ego.x) ** 2 + (ay - ego.y) ** 2 < (0.5 * (ego.length + alen) + 0.5 * (ego.width + awid)) ** 2
+    near = (ax - ego.x) ** 2 + (ay - ego.y) ** 2 < (
+        0.5 * (ego.length + alen) + 0.5 * (ego.width + awid)
+    ) ** 2
     result = np.zeros(len(actors), dtype=bool)
     if not near.any():
         return result
     idx = np.nonzero(near)[0]
     a_corners = box_corners(ax[idx], ay[idx], ayaw[idx], alen[idx], awid[idx])
     e_corners = box_corners(
-        np.array([ego.x]), np.array([ego.y]), np.array([ego.yaw]), np.array([ego.length]), np.array([ego.width])
+        np.array([ego.x]),
+        np.array([ego.y]),
+        np.array([ego.yaw]),
+        np.array([ego.length]),
+        np.array([ego.width]),
     )[0]
-    axes_e = np.array([[math.cos(ego.yaw), math.sin(ego.yaw)], [-math.sin(ego.yaw), math.cos(ego.yaw)]])
+    axes_e = np.array(
+        [[math.cos(ego.yaw), math.sin(ego.yaw)], [-math.sin(ego.yaw), math.cos(ego.yaw)]]
+    )
     sep = np.zeros(len(idx), dtype=bool)
     # ego axes
     for axis in axes_e:
@@ -153,13 +163,23 @@ class InfractionMonitor:
         self._touching = touching_now
         # red lights: front bumper crossing a stop line of the route
         front_s = state.route_progress_m + 0.5 * ego.length
-        while self._next_stop < len(self._stop_lines) and front_s >= self._stop_lines[self._next_stop][2]:
+        while (
+            self._next_stop < len(self._stop_lines)
+            and front_s >= self._stop_lines[self._next_stop][2]
+        ):
             tls, link, _s = self._stop_lines[self._next_stop]
             self._next_stop += 1
             sig = signal_of(tls, link)
             if sig in ("r", "R") and state.distance_to_route_m < 5.0:
                 out.events.append(
-                    Infraction("red_light", t, ego.x, ego.y, other=tls, details={"link_index": link, "signal": sig})
+                    Infraction(
+                        "red_light",
+                        t,
+                        ego.x,
+                        ego.y,
+                        other=tls,
+                        details={"link_index": link, "signal": sig},
+                    )
                 )
         # outside route lanes
         if self._last_xy is not None:
@@ -190,8 +210,10 @@ class InfractionMonitor:
                     ego.x,
                     ego.y,
                     other=blocker.actor_id if blocker else "",
-                    details={"scenario_kind": blocker.role if blocker else "background",
-                             "other_state": _actor_dict(blocker) if blocker else None},
+                    details={
+                        "scenario_kind": blocker.role if blocker else "background",
+                        "other_state": _actor_dict(blocker) if blocker else None,
+                    },
                 )
             )
             out.terminated = "agent_blocked"

@@ -64,7 +64,9 @@ class NetworkMap:
         if not self.path.is_file():
             raise NetworkError(f"{self.path}: network file not found")
         try:
-            self._net = sumolib.net.readNet(str(self.path), withInternal=True, withPedestrianConnections=True)
+            self._net = sumolib.net.readNet(
+                str(self.path), withInternal=True, withPedestrianConnections=True
+            )
         except Exception as exc:  # sumolib raises bare SAX/Value errors
             raise NetworkError(f"{self.path}: not a readable SUMO network ({exc})") from exc
 
@@ -121,21 +123,30 @@ class NetworkMap:
             sorted(
                 e.getID()
                 for e in self._net.getEdges(withInternal=False)
-                if e.getFunction() == "" and any(ln.allows("pedestrian") and not ln.allows("passenger") for ln in e.getLanes())
+                if e.getFunction() == ""
+                and any(
+                    ln.allows("pedestrian") and not ln.allows("passenger") for ln in e.getLanes()
+                )
             )
         )
 
     def driving_lane_indices(self, edge_id: str) -> list[int]:
         """Indices of the lanes of an edge that passenger cars may use."""
-        return [ln.getIndex() for ln in self._net.getEdge(edge_id).getLanes() if ln.allows("passenger")]
+        return [
+            ln.getIndex() for ln in self._net.getEdge(edge_id).getLanes() if ln.allows("passenger")
+        ]
 
-    def _lanes_to(self, from_edge: str, to_edge: str) -> dict[int, sumolib.net.connection.Connection]:
+    def _lanes_to(
+        self, from_edge: str, to_edge: str
+    ) -> dict[int, sumolib.net.connection.Connection]:
         edge = self._net.getEdge(from_edge)
         target = self._net.getEdge(to_edge)
         conns = edge.getConnections(target) if target in edge.getOutgoing() else []
         return {c.getFromLane().getIndex(): c for c in conns if c.getFromLane().allows("passenger")}
 
-    def route_geometry(self, edges: tuple[str, ...], depart_lane: int | None = None) -> RouteGeometry:
+    def route_geometry(
+        self, edges: tuple[str, ...], depart_lane: int | None = None
+    ) -> RouteGeometry:
         """Centre line and signal stop lines of the lanes a route drives.
 
         On each edge the route drives the rightmost lane with a connection to the next edge (where
@@ -188,7 +199,13 @@ class NetworkMap:
                 node = self._net.getEdge(edge_id).getToNode()
                 if conn.getTLSID():
                     stop_lines.append(
-                        StopLine(conn.getTLSID(), int(conn.getTLLinkIndex()), s_lane_end, lane.getID(), node.getID())
+                        StopLine(
+                            conn.getTLSID(),
+                            int(conn.getTLLinkIndex()),
+                            s_lane_end,
+                            lane.getID(),
+                            node.getID(),
+                        )
                     )
                 via = conn.getViaLaneID()
                 if via:

@@ -45,7 +45,9 @@ class XmlNode:
     def params(self) -> dict[str, str]:
         """The element's ``<param key=... value=...>`` children."""
         return {
-            c.attrib.get("key", ""): c.attrib.get("value", "") for c in self.children if c.tag == "param"
+            c.attrib.get("key", ""): c.attrib.get("value", "")
+            for c in self.children
+            if c.tag == "param"
         }
 
     def to_xml(self, indent: str = "    ") -> str:
@@ -208,9 +210,13 @@ def _float_attr(path: Path, node: XmlNode, name: str, default: float) -> float:
     try:
         value = float(raw)
     except ValueError as exc:
-        raise ScenarioError(path, node.describe(), f"attribute {name}: a number, got {raw!r}") from exc
+        raise ScenarioError(
+            path, node.describe(), f"attribute {name}: a number, got {raw!r}"
+        ) from exc
     if not math.isfinite(value):
-        raise ScenarioError(path, node.describe(), f"attribute {name}: a finite number, got {raw!r}")
+        raise ScenarioError(
+            path, node.describe(), f"attribute {name}: a finite number, got {raw!r}"
+        )
     return value
 
 
@@ -224,7 +230,9 @@ def _size_attr(path: Path, vtype: str, attrs: dict[str, str], name: str, default
     except ValueError:
         value = math.nan
     if not math.isfinite(value) or value <= 0:
-        raise ScenarioError(path, f'<vType id="{vtype}">', f"attribute {name}: a positive length in m, got {raw!r}")
+        raise ScenarioError(
+            path, f'<vType id="{vtype}">', f"attribute {name}: a positive length in m, got {raw!r}"
+        )
     return value
 
 
@@ -235,11 +243,15 @@ def _lane_attr(path: Path, node: XmlNode) -> int | None:
     return int(raw)
 
 
-def _route_edges(path: Path, node: XmlNode, named_routes: dict[str, tuple[str, ...]]) -> tuple[str, ...]:
+def _route_edges(
+    path: Path, node: XmlNode, named_routes: dict[str, tuple[str, ...]]
+) -> tuple[str, ...]:
     if "route" in node.attrib:
         rid = node.attrib["route"]
         if rid not in named_routes:
-            raise ScenarioError(path, node.describe(), f'route="{rid}" to name a <route> defined earlier')
+            raise ScenarioError(
+                path, node.describe(), f'route="{rid}" to name a <route> defined earlier'
+            )
         return named_routes[rid]
     for child in node.children:
         if child.tag == "route":
@@ -251,7 +263,9 @@ def _route_edges(path: Path, node: XmlNode, named_routes: dict[str, tuple[str, .
             edges = tuple(child.attrib.get("edges", "").split())
             if edges:
                 return edges
-    what = "a <walk edges=...>" if node.tag == "person" else 'a <route edges="..."/> child or route='
+    what = (
+        "a <walk edges=...>" if node.tag == "person" else 'a <route edges="..."/> child or route='
+    )
     raise ScenarioError(path, node.describe(), f"{what} with at least one edge")
 
 
@@ -345,7 +359,9 @@ def load_scenario(path: Path | str, network: NetworkMap | None = None) -> Scenar
             rid = node.attrib.get("id", "")
             edges = tuple(node.attrib.get("edges", "").split())
             if not rid or not edges:
-                raise ScenarioError(path, node.describe(), 'a <route> with id and non-empty edges=""')
+                raise ScenarioError(
+                    path, node.describe(), 'a <route> with id and non-empty edges=""'
+                )
             named_routes[rid] = edges
             traffic_xml.append(node.to_xml())
             continue
@@ -353,7 +369,9 @@ def load_scenario(path: Path | str, network: NetworkMap | None = None) -> Scenar
             if node.tag in ("param",):
                 continue
             raise ScenarioError(
-                path, node.describe(), "one of <vType>, <route>, <vehicle>, <person>, <flow>, <trip>"
+                path,
+                node.describe(),
+                "one of <vType>, <route>, <vehicle>, <person>, <flow>, <trip>",
             )
         ident = node.attrib.get("id", "")
         if ident in seen_ids:
@@ -424,7 +442,9 @@ def validate_against_network(
     ego_desc = ego_node.describe() if ego_node is not None else '<vehicle id="ego">'
     for edge in scenario.ego.edges:
         if not network.has_edge(edge):
-            raise ScenarioError(path, ego_desc, f"route edges that exist in the network, {edge!r} does not")
+            raise ScenarioError(
+                path, ego_desc, f"route edges that exist in the network, {edge!r} does not"
+            )
     for a, b in zip(scenario.ego.edges, scenario.ego.edges[1:], strict=False):
         if not network.connected(a, b):
             raise ScenarioError(
@@ -434,29 +454,42 @@ def validate_against_network(
     first_len = network.edge_length(scenario.ego.edges[0])
     if not 0.0 <= scenario.ego.depart_pos_m <= first_len:
         raise ScenarioError(
-            path, ego_desc, f"departPos within [0, {first_len:.1f}] m of edge {scenario.ego.edges[0]!r}"
+            path,
+            ego_desc,
+            f"departPos within [0, {first_len:.1f}] m of edge {scenario.ego.edges[0]!r}",
         )
     for actor in scenario.actors:
         desc = f'<{actor.tag} id="{actor.actor_id}"> (line {actor.line})'
         for edge in actor.edges:
             if not network.has_edge(edge):
-                raise ScenarioError(path, desc, f"edges that exist in the network, {edge!r} does not")
+                raise ScenarioError(
+                    path, desc, f"edges that exist in the network, {edge!r} does not"
+                )
         if actor.tag == "vehicle":
             _check_lane(path, desc, network, actor.edges[0], actor.depart_lane)
             for a, b in zip(actor.edges, actor.edges[1:], strict=False):
                 if not network.connected(a, b):
-                    raise ScenarioError(path, desc, f"a connected route: no connection {a!r} → {b!r}")
+                    raise ScenarioError(
+                        path, desc, f"a connected route: no connection {a!r} → {b!r}"
+                    )
         if "junction" in actor.text and not network.has_junction(actor.text["junction"]):
             raise ScenarioError(
-                path, desc, f"defix.junction naming a network junction, {actor.text['junction']!r} is not one"
+                path,
+                desc,
+                f"defix.junction naming a network junction, {actor.text['junction']!r} is not one",
             )
         if "cross_edge" in actor.text and actor.text["cross_edge"] not in scenario.ego.edges:
             raise ScenarioError(
-                path, desc, f"defix.cross_edge naming an edge of the ego route, {actor.text['cross_edge']!r} is not"
+                path,
+                desc,
+                "defix.cross_edge naming an edge of the ego route, "
+                f"{actor.text['cross_edge']!r} is not",
             )
         if actor.kind in ("stuck_vehicle", "static_obstacle", "leading_brake"):
             if actor.edges[0] not in scenario.ego.edges:
-                raise ScenarioError(path, desc, f"an edge of the ego route, {actor.edges[0]!r} is not")
+                raise ScenarioError(
+                    path, desc, f"an edge of the ego route, {actor.edges[0]!r} is not"
+                )
             length = network.edge_length(actor.edges[0])
             if not 0.0 <= actor.depart_pos_m <= length:
                 raise ScenarioError(path, desc, f"departPos within [0, {length:.1f}] m of its edge")
@@ -467,4 +500,6 @@ def _check_lane(path: Path, desc: str, network: NetworkMap, edge: str, lane: int
         return
     lanes = network.driving_lane_indices(edge)
     if lane not in lanes:
-        raise ScenarioError(path, desc, f"departLane one of the driving lanes {lanes} of edge {edge!r}, got {lane}")
+        raise ScenarioError(
+            path, desc, f"departLane one of the driving lanes {lanes} of edge {edge!r}, got {lane}"
+        )

@@ -64,7 +64,9 @@ class BackgroundTraffic:
             libsumo.route.add(rid, list(route.edges))
             length = self.network.edge_length(self._edges[a])
             pos = float(self.rng.uniform(0.0, max(length - 5.0, 0.0)))
-            libsumo.vehicle.add(vid, rid, depart="now", departPos=f"{pos:.1f}", departLane="best", departSpeed="0")
+            libsumo.vehicle.add(
+                vid, rid, depart="now", departPos=f"{pos:.1f}", departLane="best", departSpeed="0"
+            )
             if self.config.vehicle_speed_factor != 1.0:
                 libsumo.vehicle.setSpeedFactor(vid, self.config.vehicle_speed_factor)
             self._alive_veh.add(vid)

@@ -97,7 +97,9 @@ class World:
         self.scenario = scenario
         self.seed = int(seed)
         self.config = config or WorldConfig()
-        self.route: RouteGeometry = network.route_geometry(scenario.ego.edges, scenario.ego.depart_lane)
+        self.route: RouteGeometry = network.route_geometry(
+            scenario.ego.edges, scenario.ego.depart_lane
+        )
         self.ego_length_m = scenario.ego.length_m
         self.ego_width_m = scenario.ego.width_m
         self.roles: dict[str, str] = {}
@@ -171,14 +173,21 @@ class World:
         vtype = ego.vtype if ego.vtype in self.scenario.vtypes else "DEFAULT_VEHTYPE"
         lane = str(ego.depart_lane) if ego.depart_lane is not None else "best"
         libsumo.vehicle.add(
-            EGO_ID, "__ego_route", typeID=vtype, depart="now", departPos=str(ego.depart_pos_m), departLane=lane
+            EGO_ID,
+            "__ego_route",
+            typeID=vtype,
+            depart="now",
+            departPos=str(ego.depart_pos_m),
+            departLane=lane,
         )
         if vtype == "DEFAULT_VEHTYPE":
             libsumo.vehicle.setLength(EGO_ID, self.ego_length_m)
             libsumo.vehicle.setWidth(EGO_ID, self.ego_width_m)
         libsumo.simulationStep()
         if EGO_ID not in libsumo.vehicle.getIDList():
-            raise SimulationError(f"{self.scenario.path}: the ego could not be inserted at its depart position")
+            raise SimulationError(
+                f"{self.scenario.path}: the ego could not be inserted at its depart position"
+            )
         libsumo.vehicle.setSpeedMode(EGO_ID, 0)
         libsumo.vehicle.setLaneChangeMode(EGO_ID, 0)
         fx, fy = libsumo.vehicle.getPosition(EGO_ID)
@@ -241,14 +250,16 @@ class World:
         return self._ego_pose
 
     def place_ego(self, x: float, y: float, yaw: float, speed: float) -> None:
-        """Put the ego's centre at (x, y) with heading ``yaw`` and ``speed``, from the next step on."""
+        """Put the ego's centre at (x, y), heading ``yaw``, ``speed``, from the next step on."""
         fx = x + 0.5 * self.ego_length_m * math.cos(yaw)
         fy = y + 0.5 * self.ego_length_m * math.sin(yaw)
         # the current lane as a hint spares SUMO a search of the network around the ego
         lane = self._ego_lane
         if lane and not lane.startswith(":"):
             edge, _, index = lane.rpartition("_")
-            libsumo.vehicle.moveToXY(EGO_ID, edge, int(index), fx, fy, yaw_to_sumo_angle(yaw), keepRoute=2)
+            libsumo.vehicle.moveToXY(
+                EGO_ID, edge, int(index), fx, fy, yaw_to_sumo_angle(yaw), keepRoute=2
+            )
         else:
             libsumo.vehicle.moveToXY(EGO_ID, "", -1, fx, fy, yaw_to_sumo_angle(yaw), keepRoute=2)
         libsumo.vehicle.setSpeed(EGO_ID, max(0.0, speed))
@@ -341,7 +352,9 @@ class World:
         return out
 
     def _tls_state(self, tls_id: str) -> str:
-        state = libsumo.trafficlight.getSubscriptionResults(tls_id).get(tc.TL_RED_YELLOW_GREEN_STATE)
+        state = libsumo.trafficlight.getSubscriptionResults(tls_id).get(
+            tc.TL_RED_YELLOW_GREEN_STATE
+        )
         return state if state is not None else libsumo.trafficlight.getRedYellowGreenState(tls_id)
 
     def next_tls(self, progress_m: float) -> TrafficLightState | None:
@@ -411,4 +424,9 @@ class World:
     def ego_front_xy(self) -> np.ndarray:
         """The ego's front bumper [m]."""
         x, y, yaw, _ = self._ego_pose
-        return np.array([x + 0.5 * self.ego_length_m * math.cos(yaw), y + 0.5 * self.ego_length_m * math.sin(yaw)])
+        return np.array(
+            [
+                x + 0.5 * self.ego_length_m * math.cos(yaw),
+                y + 0.5 * self.ego_length_m * math.sin(yaw),
+            ]
+        )
