@@ -158,7 +158,23 @@ def test_evaluate_two_workers_equals_one(tmp_path: Path, episode_yaml: Path) -> 
         b = json.loads((tmp_path / "w2" / "routes" / f"{name}.json").read_text())
         a.pop("wall_s"), b.pop("wall_s")
         assert a == b
-        assert (tmp_path / "w2" / entry["log"]).stat().st_size > 0  # workers wrote the logs
+        # the MCAP logs hold the same messages; only the result's wall time may differ
+        assert log_messages(tmp_path / "w2" / entry["log"]) == log_messages(
+            tmp_path / "w1" / entry["log"]
+        )
+
+
+def log_messages(path: Path) -> list[tuple[str, float, str]]:
+    from defix_sumo.record import iter_messages
+
+    out = []
+    for msg in iter_messages(path):
+        data = dict(msg.data) if isinstance(msg.data, dict) else msg.data
+        if msg.topic == "/result":
+            data.pop("wall_s", None)
+        out.append((msg.topic, msg.time_s, repr(data)))
+    assert out, path
+    return out
 
 
 # --- collect --------------------------------------------------------------------------------

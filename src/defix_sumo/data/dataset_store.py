@@ -42,6 +42,8 @@ from typing import Any
 
 import numpy as np
 
+from defix_sumo.sensors.raster_config import CHANNELS
+
 logger = logging.getLogger(__name__)
 
 FORMAT_NAME = "defix_sumo.dataset"
@@ -49,18 +51,7 @@ FORMAT_VERSION = 1
 MANIFEST_NAME = "manifest.json"
 PARTS_DIR = "parts"
 
-DEFAULT_RASTER_CHANNELS: tuple[str, ...] = (
-    "road",
-    "lane_boundaries",
-    "sidewalks_crosswalks",
-    "route",
-    "vehicles",
-    "pedestrians",
-    "light_red",
-    "light_yellow",
-    "light_green",
-    "ego",
-)
+DEFAULT_RASTER_CHANNELS: tuple[str, ...] = CHANNELS
 """Channel names of the default bird's-eye raster (the sensor module is the authority)."""
 
 DEFAULT_SPEED_LEN = 120

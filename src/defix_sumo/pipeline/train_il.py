@@ -344,6 +344,13 @@ def _train(data_root: Path, out: Path, cfg: TrainILConfig, device: torch.device)
         val_set, batch_size=max(64, cfg.batch_size), shuffle=False, num_workers=cfg.num_workers
     )
     channels = list(train_set.raster_channels)
+
+    def save(path: Path, **kw: Any) -> None:
+        save_checkpoint(
+            path, model, KIND, model_kwargs, config={**resolved, **run_info},
+            raster_channels=channels, **kw,
+        )  # fmt: skip
+
     n_batches = math.ceil(len(train_set) / cfg.batch_size)
     if cfg.max_batches_per_epoch is not None:
         n_batches = min(n_batches, cfg.max_batches_per_epoch)
@@ -404,23 +411,10 @@ def _train(data_root: Path, out: Path, cfg: TrainILConfig, device: torch.device)
             row.get("val/f1"),
         )
         if is_best:
-            save_checkpoint(
-                best_path,
-                model,
-                KIND,
-                model_kwargs,
-                config={**resolved, **run_info},
-                metrics=row,
-                raster_channels=channels,
-            )
-        save_checkpoint(
+            save(best_path, metrics=row)
+        save(
             last_path,
-            model,
-            KIND,
-            model_kwargs,
-            config={**resolved, **run_info},
             metrics=row,
-            raster_channels=channels,
             extra={
                 "epoch": epoch,
                 "optimizer": optimizer.state_dict(),
@@ -432,14 +426,7 @@ def _train(data_root: Path, out: Path, cfg: TrainILConfig, device: torch.device)
         _write_metrics(out, history, best, val_routes)
 
     if not best_path.exists():  # epochs == 0 (or all done before): still leave a usable model
-        save_checkpoint(
-            best_path,
-            model,
-            KIND,
-            model_kwargs,
-            config={**resolved, **run_info},
-            raster_channels=channels,
-        )
+        save(best_path)
     _write_metrics(out, history, best, val_routes)
     result: dict[str, Any] = {"history": history, "final": history[-1] if history else {}}
     if best:
