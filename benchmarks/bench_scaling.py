@@ -214,7 +214,7 @@ def profile_control(vehicles: int, pedestrians: int, steps: int, top: int = 30) 
     }
 
 
-def plot(world: list[dict], evaluate: list[dict], path: Path) -> None:
+def plot(world: list[dict], evaluate: list[dict], path: Path, note: str = "") -> None:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -254,6 +254,8 @@ def plot(world: list[dict], evaluate: list[dict], path: Path) -> None:
         ax.set_ylim(bottom=0)
         ax.grid(alpha=0.3)
         ax.legend()
+    if note:
+        fig.suptitle(note, fontsize=9, color="dimgrey")
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)
@@ -332,7 +334,11 @@ def main() -> None:
     doc["evaluate"] = evaluate
     doc["load_at_end"] = load()
     args.out.write_text(json.dumps(doc, indent=2) + "\n")
-    plot(world, evaluate, args.out.with_suffix(".png"))
+    note = (
+        f"{doc['machine']['cpus']} CPUs, load average {doc['load_at_start'][0]} -> "
+        f"{doc['load_at_end'][0]}, {doc['started']}"
+    )
+    plot(world, evaluate, args.out.with_suffix(".png"), note)
     print("\n" + table(world, evaluate))
     print(f"\nwrote {args.out} and {args.out.with_suffix('.png')}  (load {doc['load_at_end']})")
 

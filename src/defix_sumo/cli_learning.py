@@ -126,6 +126,8 @@ def cmd_dagger(argv: list[str]) -> int:
         train_config=_train_config(ns),
         episode=_episode_config(args),
         samples_per_round=args.samples,
+        backend=args.backend,
+        ray_address=args.address,
     )
     summary = dagger(req)
     for r in summary["rounds"]:

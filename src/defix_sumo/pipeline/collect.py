@@ -237,6 +237,10 @@ def collect(
 
     def store(i: int, out: dict[str, Any]) -> None:
         budget_left = None if req.max_samples is None else max(0, req.max_samples - writer.count)
+        if budget_left == 0:
+            # the part is full: this job's samples are not stored, so it is not done either
+            # (a later run with a larger budget must still drive it)
+            return
         samples = out["samples"] if budget_left is None else out["samples"][:budget_left]
         for sample in samples:
             writer.add(sample)

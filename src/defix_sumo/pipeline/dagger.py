@@ -37,6 +37,8 @@ class DaggerRequest:
     """A ``TrainILConfig`` (None = the defaults of ``configs/il.yaml``)."""
     episode: EpisodeConfig = field(default_factory=EpisodeConfig)
     samples_per_round: int | None = None
+    backend: str = "process"
+    ray_address: str | None = None
 
 
 def dagger(req: DaggerRequest) -> dict[str, Any]:
@@ -68,6 +70,8 @@ def dagger(req: DaggerRequest) -> dict[str, Any]:
                 episode=req.episode,
                 mode="dagger",
                 max_samples=req.samples_per_round,
+                backend=req.backend,
+                ray_address=req.ray_address,
             )
         )
         train_cfg = replace(base_cfg, resume=False) if hasattr(base_cfg, "resume") else base_cfg

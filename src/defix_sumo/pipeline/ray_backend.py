@@ -99,7 +99,10 @@ def run_jobs_ray(
                     on_result(i, results[i])
     except BaseException:
         for ref in pending:
-            ray.cancel(ref, force=True)
+            try:
+                ray.cancel(ref, force=True)
+            except Exception:  # pragma: no cover - already finished or its worker is gone
+                logger.debug("could not cancel a Ray task", exc_info=True)
         raise
     return results
 
