@@ -44,6 +44,8 @@ class Stage1Config:
     eval_sets: tuple[str, ...] = ("short", "long")
     eval_limit: int | None = None
     """Evaluate only the first N routes of each set (None = all)."""
+    eval_limit_per_set: dict[str, int] = field(default_factory=dict)
+    """Per-set override of ``eval_limit``, e.g. ``{long: 3}``."""
     workers: int = 2
     episode: EpisodeConfig = field(default_factory=EpisodeConfig)
 
@@ -125,8 +127,9 @@ def run_stage1(
     table: dict[str, Any] = {"rows": [], "config": to_dict(cfg), "timings": timings}
     for route_set in cfg.eval_sets:
         _, files = resolve_routes(route_set)
-        if cfg.eval_limit is not None:
-            files = files[: cfg.eval_limit]
+        limit = cfg.eval_limit_per_set.get(route_set, cfg.eval_limit)
+        if limit is not None:
+            files = files[:limit]
         for label, spec, dataset in agents:
             slug = label.lower().replace(" ", "_").replace("(", "").replace(")", "")
             t = time.perf_counter()
@@ -214,7 +217,7 @@ def render_markdown(table: dict[str, Any], out: Path) -> str:
         f"- machine: {platform.platform()}, {platform.processor() or 'cpu'}, 2 cores, no GPU",
         f"- D0: {cfg['d0_samples']} samples, collect seeds {cfg['collect_seeds']}; DAgger: "
         f"{cfg['dagger_rounds']} rounds, ≤ {cfg['dagger_samples']} samples each; evaluation seeds "
-        f"{cfg['eval_seeds']}, route limit {cfg['eval_limit']}",
+        f"{cfg['eval_seeds']}, route limit {cfg['eval_limit']} {cfg['eval_limit_per_set'] or ''}",
         f"- background traffic: {cfg['episode']['traffic']['vehicles']} vehicles, "
         f"{cfg['episode']['traffic']['pedestrians']} pedestrians; cruise speed "
         f"{cfg['episode']['control']['cruise_speed_mps']} m/s",
