@@ -203,6 +203,9 @@ class InfractionMonitor:
             out.terminated = "route_deviation"
         elif self._still_time_s >= BLOCKED_TIME_S:
             blocker = _closest_ahead(ego, state.actors)
+            # a queue behind a stuck car is the stuck car's doing: attribute to the root cause
+            root = _closest_ahead(ego, state.actors, max_ahead_m=60.0, roles=_STUCK_ROLES)
+            cause = root or blocker
             out.events.append(
                 Infraction(
                     "agent_blocked",
@@ -211,7 +214,8 @@ class InfractionMonitor:
                     ego.y,
                     other=blocker.actor_id if blocker else "",
                     details={
-                        "scenario_kind": blocker.role if blocker else "background",
+                        "root_cause": _actor_dict(root) if root else None,
+                        "scenario_kind": cause.role if cause else "background",
                         "other_state": _actor_dict(blocker) if blocker else None,
                     },
                 )
@@ -240,13 +244,24 @@ def _actor_dict(actor: ActorState | None) -> dict | None:
     }
 
 
-def _closest_ahead(ego: EgoState, actors: tuple[ActorState, ...]) -> ActorState | None:
+_STUCK_ROLES = frozenset({"stuck_vehicle", "static_obstacle"})
+
+
+def _closest_ahead(
+    ego: EgoState,
+    actors: tuple[ActorState, ...],
+    max_ahead_m: float = 25.0,
+    roles: frozenset[str] | None = None,
+) -> ActorState | None:
+    """The nearest actor in a 3 m corridor ahead of the ego (optionally of given roles)."""
     best, best_d = None, math.inf
     c, s = math.cos(ego.yaw), math.sin(ego.yaw)
     for a in actors:
+        if roles is not None and a.role not in roles:
+            continue
         dx, dy = a.x - ego.x, a.y - ego.y
         fwd = dx * c + dy * s
         lat = -dx * s + dy * c
-        if 0 < fwd < 25 and abs(lat) < 3.0 and fwd < best_d:
+        if 0 < fwd < max_ahead_m and abs(lat) < 3.0 and fwd < best_d:
             best, best_d = a, fwd
     return best
