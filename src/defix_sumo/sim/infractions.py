@@ -46,8 +46,26 @@ def box_corners(
 
 def overlapping(ego: EgoState, actors: tuple[ActorState, ...], margin_m: float = 0.0) -> np.ndarray:
     """Boolean mask: which actors' boxes overlap the ego's box (separating axis theorem)."""
-    if not actors:
-        return np.zeros(0, dtype=bool)
+    result = np.zeros(len(actors), dtype=bool)
+    # cheap pre-filter in plain Python: usually nothing is within touching distance
+    reach = 0.5 * math.hypot(ego.length, ego.width) + margin_m
+    close = [
+        i
+        for i, a in enumerate(actors)
+        if (a.x - ego.x) ** 2 + (a.y - ego.y) ** 2
+        < (reach + 0.5 * math.hypot(max(a.length, 0.5), max(a.width, 0.5))) ** 2
+    ]
+    if not close:
+        return result
+    sub = [actors[i] for i in close]
+    result[close] = _overlapping_exact(ego, tuple(sub), margin_m)
+    return result
+
+
+def _overlapping_exact(
+    ego: EgoState, actors: tuple[ActorState, ...], margin_m: float
+) -> np.ndarray:
+    """Separating-axis test of the ego box against each actor box (vectorised)."""
     ax = np.array([a.x for a in actors])
     ay = np.array([a.y for a in actors])
     ayaw = np.array([a.yaw for a in actors])
