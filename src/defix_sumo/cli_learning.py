@@ -153,7 +153,12 @@ def cmd_stage1(argv: list[str]) -> int:
     if args.workers is not None:
         cfg = replace(cfg, workers=args.workers)
     ns = argparse.Namespace(config=args.train_config, epochs=None)
-    table = run_stage1(args.out, cfg, _train_config(ns), report=args.report, progress=print)
+    import shlex
+
+    command = "python -m defix_sumo stage1 " + " ".join(shlex.quote(a) for a in argv)
+    table = run_stage1(
+        args.out, cfg, _train_config(ns), report=args.report, progress=print, command=command
+    )
     print(render_markdown(table, args.out))
     return 0
 

@@ -56,6 +56,7 @@ def run_stage1(
     train_config: Any = None,
     report: Path | None = None,
     progress: Callable[[str], None] | None = None,
+    command: str = "",
 ) -> dict[str, Any]:
     """Run (or resume) Stage 1 and return the table's data."""
     from defix_sumo.pipeline.train_il import TrainILConfig, train_il
@@ -124,7 +125,15 @@ def run_stage1(
         agents.append(
             (f"IL (D{r['round']})", AgentSpec("il", r["checkpoint"]), _dataset_label(data, parts))
         )
-    table: dict[str, Any] = {"rows": [], "config": to_dict(cfg), "timings": timings}
+    from defix_sumo.data.dataset_store import DatasetStore
+
+    table: dict[str, Any] = {
+        "rows": [],
+        "config": to_dict(cfg),
+        "timings": timings,
+        "command": command or f"python -m defix_sumo stage1 --out {out}",
+        "parts": DatasetStore(data).counts,
+    }
     for route_set in cfg.eval_sets:
         _, files = resolve_routes(route_set)
         limit = cfg.eval_limit_per_set.get(route_set, cfg.eval_limit)
@@ -212,8 +221,8 @@ def render_markdown(table: dict[str, Any], out: Path) -> str:
     lines += [
         "## How this was produced",
         "",
-        f"- command: `python -m defix_sumo stage1 --out {out} --report docs/results.md` "
-        f"(config below; every step resumes from `{out}`)",
+        f"- command: `{table['command']}` (every step resumes from `{out}`)",
+        "- dataset parts: " + ", ".join(f"{k} {v}" for k, v in table.get("parts", {}).items()),
         f"- machine: {platform.platform()}, {platform.processor() or 'cpu'}, 2 cores, no GPU",
         f"- D0: {cfg['d0_samples']} samples, collect seeds {cfg['collect_seeds']}; DAgger: "
         f"{cfg['dagger_rounds']} rounds, ≤ {cfg['dagger_samples']} samples each; evaluation seeds "
@@ -221,7 +230,8 @@ def render_markdown(table: dict[str, Any], out: Path) -> str:
         f"- background traffic: {cfg['episode']['traffic']['vehicles']} vehicles, "
         f"{cfg['episode']['traffic']['pedestrians']} pedestrians; cruise speed "
         f"{cfg['episode']['control']['cruise_speed_mps']} m/s",
-        "- wall times [s]: " + ", ".join(f"{k} {v:.0f}" for k, v in table["timings"].items()),
+        "- wall times of this invocation [s] (≈ 0 = done by an earlier, resumed invocation): "
+        + ", ".join(f"{k} {v:.0f}" for k, v in table["timings"].items()),
         "",
     ]
     return "\n".join(lines)
