@@ -12,8 +12,6 @@ import json
 import math
 import os
 import platform
-import shutil
-import subprocess
 import tempfile
 import time
 from pathlib import Path
@@ -21,6 +19,7 @@ from pathlib import Path
 import numpy as np
 import sumolib
 
+from defix_sumo.authoring.town import build_grid_network
 from defix_sumo.sensors import BevRasterizer, RasterConfig, SensorDegradation
 from defix_sumo.sim.state import ActorState, EgoState, PrivilegedState
 
@@ -29,30 +28,7 @@ TOWN = ROOT / "networks" / "town05.net.xml"
 
 
 def grid_net(tmp: Path) -> Path:
-    out = tmp / "grid.net.xml"
-    subprocess.run(
-        [
-            shutil.which("netgenerate") or "netgenerate",
-            "--grid",
-            "--grid.number",
-            "4",
-            "--grid.length",
-            "150",
-            "-L",
-            "2",
-            "--tls.guess",
-            "--sidewalks.guess",
-            "--crossings.guess",
-            "--walkingareas",
-            "--default.lanewidth",
-            "3.5",
-            "-o",
-            str(out),
-        ],
-        check=True,
-        capture_output=True,
-    )
-    return out
+    return build_grid_network(tmp / "grid.net.xml", 4, 150.0)
 
 
 def drivable_lanes(net) -> list:

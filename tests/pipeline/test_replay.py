@@ -80,16 +80,7 @@ def write_synthetic_log(
         "length_m": geo.length_m,
         "waypoints": geo.xy[::2].round(2).tolist(),
         "ego_edges": list(scenario.ego.edges),
-        "scenario_actors": [
-            {
-                "id": a.actor_id,
-                "kind": a.kind,
-                "edges": list(a.edges),
-                "depart_pos_m": a.depart_pos_m,
-                "params": {**a.numeric, **a.text},
-            }
-            for a in scenario.actors
-        ],
+        "scenario_actors": [a.describe() for a in scenario.actors],
     }
     with EpisodeRecorder(path) as rec:
         rec.route_info(info)

@@ -25,6 +25,25 @@ CONFIG_NAME = "town05.netccfg"
 _HEADER = re.compile(r"<!--.*?-->\s*", re.DOTALL)
 
 
+def build_grid_network(out_net: Path, number: int = 3, length_m: float = 100.0) -> Path:
+    """A small netgenerate grid with the town's conventions, for tests and benchmarks.
+
+    2 lanes a direction of 3.5 m, guessed signals, sidewalks (lane 0), crosswalks and walking
+    areas: the same lane layout as the town, at a fraction of its size.
+    """
+    netgenerate = shutil.which("netgenerate")
+    if netgenerate is None:
+        raise FileNotFoundError("netgenerate not found on PATH (pip install eclipse-sumo)")
+    out_net = Path(out_net)
+    cmd = [
+        netgenerate, "--grid", "--grid.number", str(number), "--grid.length", str(length_m),
+        "-L", "2", "--tls.guess", "--sidewalks.guess", "--crossings.guess", "--walkingareas",
+        "--default.lanewidth", "3.5", "-o", str(out_net),
+    ]  # fmt: skip
+    subprocess.run(cmd, check=True, capture_output=True)
+    return out_net
+
+
 def strip_header(net_xml: str) -> str:
     """Drop XML comments (netconvert's header holds a date and absolute paths) for comparison."""
     return _HEADER.sub("", net_xml)

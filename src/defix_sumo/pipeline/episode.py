@@ -137,13 +137,7 @@ def _infraction_json(inf: Infraction, director: ScenarioDirector) -> dict[str, A
     spec = director.specs_by_id().get(inf.other)
     if spec is not None:
         details.setdefault("scenario_kind", spec.kind)
-        details["scenario_actor"] = {
-            "id": spec.actor_id,
-            "kind": spec.kind,
-            "edges": list(spec.edges),
-            "depart_pos_m": spec.depart_pos_m,
-            "params": {**spec.numeric, **spec.text},
-        }
+        details["scenario_actor"] = spec.describe()
     return {
         "type": inf.type,
         "time_s": round(inf.time_s, 3),
@@ -245,16 +239,7 @@ def run_route(
                     "length_m": world.route.length_m,
                     "waypoints": planner.waypoints[::2].round(2).tolist(),
                     "ego_edges": list(scenario.ego.edges),
-                    "scenario_actors": [
-                        {
-                            "id": a.actor_id,
-                            "kind": a.kind,
-                            "edges": list(a.edges),
-                            "depart_pos_m": a.depart_pos_m,
-                            "params": {**a.numeric, **a.text},
-                        }
-                        for a in scenario.actors
-                    ],
+                    "scenario_actors": [a.describe() for a in scenario.actors],
                 }
             )
         dt = cfg.world.step_length_s

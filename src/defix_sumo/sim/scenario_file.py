@@ -186,6 +186,16 @@ class ActorSpec:
     text: dict[str, str]
     line: int
 
+    def describe(self) -> dict[str, object]:
+        """The actor as logged (route info, infractions): enough to rebuild it later."""
+        return {
+            "id": self.actor_id,
+            "kind": self.kind,
+            "edges": list(self.edges),
+            "depart_pos_m": self.depart_pos_m,
+            "params": {**self.numeric, **self.text},
+        }
+
 
 @dataclass(frozen=True, slots=True)
 class Scenario:
