@@ -40,13 +40,26 @@ def cmd_collect(argv: list[str]) -> int:
     p.add_argument("--part", default="d0", help="dataset part name")
     p.add_argument("--samples", type=int, default=None, help="stop once the part has N samples")
     p.add_argument("--no-degradation", action="store_true", help="collect from a perfect raster")
+    p.add_argument(
+        "--standstill-keep",
+        type=int,
+        default=None,
+        metavar="N",
+        help="keep one in N frames where the ego has stood still for the whole speed history "
+        "(default 20; 1 keeps all)",
+    )
     _add_run_args(p)
     p.set_defaults(routes="train")
     args = p.parse_args(argv)
     from dataclasses import replace
 
     from defix_sumo.agents.registry import AgentSpec
-    from defix_sumo.pipeline.collect import COLLECT_DEGRADATION, CollectRequest, collect
+    from defix_sumo.pipeline.collect import (
+        COLLECT_DEGRADATION,
+        STANDSTILL_KEEP_ONE_IN,
+        CollectRequest,
+        collect,
+    )
     from defix_sumo.resources import resolve_network
 
     _name, files = _route_files(args)
@@ -63,6 +76,7 @@ def cmd_collect(argv: list[str]) -> int:
         workers=args.workers,
         episode=episode,
         max_samples=args.samples,
+        standstill_keep_one_in=args.standstill_keep or STANDSTILL_KEEP_ONE_IN,
         backend=args.backend,
         ray_address=args.address,
     )

@@ -11,7 +11,8 @@ val_fraction: 0.15       # share of *routes* held out for validation [0, 1)
 # --- model
 widths: [16, 32, 64, 128, 128]  # conv channels: 4x4/4 stem, then 3x3/2 layers
 pool_grid: 2             # final feature map pooled to pool_grid x pool_grid
-speed_chunk: 1           # speeds per LSTM step (1 = paper: 120 steps of 1 speed)
+speed_chunk: 10          # speeds per LSTM step: 12 steps of 10 speeds (1 = 120 steps of 1 speed,
+                         # 3x the LSTM's CPU time; benchmarks/bench_world.py agent mode)
 
 # --- optim
 optimizer: adam          # adam | sgd (paper)
@@ -19,8 +20,8 @@ lr: 0.001                # paper (sgd): 0.01
 momentum: 0.9            # sgd only
 weight_decay: 0.0
 batch_size: 32
-epochs: 6                # reduced run (configs/il.yaml: 12, paper: 50)
-lr_milestones: [4]      # [epoch] lr *= lr_gamma
+epochs: 8                # reduced run (configs/il.yaml: 12, paper: 50)
+lr_milestones: [6]       # [epoch] lr *= lr_gamma
 lr_gamma: 0.1
 pos_weight: auto         # BCE weight of brake=1: null (none), auto (neg/pos, capped), or a number
 pos_weight_cap: 10.0

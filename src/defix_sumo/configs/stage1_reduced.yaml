@@ -1,10 +1,12 @@
 # Stage 1 at the scale that fits one 2-core session (the run behind docs/results.md):
-# the full 20k D0, 6 epochs (configs/il_reduced.yaml), 1,000 DAgger samples a round, and the
-# first 8 short and 2 long routes x 3 seeds for evaluation.
+# the full 20k D0 (the train routes driven with seeds 0, 1, 2 until 20k samples are stored:
+# standstill frames are thinned one in 20), 8 epochs (configs/il_reduced.yaml), 2,000 DAgger
+# samples a round (the paper's ~2k), and the first 8 short and 2 long routes x 3 seeds for
+# evaluation.
 d0_samples: 20000
-collect_seeds: [0]
+collect_seeds: [0, 1, 2]
 dagger_rounds: 2
-dagger_samples: 1000
+dagger_samples: 2000
 epochs: null
 eval_seeds: [0, 1, 2]
 eval_sets: [short, long]

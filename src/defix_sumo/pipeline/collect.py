@@ -32,6 +32,17 @@ SAMPLE_EVERY_N_STEPS = 10
 COLLECT_DEGRADATION = ("clear", "jitter", "dropout", "occlusion", "noise")
 """Sensor "weather" presets cycled every 20 steps during collection (the paper's weather)."""
 
+STANDSTILL_SPEED_MPS = 0.1
+"""A frame is a *standstill* frame when every speed of its history is below this [m/s]."""
+STANDSTILL_KEEP_ONE_IN = 20
+"""Of the standstill frames that would be sampled, keep one in this many [count].
+
+Why: the autopilot waits up to 180 s behind every stuck car, so without this 61 % of a D0 were
+standstill frames and 99.5 % of those were "brake"; a net trained on that learns "standing still
+→ keep braking" (the inertia problem of imitation learning) and DAgger made it worse: the agent
+of D0+D1 never left the start. One in 20 keeps the situation in the data at a weight close to
+that of any other 10-step stretch of driving."""
+
 
 @dataclass(frozen=True, slots=True)
 class CollectJob:
@@ -45,8 +56,9 @@ class CollectJob:
     episode: EpisodeConfig
     mode: str = "expert"
     """``"expert"``: every 10th step is a sample; ``"dagger"``: the IL agent drives, the expert
-    watches, and every step where they disagree is a sample (the expert acts there)."""
+    watches, and a step where they disagree is a sample (the expert acts there)."""
     max_samples: int | None = None
+    standstill_keep_one_in: int = STANDSTILL_KEEP_ONE_IN
 
 
 class DaggerAgent:
@@ -84,15 +96,36 @@ class DaggerAgent:
 
 
 class SampleBuffer:
-    """Observer turning step records into dataset samples."""
+    """Observer turning step records into dataset samples.
 
-    def __init__(self, route_index: int, seed: int, mode: str, max_samples: int | None) -> None:
+    ``"expert"`` mode samples every 10th step. ``"dagger"`` mode samples steps where learner and
+    expert disagree, at most one every 10 steps: a disagreement tends to last (the learner wants
+    to drive on behind a stuck car for the whole 180 s the expert waits), and recording all 20
+    steps a second of it filled a round's budget with copies of one frame. In both modes only
+    one in ``standstill_keep_one_in`` standstill frames is kept (see
+    :data:`STANDSTILL_KEEP_ONE_IN`); 1 keeps them all.
+    """
+
+    def __init__(
+        self,
+        route_index: int,
+        seed: int,
+        mode: str,
+        max_samples: int | None,
+        standstill_keep_one_in: int = STANDSTILL_KEEP_ONE_IN,
+    ) -> None:
+        if standstill_keep_one_in < 1:
+            raise ValueError(f"standstill_keep_one_in must be >= 1, got {standstill_keep_one_in}")
         self.route_index = route_index
         self.seed = seed
         self.mode = mode
         self.max_samples = max_samples
+        self.standstill_keep_one_in = standstill_keep_one_in
         self.samples: list[dict[str, Any]] = []
+        self.standstill_seen = 0
+        """Standstill frames that would have been sampled (kept or not) [count]."""
         self._step = 0
+        self._last_sample_step = -SAMPLE_EVERY_N_STEPS
 
     def __call__(self, rec: StepRecord) -> None:
         """Turn one step record into a sample (every 10th step, or DAgger disagreements)."""
@@ -103,6 +136,8 @@ class SampleBuffer:
         if self.mode == "dagger":
             if not rec.inputs.extras.get("dagger_disagree"):
                 return
+            if step - self._last_sample_step < SAMPLE_EVERY_N_STEPS:
+                return
             brake = bool(rec.inputs.extras.get("expert_brake"))
         else:
             if step % SAMPLE_EVERY_N_STEPS != 0:
@@ -110,6 +145,11 @@ class SampleBuffer:
             brake = bool(rec.decision.brake)
         if rec.inputs.raster is None:
             return
+        if float(np.max(rec.inputs.speed_history)) < STANDSTILL_SPEED_MPS:
+            self.standstill_seen += 1
+            if (self.standstill_seen - 1) % self.standstill_keep_one_in != 0:
+                return
+        self._last_sample_step = step
         ego = rec.state.ego
         self.samples.append(
             {
@@ -143,7 +183,9 @@ def run_collect_job(job: CollectJob) -> dict[str, Any]:
         from defix_sumo.agents.autopilot import Autopilot
 
         agent = DaggerAgent(agent, Autopilot())
-    buffer = SampleBuffer(job.route_index, job.seed, job.mode, job.max_samples)
+    buffer = SampleBuffer(
+        job.route_index, job.seed, job.mode, job.max_samples, job.standstill_keep_one_in
+    )
     episode = job.episode
     if job.mode != "dagger" and episode.observer_raster_every_n == 0:
         episode = replace(episode, observer_raster_every_n=SAMPLE_EVERY_N_STEPS)
@@ -172,6 +214,8 @@ class CollectRequest:
     mode: str = "expert"
     max_samples: int | None = None
     """Budget of samples for the whole part; jobs stop adding once it is reached."""
+    standstill_keep_one_in: int = STANDSTILL_KEEP_ONE_IN
+    """Keep one in N standstill frames (1 = all); see :data:`STANDSTILL_KEEP_ONE_IN`."""
     backend: str = "process"
     ray_address: str | None = None
 
@@ -192,7 +236,13 @@ def collect(
         req.part_name,
         meta={
             "source": req.agent.kind if req.mode == "expert" else f"dagger:{req.agent.checkpoint}",
-            "config": {"episode": to_dict(req.episode), "mode": req.mode, "seeds": list(req.seeds)},
+            "config": {
+                "episode": to_dict(req.episode),
+                "mode": req.mode,
+                "seeds": list(req.seeds),
+                "sample_every_n_steps": SAMPLE_EVERY_N_STEPS,
+                "standstill_keep_one_in": req.standstill_keep_one_in,
+            },
             "routes": route_ids,
             "seeds": list(req.seeds),
             "raster_channels": list(CHANNELS),
@@ -210,6 +260,7 @@ def collect(
             agent=req.agent,
             episode=req.episode,
             mode=req.mode,
+            standstill_keep_one_in=req.standstill_keep_one_in,
         )
         for i, path in enumerate(req.route_files)
         for seed in req.seeds
