@@ -68,18 +68,21 @@ def main() -> None:
     }
 
     torch.set_num_threads(1)
-    for chunk in (1, 5):
+    for chunk in (1, 10):
         torch.manual_seed(0)
         net = BrakeNet(c, size, speed_len, speed_chunk=chunk).eval()
+        fast = net.for_inference()
         x = torch.randint(0, 256, (1, c, size, size), dtype=torch.uint8)
         t, s = torch.randn(1, 2), torch.rand(1, speed_len) * 10
         with torch.inference_mode():
             total = _best_ms(lambda: net(x, t, s), 50 if args.quick else 200)
+            folded = _best_ms(lambda: fast(x, t, s), 50 if args.quick else 200)
             backbone = _best_ms(lambda: net.backbone(x.float()), 50 if args.quick else 200)
             seq = s.reshape(1, speed_len // chunk, chunk)
             lstm = _best_ms(lambda: net.speed_lstm(seq), 50 if args.quick else 200)
         res["inference_ms_threads1"][f"speed_chunk={chunk}"] = {
             "forward_b1": round(total, 3),
+            "forward_b1_bn_folded": round(folded, 3),
             "backbone_b1": round(backbone, 3),
             "lstm_b1": round(lstm, 3),
         }
@@ -88,7 +91,7 @@ def main() -> None:
     torch.set_num_threads(2)
     for bs in (32, 64):
         torch.manual_seed(0)
-        net = BrakeNet(c, size, speed_len).train()
+        net = BrakeNet(c, size, speed_len, speed_chunk=10).train()
         opt = torch.optim.Adam(net.parameters(), lr=1e-3)
         x = torch.rand(bs, c, size, size)
         t, s = torch.randn(bs, 2), torch.rand(bs, speed_len) * 10
@@ -111,7 +114,7 @@ def main() -> None:
         ds = BrakeDataset(root)
         for bs in (32, 64):
             torch.manual_seed(0)
-            net = BrakeNet(c, size, speed_len).train()
+            net = BrakeNet(c, size, speed_len, speed_chunk=10).train()
             opt = torch.optim.Adam(net.parameters(), lr=1e-3)
             loader = DataLoader(ds, batch_size=bs, shuffle=True, num_workers=0, drop_last=True)
             seen, t0 = 0, time.perf_counter()

@@ -24,7 +24,7 @@ import numpy as np
 from defix_sumo.agents.autopilot import Autopilot, hazard_flags
 from defix_sumo.agents.base import AgentInputs
 from defix_sumo.control.low_level import LowLevelController
-from defix_sumo.control.planner import RoutePlanner, to_ego_frame
+from defix_sumo.control.planner import RoutePlanner, point_to_ego_frame
 from defix_sumo.control.vehicle_model import KinematicBicycle
 from defix_sumo.resources import project_root
 from defix_sumo.sim.director import ScenarioDirector
@@ -37,7 +37,14 @@ from defix_sumo.sim.world import World
 ROOT = project_root()
 
 
-def run(mode: str, vehicles: int, pedestrians: int, steps: int, warmup: int = 200) -> dict:
+def run(
+    mode: str,
+    vehicles: int,
+    pedestrians: int,
+    steps: int,
+    warmup: int = 200,
+    speed_chunk: int = 10,
+) -> dict:
     net = NetworkMap(ROOT / "networks" / "town05.net.xml")
     scenario = load_scenario(ROOT / "routes" / "long" / "long_00.rou.xml", net)
     world = World(net, scenario, seed=0)
@@ -54,21 +61,35 @@ def run(mode: str, vehicles: int, pedestrians: int, steps: int, warmup: int = 20
     x, y, yaw, v = world.ego_pose
     planner.localize(x, y)
     speeds = np.zeros(120, dtype=np.float32)
-    rasterizer = net_model = None
+    rasterizer = il_agent = None
     if mode == "agent":
+        import tempfile
+
         import torch
 
-        from defix_sumo.agents.il_net import BrakeNet
+        from defix_sumo.agents.checkpoint import save_checkpoint
+        from defix_sumo.agents.il_agent import ILAgent
+        from defix_sumo.agents.il_net import KIND, BrakeNet
         from defix_sumo.sensors.bev import BevRasterizer
+        from defix_sumo.sensors.raster_config import CHANNELS
 
         torch.set_num_threads(1)
+        torch.manual_seed(0)
         rasterizer = BevRasterizer(net.path)
-        net_model = BrakeNet(in_channels=10, image_size=128).eval()
+        # the evaluated agent's own path (checkpoint load, BN folding, tensor prep); random
+        # weights cost the same as trained ones
+        brake_net = BrakeNet(in_channels=len(CHANNELS), image_size=128, speed_chunk=speed_chunk)
+        ckpt = Path(tempfile.mkdtemp(prefix="bench_world_")) / "random.pt"
+        save_checkpoint(
+            ckpt, brake_net, KIND, brake_net.init_kwargs, raster_channels=list(CHANNELS)
+        )
+        il_agent = ILAgent(ckpt)
     n_actors = []
-    t0 = 0.0
+    t0 = cpu0 = 0.0
     for i in range(warmup + steps):
         if i == warmup:
             t0 = time.perf_counter()
+            cpu0 = time.process_time()
         if mode == "bare":
             libsumo.simulationStep()
             traffic.top_up()
@@ -83,21 +104,14 @@ def run(mode: str, vehicles: int, pedestrians: int, steps: int, warmup: int = 20
             raster = None
             if rasterizer is not None:
                 raster = rasterizer.render(state, planner.waypoints)
-            target = to_ego_frame(planner.near_waypoint()[None], x, y, yaw)[0]
-            inputs = AgentInputs(
-                state, raster, target.astype(np.float32), speeds, {"hazard": hazard}
+            near = planner.near_waypoint()
+            target = np.array(
+                point_to_ego_frame(float(near[0]), float(near[1]), x, y, yaw), dtype=np.float32
             )
+            inputs = AgentInputs(state, raster, target, speeds, {"hazard": hazard})
             decision = agent.decide(inputs)
-            if net_model is not None:
-                import torch
-
-                with torch.inference_mode():
-                    img = torch.from_numpy(raster).unsqueeze(0).float().div_(255.0)
-                    net_model(
-                        img,
-                        torch.from_numpy(inputs.target_ego)[None],
-                        torch.from_numpy(speeds)[None],
-                    )
+            if il_agent is not None:
+                il_agent.decide(inputs)  # the IL forward; the autopilot's decision drives
             control = controller.control(decision, state.ego, planner)
             x, y, yaw, v = model.step(
                 x, y, yaw, v, control.steer, control.throttle, control.brake, 0.05
@@ -106,6 +120,7 @@ def run(mode: str, vehicles: int, pedestrians: int, steps: int, warmup: int = 20
         world.step()
         traffic.top_up()
     elapsed = time.perf_counter() - t0
+    cpu = time.process_time() - cpu0
     counts = (libsumo.vehicle.getIDCount(), libsumo.person.getIDCount())
     world.close()
     return {
@@ -115,6 +130,10 @@ def run(mode: str, vehicles: int, pedestrians: int, steps: int, warmup: int = 20
         "steps": steps,
         "steps_per_s": steps / elapsed,
         "ms_per_step": 1000 * elapsed / steps,
+        # CPU time of this process: close to the wall time on a quiet machine, and the fairer
+        # figure on a loaded one (other processes' time is not counted; cache effects are)
+        "cpu_steps_per_s": steps / cpu,
+        "cpu_ms_per_step": 1000 * cpu / steps,
         "alive_at_end": {"vehicles": counts[0], "persons": counts[1]},
         "mean_actors_in_context": float(np.mean(n_actors)) if n_actors else None,
     }
@@ -126,14 +145,16 @@ def main() -> None:
     p.add_argument("--pedestrians", type=int, default=30)
     p.add_argument("--steps", type=int, default=3000)
     p.add_argument("--modes", default="bare,state,control,agent")
+    p.add_argument("--speed-chunk", type=int, default=10, help="IL net LSTM chunk (agent mode)")
     p.add_argument("--out", type=Path, default=ROOT / "benchmarks" / "results" / "world.json")
     args = p.parse_args()
     rows = []
     for mode in args.modes.split(","):
-        row = run(mode, args.vehicles, args.pedestrians, args.steps)
+        row = run(mode, args.vehicles, args.pedestrians, args.steps, speed_chunk=args.speed_chunk)
         rows.append(row)
         print(
             f"{mode:<8} {row['steps_per_s']:8.0f} steps/s  {row['ms_per_step']:.3f} ms/step  "
+            f"(CPU {row['cpu_steps_per_s']:.0f} steps/s)  "
             f"{row['alive_at_end']}"
         )
     args.out.parent.mkdir(parents=True, exist_ok=True)

@@ -28,6 +28,13 @@ def slow_echo(job: tuple[int, float]) -> dict:
     return {"i": i, "pid": os.getpid()}
 
 
+def started_at(job: tuple[int, float]) -> dict:
+    i, delay = job
+    start = time.monotonic()
+    time.sleep(delay)
+    return {"i": i, "start": start}
+
+
 def thread_settings(_job: int) -> dict:
     import torch
 
@@ -229,3 +236,12 @@ def test_collect_two_workers_equals_one(tmp_path: Path, budget: int | None) -> N
     pa, pb = DatasetStore(tmp_path / "w1").part("d0"), DatasetStore(tmp_path / "w2").part("d0")
     assert pa.completed_keys == pb.completed_keys
     assert [without_wall({"routes": one["results"]})] == [without_wall({"routes": two["results"]})]
+
+
+def test_costliest_jobs_start_first_and_results_keep_job_order() -> None:
+    jobs = [(0, 0.2), (1, 0.2), (2, 0.2), (3, 0.8)]
+    out = run_jobs(started_at, jobs, workers=2, cost=lambda job: job[1])
+    assert [r["i"] for r in out] == [0, 1, 2, 3]
+    first_two = sorted(out, key=lambda r: r["start"])[:2]
+    # the long job is among the first two started (FIFO would start it last, at ~0.2 s)
+    assert 3 in {r["i"] for r in first_two}

@@ -34,8 +34,6 @@ import math
 from dataclasses import dataclass
 from typing import Any
 
-import numpy as np
-
 from defix_sumo.agents.base import AgentInputs, Decision
 from defix_sumo.sim.state import ActorState, PrivilegedState
 
@@ -78,11 +76,6 @@ class AutopilotConfig:
     """Vehicles heading more than this away from the ego heading are ignored [deg]."""
     vehicle_max_lateral_m: float | None = None
     """Not in CARLA: when set, ignore vehicles farther than this from the ego's axis [m]."""
-
-
-def _wrap(a: np.ndarray) -> np.ndarray:
-    """Wrap angles to (-π, π]."""
-    return np.arctan2(np.sin(a), np.cos(a))
 
 
 def hazard_flags(state: PrivilegedState, config: AutopilotConfig | None = None) -> dict[str, Any]:
@@ -147,28 +140,30 @@ def hazard_flags(state: PrivilegedState, config: AutopilotConfig | None = None) 
     ped_id = _walker_hazard(c, ego.x, ego.y, ego.length, cy, sy, walkers) if walkers else ""
     veh_id = ""
     veh_role = ""
-    if vehicles:
-        arr = np.array([(a.x, a.y, a.yaw, a.length) for a in vehicles], dtype=np.float64)
-        rx = arr[:, 0] - ego.x
-        ry = arr[:, 1] - ego.y
-        dist = np.hypot(rx, ry)
+    best_eff = math.inf
+    max_bearing = math.radians(c.vehicle_max_bearing_deg)
+    max_hdiff = math.radians(c.vehicle_max_heading_diff_deg)
+    half_ego = 0.5 * ego.length
+    for a in vehicles:
+        rx = a.x - ego.x
+        ry = a.y - ego.y
         lon = cy * rx + sy * ry
         lat = -sy * rx + cy * ry
         # Distance as CARLA measures it (centre to centre) for cars of the ego's length;
         # longer vehicles (buses) count from their rear instead of their far-away centre.
-        eff = dist - np.maximum(0.0, 0.5 * arr[:, 3] - 0.5 * ego.length)
-        bearing = np.degrees(np.arctan2(np.abs(lat), lon))
-        hdiff = np.degrees(np.abs(_wrap(arr[:, 2] - ego.yaw)))
-        is_static = np.array([a.kind == "static" for a in vehicles])
-        hit = (eff < rng) & (bearing < c.vehicle_max_bearing_deg)
-        hit &= is_static | (hdiff < c.vehicle_max_heading_diff_deg)
-        if c.vehicle_max_lateral_m is not None:
-            hit &= np.abs(lat) < c.vehicle_max_lateral_m
-        if hit.any():
-            cand = np.flatnonzero(hit)
-            best = vehicles[int(cand[int(np.argmin(eff[cand]))])]
-            veh_id = best.actor_id
-            veh_role = best.role
+        eff = math.hypot(rx, ry) - max(0.0, 0.5 * a.length - half_ego)
+        if eff >= rng or math.atan2(abs(lat), lon) >= max_bearing:
+            continue
+        if a.kind != "static":
+            dyaw = a.yaw - ego.yaw
+            if abs(math.atan2(math.sin(dyaw), math.cos(dyaw))) >= max_hdiff:
+                continue
+        if c.vehicle_max_lateral_m is not None and abs(lat) >= c.vehicle_max_lateral_m:
+            continue
+        if eff < best_eff:
+            best_eff = eff
+            veh_id = a.actor_id
+            veh_role = a.role
 
     return {
         "brake": bool(red_id or ped_id or veh_id),
@@ -192,37 +187,40 @@ def _walker_hazard(
     sy: float,
     walkers: list[ActorState],
 ) -> str:
-    """Id of the nearest walker (by distance to the ego front) that is a hazard, or ``""``."""
-    arr = np.array([(a.x, a.y, a.yaw, a.speed) for a in walkers], dtype=np.float64)
+    """Id of the nearest walker (by distance to the ego front) that is a hazard, or ``""``.
+
+    Plain Python: a step sees a handful of walkers, where numpy's per-call overhead would cost
+    more than the arithmetic.
+    """
     px = ex + 0.5 * elen * cy  # ego segment p + t·u, t in [0, 1]
     py = ey + 0.5 * elen * sy
-    ux, uy = c.ego_ray_m * cy, c.ego_ray_m * sy
-    wx, wy, wyaw, wspeed = arr[:, 0], arr[:, 1], arr[:, 2], arr[:, 3]
-
-    # Disc test: distance from the walker to the ego segment.
-    t = np.clip(((wx - px) * ux + (wy - py) * uy) / (c.ego_ray_m**2), 0.0, 1.0)
-    near = np.hypot(wx - (px + t * ux), wy - (py + t * uy)) < c.walker_disc_radius_m
-
-    # Segment test for moving walkers: q + s·w, s in [0, 1].
-    hx, hy = np.cos(wyaw), np.sin(wyaw)
-    qx = wx - c.walker_behind_m * hx
-    qy = wy - c.walker_behind_m * hy
-    vx = (c.walker_behind_m + c.walker_ahead_m) * hx
-    vy = (c.walker_behind_m + c.walker_ahead_m) * hy
-    denom = ux * vy - uy * vx
-    ok = (np.abs(denom) > 1e-6) & (wspeed >= c.walker_moving_mps)
-    safe = np.where(ok, denom, 1.0)
-    dx, dy = qx - px, qy - py
-    tt = (dx * vy - dy * vx) / safe
-    ss = (dx * uy - dy * ux) / safe
-    cross = ok & (tt >= 0.0) & (tt <= 1.0) & (ss >= 0.0) & (ss <= 1.0)
-
-    hit = near | cross
-    if not hit.any():
-        return ""
-    cand = np.flatnonzero(hit)
-    d = np.hypot(wx[cand] - px, wy[cand] - py)
-    return walkers[int(cand[int(np.argmin(d))])].actor_id
+    ray = c.ego_ray_m
+    ux, uy = ray * cy, ray * sy
+    span = c.walker_behind_m + c.walker_ahead_m
+    best_id = ""
+    best_d = math.inf
+    for a in walkers:
+        wx, wy = a.x, a.y
+        # Disc test: distance from the walker to the ego segment.
+        t = min(1.0, max(0.0, ((wx - px) * ux + (wy - py) * uy) / (ray * ray)))
+        hit = math.hypot(wx - (px + t * ux), wy - (py + t * uy)) < c.walker_disc_radius_m
+        if not hit and a.speed >= c.walker_moving_mps:
+            # Segment test for moving walkers: q + s·w, s in [0, 1].
+            hx, hy = math.cos(a.yaw), math.sin(a.yaw)
+            vx, vy = span * hx, span * hy
+            denom = ux * vy - uy * vx
+            if abs(denom) > 1e-6:
+                dx = wx - c.walker_behind_m * hx - px
+                dy = wy - c.walker_behind_m * hy - py
+                tt = (dx * vy - dy * vx) / denom
+                ss = (dx * uy - dy * ux) / denom
+                hit = 0.0 <= tt <= 1.0 and 0.0 <= ss <= 1.0
+        if hit:
+            d = math.hypot(wx - px, wy - py)
+            if d < best_d:
+                best_d = d
+                best_id = a.actor_id
+    return best_id
 
 
 class Autopilot:
@@ -236,6 +234,7 @@ class Autopilot:
     def __init__(self, config: AutopilotConfig | None = None) -> None:
         """Store the rule thresholds (defaults when ``None``)."""
         self.config = config or AutopilotConfig()
+        self._default_config = self.config == AutopilotConfig()
         self.last_flags: dict[str, Any] = {}
 
     def reset(self) -> None:
@@ -258,7 +257,7 @@ class Autopilot:
         are the defaults, so the rules run once a step, not twice.
         """
         cached = inputs.extras.get("hazard")
-        if cached is not None and self.config == AutopilotConfig():
+        if cached is not None and self._default_config:
             self.last_flags = cached
         else:
             self.last_flags = self.hazard_flags(inputs.privileged)

@@ -62,7 +62,7 @@ class ILAgent:
             map_location=self.device,
         )
         assert isinstance(model, BrakeNet)
-        self.model: BrakeNet = model.to(self.device).eval()
+        self.model: BrakeNet = model.to(self.device).eval().for_inference()
         self.checkpoint = ckpt
         self.raster_channels = ckpt.raster_channels
         self._raster_shape = (self.model.in_channels, *self.model.image_size)
@@ -82,6 +82,17 @@ class ILAgent:
                     f"raster shape {tuple(inp.raster.shape)} != model's {self._raster_shape}"
                 )
             rasters.append(inp.raster)
+        if len(batch) == 1:  # the per-step case: no stacking copies
+            inp = batch[0]
+            return (
+                torch.from_numpy(np.ascontiguousarray(inp.raster))[None].to(self.device),
+                torch.from_numpy(np.asarray(inp.target_ego, dtype=np.float32))[None].to(
+                    self.device
+                ),
+                torch.from_numpy(np.asarray(inp.speed_history, dtype=np.float32))[None].to(
+                    self.device
+                ),
+            )
         raster = torch.from_numpy(np.stack(rasters)).to(self.device)
         target = torch.from_numpy(
             np.stack([np.asarray(i.target_ego, dtype=np.float32) for i in batch])

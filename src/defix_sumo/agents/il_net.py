@@ -19,10 +19,12 @@ divided by 255 (a float raster is taken as already in [0, 1], which is what
 
 from __future__ import annotations
 
+import copy
 import logging
 
 import torch
 from torch import nn
+from torch.nn.utils.fusion import fuse_conv_bn_eval
 
 logger = logging.getLogger(__name__)
 
@@ -161,6 +163,23 @@ class BrakeNet(nn.Module):
     ) -> torch.Tensor:
         """Return brake logits ``[B]`` (apply a sigmoid for probabilities)."""
         return self.head(self.features(raster, target, speed_hist)).squeeze(-1)
+
+    def for_inference(self) -> BrakeNet:
+        """An eval-only copy that predicts the same (to float rounding), faster on a CPU.
+
+        Each BatchNorm is folded into the conv before it: five fewer ops a forward, which at
+        batch 1 on a CPU are pure overhead. (Channels-last memory format was tried and is slower
+        here: PyTorch keeps its slow path for the small 3×3 convs and adds format copies.)
+        Not for training: the folded BatchNorm no longer learns.
+        """
+        net = copy.deepcopy(self).eval()
+        for block in net.backbone:
+            if isinstance(block, nn.Sequential) and len(block) >= 2:
+                conv, bn = block[0], block[1]
+                if isinstance(conv, nn.Conv2d) and isinstance(bn, nn.BatchNorm2d):
+                    block[0] = fuse_conv_bn_eval(conv, bn)
+                    block[1] = nn.Identity()
+        return net
 
     @torch.no_grad()
     def predict_proba(

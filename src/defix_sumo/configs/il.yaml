@@ -11,7 +11,8 @@ val_fraction: 0.15       # share of *routes* held out for validation [0, 1)
 # --- model
 widths: [16, 32, 64, 128, 128]  # conv channels: 4x4/4 stem, then 3x3/2 layers
 pool_grid: 2             # final feature map pooled to pool_grid x pool_grid
-speed_chunk: 1           # speeds per LSTM step (1 = paper: 120 steps of 1 speed)
+speed_chunk: 10          # speeds per LSTM step: 12 steps of 10 speeds (1 = 120 steps of 1 speed,
+                         # 3x the LSTM's CPU time; benchmarks/bench_world.py agent mode)
 
 # --- optim
 optimizer: adam          # adam | sgd (paper)
@@ -22,7 +23,9 @@ batch_size: 32
 epochs: 12               # paper: 50
 lr_milestones: [10, 20]  # [epoch] lr *= lr_gamma when reached
 lr_gamma: 0.1
-pos_weight: auto         # BCE weight of brake=1: null (none), auto (neg/pos, capped), or a number
+pos_weight: 2.0          # BCE weight of brake=1: null (none), auto (neg/pos, capped), or a number.
+                         # auto (~4.6 on D0) put the 0.5 threshold at P 0.83 / R 0.95 (F1 0.886);
+                         # 2.0 is where the D0 threshold sweep peaked (F1 0.91; docs/results.md)
 pos_weight_cap: 10.0
 grad_clip: 10.0          # max grad norm (null = off)
 

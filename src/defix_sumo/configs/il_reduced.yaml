@@ -23,7 +23,9 @@ batch_size: 32
 epochs: 8                # reduced run (configs/il.yaml: 12, paper: 50)
 lr_milestones: [6]       # [epoch] lr *= lr_gamma
 lr_gamma: 0.1
-pos_weight: auto         # BCE weight of brake=1: null (none), auto (neg/pos, capped), or a number
+pos_weight: 2.0          # BCE weight of brake=1: null (none), auto (neg/pos, capped), or a number.
+                         # auto (~4.6 on D0) put the 0.5 threshold at P 0.83 / R 0.95 (F1 0.886);
+                         # 2.0 is where the D0 threshold sweep peaked (F1 0.91; docs/results.md)
 pos_weight_cap: 10.0
 grad_clip: 10.0          # max grad norm (null = off)
 

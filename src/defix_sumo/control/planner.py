@@ -13,6 +13,7 @@ projection jump to a later (or earlier) pass.
 from __future__ import annotations
 
 import math
+from bisect import bisect_left, bisect_right
 
 import numpy as np
 
@@ -47,6 +48,16 @@ def to_ego_frame(points: np.ndarray, x: float, y: float, yaw: float) -> np.ndarr
     dx = p[..., 0] - x
     dy = p[..., 1] - y
     return np.stack([c * dx + s * dy, -s * dx + c * dy], axis=-1)
+
+
+def point_to_ego_frame(px: float, py: float, x: float, y: float, yaw: float) -> tuple[float, float]:
+    """One world point in the ego frame (x forward, y left) [m]: :func:`to_ego_frame` for a
+    single point in plain floats, which the per-step loop calls (numpy's overhead dominates
+    for one point)."""
+    c, s = math.cos(yaw), math.sin(yaw)
+    dx = px - x
+    dy = py - y
+    return c * dx + s * dy, -s * dx + c * dy
 
 
 class RoutePlanner:
@@ -104,6 +115,10 @@ class RoutePlanner:
         seg_idx = np.clip(np.searchsorted(cum, s, side="right") - 1, 0, len(seg) - 1)
         self.headings: np.ndarray = np.arctan2(seg[seg_idx, 1], seg[seg_idx, 0])
         """(M,) route heading at each waypoint, CCW from +x [rad]."""
+        # plain-float copies for the per-step scalar lookups (bisect beats numpy for one value)
+        self._s_list: list[float] = s.tolist()
+        self._wx: list[float] = self.waypoints[:, 0].tolist()
+        self._wy: list[float] = self.waypoints[:, 1].tolist()
         self._seg_vec = np.diff(self.waypoints, axis=0)
         self._seg_len2 = np.maximum(np.einsum("ij,ij->i", self._seg_vec, self._seg_vec), 1e-12)
         self._ahead = max(1, math.ceil(search_ahead_m / (self.length_m / n_seg)))
@@ -209,12 +224,12 @@ class RoutePlanner:
             h = self.headings[-1]
             extra = s_m - self.length_m
             return self.waypoints[-1] + extra * np.array([math.cos(h), math.sin(h)])
-        return np.array(
-            [
-                np.interp(s_m, self.s, self.waypoints[:, 0]),
-                np.interp(s_m, self.s, self.waypoints[:, 1]),
-            ]
-        )
+        # np.interp's formula on plain floats: one value, so bisect beats numpy's call overhead
+        sl = self._s_list
+        j = min(bisect_right(sl, s_m) - 1, len(sl) - 2)
+        f = (s_m - sl[j]) / (sl[j + 1] - sl[j])
+        wx, wy = self._wx, self._wy
+        return np.array([wx[j] + f * (wx[j + 1] - wx[j]), wy[j] + f * (wy[j + 1] - wy[j])])
 
     def heading_at(self, s_m: float) -> float:
         """Route heading at arc length ``s_m`` (that of the waypoint at or before it) [rad]."""
@@ -232,10 +247,10 @@ class RoutePlanner:
             (2,) world coordinates [m] (a fresh array).
         """
         s_target = self.progress_m + self.near_distance_m
-        i = int(np.searchsorted(self.s, s_target - 1e-9, side="left"))
-        if i >= len(self.s):
+        i = bisect_left(self._s_list, s_target - 1e-9)
+        if i >= len(self._s_list):
             return self.point_at(s_target)
-        return self.waypoints[i].copy()
+        return np.array([self._wx[i], self._wy[i]])
 
     def far_waypoint(self) -> np.ndarray:
         """Return the point ``far_distance_m`` ahead along the route (turn-speed rule), (2,) [m]."""

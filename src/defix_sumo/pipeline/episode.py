@@ -23,7 +23,7 @@ import numpy as np
 from defix_sumo.agents.autopilot import hazard_flags
 from defix_sumo.agents.base import Agent, AgentInputs, Control, Decision
 from defix_sumo.control.low_level import ControlConfig, LowLevelController
-from defix_sumo.control.planner import RoutePlanner, to_ego_frame
+from defix_sumo.control.planner import RoutePlanner, point_to_ego_frame
 from defix_sumo.control.vehicle_model import KinematicBicycle
 from defix_sumo.metrics.leaderboard import (
     deduplicate_collisions,
@@ -295,7 +295,9 @@ def run_route(
                 if degradation is not None:
                     raster = degradation.apply_to_raster(raster, state.step)
             near = planner.near_waypoint()
-            target_ego = to_ego_frame(near[None, :], x, y, yaw)[0].astype(np.float32)
+            target_ego = np.array(
+                point_to_ego_frame(float(near[0]), float(near[1]), x, y, yaw), dtype=np.float32
+            )
             hazard = hazard_flags(state)
             inputs = AgentInputs(
                 privileged=state,

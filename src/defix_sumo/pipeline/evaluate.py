@@ -20,7 +20,7 @@ from defix_sumo.metrics.aggregate import count_infractions, summarize
 from defix_sumo.pipeline.episode import EpisodeConfig, run_route
 from defix_sumo.pipeline.workers import run_jobs
 from defix_sumo.sim.network import NetworkMap
-from defix_sumo.sim.scenario_file import load_scenario
+from defix_sumo.sim.scenario_file import Scenario, load_scenario
 
 logger = logging.getLogger(__name__)
 
@@ -37,6 +37,29 @@ class EvalJob:
     out_dir: str
     episode: EpisodeConfig
     record: bool = True
+    estimated_steps: float = 0.0
+    """Expected simulation steps (:func:`estimated_steps`), to start long jobs first."""
+
+
+BLOCKING_KINDS = ("stuck_vehicle", "static_obstacle")
+"""Scenario kinds an agent may wait behind until the leaderboard's blocked timer ends it."""
+
+
+def estimated_steps(scenario: Scenario, network: NetworkMap, episode: EpisodeConfig) -> float:
+    """Rough length of a route run in simulation steps, for scheduling only.
+
+    The route at cruise speed, plus the 180 s blocked timer when the route holds a stuck
+    vehicle or static obstacle (the autopilot, and an agent that learned from it, waits there
+    until the timer ends the route: most of such a run's time).
+    """
+    from defix_sumo.metrics.leaderboard import BLOCKED_TIME_S
+
+    length_m = sum(network.edge_length(e) for e in scenario.ego.edges)
+    dt = episode.world.step_length_s
+    steps = length_m / max(episode.control.cruise_speed_mps, 0.1) / dt
+    if any(a.kind in BLOCKING_KINDS for a in scenario.actors):
+        steps += BLOCKED_TIME_S / dt
+    return steps
 
 
 def job_key(route_id: str, seed: int) -> str:
@@ -116,6 +139,7 @@ def plan_jobs(req: EvalRequest) -> tuple[list[EvalJob], list[dict[str, Any]]]:
                     out_dir=str(req.out_dir),
                     episode=req.episode,
                     record=req.record,
+                    estimated_steps=estimated_steps(scenario, network, req.episode),
                 )
             )
     return todo, done
@@ -163,6 +187,7 @@ def evaluate(
         backend=req.backend,
         ray_address=req.ray_address,
         on_result=on_result,
+        cost=lambda job: job.estimated_steps,
     )
     entries = sorted([*done, *results], key=lambda e: (str(e["route_id"]), int(e["seed"])))
     summary = build_summary(req.agent.kind, req.route_set, list(req.seeds), entries)

@@ -67,8 +67,9 @@ class TrainILConfig:
     """Conv channels of the backbone."""
     pool_grid: int = _f("model", 2)
     """Final feature map pooled to pool_grid × pool_grid."""
-    speed_chunk: int = _f("model", 1)
-    """Speeds per LSTM step (1 = the paper's 120 steps of one speed)."""
+    speed_chunk: int = _f("model", 10)
+    """Speeds per LSTM step: 12 steps of 10 speeds (1 = 120 steps of one speed, the literal
+    reading of the paper, at 3x the LSTM's CPU time)."""
 
     optimizer: str = _f("optim", "adam")
     """``adam`` (default: SGD at the paper's settings barely moves in a CPU budget) or ``sgd``."""
@@ -86,7 +87,7 @@ class TrainILConfig:
     """Epochs at which the lr is multiplied by ``lr_gamma``."""
     lr_gamma: float = _f("optim", 0.1)
     """Lr decay factor."""
-    pos_weight: float | str | None = _f("optim", "auto")
+    pos_weight: float | str | None = _f("optim", 2.0)
     """BCE weight of the brake class: None, ``"auto"`` (neg/pos, capped) or a number."""
     pos_weight_cap: float = _f("optim", 10.0)
     """Upper bound of the automatic pos_weight."""

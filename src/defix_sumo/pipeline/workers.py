@@ -144,6 +144,7 @@ def run_jobs(
     backend: str = "process",
     ray_address: str | None = None,
     on_result: Callable[[int, R], None] | None = None,
+    cost: Callable[[J], float] | None = None,
 ) -> list[R]:
     """Apply ``fn`` to every job; return results in job order.
 
@@ -157,6 +158,9 @@ def run_jobs(
         ray_address: Ray cluster address (``None`` starts or joins a local instance).
         on_result: called as each job finishes (progress bars, incremental writes), in the order
             jobs finish; ``on_result(i, result)`` gets the job's index.
+        cost: an estimate of each job's run time (any unit); with several workers the costliest
+            jobs start first, so a long job does not start last and leave the other workers
+            idle while it runs (longest-processing-time-first). Results stay in job order.
 
     A job that raises stops the run: jobs not yet started are cancelled and the exception is
     raised here (Ctrl-C also stops the running ones).
@@ -182,7 +186,11 @@ def run_jobs(
                     on_result(i, results[i])
         return results
     pool = _get_pool(workers)
-    futures: dict[Future[R], int] = {pool.submit(fn, job): i for i, job in enumerate(jobs)}
+    order = list(range(len(jobs)))
+    if cost is not None:
+        costs = [float(cost(job)) for job in jobs]
+        order.sort(key=lambda i: -costs[i])  # stable: equal costs keep job order
+    futures: dict[Future[R], int] = {pool.submit(fn, jobs[i]): i for i in order}
     pending = set(futures)
     try:
         while pending:

@@ -33,6 +33,7 @@ class ActorDirector(abc.ABC):
     spec: ActorSpec
     released: bool = False
     done: bool = False
+    _conflict_s: float = math.nan
 
     def conflict_s(self, world: World) -> float:
         """Arc length along the ego route of the point the trigger refers to [m]."""
@@ -43,12 +44,18 @@ class ActorDirector(abc.ABC):
         """Remaining ego distance to the conflict point that releases the actor [m]."""
         return self.spec.numeric.get("trigger_m", math.inf)
 
+    def conflict_point_s(self, world: World) -> float:
+        """:meth:`conflict_s`, computed once (it depends only on the spec and the route)."""
+        if math.isnan(self._conflict_s):
+            self._conflict_s = self.conflict_s(world)
+        return self._conflict_s
+
     def update(self, world: World, ego_progress_m: float, ego_speed: float) -> None:
         """Called every step; releases the actor when the trigger fires."""
         if self.done:
             return
         if not self.released:
-            remaining = self.conflict_s(world) - (ego_progress_m + 0.5 * world.ego_length_m)
+            remaining = self.conflict_point_s(world) - (ego_progress_m + 0.5 * world.ego_length_m)
             if remaining <= self.trigger_m():
                 self.release(world, remaining, ego_speed)
                 self.released = True
@@ -221,7 +228,7 @@ class Jaywalker(ActorDirector):
     def update(self, world: World, ego_progress_m: float, ego_speed: float) -> None:
         """Release the actor when its trigger fires."""
         if not self.released:
-            remaining = self.conflict_s(world) - (ego_progress_m + 0.5 * world.ego_length_m)
+            remaining = self.conflict_point_s(world) - (ego_progress_m + 0.5 * world.ego_length_m)
             lead = self.spec.numeric["lead_time_s"]
             if remaining > 0 and remaining <= max(self.trigger_m(), ego_speed * lead):
                 self.release(world, remaining, ego_speed)
@@ -277,6 +284,8 @@ class ScenarioDirector:
     def update(self, ego_progress_m: float, ego_speed: float) -> None:
         """Fire due triggers; run released actors' behaviours."""
         for actor in self.actors:
+            if actor.done:
+                continue
             try:
                 actor.update(self.world, ego_progress_m, ego_speed)
             except libsumo.TraCIException as exc:

@@ -162,9 +162,8 @@ class InfractionMonitor:
         # collisions (rising edge per actor; the leaderboard rules deduplicate further)
         mask = overlapping(ego, state.actors)
         touching_now: set[str] = set()
-        for actor, hit in zip(state.actors, mask, strict=False):
-            if not hit:
-                continue
+        for i in np.flatnonzero(mask) if mask.any() else ():
+            actor = state.actors[int(i)]
             touching_now.add(actor.actor_id)
             out.collided = True
             if actor.actor_id not in self._touching:

@@ -1,7 +1,10 @@
 """Plain data describing one world step: the privileged state every other layer consumes.
 
 Only ``sim/`` talks to SUMO; everything above it (control, sensors, agents, metrics, record) sees
-these frozen dataclasses. Conventions, fixed here once so no layer converts twice:
+these dataclasses. They are read-only by convention, not ``frozen``: a frozen dataclass costs
+~3 µs to build against ~0.6 µs, and the world builds about eight a step (a layer that alters a
+state, like sensor degradation, builds a new one). Conventions, fixed here once so no layer
+converts twice:
 
 * positions are the *centre* of an actor's footprint in SUMO's network coordinates [m]
   (SUMO reports front bumpers; ``sim`` converts);
@@ -25,7 +28,7 @@ def yaw_to_sumo_angle(yaw: float) -> float:
     return (90.0 - math.degrees(yaw)) % 360.0
 
 
-@dataclass(frozen=True, slots=True)
+@dataclass(slots=True)
 class ActorState:
     """A vehicle, pedestrian or static obstacle near the ego."""
 
@@ -43,7 +46,7 @@ class ActorState:
     lane_id: str = ""
 
 
-@dataclass(frozen=True, slots=True)
+@dataclass(slots=True)
 class TrafficLightState:
     """The next traffic light on the ego's path."""
 
@@ -60,7 +63,7 @@ class TrafficLightState:
         return self.state in ("r", "R", "y", "Y", "u")
 
 
-@dataclass(frozen=True, slots=True)
+@dataclass(slots=True)
 class EgoState:
     """The ego vehicle, as integrated by our kinematic model and placed in SUMO."""
 
@@ -80,7 +83,7 @@ class EgoState:
     brake: float = 0.0
 
 
-@dataclass(frozen=True, slots=True)
+@dataclass(slots=True)
 class PrivilegedState:
     """Everything the simulator knows at one step; agents without privilege see only sensors."""
 

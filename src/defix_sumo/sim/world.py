@@ -69,6 +69,13 @@ class WorldConfig:
     """Radius of the privileged-state context around the ego [m] (the raster sees ≤ 50 m)."""
     signal_radius_m: float = 70.0
     """Signalised lanes within this distance of the ego are reported for sensors [m]."""
+    ego_match_radius_m: float = 6.0
+    """Search radius when SUMO maps the placed ego onto a lane (``moveToXY``'s matchThreshold)
+    [m]. SUMO's default, 100 m, scans every lane of a 100 m disc each step; SUMO only maps the
+    ego onto a lane it actually covers (off the road it stays off-road at either radius: same
+    lanes on every offset tried, 0 to 25 m), so 6 m changes nothing but the cost: 17 µs
+    instead of 63 µs a call (median, benchmarks/bench_world.py era measurements in
+    docs/benchmarks.md)."""
     driver_action_step_s: float = 0.2
     """How often SUMO's background drivers revise their decisions [s]. 0.2 s is a short human
     reaction time; deciding every 0.05 s step instead costs twice the simulation time (measured
@@ -111,6 +118,7 @@ class World:
         self._ego_lane = ""
         self._ego_road = ""
         self._ego_lat = 0.0
+        self._repaired_on = ""
         self._ego_pose = (0.0, 0.0, 0.0, 0.0)
         self._route_edge_set = frozenset(scenario.ego.edges)
         self._tls_ids: tuple[str, ...] = ()
@@ -168,6 +176,7 @@ class World:
             raise SimulationError(f"SUMO failed to start for {self.scenario.path}: {exc}") from exc
         self._running = True
         self._step = 0
+        self._repaired_on = ""
         ego = self.scenario.ego
         libsumo.route.add("__ego_route", list(ego.edges))
         vtype = ego.vtype if ego.vtype in self.scenario.vtypes else "DEFAULT_VEHTYPE"
@@ -255,13 +264,21 @@ class World:
         fy = y + 0.5 * self.ego_length_m * math.sin(yaw)
         # the current lane as a hint spares SUMO a search of the network around the ego
         lane = self._ego_lane
+        edge, index = "", -1
         if lane and not lane.startswith(":"):
-            edge, _, index = lane.rpartition("_")
-            libsumo.vehicle.moveToXY(
-                EGO_ID, edge, int(index), fx, fy, yaw_to_sumo_angle(yaw), keepRoute=2
-            )
-        else:
-            libsumo.vehicle.moveToXY(EGO_ID, "", -1, fx, fy, yaw_to_sumo_angle(yaw), keepRoute=2)
+            edge, _, lane_index = lane.rpartition("_")
+            index = int(lane_index)
+        angle = yaw_to_sumo_angle(yaw)
+        libsumo.vehicle.moveToXY(
+            EGO_ID,
+            edge,
+            index,
+            fx,
+            fy,
+            angle,
+            keepRoute=2,
+            matchThreshold=self.config.ego_match_radius_m,
+        )
         libsumo.vehicle.setSpeed(EGO_ID, max(0.0, speed))
         self._ego_pose = (x, y, yaw, speed)
 
@@ -286,6 +303,9 @@ class World:
 
     def _repair_route(self) -> None:
         road = self._ego_road
+        if road == self._repaired_on:
+            return  # checked on this road already: the route only changes when the road does
+        self._repaired_on = road
         if road in self._route_edge_set:
             current = libsumo.vehicle.getRoute(EGO_ID)
             if road not in current:
