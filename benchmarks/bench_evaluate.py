@@ -44,7 +44,7 @@ def random_il_checkpoint(path: Path) -> Path:
 
     torch.manual_seed(0)
     size = RasterConfig().size_px
-    kwargs = {"in_channels": len(CHANNELS), "image_size": size}
+    kwargs = {"in_channels": len(CHANNELS), "image_size": size, "speed_chunk": 10}
     return save_checkpoint(path, BrakeNet(**kwargs), KIND, kwargs, raster_channels=CHANNELS)
 
 

@@ -148,7 +148,7 @@ STAGES = {
     "autopilot decide": ("autopilot.py", "decide"),
     "PID control": ("low_level.py", "control"),
     "route planner": ("planner.py", "update"),
-    "ego-frame target": ("planner.py", "to_ego_frame"),
+    "ego-frame target": ("planner.py", "point_to_ego_frame"),
     "kinematic model": ("vehicle_model.py", "step"),
     "background traffic top-up": ("traffic.py", "top_up"),
     "scenario director": ("director.py", "update"),

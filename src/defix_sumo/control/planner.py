@@ -51,9 +51,11 @@ def to_ego_frame(points: np.ndarray, x: float, y: float, yaw: float) -> np.ndarr
 
 
 def point_to_ego_frame(px: float, py: float, x: float, y: float, yaw: float) -> tuple[float, float]:
-    """One world point in the ego frame (x forward, y left) [m]: :func:`to_ego_frame` for a
-    single point in plain floats, which the per-step loop calls (numpy's overhead dominates
-    for one point)."""
+    """Express one world point in the ego frame (x forward, y left) [m].
+
+    :func:`to_ego_frame` for a single point in plain floats: the per-step loop calls this, and
+    numpy's per-call overhead would dominate for one point.
+    """
     c, s = math.cos(yaw), math.sin(yaw)
     dx = px - x
     dy = py - y

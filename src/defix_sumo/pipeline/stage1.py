@@ -141,6 +141,7 @@ def run_stage1(
             files = files[:limit]
         for label, spec, dataset in agents:
             slug = label.lower().replace(" ", "_").replace("(", "").replace(")", "")
+            val = _val_metrics(spec.checkpoint)
             t = time.perf_counter()
             say(
                 f"evaluate {label} on {route_set} "
@@ -168,11 +169,24 @@ def run_stage1(
                     "std_over_seeds": _std_over_seeds(summary),
                     "runs": len(summary["routes"]),
                     "blocked": summary["infraction_counts"]["by_type"].get("agent_blocked", 0),
+                    "val": val,
                 }
             )
     if report is not None:
         atomic_write_bytes(report, render_markdown(table, out).encode())
     return table
+
+
+def _val_metrics(checkpoint: str | None) -> dict[str, float] | None:
+    """Best-epoch validation brake metrics stored beside a checkpoint (None: no checkpoint)."""
+    if not checkpoint:
+        return None
+    record = read_json(Path(checkpoint).parent / "metrics.json")
+    best = record.get("best", {}) if isinstance(record, dict) else {}
+    keys = ("val/f1", "val/precision", "val/recall", "val/accuracy")
+    if not all(k in best for k in keys):
+        return None
+    return {k.split("/", 1)[1]: float(best[k]) for k in keys}
 
 
 def _dataset_label(data: Path, parts: list[str]) -> str:
@@ -199,22 +213,26 @@ def render_markdown(table: dict[str, Any], out: Path) -> str:
         "",
         "RC and DS in percent, IS in 0–1; mean over all routes × seeds, ± the standard",
         "deviation of the per-seed means (the paper's ± is over its 3 runs). `blocked` counts",
-        "`agent_blocked` route ends (the stuck-vehicle failure DeFIX's Stage 2 fixes).",
+        "`agent_blocked` route ends (the stuck-vehicle failure DeFIX's Stage 2 fixes). The",
+        "validation brake F1 (precision / recall) is the checkpoint's best epoch on the held-out",
+        "train routes, at the 0.5 threshold.",
         "",
     ]
     for route_set in dict.fromkeys(r["route_set"] for r in table["rows"]):
         lines += [
             f"## {route_set}",
             "",
-            "| agent | trained on | RC | IS | DS | runs | blocked |",
-            "|---|---|---|---|---|---|---|",
+            "| agent | trained on | RC | IS | DS | runs | blocked | val brake F1 (P / R) |",
+            "|---|---|---|---|---|---|---|---|",
         ]
         for r in (r for r in table["rows"] if r["route_set"] == route_set):
             m, s = r["mean"], r["std_over_seeds"]
+            v = r.get("val")
+            val = f"{v['f1']:.3f} ({v['precision']:.2f} / {v['recall']:.2f})" if v else "—"
             lines.append(
                 f"| {r['agent']} | {r['dataset']} | {m['rc']:.2f} ± {s['rc']:.2f} "
                 f"| {m['is']:.3f} ± {s['is']:.3f} "
-                f"| {m['ds']:.2f} ± {s['ds']:.2f} | {r['runs']} | {r['blocked']} |"
+                f"| {m['ds']:.2f} ± {s['ds']:.2f} | {r['runs']} | {r['blocked']} | {val} |"
             )
         lines.append("")
     cfg = table["config"]
