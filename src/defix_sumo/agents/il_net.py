@@ -63,9 +63,10 @@ class BrakeNet(nn.Module):
         pool_grid: the last feature map is average-pooled to ``pool_grid × pool_grid`` cells
             (not 1×1) so the head still knows *where* a vehicle is (ahead of the ego vs beside
             it), which a fully global pool would have to recover from padding effects.
-        speed_chunk: speeds per LSTM time step. 1 (default) is the paper's reading: 120 steps of
-            one feature. Larger values (dividing ``speed_len``) shorten the recurrence, e.g. 5 →
-            24 steps of 5 speeds, for about a third of the LSTM's latency.
+        speed_chunk: speeds per LSTM time step. 1 is the paper's literal reading: 120 steps of
+            one feature. Larger values (dividing ``speed_len``) shorten the recurrence; the
+            training configs use 10 (12 steps of 10 speeds, a quarter of the LSTM's latency:
+            0.29 vs 1.08 ms at batch 1).
     """
 
     def __init__(
