@@ -88,3 +88,19 @@ def test_optional_sensor_check_at_construction(ckpt: tuple[Path, BrakeNet]) -> N
         ILAgent(path, raster_shape=(9, 16, 16))
     with pytest.raises(CheckpointError, match="raster channels"):
         ILAgent(path, raster_channels=DEFAULT_RASTER_CHANNELS[:9])
+
+
+def test_runs_a_frozen_graph_and_checks_what_the_graph_no_longer_checks(
+    ckpt: tuple[Path, BrakeNet],
+) -> None:
+    path, _ = ckpt
+    agent = ILAgent(path)
+    assert isinstance(agent._forward, torch.jit.ScriptModule)  # not the eager fallback
+    inp = _inputs(np.random.default_rng(3))
+    inp.speed_history = inp.speed_history[:100]
+    with pytest.raises(ValueError, match="speed history shape"):
+        agent.decide(inp)
+    inp = _inputs(np.random.default_rng(4))
+    inp.target_ego = np.zeros(3, np.float32)
+    with pytest.raises(ValueError, match="target_ego shape"):
+        agent.decide(inp)

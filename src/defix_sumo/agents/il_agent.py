@@ -9,7 +9,9 @@ from __future__ import annotations
 
 import logging
 import os
-from collections.abc import Sequence
+import warnings
+from collections.abc import Callable, Sequence
+from typing import cast
 
 import numpy as np
 import torch
@@ -66,6 +68,7 @@ class ILAgent:
         self.checkpoint = ckpt
         self.raster_channels = ckpt.raster_channels
         self._raster_shape = (self.model.in_channels, *self.model.image_size)
+        self._forward = _frozen_forward(self.model, self._raster_shape, self.device)
 
     def reset(self) -> None:
         """Nothing to forget: the net sees the whole speed history in every input."""
@@ -82,6 +85,13 @@ class ILAgent:
                     f"raster shape {tuple(inp.raster.shape)} != model's {self._raster_shape}"
                 )
             rasters.append(inp.raster)
+            if np.shape(inp.speed_history) != (self.model.speed_len,):
+                raise ValueError(
+                    f"speed history shape {np.shape(inp.speed_history)} != "
+                    f"model's ({self.model.speed_len},)"
+                )
+            if np.shape(inp.target_ego) != (2,):
+                raise ValueError(f"target_ego shape {np.shape(inp.target_ego)} != (2,)")
         if len(batch) == 1:  # the per-step case: no stacking copies
             inp = batch[0]
             return (
@@ -107,7 +117,7 @@ class ILAgent:
         if len(batch) == 0:
             return np.zeros(0, dtype=np.float32)
         with torch.inference_mode():
-            logits = self.model(*self._tensors(batch))
+            logits = self._forward(*self._tensors(batch))
             return torch.sigmoid(logits).float().cpu().numpy()
 
     def brake_probability(self, inputs: AgentInputs) -> float:
@@ -118,3 +128,30 @@ class ILAgent:
         """Brake iff the predicted probability reaches the threshold."""
         p = self.brake_probability(inputs)
         return Decision(brake=p >= self.threshold, lane_shift=0, policy=self.name)
+
+
+def _frozen_forward(
+    model: BrakeNet, raster_shape: tuple[int, ...], device: torch.device
+) -> Callable[..., torch.Tensor]:
+    """The model's forward traced and frozen by TorchScript, or the eager model if that fails.
+
+    Why: at batch 1 on a CPU most of a forward is per-module Python overhead; the frozen graph
+    runs the same ops ~23 % faster (1.88 → 1.45 ms, docs/benchmarks.md) and gives identical
+    outputs for any batch size (the input checks in ``BrakeNet.features`` are traced away, so
+    ``_tensors`` checks shapes instead).
+    """
+    example = (
+        torch.zeros((1, *raster_shape), dtype=torch.uint8, device=device),
+        torch.zeros((1, 2), dtype=torch.float32, device=device),
+        torch.zeros((1, model.speed_len), dtype=torch.float32, device=device),
+    )
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # TracerWarnings about the traced-away input checks
+            with torch.inference_mode():
+                frozen = torch.jit.freeze(torch.jit.trace(model, example))
+                frozen(*example)
+    except Exception as exc:  # noqa: BLE001 - any TorchScript failure: run eagerly instead
+        logger.warning("TorchScript freeze failed (%s); running the IL net eagerly", exc)
+        return model
+    return cast("Callable[..., torch.Tensor]", frozen)
