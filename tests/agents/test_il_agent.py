@@ -104,3 +104,26 @@ def test_runs_a_frozen_graph_and_checks_what_the_graph_no_longer_checks(
     inp.target_ego = np.zeros(3, np.float32)
     with pytest.raises(ValueError, match="target_ego shape"):
         agent.decide(inp)
+
+
+def test_frozen_graph_is_reused_per_checkpoint_and_rebuilt_when_the_file_changes(
+    ckpt: tuple[Path, BrakeNet],
+) -> None:
+    path, _ = ckpt
+    first = ILAgent(path)
+    assert ILAgent(path)._forward is first._forward  # evaluate builds an agent per route
+    torch.manual_seed(1)
+    other = BrakeNet(10, 16).eval()
+    save_checkpoint(path, other, KIND, other.init_kwargs, raster_channels=DEFAULT_RASTER_CHANNELS)
+    fresh = ILAgent(path)
+    assert fresh._forward is not first._forward
+    inp = _inputs(np.random.default_rng(5))
+    with torch.no_grad():
+        want = float(
+            other.predict_proba(
+                torch.from_numpy(inp.raster[None]),
+                torch.from_numpy(inp.target_ego[None]),
+                torch.from_numpy(inp.speed_history[None]),
+            )[0]
+        )
+    assert fresh.brake_probability(inp) == pytest.approx(want, abs=1e-6)

@@ -11,6 +11,7 @@ import logging
 import os
 import warnings
 from collections.abc import Callable, Sequence
+from pathlib import Path
 from typing import cast
 
 import numpy as np
@@ -68,7 +69,14 @@ class ILAgent:
         self.checkpoint = ckpt
         self.raster_channels = ckpt.raster_channels
         self._raster_shape = (self.model.in_channels, *self.model.image_size)
-        self._forward = _frozen_forward(self.model, self._raster_shape, self.device)
+        stat = os.stat(checkpoint_path)
+        key = (str(Path(checkpoint_path).resolve()), stat.st_mtime_ns, stat.st_size, str(device))
+        forward = _FROZEN_FORWARDS.get(key)
+        if forward is None:
+            forward = _frozen_forward(self.model, self._raster_shape, self.device)
+            _FROZEN_FORWARDS.clear()  # one checkpoint per process at a time is the use case
+            _FROZEN_FORWARDS[key] = forward
+        self._forward = forward
 
     def reset(self) -> None:
         """Nothing to forget: the net sees the whole speed history in every input."""
@@ -128,6 +136,11 @@ class ILAgent:
         """Brake iff the predicted probability reaches the threshold."""
         p = self.brake_probability(inputs)
         return Decision(brake=p >= self.threshold, lane_shift=0, policy=self.name)
+
+
+_FROZEN_FORWARDS: dict[tuple[str, int, int, str], Callable[..., torch.Tensor]] = {}
+"""The frozen graph of the last checkpoint loaded in this process: tracing and freezing take
+~1.1 s, and evaluate builds a fresh agent for every route it drives."""
 
 
 def _frozen_forward(
