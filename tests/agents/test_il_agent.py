@@ -25,6 +25,18 @@ def _inputs(rng: np.random.Generator, size: int = 16) -> AgentInputs:
     )
 
 
+def _expected_proba(net: BrakeNet, inp: AgentInputs) -> float:
+    """The eager net's brake probability for one input (what the agent must reproduce)."""
+    with torch.no_grad():
+        return float(
+            net.predict_proba(
+                torch.from_numpy(inp.raster[None]),
+                torch.from_numpy(inp.target_ego[None]),
+                torch.from_numpy(inp.speed_history[None]),
+            )[0]
+        )
+
+
 @pytest.fixture
 def ckpt(tmp_path: Path) -> tuple[Path, BrakeNet]:
     torch.manual_seed(0)
@@ -44,14 +56,7 @@ def test_agent_matches_model_and_thresholds_sigmoid(ckpt: tuple[Path, BrakeNet])
     probs = agent.brake_probabilities(batch)
     assert probs.shape == (5,)
     for inp, p in zip(batch, probs, strict=True):
-        with torch.no_grad():
-            want = float(
-                net.predict_proba(
-                    torch.from_numpy(inp.raster[None]),
-                    torch.from_numpy(inp.target_ego[None]),
-                    torch.from_numpy(inp.speed_history[None]),
-                )[0]
-            )
+        want = _expected_proba(net, inp)
         assert agent.brake_probability(inp) == pytest.approx(want, abs=1e-6)
         assert p == pytest.approx(want, abs=1e-6)
         d = agent.decide(inp)
@@ -118,12 +123,5 @@ def test_frozen_graph_is_reused_per_checkpoint_and_rebuilt_when_the_file_changes
     fresh = ILAgent(path)
     assert fresh._forward is not first._forward
     inp = _inputs(np.random.default_rng(5))
-    with torch.no_grad():
-        want = float(
-            other.predict_proba(
-                torch.from_numpy(inp.raster[None]),
-                torch.from_numpy(inp.target_ego[None]),
-                torch.from_numpy(inp.speed_history[None]),
-            )[0]
-        )
+    want = _expected_proba(other, inp)
     assert fresh.brake_probability(inp) == pytest.approx(want, abs=1e-6)
