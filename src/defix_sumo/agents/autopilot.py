@@ -35,9 +35,10 @@ from dataclasses import dataclass
 from typing import Any
 
 from defix_sumo.agents.base import AgentInputs, Decision
+from defix_sumo.sim.scenario_file import STUCK_KINDS
 from defix_sumo.sim.state import ActorState, PrivilegedState
 
-STUCK_ROLES = ("stuck_vehicle", "static_obstacle")
+STUCK_ROLES = STUCK_KINDS
 """Actor roles whose blocking counts as a stuck-vehicle hazard (the ξ term of the reward)."""
 
 

@@ -20,7 +20,7 @@ from defix_sumo.metrics.aggregate import count_infractions, summarize
 from defix_sumo.pipeline.episode import EpisodeConfig, run_route
 from defix_sumo.pipeline.workers import run_jobs
 from defix_sumo.sim.network import NetworkMap
-from defix_sumo.sim.scenario_file import Scenario, load_scenario
+from defix_sumo.sim.scenario_file import STUCK_KINDS, Scenario, load_scenario
 
 logger = logging.getLogger(__name__)
 
@@ -41,10 +41,6 @@ class EvalJob:
     """Expected simulation steps (:func:`estimated_steps`), to start long jobs first."""
 
 
-BLOCKING_KINDS = ("stuck_vehicle", "static_obstacle")
-"""Scenario kinds an agent may wait behind until the leaderboard's blocked timer ends it."""
-
-
 def estimated_steps(scenario: Scenario, network: NetworkMap, episode: EpisodeConfig) -> float:
     """Rough length of a route run in simulation steps, for scheduling only.
 
@@ -57,7 +53,7 @@ def estimated_steps(scenario: Scenario, network: NetworkMap, episode: EpisodeCon
     length_m = sum(network.edge_length(e) for e in scenario.ego.edges)
     dt = episode.world.step_length_s
     steps = length_m / max(episode.control.cruise_speed_mps, 0.1) / dt
-    if any(a.kind in BLOCKING_KINDS for a in scenario.actors):
+    if any(a.kind in STUCK_KINDS for a in scenario.actors):
         steps += BLOCKED_TIME_S / dt
     return steps
 

@@ -21,6 +21,7 @@ from defix_sumo.metrics.leaderboard import (
     ROUTE_DEVIATION_M,
     route_timeout_s,
 )
+from defix_sumo.sim.scenario_file import STUCK_KINDS
 from defix_sumo.sim.state import ActorState, EgoState, Infraction, PrivilegedState
 
 COLLISION_TYPE_BY_KIND = {
@@ -162,7 +163,7 @@ class InfractionMonitor:
         # collisions (rising edge per actor; the leaderboard rules deduplicate further)
         mask = overlapping(ego, state.actors)
         touching_now: set[str] = set()
-        for i in np.flatnonzero(mask) if mask.any() else ():
+        for i in np.flatnonzero(mask):
             actor = state.actors[int(i)]
             touching_now.add(actor.actor_id)
             out.collided = True
@@ -221,7 +222,7 @@ class InfractionMonitor:
         elif self._still_time_s >= BLOCKED_TIME_S:
             blocker = _closest_ahead(ego, state.actors)
             # a queue behind a stuck car is the stuck car's doing: attribute to the root cause
-            root = _closest_ahead(ego, state.actors, max_ahead_m=60.0, roles=_STUCK_ROLES)
+            root = _closest_ahead(ego, state.actors, max_ahead_m=60.0, roles=STUCK_KINDS)
             cause = root or blocker
             out.events.append(
                 Infraction(
@@ -259,9 +260,6 @@ def _actor_dict(actor: ActorState | None) -> dict | None:
         "width": actor.width,
         "lane_id": actor.lane_id,
     }
-
-
-_STUCK_ROLES = frozenset({"stuck_vehicle", "static_obstacle"})
 
 
 def _closest_ahead(

@@ -145,6 +145,11 @@ SCENARIO_KINDS: dict[str, KindSpec] = {
 }
 """Registry of scenario kinds: the element they use and their params."""
 
+STUCK_KINDS = frozenset({"stuck_vehicle", "static_obstacle"})
+"""Scenario kinds that block the ego's lane for good: the expert waits behind them until the
+leaderboard's blocked timer ends the route (the reward's ξ term, the blocked attribution and
+job scheduling all key on these)."""
+
 
 SUMO_DEFAULT_TYPES = frozenset(
     (
