@@ -86,8 +86,8 @@ def cmd_collect(argv: list[str]) -> int:
     finally:
         bar.close()
     print(
-        f"part {args.part}: {stats['part_count']} samples ({stats['samples_added']} new) "
-        f"in {args.out}"
+        f"part {args.part}: {stats['part_count']} samples ({stats['samples_added']} new, "
+        f"{stats['start_samples']} of them drive-offs after a stop) in {args.out}"
     )
     return 0
 

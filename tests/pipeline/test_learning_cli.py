@@ -34,7 +34,10 @@ def test_collect_train_dagger_chain(
     store = DatasetStore(data)
     assert store.counts == {"d0": 20}
     assert store.read("d0", "raster").shape == (20, 10, 128, 128)
-    assert np.all(np.diff(store.read("d0", "step")) == 10)  # a sample every 10 steps
+    steps = store.read("d0", "step")
+    # a sample every 10 steps, and every 2nd step of the drive-off from the route start
+    assert np.all(np.diff(steps[steps % 10 == 0]) == 10)
+    assert list(steps[:4]) == [0, 2, 4, 6] and "3 of them drive-offs" in capsys.readouterr().out
 
     ckpt = root / "il"
     assert (

@@ -41,7 +41,24 @@ Why: the autopilot waits up to 180 s behind every stuck car, so without this 61 
 standstill frames and 99.5 % of those were "brake"; a net trained on that learns "standing still
 → keep braking" (the inertia problem of imitation learning) and DAgger made it worse: the agent
 of D0+D1 never left the start. One in 20 keeps the situation in the data at a weight close to
-that of any other 10-step stretch of driving."""
+that of any other 10-step stretch of driving. Only frames where the expert *brakes* are thinned: a
+standstill frame where it drives off is the rare, informative case and is always kept."""
+
+START_SPEED_MPS = 1.0
+"""A *start* lasts from the expert releasing the brake after a stop until the ego is above this
+speed [m/s]."""
+START_SAMPLE_EVERY_N_STEPS = 2
+"""During a start, expert collection adds a sample every this many steps [steps] (off the 10-step
+grid).
+
+Why: after a stop the autopilot drives off within a step or two, so the 10-step grid almost
+never sees it: in a 20k D0 only the 101 route starts were standstill frames labelled "drive",
+against 2,826 frames "stopped for a second, brake" (96 %). A net trained on that keeps braking
+once stopped with nothing ahead (the IL D2 agent of the second landing stood at empty corners
+until the 180 s blocked timer, 14 of 24 short runs). Sampling the drive-off densely gives the
+data the "stopped, road clear → go" case beside "stopped, car ahead → wait"."""
+START_WINDOW_STEPS = 20
+"""At most this many steps of a start are sampled [steps] (a slow creep is not a start)."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -102,8 +119,10 @@ class SampleBuffer:
     expert disagree, at most one every 10 steps: a disagreement tends to last (the learner wants
     to drive on behind a stuck car for the whole 180 s the expert waits), and recording all 20
     steps a second of it filled a round's budget with copies of one frame. In both modes only
-    one in ``standstill_keep_one_in`` standstill frames is kept (see
-    :data:`STANDSTILL_KEEP_ONE_IN`); 1 keeps them all.
+    one in ``standstill_keep_one_in`` standstill frames labelled "brake" is kept (see
+    :data:`STANDSTILL_KEEP_ONE_IN`); 1 keeps them all. Expert mode also samples each *start*
+    (drive-off after a stop, and the route's first) every
+    :data:`START_SAMPLE_EVERY_N_STEPS` steps (see there).
     """
 
     def __init__(
@@ -123,9 +142,15 @@ class SampleBuffer:
         self.standstill_keep_one_in = standstill_keep_one_in
         self.samples: list[dict[str, Any]] = []
         self.standstill_seen = 0
-        """Standstill frames that would have been sampled (kept or not) [count]."""
+        """Standstill "brake" frames that would have been sampled (kept or not) [count]."""
+        self.start_samples = 0
+        """Samples added off the 10-step grid during starts [count]."""
         self._step = 0
         self._last_sample_step = -SAMPLE_EVERY_N_STEPS
+        self._stopped = True
+        """The ego stood still with the brake on (or has not left the route start yet)."""
+        self._release_step: int | None = None
+        """Step at which the expert released the brake after the stop (None: not yet)."""
 
     def __call__(self, rec: StepRecord) -> None:
         """Turn one step record into a sample (every 10th step, or DAgger disagreements)."""
@@ -133,6 +158,7 @@ class SampleBuffer:
         self._step += 1
         if self.max_samples is not None and len(self.samples) >= self.max_samples:
             return
+        starting = False
         if self.mode == "dagger":
             if not rec.inputs.extras.get("dagger_disagree"):
                 return
@@ -140,20 +166,28 @@ class SampleBuffer:
                 return
             brake = bool(rec.inputs.extras.get("expert_brake"))
         else:
-            if step % SAMPLE_EVERY_N_STEPS != 0:
-                return
             brake = bool(rec.decision.brake)
-        if rec.inputs.raster is None:
+            starting = self._track_start(step, float(rec.state.ego.speed), brake)
+            if step % SAMPLE_EVERY_N_STEPS != 0:
+                if not starting or step - self._last_sample_step < START_SAMPLE_EVERY_N_STEPS:
+                    return
+            else:
+                starting = False
+        raster = rec.inputs.raster
+        if raster is None and starting and rec.render_raster is not None:
+            raster = rec.render_raster()
+        if raster is None:
             return
-        if float(np.max(rec.inputs.speed_history)) < STANDSTILL_SPEED_MPS:
+        if brake and float(np.max(rec.inputs.speed_history)) < STANDSTILL_SPEED_MPS:
             self.standstill_seen += 1
             if (self.standstill_seen - 1) % self.standstill_keep_one_in != 0:
                 return
         self._last_sample_step = step
+        self.start_samples += int(starting)
         ego = rec.state.ego
         self.samples.append(
             {
-                "raster": rec.inputs.raster,
+                "raster": raster,
                 "target": rec.inputs.target_ego.astype(np.float32),
                 "speed_hist": rec.inputs.speed_history.astype(np.float32),
                 "brake": np.uint8(brake),
@@ -172,6 +206,23 @@ class SampleBuffer:
                 "policy_label": np.int16(0),
             }
         )
+
+    def _track_start(self, step: int, speed: float, brake: bool) -> bool:
+        """Follow stop → release → speed-up; True while this step is within a start."""
+        if brake:
+            if speed < STANDSTILL_SPEED_MPS:
+                self._stopped = True
+            self._release_step = None
+            return False
+        if not self._stopped:
+            return False
+        if speed >= START_SPEED_MPS:
+            self._stopped = False
+            self._release_step = None
+            return False
+        if self._release_step is None:
+            self._release_step = step
+        return step - self._release_step < START_WINDOW_STEPS
 
 
 def run_collect_job(job: CollectJob) -> dict[str, Any]:
@@ -242,6 +293,10 @@ def collect(
                 "seeds": list(req.seeds),
                 "sample_every_n_steps": SAMPLE_EVERY_N_STEPS,
                 "standstill_keep_one_in": req.standstill_keep_one_in,
+                "start_sample_every_n_steps": START_SAMPLE_EVERY_N_STEPS,
+                "start_speed_mps": START_SPEED_MPS,
+                "start_window_steps": START_WINDOW_STEPS,
+                "job_order": "seed-major",
             },
             "routes": route_ids,
             "seeds": list(req.seeds),
@@ -262,8 +317,10 @@ def collect(
             mode=req.mode,
             standstill_keep_one_in=req.standstill_keep_one_in,
         )
-        for i, path in enumerate(req.route_files)
+        # seed-major: a sample budget that fills before the last seed still covers every route
+        # (route-major filled a 20k D0 after 34 of the 48 train routes)
         for seed in req.seeds
+        for i, path in enumerate(req.route_files)
         if f"{route_ids[i]}:{seed}" not in done
     ]
     if done:
@@ -272,6 +329,7 @@ def collect(
         "jobs": len(jobs),
         "skipped_jobs": len(done),
         "samples_added": 0,
+        "start_samples": 0,
         "results": [],
     }
 
@@ -297,6 +355,9 @@ def collect(
             writer.add(sample)
         writer.mark_done(out["key"])
         stats["samples_added"] += len(samples)
+        stats["start_samples"] += sum(
+            1 for s in samples if int(s["step"]) % SAMPLE_EVERY_N_STEPS != 0
+        )
         stats["results"].append(out["result"])
         if on_result is not None:
             on_result(i, out)

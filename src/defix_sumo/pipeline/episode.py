@@ -14,6 +14,7 @@ import time
 from collections import deque
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
+from functools import partial
 from pathlib import Path
 from typing import Any
 
@@ -76,6 +77,27 @@ class StepRecord:
     reward: float
     hazard: dict[str, Any]
     events: list[Infraction]
+    render_raster: Callable[[], np.ndarray] | None = None
+    """This step's raster, drawn on demand when the step had none (``None``: no rasterizer).
+
+    For observers that sample off the ``observer_raster_every_n`` grid on what the agent just
+    decided (collection samples a drive-off from a stop): drawing every step for the chance
+    costs ~0.5 ms a step."""
+
+
+class _OnDemandRaster:
+    """Draws one step's raster at most once, after the agent decided (see StepRecord)."""
+
+    __slots__ = ("_draw", "_raster")
+
+    def __init__(self, raster: np.ndarray | None, draw: Callable[[], np.ndarray]) -> None:
+        self._raster = raster
+        self._draw = draw
+
+    def __call__(self) -> np.ndarray:
+        if self._raster is None:
+            self._raster = self._draw()
+        return self._raster
 
 
 @dataclass(slots=True)
@@ -146,6 +168,18 @@ def _infraction_json(inf: Infraction, director: ScenarioDirector) -> dict[str, A
         "other": inf.other,
         "details": details,
     }
+
+
+def _draw_raster(
+    rasterizer: Any, world: World, sensed: Any, waypoints: np.ndarray, degradation: Any
+) -> np.ndarray:
+    """The raster of a step drawn without the sensor signal states (fetched now)."""
+    if not sensed.signal_states:
+        sensed.signal_states = world.sensor_signal_states()
+    raster = rasterizer.render(sensed, waypoints)
+    if degradation is not None:
+        raster = degradation.apply_to_raster(raster, sensed.step)
+    return raster
 
 
 def run_route(
@@ -338,6 +372,13 @@ def run_route(
                 record = StepRecord(
                     state, inputs, decision, control, terms, reward, hazard, mon.events
                 )
+                if rasterizer is not None:
+                    record.render_raster = _OnDemandRaster(
+                        raster,
+                        partial(
+                            _draw_raster, rasterizer, world, sensed, planner.waypoints, degradation
+                        ),
+                    )
                 for observer in observers:
                     observer(record)
             x, y, yaw, v = model.step(

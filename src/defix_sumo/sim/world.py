@@ -353,6 +353,11 @@ class World:
         state = self._tls_state(tls_id)
         return state[link_index] if link_index < len(state) else "o"
 
+    def sensor_signal_states(self) -> dict[str, str]:
+        """Per-lane signal states around the ego now (what ``state(with_signals=True)`` holds)."""
+        x, y, _, _ = self._ego_pose
+        return self._signal_states(x, y)
+
     def _signal_states(self, ex: float, ey: float) -> dict[str, str]:
         out: dict[str, str] = {}
         if not self._sig_lane_ids:
