@@ -42,8 +42,30 @@ def _paint_order(channel_names: Sequence[str]) -> list[int]:
     return static_first + marks + [k for k in rest if k not in marks]
 
 
+def _palette_lut(channel_names: tuple[str, ...]) -> tuple[np.ndarray, np.ndarray]:
+    """Paint rank per channel ``[C, 1, 1]`` and the RGB of each rank ``[C + 1, 3]`` (0 = none)."""
+    cached = _LUTS.get(channel_names)
+    if cached is None:
+        order = _paint_order(channel_names)
+        ranks = np.zeros((len(channel_names), 1, 1), dtype=np.uint8)
+        lut = np.empty((len(channel_names) + 1, 3), dtype=np.uint8)
+        lut[0] = BACKGROUND_RGB
+        for rank, k in enumerate(order, start=1):
+            ranks[k] = rank
+            lut[rank] = PALETTE.get(channel_names[k], (255, 255, 255))
+        cached = _LUTS[channel_names] = (ranks, lut)
+    return cached
+
+
+_LUTS: dict[tuple[str, ...], tuple[np.ndarray, np.ndarray]] = {}
+
+
 def colorize(raster: np.ndarray, channel_names: Sequence[str] = CHANNELS) -> np.ndarray:
     """Paint a ``[C, H, W]`` raster into an ``(H, W, 3)`` uint8 RGB image.
+
+    Each pixel takes the colour of the last channel set there in paint order. Computed as the
+    maximum paint rank over channels plus one palette lookup: one boolean-mask assignment per
+    channel cost ~1 ms a 128 px frame, which evaluate pays every 10 steps for the MCAP camera.
 
     Args:
         raster: Channels-first raster; a pixel counts as set where its value is > 127 (so
@@ -58,14 +80,9 @@ def colorize(raster: np.ndarray, channel_names: Sequence[str] = CHANNELS) -> np.
         raise ValueError(
             f"raster shape {raster.shape} does not match {len(channel_names)} channel names"
         )
-    img = np.empty((raster.shape[1], raster.shape[2], 3), dtype=np.uint8)
-    img[:] = BACKGROUND_RGB
-    for k in _paint_order(channel_names):
-        name = channel_names[k]
-        mask = raster[k] > 127
-        if mask.any():
-            img[mask] = PALETTE.get(name, (255, 255, 255))
-    return img
+    ranks, lut = _palette_lut(tuple(channel_names))
+    top = np.max((raster > 127) * ranks, axis=0)
+    return lut[top]
 
 
 def encode_png(raster: np.ndarray, channel_names: Sequence[str] = CHANNELS) -> bytes:
