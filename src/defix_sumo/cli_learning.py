@@ -45,8 +45,8 @@ def cmd_collect(argv: list[str]) -> int:
         type=int,
         default=None,
         metavar="N",
-        help="keep one in N frames where the ego has stood still for the whole speed history "
-        "(default 20; 1 keeps all)",
+        help="keep one in N 'brake' frames where the ego has stood still for the whole speed "
+        "history (default 20; 1 keeps all)",
     )
     _add_run_args(p)
     p.set_defaults(routes="train")
