@@ -6,7 +6,12 @@ import json
 from pathlib import Path
 
 from defix_sumo.config import to_dict
-from defix_sumo.pipeline.stage1 import Stage1Config, _val_metrics, render_markdown
+from defix_sumo.pipeline.stage1 import (
+    Stage1Config,
+    _blocked_without_scenario_cause,
+    _val_metrics,
+    render_markdown,
+)
 
 
 def _row(agent: str, ds: float, val: dict | None) -> dict:
@@ -64,3 +69,23 @@ def test_report_lists_each_agent_with_its_validation_f1(tmp_path: Path) -> None:
     assert autopilot.endswith("| — |")
     assert "| 50.10 ± 2.00 |" in il and il.endswith("| 0.905 (0.90 / 0.91) |")
     assert "python -m defix_sumo stage1 --out X" in text and "d0 20000" in text
+    assert "| 24 | 3 |" in il  # no stray-blocked count recorded: none shown
+
+
+def test_blocked_runs_without_a_scenario_actor_ahead_are_counted() -> None:
+    stuck = {"type": "agent_blocked", "details": {"scenario_actor": {"id": "stuck_vehicle_0"}}}
+    stray = {"type": "agent_blocked", "details": {"scenario_kind": "background"}}
+    crash = {"type": "collision_vehicle", "details": {}}
+    summary = {
+        "routes": [{"infractions": [stuck]}, {"infractions": [crash, stray]}, {"infractions": []}]
+    }
+    assert _blocked_without_scenario_cause(summary) == 1
+    row = _row("IL (D2)", 40.0, None) | {"blocked_without_scenario_cause": 1}
+    table = {
+        "rows": [row],
+        "config": to_dict(Stage1Config()),
+        "timings": {},
+        "command": "c",
+        "parts": {},
+    }
+    assert "| 24 | 3 (1) |" in render_markdown(table, Path("."))

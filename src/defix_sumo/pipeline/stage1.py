@@ -8,6 +8,7 @@ whole stage resumes after an interruption; the last step renders the table to ma
 from __future__ import annotations
 
 import logging
+import os
 import platform
 import time
 from collections.abc import Callable
@@ -169,12 +170,27 @@ def run_stage1(
                     "std_over_seeds": _std_over_seeds(summary),
                     "runs": len(summary["routes"]),
                     "blocked": summary["infraction_counts"]["by_type"].get("agent_blocked", 0),
+                    "blocked_without_scenario_cause": _blocked_without_scenario_cause(summary),
                     "val": val,
                 }
             )
     if report is not None:
         atomic_write_bytes(report, render_markdown(table, out).encode())
     return table
+
+
+def _blocked_without_scenario_cause(summary: dict[str, Any]) -> int:
+    """``agent_blocked`` ends with no scenario actor ahead (background traffic or nothing).
+
+    The autopilot is only ever blocked by the scenario's stuck vehicles and obstacles; an
+    agent that stops for anything else and stays stopped shows up here (the IL inertia failure).
+    """
+    return sum(
+        1
+        for route in summary["routes"]
+        for inf in route["infractions"]
+        if inf["type"] == "agent_blocked" and not (inf.get("details") or {}).get("scenario_actor")
+    )
 
 
 def _val_metrics(checkpoint: str | None) -> dict[str, float] | None:
@@ -213,7 +229,8 @@ def render_markdown(table: dict[str, Any], out: Path) -> str:
         "",
         "RC and DS in percent, IS in 0–1; mean over all routes × seeds, ± the standard",
         "deviation of the per-seed means (the paper's ± is over its 3 runs). `blocked` counts",
-        "`agent_blocked` route ends (the stuck-vehicle failure DeFIX's Stage 2 fixes). The",
+        "`agent_blocked` route ends (the stuck-vehicle failure DeFIX's Stage 2 fixes), and in",
+        "brackets those with no scenario actor ahead (stopped for traffic, or for nothing). The",
         "validation brake F1 (precision / recall) is the checkpoint's best epoch on the held-out",
         "train routes, at the 0.5 threshold.",
         "",
@@ -229,10 +246,12 @@ def render_markdown(table: dict[str, Any], out: Path) -> str:
             m, s = r["mean"], r["std_over_seeds"]
             v = r.get("val")
             val = f"{v['f1']:.3f} ({v['precision']:.2f} / {v['recall']:.2f})" if v else "—"
+            n_stray = r.get("blocked_without_scenario_cause")
+            stray = "" if n_stray is None else f" ({n_stray})"
             lines.append(
                 f"| {r['agent']} | {r['dataset']} | {m['rc']:.2f} ± {s['rc']:.2f} "
                 f"| {m['is']:.3f} ± {s['is']:.3f} "
-                f"| {m['ds']:.2f} ± {s['ds']:.2f} | {r['runs']} | {r['blocked']} | {val} |"
+                f"| {m['ds']:.2f} ± {s['ds']:.2f} | {r['runs']} | {r['blocked']}{stray} | {val} |"
             )
         lines.append("")
     cfg = table["config"]
@@ -241,7 +260,8 @@ def render_markdown(table: dict[str, Any], out: Path) -> str:
         "",
         f"- command: `{table['command']}` (every step resumes from `{out}`)",
         "- dataset parts: " + ", ".join(f"{k} {v}" for k, v in table.get("parts", {}).items()),
-        f"- machine: {platform.platform()}, {platform.processor() or 'cpu'}, 2 cores, no GPU",
+        f"- machine: {platform.platform()}, {platform.processor() or 'cpu'}, "
+        f"{os.cpu_count()} cores, no GPU",
         f"- D0: {cfg['d0_samples']} samples, collect seeds {cfg['collect_seeds']}; DAgger: "
         f"{cfg['dagger_rounds']} rounds, ≤ {cfg['dagger_samples']} samples each; evaluation seeds "
         f"{cfg['eval_seeds']}, route limit {cfg['eval_limit']} {cfg['eval_limit_per_set'] or ''}",
