@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import subprocess
 import sys
 import tempfile
@@ -113,6 +114,8 @@ def main() -> None:
         "load_at_start": load(),
         "started": time.strftime("%Y-%m-%d %H:%M:%S"),
         "targets": {"autopilot_2w_s": 120, "il_2w_s": 300, "speedup_2w": 1.7},
+        # the IL agent's runtime (agents/il_runtime.py); set the variable to time another
+        "il_runtime": os.environ.get("DEFIX_SUMO_IL_RUNTIME", "auto"),
         "runs": [],
     }
     with tempfile.TemporaryDirectory(prefix="bench_evaluate_") as tmp_name:

@@ -4,7 +4,8 @@ Modes (each a fresh simulation, same seed, after a warm-up):
   bare      libsumo.simulationStep only (with our SUMO options and background traffic)
   state     + ego placement and the privileged state (context subscriptions)
   control   + planner, autopilot hazard rules, PID control, kinematic model, infraction monitor
-  agent     + bird's-eye raster and an IL network forward (random weights; the cost is the same)
+  agent     + bird's-eye raster and an IL network forward (random weights; the cost is the same),
+            on each runtime named by --il-runtime (default: what ILAgent picks, ONNX Runtime)
 
 Usage: python benchmarks/bench_world.py [--vehicles 100] [--pedestrians 30] [--steps 3000]
 Writes benchmarks/results/world.json. Run on a quiet machine; pin to one core with taskset.
@@ -44,6 +45,7 @@ def run(
     steps: int,
     warmup: int = 200,
     speed_chunk: int = 10,
+    il_runtime: str = "auto",
 ) -> dict:
     net = NetworkMap(ROOT / "networks" / "town05.net.xml")
     scenario = load_scenario(ROOT / "routes" / "long" / "long_00.rou.xml", net)
@@ -83,7 +85,7 @@ def run(
         save_checkpoint(
             ckpt, brake_net, KIND, brake_net.init_kwargs, raster_channels=list(CHANNELS)
         )
-        il_agent = ILAgent(ckpt)
+        il_agent = ILAgent(ckpt, runtime=il_runtime)
     n_actors = []
     t0 = cpu0 = 0.0
     for i in range(warmup + steps):
@@ -125,6 +127,7 @@ def run(
     world.close()
     return {
         "mode": mode,
+        "il_runtime": il_agent.runtime if il_agent is not None else None,
         "vehicles": vehicles,
         "pedestrians": pedestrians,
         "steps": steps,
@@ -146,14 +149,32 @@ def main() -> None:
     p.add_argument("--steps", type=int, default=3000)
     p.add_argument("--modes", default="bare,state,control,agent")
     p.add_argument("--speed-chunk", type=int, default=10, help="IL net LSTM chunk (agent mode)")
+    p.add_argument(
+        "--il-runtime",
+        default="auto",
+        help="agent mode: comma-separated IL runtimes to time (auto, onnx, torchscript, eager)",
+    )
     p.add_argument("--out", type=Path, default=ROOT / "benchmarks" / "results" / "world.json")
     args = p.parse_args()
     rows = []
-    for mode in args.modes.split(","):
-        row = run(mode, args.vehicles, args.pedestrians, args.steps, speed_chunk=args.speed_chunk)
+    runs = [
+        (mode, rt)
+        for mode in args.modes.split(",")
+        for rt in (args.il_runtime.split(",") if mode == "agent" else ["auto"])
+    ]
+    for mode, runtime in runs:
+        row = run(
+            mode,
+            args.vehicles,
+            args.pedestrians,
+            args.steps,
+            speed_chunk=args.speed_chunk,
+            il_runtime=runtime,
+        )
         rows.append(row)
         print(
-            f"{mode:<8} {row['steps_per_s']:8.0f} steps/s  {row['ms_per_step']:.3f} ms/step  "
+            f"{mode:<8} {row['il_runtime'] or '':<11} {row['steps_per_s']:8.0f} steps/s  "
+            f"{row['ms_per_step']:.3f} ms/step  "
             f"(CPU {row['cpu_steps_per_s']:.0f} steps/s)  "
             f"{row['alive_at_end']}"
         )

@@ -8,7 +8,9 @@ import torch
 
 from defix_sumo.agents.base import AgentInputs, Decision
 from defix_sumo.agents.checkpoint import CheckpointError, save_checkpoint
+from defix_sumo.agents import il_runtime
 from defix_sumo.agents.il_agent import ILAgent
+from defix_sumo.agents.il_runtime import RUNTIME_ENV, RUNTIMES
 from defix_sumo.agents.il_net import KIND, BrakeNet
 from defix_sumo.data import DEFAULT_RASTER_CHANNELS
 from defix_sumo.sim.state import EgoState, PrivilegedState
@@ -40,7 +42,7 @@ def _expected_proba(net: BrakeNet, inp: AgentInputs) -> float:
 @pytest.fixture
 def ckpt(tmp_path: Path) -> tuple[Path, BrakeNet]:
     torch.manual_seed(0)
-    net = BrakeNet(10, 16).eval()
+    net = BrakeNet(10, 16, widths=(8, 16)).eval()
     path = tmp_path / "best.pt"
     save_checkpoint(path, net, KIND, net.init_kwargs, raster_channels=DEFAULT_RASTER_CHANNELS)
     return path, net
@@ -57,8 +59,8 @@ def test_agent_matches_model_and_thresholds_sigmoid(ckpt: tuple[Path, BrakeNet])
     assert probs.shape == (5,)
     for inp, p in zip(batch, probs, strict=True):
         want = _expected_proba(net, inp)
-        assert agent.brake_probability(inp) == pytest.approx(want, abs=1e-6)
-        assert p == pytest.approx(want, abs=1e-6)
+        assert agent.brake_probability(inp) == pytest.approx(want, abs=1e-5)
+        assert p == pytest.approx(want, abs=1e-5)
         d = agent.decide(inp)
         assert isinstance(d, Decision)
         assert d == Decision(brake=want >= 0.5, lane_shift=0, policy="il")
@@ -95,12 +97,46 @@ def test_optional_sensor_check_at_construction(ckpt: tuple[Path, BrakeNet]) -> N
         ILAgent(path, raster_channels=DEFAULT_RASTER_CHANNELS[:9])
 
 
-def test_runs_a_frozen_graph_and_checks_what_the_graph_no_longer_checks(
+@pytest.mark.parametrize("runtime", RUNTIMES)
+def test_every_runtime_gives_the_eager_nets_probabilities(
+    ckpt: tuple[Path, BrakeNet], runtime: str
+) -> None:
+    path, net = ckpt
+    agent = ILAgent(path, runtime=runtime)
+    assert agent.runtime == runtime
+    rng = np.random.default_rng(7)
+    batch = [_inputs(rng) for _ in range(3)]
+    want = [_expected_proba(net, inp) for inp in batch]
+    np.testing.assert_allclose(agent.brake_probabilities(batch), want, atol=1e-5)
+    assert agent.brake_probability(batch[0]) == pytest.approx(want[0], abs=1e-5)
+
+
+def test_auto_picks_onnx_runtime_and_falls_back_to_torchscript(
+    ckpt: tuple[Path, BrakeNet], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    path, net = ckpt
+    assert ILAgent(path).runtime == "onnx"
+    monkeypatch.setenv(RUNTIME_ENV, "torchscript")
+    assert ILAgent(path).runtime == "torchscript"  # the environment pins one (workers inherit)
+    monkeypatch.delenv(RUNTIME_ENV)
+
+    def broken(*_args: object) -> None:
+        raise ImportError("no onnxruntime here")
+
+    monkeypatch.setattr(il_runtime, "_onnx_logits", broken)
+    fallback = ILAgent(path, runtime="onnx")
+    assert fallback.runtime == "torchscript"
+    inp = _inputs(np.random.default_rng(8))
+    assert fallback.brake_probability(inp) == pytest.approx(_expected_proba(net, inp), abs=1e-5)
+    with pytest.raises(ValueError, match="IL runtime"):
+        ILAgent(path, runtime="tensorrt")
+
+
+def test_compiled_graph_checks_what_the_graph_no_longer_checks(
     ckpt: tuple[Path, BrakeNet],
 ) -> None:
     path, _ = ckpt
     agent = ILAgent(path)
-    assert isinstance(agent._forward, torch.jit.ScriptModule)  # not the eager fallback
     inp = _inputs(np.random.default_rng(3))
     inp.speed_history = inp.speed_history[:100]
     with pytest.raises(ValueError, match="speed history shape"):
@@ -111,17 +147,17 @@ def test_runs_a_frozen_graph_and_checks_what_the_graph_no_longer_checks(
         agent.decide(inp)
 
 
-def test_frozen_graph_is_reused_per_checkpoint_and_rebuilt_when_the_file_changes(
+def test_compiled_graph_is_reused_per_checkpoint_and_rebuilt_when_the_file_changes(
     ckpt: tuple[Path, BrakeNet],
 ) -> None:
     path, _ = ckpt
     first = ILAgent(path)
     assert ILAgent(path)._forward is first._forward  # evaluate builds an agent per route
     torch.manual_seed(1)
-    other = BrakeNet(10, 16).eval()
+    other = BrakeNet(10, 16, widths=(8, 16)).eval()
     save_checkpoint(path, other, KIND, other.init_kwargs, raster_channels=DEFAULT_RASTER_CHANNELS)
     fresh = ILAgent(path)
     assert fresh._forward is not first._forward
     inp = _inputs(np.random.default_rng(5))
     want = _expected_proba(other, inp)
-    assert fresh.brake_probability(inp) == pytest.approx(want, abs=1e-6)
+    assert fresh.brake_probability(inp) == pytest.approx(want, abs=1e-5)
