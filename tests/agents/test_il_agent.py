@@ -6,12 +6,12 @@ import numpy as np
 import pytest
 import torch
 
+from defix_sumo.agents import il_runtime
 from defix_sumo.agents.base import AgentInputs, Decision
 from defix_sumo.agents.checkpoint import CheckpointError, save_checkpoint
-from defix_sumo.agents import il_runtime
 from defix_sumo.agents.il_agent import ILAgent
-from defix_sumo.agents.il_runtime import RUNTIME_ENV, RUNTIMES
 from defix_sumo.agents.il_net import KIND, BrakeNet
+from defix_sumo.agents.il_runtime import RUNTIME_ENV, RUNTIMES
 from defix_sumo.data import DEFAULT_RASTER_CHANNELS
 from defix_sumo.sim.state import EgoState, PrivilegedState
 
