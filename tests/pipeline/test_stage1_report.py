@@ -9,6 +9,7 @@ from defix_sumo.config import to_dict
 from defix_sumo.pipeline.stage1 import (
     Stage1Config,
     _blocked_without_scenario_cause,
+    _expert_val_metrics,
     _val_metrics,
     render_markdown,
 )
@@ -66,8 +67,8 @@ def test_report_lists_each_agent_with_its_validation_f1(tmp_path: Path) -> None:
     lines = text.splitlines()
     autopilot = next(line for line in lines if line.startswith("| Autopilot"))
     il = next(line for line in lines if line.startswith("| IL (D0)"))
-    assert autopilot.endswith("| — |")
-    assert "| 50.10 ± 2.00 |" in il and il.endswith("| 0.905 (0.90 / 0.91) |")
+    assert autopilot.endswith("| — | — |")
+    assert "| 50.10 ± 2.00 |" in il and il.endswith("| 0.905 (0.90 / 0.91) | — |")
     assert "python -m defix_sumo stage1 --out X" in text and "d0 20000" in text
     assert "| 24 | 3 |" in il  # no stray-blocked count recorded: none shown
 
@@ -89,3 +90,40 @@ def test_blocked_runs_without_a_scenario_actor_ahead_are_counted() -> None:
         "parts": {},
     }
     assert "| 24 | 3 (1) |" in render_markdown(table, Path("."))
+
+
+def test_expert_frame_f1_is_shown_when_known(tmp_path: Path) -> None:
+    expert = {"f1": 0.934, "precision": 0.9, "recall": 0.97, "accuracy": 0.96}
+    row = _row("IL (D1)", 51.0, None) | {"expert_val": expert}
+    table = {"rows": [row], "config": to_dict(Stage1Config()), "timings": {}, "command": "c"}
+    lines = render_markdown(table, tmp_path).splitlines()
+    assert any(line.startswith("| IL (D1)") and line.endswith("| — | 0.934 |") for line in lines)
+
+
+def test_expert_frame_metrics_use_the_d0_frames_of_the_checkpoints_val_routes(
+    tmp_path: Path,
+) -> None:
+    import numpy as np
+    import torch
+
+    from defix_sumo.agents.checkpoint import save_checkpoint
+    from defix_sumo.agents.il_net import KIND, BrakeNet
+    from defix_sumo.data import DEFAULT_RASTER_CHANNELS, BrakeDataset
+    from defix_sumo.data.synthetic import make_synthetic_dataset
+
+    data = tmp_path / "data"
+    make_synthetic_dataset(data, "d0", n_routes=3, samples_per_route=16, size=16)
+    make_synthetic_dataset(data, "d1", n_routes=3, samples_per_route=16, size=16, seed=1)
+    torch.manual_seed(0)
+    net = BrakeNet(10, 16, widths=(8, 16)).eval()
+    ckpt = tmp_path / "il" / "best.pt"
+    ckpt.parent.mkdir()
+    save_checkpoint(ckpt, net, KIND, net.init_kwargs, raster_channels=DEFAULT_RASTER_CHANNELS)
+    assert _expert_val_metrics(str(ckpt), data) is None  # no metrics.json: no val routes known
+    (ckpt.parent / "metrics.json").write_text(json.dumps({"val_routes": ["r1"]}))
+    got = _expert_val_metrics(str(ckpt), data)
+    frames = BrakeDataset(data, parts=["d0"], routes=["r1"])
+    raster, target, speed, brake = (torch.stack(t) for t in zip(*frames, strict=True))
+    with torch.no_grad():
+        pred = (torch.sigmoid(net(raster, target, speed)) >= 0.5).numpy()
+    assert got is not None and got["accuracy"] == np.mean(pred == (brake.numpy() >= 0.5))

@@ -143,6 +143,7 @@ def run_stage1(
         for label, spec, dataset in agents:
             slug = label.lower().replace(" ", "_").replace("(", "").replace(")", "")
             val = _val_metrics(spec.checkpoint)
+            expert_val = _expert_val_metrics(spec.checkpoint, data)
             t = time.perf_counter()
             say(
                 f"evaluate {label} on {route_set} "
@@ -172,6 +173,7 @@ def run_stage1(
                     "blocked": summary["infraction_counts"]["by_type"].get("agent_blocked", 0),
                     "blocked_without_scenario_cause": _blocked_without_scenario_cause(summary),
                     "val": val,
+                    "expert_val": expert_val,
                 }
             )
     if report is not None:
@@ -205,6 +207,38 @@ def _val_metrics(checkpoint: str | None) -> dict[str, float] | None:
     return {k.split("/", 1)[1]: float(best[k]) for k in keys}
 
 
+def _expert_val_metrics(checkpoint: str | None, data: Path) -> dict[str, float] | None:
+    """Brake metrics of a checkpoint on the *expert's* frames (D0) of its validation routes.
+
+    Why beside the best-epoch figure: from D1 on, a round's validation set also holds that
+    round's DAgger frames of the held-out routes, which are by construction the frames the
+    previous agent got wrong, so that F1 is not one yardstick across rounds. The D0 frames of the
+    same routes are (for rounds that share the route split).
+    """
+    if not checkpoint:
+        return None
+    record = read_json(Path(checkpoint).parent / "metrics.json")
+    routes = record.get("val_routes") if isinstance(record, dict) else None
+    if not routes:
+        return None
+    import torch
+    from torch.utils.data import DataLoader
+
+    from defix_sumo.agents.checkpoint import load_model
+    from defix_sumo.agents.il_net import KIND
+    from defix_sumo.data.brake_dataset import BrakeDataset
+    from defix_sumo.pipeline.train_il import evaluate as evaluate_net
+
+    frames = BrakeDataset(data, parts=["d0"], routes=routes)
+    if len(frames) == 0:
+        return None
+    model, _ = load_model(checkpoint, KIND)
+    metrics = evaluate_net(
+        model, DataLoader(frames, batch_size=256), torch.device("cpu"), threshold=0.5
+    )
+    return {k: float(metrics[k]) for k in ("f1", "precision", "recall", "accuracy")}
+
+
 def _dataset_label(data: Path, parts: list[str]) -> str:
     from defix_sumo.data.dataset_store import DatasetStore
 
@@ -232,26 +266,32 @@ def render_markdown(table: dict[str, Any], out: Path) -> str:
         "`agent_blocked` route ends (the stuck-vehicle failure DeFIX's Stage 2 fixes), and in",
         "brackets those with no scenario actor ahead (stopped for traffic, or for nothing). The",
         "validation brake F1 (precision / recall) is the checkpoint's best epoch on the held-out",
-        "train routes, at the 0.5 threshold.",
+        "train routes, at the 0.5 threshold; from D1 on that set includes the round's DAgger",
+        "frames (what the previous agent got wrong), so the last column also gives the F1 on the",
+        "expert's own (D0) frames of the same held-out routes.",
         "",
     ]
     for route_set in dict.fromkeys(r["route_set"] for r in table["rows"]):
         lines += [
             f"## {route_set}",
             "",
-            "| agent | trained on | RC | IS | DS | runs | blocked | val brake F1 (P / R) |",
-            "|---|---|---|---|---|---|---|---|",
+            "| agent | trained on | RC | IS | DS | runs | blocked | val brake F1 (P / R) "
+            "| F1 on expert val frames |",
+            "|---|---|---|---|---|---|---|---|---|",
         ]
         for r in (r for r in table["rows"] if r["route_set"] == route_set):
             m, s = r["mean"], r["std_over_seeds"]
             v = r.get("val")
             val = f"{v['f1']:.3f} ({v['precision']:.2f} / {v['recall']:.2f})" if v else "—"
+            e = r.get("expert_val")
+            expert = f"{e['f1']:.3f}" if e else "—"
             n_stray = r.get("blocked_without_scenario_cause")
             stray = "" if n_stray is None else f" ({n_stray})"
             lines.append(
                 f"| {r['agent']} | {r['dataset']} | {m['rc']:.2f} ± {s['rc']:.2f} "
                 f"| {m['is']:.3f} ± {s['is']:.3f} "
-                f"| {m['ds']:.2f} ± {s['ds']:.2f} | {r['runs']} | {r['blocked']}{stray} | {val} |"
+                f"| {m['ds']:.2f} ± {s['ds']:.2f} | {r['runs']} | {r['blocked']}{stray} | {val} "
+                f"| {expert} |"
             )
         lines.append("")
     cfg = table["config"]
