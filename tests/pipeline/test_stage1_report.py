@@ -74,13 +74,19 @@ def test_report_lists_each_agent_with_its_validation_f1(tmp_path: Path) -> None:
 
 
 def test_blocked_runs_without_a_scenario_actor_ahead_are_counted() -> None:
-    stuck = {"type": "agent_blocked", "details": {"scenario_actor": {"id": "stuck_vehicle_0"}}}
+    stuck = {"type": "agent_blocked", "details": {"scenario_kind": "stuck_vehicle"}}
     stray = {"type": "agent_blocked", "details": {"scenario_kind": "background"}}
+    unexplained = {"type": "agent_blocked", "details": {"root_cause": None}}
     crash = {"type": "collision_vehicle", "details": {}}
     summary = {
-        "routes": [{"infractions": [stuck]}, {"infractions": [crash, stray]}, {"infractions": []}]
+        "routes": [
+            {"infractions": [stuck]},
+            {"infractions": [crash, stray]},
+            {"infractions": [unexplained]},
+            {"infractions": []},
+        ]
     }
-    assert _blocked_without_scenario_cause(summary) == 1
+    assert _blocked_without_scenario_cause(summary) == 2
     row = _row("IL (D2)", 40.0, None) | {"blocked_without_scenario_cause": 1}
     table = {
         "rows": [row],

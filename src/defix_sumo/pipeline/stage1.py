@@ -182,7 +182,10 @@ def run_stage1(
 
 
 def _blocked_without_scenario_cause(summary: dict[str, Any]) -> int:
-    """``agent_blocked`` ends with no scenario actor ahead (background traffic or nothing).
+    """``agent_blocked`` ends whose root cause is no scenario actor (background traffic or nothing).
+
+    The root cause is what the blocking chain ends at (``InfractionMonitor``): a queue of
+    background cars behind a stuck vehicle still counts as the stuck vehicle.
 
     The autopilot is only ever blocked by the scenario's stuck vehicles and obstacles; an
     agent that stops for anything else and stays stopped shows up here (the IL inertia failure).
@@ -191,7 +194,8 @@ def _blocked_without_scenario_cause(summary: dict[str, Any]) -> int:
         1
         for route in summary["routes"]
         for inf in route["infractions"]
-        if inf["type"] == "agent_blocked" and not (inf.get("details") or {}).get("scenario_actor")
+        if inf["type"] == "agent_blocked"
+        and (inf.get("details") or {}).get("scenario_kind") in (None, "", "background")
     )
 
 
