@@ -64,6 +64,26 @@ def test_deterministic_and_resumable(data_root: Path, tmp_path: Path) -> None:
         assert ra["val/loss"] == pytest.approx(rb["val/loss"], rel=1e-5)
 
 
+def test_split_seed_keeps_the_validation_routes_of_another_init_seed(
+    data_root: Path, tmp_path: Path
+) -> None:
+    def val_routes(name: str, run: dict) -> tuple[list[str], float]:
+        cfg = _cfg()
+        cfg["optim"]["epochs"] = 1
+        cfg["run"] = {**cfg["run"], **run}
+        out = train_il(data_root, tmp_path / name, cfg)
+        info = json.loads((tmp_path / name / "run_info.json").read_text())
+        return info["val_routes"], out["history"][0]["train/loss"]
+
+    base, base_loss = val_routes("s0", {"seed": 0})
+    by_seed = {k: val_routes(f"s{k}", {"seed": k}) for k in (1, 2, 3)}
+    assert any(routes != base for routes, _ in by_seed.values())  # the seed moves the split...
+    for k in (1, 2, 3):
+        routes, loss = val_routes(f"s{k}_split0", {"seed": k, "split_seed": 0})
+        assert routes == base  # ...unless split_seed pins it
+        assert loss != pytest.approx(base_loss, rel=1e-6)  # while init and shuffle change
+
+
 def test_unknown_config_key_errors(tmp_path: Path) -> None:
     with pytest.raises(ConfigError, match="optim.lrr"):
         TrainILConfig.from_dict({"optim": {"lrr": 0.1}})

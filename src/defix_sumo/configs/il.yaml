@@ -31,6 +31,7 @@ grad_clip: 10.0          # max grad norm (null = off)
 
 # --- run
 seed: 0
+split_seed: null         # seed of the validation route split only (null = seed)
 num_workers: 0
 torch_threads: 2         # torch.set_num_threads during training (0 = leave as is)
 device: cpu

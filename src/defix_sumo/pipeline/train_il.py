@@ -96,6 +96,9 @@ class TrainILConfig:
 
     seed: int = _f("run", 0)
     """Seed of model init, split and shuffling."""
+    split_seed: int | None = _f("run", None)
+    """Seed of the held-out route split only (None = ``seed``): retrain with another init and
+    shuffle on the same validation routes, to see how much of a result is retraining variance."""
     num_workers: int = _f("run", 0)
     """DataLoader workers."""
     torch_threads: int = _f("run", 2)
@@ -271,7 +274,10 @@ def train_il(
 
 def _train(data_root: Path, out: Path, cfg: TrainILConfig, device: torch.device) -> dict:
     train_set, val_set, val_routes = split_by_route(
-        data_root, cfg.val_fraction, seed=cfg.seed, parts=cfg.parts
+        data_root,
+        cfg.val_fraction,
+        seed=cfg.seed if cfg.split_seed is None else cfg.split_seed,
+        parts=cfg.parts,
     )
     if len(train_set) == 0:
         raise ValueError(f"{data_root}: no training samples (parts={cfg.parts})")
