@@ -14,7 +14,6 @@ import time
 from collections import deque
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
-from functools import partial
 from pathlib import Path
 from typing import Any
 
@@ -88,15 +87,31 @@ class StepRecord:
 class _OnDemandRaster:
     """Draws one step's raster at most once, after the agent decided (see StepRecord)."""
 
-    __slots__ = ("_draw", "_raster")
+    __slots__ = ("_degradation", "_raster", "_rasterizer", "_sensed", "_waypoints", "_world")
 
-    def __init__(self, raster: np.ndarray | None, draw: Callable[[], np.ndarray]) -> None:
+    def __init__(
+        self,
+        raster: np.ndarray | None,
+        rasterizer: Any,
+        world: World,
+        sensed: PrivilegedState,
+        waypoints: np.ndarray,
+        degradation: Any,
+    ) -> None:
         self._raster = raster
-        self._draw = draw
+        self._rasterizer = rasterizer
+        self._world = world
+        self._sensed = sensed
+        self._waypoints = waypoints
+        self._degradation = degradation
 
     def __call__(self) -> np.ndarray:
         if self._raster is None:
-            self._raster = self._draw()
+            # a step without a raster read its state without the sensor's signal states
+            self._sensed.signal_states = self._world.sensor_signal_states()
+            self._raster = _draw_raster(
+                self._rasterizer, self._sensed, self._waypoints, self._degradation
+            )
         return self._raster
 
 
@@ -171,11 +186,9 @@ def _infraction_json(inf: Infraction, director: ScenarioDirector) -> dict[str, A
 
 
 def _draw_raster(
-    rasterizer: Any, world: World, sensed: Any, waypoints: np.ndarray, degradation: Any
+    rasterizer: Any, sensed: PrivilegedState, waypoints: np.ndarray, degradation: Any
 ) -> np.ndarray:
-    """The raster of a step drawn without the sensor signal states (fetched now)."""
-    if not sensed.signal_states:
-        sensed.signal_states = world.sensor_signal_states()
+    """The bird's-eye raster of what the sensor saw, degraded when collection asks for it."""
     raster = rasterizer.render(sensed, waypoints)
     if degradation is not None:
         raster = degradation.apply_to_raster(raster, sensed.step)
@@ -325,9 +338,7 @@ def run_route(
             raster = None
             if render:
                 assert rasterizer is not None
-                raster = rasterizer.render(sensed, planner.waypoints)
-                if degradation is not None:
-                    raster = degradation.apply_to_raster(raster, state.step)
+                raster = _draw_raster(rasterizer, sensed, planner.waypoints, degradation)
             near = planner.near_waypoint()
             target_ego = np.array(
                 point_to_ego_frame(float(near[0]), float(near[1]), x, y, yaw), dtype=np.float32
@@ -374,10 +385,7 @@ def run_route(
                 )
                 if rasterizer is not None:
                     record.render_raster = _OnDemandRaster(
-                        raster,
-                        partial(
-                            _draw_raster, rasterizer, world, sensed, planner.waypoints, degradation
-                        ),
+                        raster, rasterizer, world, sensed, planner.waypoints, degradation
                     )
                 for observer in observers:
                     observer(record)
