@@ -23,7 +23,7 @@ import libsumo
 import numpy as np
 
 from defix_sumo.agents.autopilot import Autopilot, hazard_flags
-from defix_sumo.agents.base import AgentInputs
+from defix_sumo.agents.base import PrivilegedInputs, SensorObservation
 from defix_sumo.control.low_level import LowLevelController
 from defix_sumo.control.planner import RoutePlanner, point_to_ego_frame
 from defix_sumo.control.vehicle_model import KinematicBicycle
@@ -110,10 +110,10 @@ def run(
             target = np.array(
                 point_to_ego_frame(float(near[0]), float(near[1]), x, y, yaw), dtype=np.float32
             )
-            inputs = AgentInputs(state, raster, target, speeds, {"hazard": hazard})
-            decision = agent.decide(inputs)
+            sensors = SensorObservation(raster, target, speeds)
+            decision = agent.decide(PrivilegedInputs(state, sensors, hazard))
             if il_agent is not None:
-                il_agent.decide(inputs)  # the IL forward; the autopilot's decision drives
+                il_agent.decide(sensors)  # the IL forward; the autopilot's decision drives
             control = controller.control(decision, state.ego, planner)
             x, y, yaw, v = model.step(
                 x, y, yaw, v, control.steer, control.throttle, control.brake, 0.05

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from defix_sumo.agents.autopilot import Autopilot, AutopilotConfig, hazard_flags
-from defix_sumo.agents.base import AgentInputs
+from defix_sumo.agents.base import PrivilegedInputs, SensorObservation
 from defix_sumo.sim.state import ActorState, EgoState, PrivilegedState, TrafficLightState
 
 
@@ -31,11 +31,10 @@ def _decide(state, config=None):
     ap = Autopilot(config)
     ap.reset()
     d = ap.decide(
-        AgentInputs(
-            privileged=state,
-            raster=None,
-            target_ego=np.zeros(2, np.float32),
-            speed_history=np.zeros(120, np.float32),
+        PrivilegedInputs(
+            state=state,
+            sensors=SensorObservation(None, np.zeros(2, np.float32), np.zeros(120, np.float32)),
+            hazard={},
         )
     )
     assert d.lane_shift == 0 and d.policy == "autopilot"

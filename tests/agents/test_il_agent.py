@@ -1,5 +1,6 @@
 from __future__ import annotations
 
+import dataclasses
 from pathlib import Path
 
 import numpy as np
@@ -7,27 +8,24 @@ import pytest
 import torch
 
 from defix_sumo.agents import il_runtime
-from defix_sumo.agents.base import AgentInputs, Decision
+from defix_sumo.agents.base import Decision, SensorObservation
 from defix_sumo.agents.checkpoint import CheckpointError, save_checkpoint
 from defix_sumo.agents.il_agent import ILAgent
 from defix_sumo.agents.il_net import KIND, BrakeNet
 from defix_sumo.agents.il_runtime import RUNTIME_ENV, RUNTIMES
 from defix_sumo.data import DEFAULT_RASTER_CHANNELS
-from defix_sumo.sim.state import EgoState, PrivilegedState
 
 
-def _inputs(rng: np.random.Generator, size: int = 16) -> AgentInputs:
-    ego = EgoState(0.0, 0.0, 0.0, 5.0, 4.5, 1.8, "l0", "e0")
-    priv = PrivilegedState(time_s=0.0, step=0, ego=ego, actors=(), next_tls=None)
-    return AgentInputs(
-        privileged=priv,
+def _inputs(rng: np.random.Generator, size: int = 16) -> SensorObservation:
+    # built from arrays alone: no world, no privileged state exists for the agent to read
+    return SensorObservation(
         raster=rng.integers(0, 256, (10, size, size), dtype=np.uint8),
         target_ego=rng.normal(size=2).astype(np.float32),
         speed_history=rng.uniform(0, 10, 120).astype(np.float32),
     )
 
 
-def _expected_proba(net: BrakeNet, inp: AgentInputs) -> float:
+def _expected_proba(net: BrakeNet, inp: SensorObservation) -> float:
     """The eager net's brake probability for one input (what the agent must reproduce)."""
     with torch.no_grad():
         return float(
@@ -83,7 +81,7 @@ def test_rejects_missing_or_wrong_raster(ckpt: tuple[Path, BrakeNet]) -> None:
     inp = _inputs(np.random.default_rng(2), size=32)
     with pytest.raises(ValueError, match="raster shape"):
         agent.decide(inp)
-    inp.raster = None
+    inp = dataclasses.replace(inp, raster=None)
     with pytest.raises(ValueError, match="raster"):
         agent.decide(inp)
 
@@ -138,11 +136,11 @@ def test_compiled_graph_checks_what_the_graph_no_longer_checks(
     path, _ = ckpt
     agent = ILAgent(path)
     inp = _inputs(np.random.default_rng(3))
-    inp.speed_history = inp.speed_history[:100]
+    inp = dataclasses.replace(inp, speed_history=inp.speed_history[:100])
     with pytest.raises(ValueError, match="speed history shape"):
         agent.decide(inp)
     inp = _inputs(np.random.default_rng(4))
-    inp.target_ego = np.zeros(3, np.float32)
+    inp = dataclasses.replace(inp, target_ego=np.zeros(3, np.float32))
     with pytest.raises(ValueError, match="target_ego shape"):
         agent.decide(inp)
 

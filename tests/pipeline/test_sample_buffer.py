@@ -21,12 +21,12 @@ def _record(step: int, speed: float, brake: bool = True, disagree: bool = False)
     ego = SimpleNamespace(x=0.0, y=0.0, yaw=0.0, speed=speed)
     return SimpleNamespace(
         state=SimpleNamespace(ego=ego, step=step, time_s=step * 0.05),
-        inputs=SimpleNamespace(
+        sensors=SimpleNamespace(
             raster=np.zeros((10, 8, 8), np.uint8),
             target_ego=np.zeros(2),
             speed_history=np.full(120, speed, np.float32),
-            extras={"dagger_disagree": disagree, "expert_brake": brake},
         ),
+        extras={"dagger_disagree": disagree, "expert_brake": brake},
         decision=SimpleNamespace(brake=brake),
         render_raster=None,
         reward=0.0,
@@ -58,8 +58,8 @@ def test_standstill_frames_are_thinned_one_in_n() -> None:
 def test_a_moving_history_is_not_standstill_even_if_the_ego_stops_now() -> None:
     buf = SampleBuffer(0, 0, "expert", None)
     rec = _record(0, speed=0.0)
-    rec.inputs.speed_history[-60:] = 0.0
-    rec.inputs.speed_history[:60] = 3.0
+    rec.sensors.speed_history[-60:] = 0.0
+    rec.sensors.speed_history[:60] = 3.0
     buf(rec)
     assert len(buf.samples) == 1 and buf.standstill_seen == 0
 
@@ -92,9 +92,9 @@ def _drive(buf: SampleBuffer, speeds: list[float], brakes: list[bool]) -> int:
 
     for step, (speed, brake) in enumerate(zip(speeds, brakes, strict=True)):
         rec = _record(step, speed=speed, brake=brake)
-        rec.inputs.speed_history[:] = 0.0 if speed < 0.1 else speed
+        rec.sensors.speed_history[:] = 0.0 if speed < 0.1 else speed
         if step % SAMPLE_EVERY_N_STEPS:
-            rec.inputs.raster = None
+            rec.sensors.raster = None
         rec.render_raster = draw
         buf(rec)
     return drawn[0]

@@ -14,7 +14,7 @@ from typing import Any
 
 import numpy as np
 
-from defix_sumo.agents.base import AgentInputs, Decision
+from defix_sumo.agents.base import Decision, PrivilegedInputs
 from defix_sumo.pipeline.episode import EpisodeConfig, RouteResult, StepRecord, run_route
 from defix_sumo.sim.network import NetworkMap
 from defix_sumo.sim.scenario_file import load_scenario
@@ -184,11 +184,12 @@ class NeverBrake:
     """Drives on whatever happens (the failure an IL agent may show)."""
 
     name = "never_brake"
+    privileged = False
 
     def reset(self) -> None:
         pass
 
-    def decide(self, inputs: AgentInputs) -> Decision:
+    def decide(self, inputs: object) -> Decision:
         return Decision(brake=False, policy=self.name)
 
 
@@ -200,6 +201,7 @@ class ShiftPastStuck:
     """
 
     name = "shift_past_stuck"
+    privileged = True
 
     def __init__(self, start_gap_m: float = 30.0, clear_m: float = 3.0) -> None:
         self.start_gap_m = start_gap_m
@@ -209,8 +211,8 @@ class ShiftPastStuck:
     def reset(self) -> None:
         self.shifted_steps = 0
 
-    def decide(self, inputs: AgentInputs) -> Decision:
-        state = inputs.privileged
+    def decide(self, inputs: PrivilegedInputs) -> Decision:
+        state = inputs.state
         ego = state.ego
         for a in state.actors:
             if a.role != "stuck_vehicle":

@@ -34,7 +34,7 @@ import math
 from dataclasses import dataclass
 from typing import Any
 
-from defix_sumo.agents.base import AgentInputs, Decision
+from defix_sumo.agents.base import Decision, PrivilegedInputs
 from defix_sumo.sim.scenario_file import STUCK_KINDS
 from defix_sumo.sim.state import ActorState, PrivilegedState
 
@@ -231,6 +231,8 @@ class Autopilot:
     """
 
     name = "autopilot"
+    privileged = True
+    """Decides from ground truth (:class:`~defix_sumo.agents.base.PrivilegedInputs`)."""
 
     def __init__(self, config: AutopilotConfig | None = None) -> None:
         """Store the rule thresholds (defaults when ``None``)."""
@@ -250,16 +252,15 @@ class Autopilot:
         """Whether the expert brakes because of a stuck vehicle / static obstacle (ξ)."""
         return bool(self.hazard_flags(state)["is_stuck_vehicle_hazard"])
 
-    def decide(self, inputs: AgentInputs) -> Decision:
-        """Brake iff any rule fires on ``inputs.privileged``; lane shift is always 0.
+    def decide(self, inputs: PrivilegedInputs) -> Decision:
+        """Brake iff any rule fires on ``inputs.state``; lane shift is always 0.
 
-        The episode loop computes the default-threshold flags once per step for the reward and
-        passes them in ``inputs.extras["hazard"]``; they are reused when this agent's thresholds
-        are the defaults, so the rules run once a step, not twice.
+        The episode computes the default-threshold flags once per step for the reward and
+        passes them in ``inputs.hazard``; they are reused when this agent's thresholds are the
+        defaults, so the rules run once a step, not twice.
         """
-        cached = inputs.extras.get("hazard")
-        if cached is not None and self._default_config:
-            self.last_flags = cached
+        if self._default_config and inputs.hazard:
+            self.last_flags = inputs.hazard
         else:
-            self.last_flags = self.hazard_flags(inputs.privileged)
+            self.last_flags = self.hazard_flags(inputs.state)
         return Decision(brake=self.last_flags["brake"], lane_shift=0, policy=self.name)

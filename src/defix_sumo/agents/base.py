@@ -8,7 +8,7 @@ from the same PID controllers (``defix_sumo.control``), so agents are comparable
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Protocol
+from typing import Any, Protocol
 
 import numpy as np
 
@@ -38,15 +38,17 @@ class Control:
     """[0, 1]."""
 
 
-@dataclass(slots=True)
-class AgentInputs:
-    """What an agent may look at in one step.
+@dataclass(frozen=True, slots=True)
+class SensorObservation:
+    """What a *learned* agent sees in one step: sensor outputs only.
 
-    ``privileged`` is only for the autopilot (and labelling); learned agents must use the sensor
-    fields: the bird's-eye raster, the target waypoint in the ego frame and the speed history.
+    There is deliberately no field through which privileged simulator state could reach a
+    learned agent (IL, RL, the policy classifier, DeFIX): the raster is drawn from what the
+    sensor saw, the target comes from GPS/IMU-like ego pose and the planned route, and the speed
+    history is the speedometer's. An observation can be built from plain arrays, without any
+    world (the tests do).
     """
 
-    privileged: PrivilegedState
     raster: np.ndarray | None
     """uint8 [C, H, W] bird's-eye raster, or None when no sensor is attached."""
     target_ego: np.ndarray
@@ -54,17 +56,66 @@ class AgentInputs:
     speed_history: np.ndarray
     """float32 (120,): ego speed at the last 120 simulation steps (6 s at 20 Hz) [m/s], oldest
     first."""
-    extras: dict = field(default_factory=dict)
+
+
+@dataclass(slots=True)
+class PrivilegedInputs:
+    """What a *privileged* agent (the autopilot, the DAgger expert, labelling) sees in one step.
+
+    Ground truth plus the sensor observation, so a privileged wrapper (DAgger) can hand the
+    sensor part alone to the learned agent it watches.
+    """
+
+    state: PrivilegedState
+    sensors: SensorObservation
+    hazard: dict[str, Any]
+    """The default-threshold brake-rule flags of this step (``hazard_flags``), computed once a
+    step by the episode for the reward and reused by the autopilot."""
+    extras: dict[str, Any] = field(default_factory=dict)
+    """Scratch space for wrappers (DAgger marks its disagreements here for observers)."""
 
 
 class Agent(Protocol):
-    """A driving policy: one high-level decision per step."""
+    """A driving policy: one high-level decision per step.
+
+    ``privileged`` says which input type ``decide`` takes: ``False`` (learned agents) gets a
+    :class:`SensorObservation`, ``True`` gets :class:`PrivilegedInputs`.
+    """
 
     name: str
+    privileged: bool
 
     def reset(self) -> None:
         """Forget per-episode state (called at the start of every route)."""
 
-    def decide(self, inputs: AgentInputs) -> Decision:
+    def decide(self, inputs: Any) -> Decision:
+        """Return this step's decision."""
+        ...
+
+
+class LearnedAgent(Protocol):
+    """An agent that decides from sensors alone."""
+
+    name: str
+    privileged: bool  # False
+
+    def reset(self) -> None:
+        """Forget per-episode state."""
+
+    def decide(self, inputs: SensorObservation) -> Decision:
+        """Return this step's decision."""
+        ...
+
+
+class PrivilegedAgent(Protocol):
+    """An agent that decides from ground truth (the autopilot and its kin)."""
+
+    name: str
+    privileged: bool  # True
+
+    def reset(self) -> None:
+        """Forget per-episode state."""
+
+    def decide(self, inputs: PrivilegedInputs) -> Decision:
         """Return this step's decision."""
         ...

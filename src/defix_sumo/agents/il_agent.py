@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from defix_sumo.agents.base import AgentInputs, Decision
+from defix_sumo.agents.base import Decision, SensorObservation
 from defix_sumo.agents.checkpoint import load_model
 from defix_sumo.agents.il_net import KIND, BrakeNet
 from defix_sumo.agents.il_runtime import (
@@ -46,6 +46,8 @@ class ILAgent:
     name = "il"
     needs_raster = True
     """The episode renders the bird's-eye raster every step for this agent."""
+    privileged = False
+    """Decides from :class:`~defix_sumo.agents.base.SensorObservation` alone."""
 
     def __init__(
         self,
@@ -97,7 +99,9 @@ class ILAgent:
     def reset(self) -> None:
         """Nothing to forget: the net sees the whole speed history in every input."""
 
-    def _arrays(self, batch: Sequence[AgentInputs]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def _arrays(
+        self, batch: Sequence[SensorObservation]
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Checked, contiguous model inputs (the compiled graphs no longer check shapes)."""
         for inp in batch:
             if inp.raster is None:
@@ -127,17 +131,17 @@ class ILAgent:
             np.stack([np.asarray(i.speed_history, dtype=np.float32) for i in batch]),
         )
 
-    def brake_probabilities(self, batch: Sequence[AgentInputs]) -> np.ndarray:
+    def brake_probabilities(self, batch: Sequence[SensorObservation]) -> np.ndarray:
         """Return the brake probability of each input (one batched forward), float32 ``[N]``."""
         if len(batch) == 0:
             return np.zeros(0, dtype=np.float32)
         return sigmoid(self._forward.logits(*self._arrays(batch)))
 
-    def brake_probability(self, inputs: AgentInputs) -> float:
+    def brake_probability(self, inputs: SensorObservation) -> float:
         """Return the brake probability for one step."""
         return float(self.brake_probabilities([inputs])[0])
 
-    def decide(self, inputs: AgentInputs) -> Decision:
+    def decide(self, inputs: SensorObservation) -> Decision:
         """Brake iff the predicted probability reaches the threshold."""
         p = self.brake_probability(inputs)
         return Decision(brake=p >= self.threshold, lane_shift=0, policy=self.name)

@@ -15,7 +15,7 @@ from typing import Any
 
 import numpy as np
 
-from defix_sumo.agents.base import Agent, AgentInputs, Decision
+from defix_sumo.agents.base import Agent, Decision, PrivilegedInputs
 from defix_sumo.agents.registry import AgentSpec, build_agent
 from defix_sumo.config import to_dict
 from defix_sumo.pipeline.episode import EpisodeConfig, StepRecord, run_route
@@ -86,6 +86,8 @@ class DaggerAgent:
     """
 
     needs_raster = True
+    privileged = True
+    """The expert needs ground truth; the learner is handed the sensor part alone."""
 
     def __init__(self, learner: Agent, expert: Agent) -> None:
         self.learner = learner
@@ -99,9 +101,9 @@ class DaggerAgent:
         self.learner.reset()
         self.expert.reset()
 
-    def decide(self, inputs: AgentInputs) -> Decision:
+    def decide(self, inputs: PrivilegedInputs) -> Decision:
         """Return this step's decision."""
-        mine = self.learner.decide(inputs)
+        mine = self.learner.decide(inputs.sensors)
         theirs = self.expert.decide(inputs)
         disagree = mine.brake != theirs.brake
         inputs.extras["dagger_disagree"] = disagree
@@ -160,11 +162,11 @@ class SampleBuffer:
             return
         starting = False
         if self.mode == "dagger":
-            if not rec.inputs.extras.get("dagger_disagree"):
+            if not rec.extras.get("dagger_disagree"):
                 return
             if step - self._last_sample_step < SAMPLE_EVERY_N_STEPS:
                 return
-            brake = bool(rec.inputs.extras.get("expert_brake"))
+            brake = bool(rec.extras.get("expert_brake"))
         else:
             brake = bool(rec.decision.brake)
             starting = self._track_start(step, float(rec.state.ego.speed), brake)
@@ -173,12 +175,12 @@ class SampleBuffer:
                     return
             else:
                 starting = False
-        raster = rec.inputs.raster
+        raster = rec.sensors.raster
         if raster is None and starting and rec.render_raster is not None:
             raster = rec.render_raster()
         if raster is None:
             return
-        if brake and float(np.max(rec.inputs.speed_history)) < STANDSTILL_SPEED_MPS:
+        if brake and float(np.max(rec.sensors.speed_history)) < STANDSTILL_SPEED_MPS:
             self.standstill_seen += 1
             if (self.standstill_seen - 1) % self.standstill_keep_one_in != 0:
                 return
@@ -188,8 +190,8 @@ class SampleBuffer:
         self.samples.append(
             {
                 "raster": raster,
-                "target": rec.inputs.target_ego.astype(np.float32),
-                "speed_hist": rec.inputs.speed_history.astype(np.float32),
+                "target": rec.sensors.target_ego.astype(np.float32),
+                "speed_hist": rec.sensors.speed_history.astype(np.float32),
                 "brake": np.uint8(brake),
                 "reward": np.float32(rec.reward),
                 "reward_terms": np.array(

@@ -1,4 +1,4 @@
-"""Drive one route with one agent: the loop every stage (evaluate, collect, DAgger, RL) shares.
+"""One route × seed as a steppable :class:`Episode`: the loop every stage drives.
 
 Per step: the planner localises the ego, the scenario director fires due triggers, the world
 reports the privileged state, the monitor scores it, the agent decides, the PID controllers turn
@@ -21,7 +21,13 @@ import libsumo
 import numpy as np
 
 from defix_sumo.agents.autopilot import hazard_flags
-from defix_sumo.agents.base import Agent, AgentInputs, Control, Decision
+from defix_sumo.agents.base import (
+    Agent,
+    Control,
+    Decision,
+    PrivilegedInputs,
+    SensorObservation,
+)
 from defix_sumo.control.low_level import ControlConfig, LowLevelController
 from defix_sumo.control.planner import RoutePlanner, point_to_ego_frame
 from defix_sumo.control.vehicle_model import KinematicBicycle
@@ -69,13 +75,17 @@ class StepRecord:
     """What observers see of one step."""
 
     state: PrivilegedState
-    inputs: AgentInputs
+    sensors: SensorObservation
+    """What a learned agent saw (the raster may be ``None`` off the sampling grid)."""
     decision: Decision
     control: Control
     reward_terms: dict[str, float]
     reward: float
     hazard: dict[str, Any]
     events: list[Infraction]
+    extras: dict[str, Any] = field(default_factory=dict)
+    """Marks a privileged wrapper left on this step's inputs (DAgger: ``dagger_disagree``,
+    ``expert_brake``)."""
     render_raster: Callable[[], np.ndarray] | None = None
     """This step's raster, drawn on demand when the step had none (``None``: no rasterizer).
 
@@ -195,6 +205,434 @@ def _draw_raster(
     return raster
 
 
+@dataclass(frozen=True, slots=True)
+class EgoStart:
+    """Where an episode puts the ego instead of its scenario's depart position."""
+
+    progress_m: float
+    """Arc length along the route at which the ego's centre starts [m]."""
+    speed_mps: float = 0.0
+    """Initial speed [m/s]."""
+
+
+@dataclass(slots=True)
+class StepOutcome:
+    """What one :meth:`Episode.step` produced: the next observation and the transition's score.
+
+    ``reward`` is the paper's R evaluated on the state the step led to, with this step's brake
+    command (β): the consequence of the decision, so a collision it caused is paid on this very
+    step even though the episode ends with it. (The per-step reward that logs and datasets store
+    is R of the state the decision was taken in; see :class:`StepRecord`.)
+    """
+
+    observation: SensorObservation
+    reward: float
+    reward_terms: dict[str, float]
+    events: list[Infraction]
+    """Infractions that happened on this step (first contact with an actor, red light, ...)."""
+    collided: bool
+    """The ego touches (or was stopped by) another actor in the state the step led to."""
+    done: bool
+    termination: str
+    """Why the episode ended (``completed``, an infraction type, ``max_steps``, ...) or ``""``."""
+
+
+class Episode:
+    """One route × seed in SUMO, driven from outside one decision at a time.
+
+    ``reset()`` starts SUMO and returns the first observation; each ``step(decision)`` turns the
+    decision into actuation (the shared PID controllers), moves the ego, advances SUMO, scores
+    the new state and returns a :class:`StepOutcome`; ``result()`` is the leaderboard score of
+    the episode so far (final once ``done``). ``run_route`` (evaluate, collect, DAgger), the gym
+    environments and the DeFIX agent are all drivers of this one loop.
+
+    Args:
+        network: the network the scenario is written for.
+        scenario: a validated scenario.
+        seed: fixes SUMO, background traffic and sensor degradation.
+        config: episode options.
+        needs_raster: draw the bird's-eye raster every step (learned agents).
+        raster_config: the sensor's raster configuration (``None`` = the default sensor).
+        driver: the driver's name, for the log and the ``/policy`` channel.
+        start: start the ego mid-route (mini-scenarios); ``None`` = the scenario's depart.
+        log_path: write an MCAP log here (``None`` = no log).
+        log_name: the ``log`` field of the result (path relative to the run directory).
+        observers: called with every :class:`StepRecord` (dataset writers, DAgger).
+        route_set: name of the route set, for the log's metadata.
+    """
+
+    def __init__(
+        self,
+        network: NetworkMap,
+        scenario: Scenario,
+        seed: int,
+        config: EpisodeConfig | None = None,
+        *,
+        needs_raster: bool = True,
+        raster_config: Any = None,
+        driver: str = "",
+        start: EgoStart | None = None,
+        log_path: Path | None = None,
+        log_name: str = "",
+        observers: tuple[Observer, ...] = (),
+        route_set: str = "",
+    ) -> None:
+        self.network = network
+        self.scenario = scenario
+        self.seed = int(seed)
+        self.config = config or EpisodeConfig()
+        self.needs_raster = needs_raster
+        self.raster_config = raster_config
+        self.driver = driver
+        self.start = start
+        self.log_path = log_path
+        self.log_name = log_name
+        self.observers = observers
+        self.route_set = route_set
+        self.done = False
+        self.termination = ""
+        self.steps = 0
+        self._world: World | None = None
+        self._result: RouteResult | None = None
+        self._recorder: Any = None
+
+    # ------------------------------------------------------------------ lifecycle
+    def reset(self) -> SensorObservation:
+        """Start (or restart) the simulation and return the first observation."""
+        from defix_sumo.sim.world import SimulationError
+
+        if self._world is not None:
+            self.close()
+        cfg = self.config
+        self._t_wall = time.perf_counter()
+        self._result = None
+        self.done = False
+        self.termination = ""
+        self._failed = ""
+        self.steps = 0
+        self._rc = 0.0
+        self._events: list[dict[str, Any]] = []
+        self._raw_events: list[Infraction] = []
+        self._monitor: InfractionMonitor | None = None
+        self._director: ScenarioDirector | None = None
+        world = self._world = World(self.network, self.scenario, self.seed, cfg.world)
+        self._camera = self.log_path is not None and cfg.camera_every_n > 0
+        wants_raster = self.needs_raster or self._camera or cfg.observer_raster_every_n > 0
+        self._rasterizer = (
+            get_rasterizer(self.network.path, self.raster_config) if wants_raster else None
+        )
+        self._degradation = None
+        if cfg.degradation:
+            from defix_sumo.sensors.degradation import SensorDegradation
+
+            self._degradation = SensorDegradation(cfg.degradation, seed=self.seed)
+        if self.log_path is not None:
+            from defix_sumo.record.writer import EpisodeRecorder
+
+            self.log_path.parent.mkdir(parents=True, exist_ok=True)
+            self._recorder = EpisodeRecorder(self.log_path)
+        try:
+            world.start()
+            self._traffic = BackgroundTraffic(
+                self.network, cfg.traffic, self.seed, avoid_edges=self.scenario.ego.edges[:1]
+            )
+            self._director = ScenarioDirector(world)
+            self._director.update(0.0, 0.0)  # stuck vehicles etc. exist before traffic
+            self._traffic.populate()
+            self._planner = RoutePlanner(world.route.xy)
+            self._controller = LowLevelController(cfg.control)
+            self._model = KinematicBicycle()
+            self._monitor = InfractionMonitor(
+                world.route.length_m,
+                [(s.tls_id, s.link_index, s.s_m) for s in world.route.stop_lines],
+                cfg.world.step_length_s,
+            )
+            self._pose = world.ego_pose
+            if self.start is not None:
+                self._place_at_start(self.start)
+            self._planner.localize(self._pose[0], self._pose[1])
+            self._speeds: deque[float] = deque([0.0] * SPEED_HISTORY_LEN, maxlen=SPEED_HISTORY_LEN)
+            self._last_control = Control(0.0, 0.0, 0.0)
+            self._last_brake = False
+            if self._recorder is not None:
+                self._recorder.route_info(self._route_info())
+            self._observe()
+        except (SimulationError, libsumo.TraCIException) as exc:
+            self._fail(exc)
+        return self._observation
+
+    def _place_at_start(self, start: EgoStart) -> None:
+        """Move the freshly inserted ego to ``start`` (one SUMO step maps it onto its lane)."""
+        assert self._world is not None
+        planner = self._planner
+        x, y = (float(v) for v in planner.point_at(start.progress_m))
+        yaw = planner.heading_at(start.progress_m)
+        self._world.place_ego(x, y, yaw, start.speed_mps)
+        self._world.step()
+        self._traffic.top_up()
+        planner.reset(start.progress_m)
+        self._pose = (x, y, yaw, float(start.speed_mps))
+
+    def _route_info(self) -> dict[str, Any]:
+        assert self._world is not None
+        return {
+            "route_id": self.scenario.route_id,
+            "route_set": self.route_set,
+            "agent": self.driver,
+            "seed": self.seed,
+            "net_file": str(self.network.path),
+            "route_file": str(self.scenario.path),
+            "length_m": self._world.route.length_m,
+            "waypoints": self._planner.waypoints[::2].round(2).tolist(),
+            "ego_edges": list(self.scenario.ego.edges),
+            "scenario_actors": [a.describe() for a in self.scenario.actors],
+        }
+
+    def close(self) -> None:
+        """End the simulation and finish the log (idempotent); the result stays readable."""
+        if self._world is None or self._result is not None:
+            return
+        world = self._world
+        sim_time = world.time_s if world._running else 0.0
+        world.close()
+        monitor = self._monitor
+        outside_pct = monitor.outside_lanes_pct if monitor is not None else 0.0
+        is_ = infraction_score(deduplicate_collisions(self._raw_events), outside_pct)
+        ds = driving_score(self._rc, is_)
+        self._result = RouteResult(
+            route_id=self.scenario.route_id,
+            seed=self.seed,
+            length_m=round(world.route.length_m, 2),
+            rc=round(self._rc, 3),
+            is_=round(is_, 4),
+            ds=round(ds, 3),
+            infractions=_dedup_json(self._events, self._raw_events),
+            log=self.log_name,
+            termination=self.termination or "interrupted",
+            steps=self.steps,
+            sim_time_s=round(sim_time, 2),
+            wall_s=round(time.perf_counter() - self._t_wall, 3),
+            outside_lanes_pct=round(outside_pct, 3),
+            failed=self._failed,
+            warnings=list(self._director.warnings) if self._director is not None else [],
+        )
+        self.done = True
+        if self._recorder is not None:
+            for message in self._result.warnings:
+                self._recorder.log(self._result.sim_time_s, "WARNING", message)
+            self._recorder.result(self._result.to_json())
+            self._recorder.finish()
+            self._recorder = None
+
+    def result(self) -> RouteResult:
+        """The leaderboard score of the episode (closes it if it is still running)."""
+        if self._result is None:
+            self.close()
+        assert self._result is not None, "result() before reset()"
+        return self._result
+
+    # ------------------------------------------------------------------ views of this step
+    @property
+    def observation(self) -> SensorObservation:
+        """The sensor observation of this step (what learned agents decide from)."""
+        return self._observation
+
+    @property
+    def privileged_inputs(self) -> PrivilegedInputs:
+        """Ground truth of this step, with the sensors (privileged agents only)."""
+        return self._privileged
+
+    def inputs_for(self, agent: Agent) -> SensorObservation | PrivilegedInputs:
+        """The input type ``agent`` declares: sensors only unless it is privileged."""
+        return self._privileged if getattr(agent, "privileged", False) else self._observation
+
+    # ------------------------------------------------------------------ stepping
+    def step(self, decision: Decision) -> StepOutcome:
+        """Apply ``decision`` for one simulation step and return what followed."""
+        from defix_sumo.sim.world import SimulationError
+
+        if self.done:
+            raise RuntimeError("step() on a finished episode: call reset()")
+        assert self._world is not None and self._monitor is not None
+        try:
+            world, planner, state = self._world, self._planner, self._state
+            x, y, yaw, v = self._pose
+            control = self._controller.control(decision, state.ego, planner)
+            terms = self._reward_terms(decision.brake, self._hazard, self._mon.collided)
+            reward = total_reward(terms)
+            recorder = self._recorder
+            if recorder is not None:
+                recorder.step(
+                    state,
+                    {"steer": control.steer, "throttle": control.throttle, "brake": control.brake},
+                    terms,
+                    {
+                        "name": decision.policy or self.driver,
+                        "brake": decision.brake,
+                        "lane_shift": decision.lane_shift,
+                    },
+                )
+                if self._raster is not None and self._camera_step:
+                    from defix_sumo.sensors.render import encode_png
+
+                    assert self._rasterizer is not None
+                    recorder.camera(
+                        state.time_s, encode_png(self._raster, self._rasterizer.channel_names)
+                    )
+            if self.observers:
+                record = StepRecord(
+                    state,
+                    self._observation,
+                    decision,
+                    control,
+                    terms,
+                    reward,
+                    self._hazard,
+                    self._mon.events,
+                    self._privileged.extras,
+                )
+                if self._rasterizer is not None:
+                    record.render_raster = _OnDemandRaster(
+                        self._raster,
+                        self._rasterizer,
+                        world,
+                        self._sensed,
+                        planner.waypoints,
+                        self._degradation,
+                    )
+                for observer in self.observers:
+                    observer(record)
+            x, y, yaw, v = self._model.step(
+                x,
+                y,
+                yaw,
+                v,
+                control.steer,
+                control.throttle,
+                control.brake,
+                self.config.world.step_length_s,
+            )
+            self._speeds.append(v)
+            self._last_control = control
+            self._last_brake = decision.brake
+            world.place_ego(x, y, yaw, v)
+            self._pose = (x, y, yaw, v)
+            world.step()
+            self._traffic.top_up()
+            self.steps += 1
+            self._observe()
+        except (SimulationError, libsumo.TraCIException) as exc:
+            self._fail(exc)
+        return self._outcome
+
+    def _reward_terms(
+        self, brake: bool, hazard: dict[str, Any], collided: bool
+    ) -> dict[str, float]:
+        """The paper's reward terms at the current pose, with brake command ``brake``."""
+        assert self._monitor is not None
+        x, y, _, v = self._pose
+        planner = self._planner
+        return reward_terms(
+            progress_m=float(np.hypot(*(np.array([x, y]) - planner.waypoints[planner.index]))),
+            speed_mps=v,
+            brake=brake,
+            hazard=bool(hazard["brake"]),
+            stuck_hazard=bool(hazard["is_stuck_vehicle_hazard"]),
+            stopped_60s=self._monitor.stopped_60s,
+            collided=collided,
+        )
+
+    def _fail(self, exc: Exception) -> None:
+        from defix_sumo.sim.world import SimulationError
+
+        self._failed = str(exc) if isinstance(exc, SimulationError) else f"SUMO error: {exc}"
+        self.termination = "simulation_error"
+        self.done = True
+        logger.warning("route %s seed %d failed: %s", self.scenario.route_id, self.seed, exc)
+        if not hasattr(self, "_observation"):
+            self._observation = SensorObservation(
+                None, np.zeros(2, np.float32), np.zeros(SPEED_HISTORY_LEN, np.float32)
+            )
+        self._outcome = StepOutcome(self._observation, 0.0, {}, [], False, True, self.termination)
+
+    def _observe(self) -> None:
+        """Score the current state and build this step's observation."""
+        assert self._world is not None and self._monitor is not None
+        assert self._director is not None
+        cfg = self.config
+        world, planner, steps = self._world, self._planner, self.steps
+        x, y, yaw, v = self._pose
+        progress = planner.update(x, y)
+        self._director.update(progress, v)
+        self._camera_step = self._camera and steps % cfg.camera_every_n == 0
+        observer_step = cfg.observer_raster_every_n > 0 and steps % cfg.observer_raster_every_n == 0
+        render = self._rasterizer is not None and (
+            self.needs_raster or self._camera_step or observer_step
+        )
+        lc = self._last_control
+        state = world.state(
+            progress,
+            abs(planner.lateral_error_m),
+            (lc.steer, lc.throttle, lc.brake),
+            with_signals=render,
+        )
+        mon = self._monitor.update(state, world.signal_state)
+        for inf in mon.events:
+            self._raw_events.append(inf)
+            self._events.append(_infraction_json(inf, self._director))
+            if self._recorder is not None:
+                self._recorder.infraction(
+                    inf,
+                    {
+                        "route_id": self.scenario.route_id,
+                        "seed": self.seed,
+                        "route_progress_m": progress,
+                        "ego": asdict(state.ego),
+                        **self._events[-1]["details"],
+                    },
+                )
+        passed = planner.s <= progress + 1e-6
+        self._rc = route_completion(
+            passed, cumulative_m=planner.s, ego_distance_to_goal_m=planner.remaining_m
+        )
+        if mon.terminated:
+            self.termination = mon.terminated
+        elif self._rc >= 100.0:
+            self.termination = "completed"
+        elif cfg.max_steps is not None and steps >= cfg.max_steps:
+            self.termination = "max_steps"
+        self.done = bool(self.termination)
+        degradation = self._degradation
+        sensed = degradation.apply_to_state(state) if degradation is not None else state
+        raster = None
+        if render:
+            assert self._rasterizer is not None
+            raster = _draw_raster(self._rasterizer, sensed, planner.waypoints, degradation)
+        near = planner.near_waypoint()
+        target_ego = np.array(
+            point_to_ego_frame(float(near[0]), float(near[1]), x, y, yaw), dtype=np.float32
+        )
+        hazard = hazard_flags(state)
+        observation = SensorObservation(
+            raster=raster,
+            target_ego=target_ego,
+            speed_history=np.fromiter(self._speeds, dtype=np.float32, count=SPEED_HISTORY_LEN),
+        )
+        self._state, self._sensed, self._raster = state, sensed, raster
+        self._mon, self._hazard, self._observation = mon, hazard, observation
+        self._privileged = PrivilegedInputs(state, observation, hazard)
+        terms = self._reward_terms(self._last_brake, hazard, mon.collided)
+        self._outcome = StepOutcome(
+            observation,
+            total_reward(terms),
+            terms,
+            list(mon.events),
+            mon.collided,
+            self.done,
+            self.termination,
+        )
+
+
 def run_route(
     network: NetworkMap,
     scenario: Scenario,
@@ -206,231 +644,44 @@ def run_route(
     log_name: str = "",
     observers: tuple[Observer, ...] = (),
     route_set: str = "",
+    start: EgoStart | None = None,
 ) -> RouteResult:
     """Drive ``scenario`` with ``agent`` and score it with the leaderboard rules.
 
     Args:
         network: the network the scenario is written for.
         scenario: a validated scenario.
-        agent: the driving policy.
+        agent: the driving policy; it gets sensors only unless it declares ``privileged``.
         seed: fixes SUMO, background traffic and sensor degradation.
         config: episode options.
         log_path: write an MCAP log here (``None`` = no log).
         log_name: the ``log`` field of the result (path relative to the run directory).
         observers: called with every :class:`StepRecord` (dataset writers, DAgger).
         route_set: name of the route set, for the log's metadata.
+        start: start the ego mid-route (``None`` = the scenario's depart position).
     """
-    from defix_sumo.sim.world import SimulationError
-
-    cfg = config or EpisodeConfig()
-    t_wall = time.perf_counter()
-    world = World(network, scenario, seed, cfg.world)
-    agent_needs_raster = bool(getattr(agent, "needs_raster", False))
-    needs_raster = (
-        agent_needs_raster
-        or (log_path is not None and cfg.camera_every_n > 0)
-        or cfg.observer_raster_every_n > 0
+    episode = Episode(
+        network,
+        scenario,
+        seed,
+        config,
+        needs_raster=bool(getattr(agent, "needs_raster", False)),
+        raster_config=getattr(agent, "raster_config", None),
+        driver=getattr(agent, "name", type(agent).__name__),
+        start=start,
+        log_path=log_path,
+        log_name=log_name,
+        observers=observers,
+        route_set=route_set,
     )
-    rasterizer = (
-        get_rasterizer(network.path, getattr(agent, "raster_config", None))
-        if needs_raster
-        else None
-    )
-    degradation = None
-    if cfg.degradation:
-        from defix_sumo.sensors.degradation import SensorDegradation
-
-        degradation = SensorDegradation(cfg.degradation, seed=seed)
-    recorder = None
-    if log_path is not None:
-        from defix_sumo.record.writer import EpisodeRecorder
-
-        log_path.parent.mkdir(parents=True, exist_ok=True)
-        recorder = EpisodeRecorder(log_path)
-    events: list[dict[str, Any]] = []
-    raw_events: list[Infraction] = []
-    termination = ""
-    failed = ""
-    steps = 0
-    rc = 0.0
-    monitor: InfractionMonitor | None = None
-    director: ScenarioDirector | None = None
     try:
-        world.start()
-        traffic = BackgroundTraffic(network, cfg.traffic, seed, avoid_edges=scenario.ego.edges[:1])
-        director = ScenarioDirector(world)
-        director.update(0.0, 0.0)  # stuck vehicles etc. exist before traffic fills the lanes
-        traffic.populate()
-        planner = RoutePlanner(world.route.xy)
-        controller = LowLevelController(cfg.control)
-        model = KinematicBicycle()
-        monitor = InfractionMonitor(
-            world.route.length_m,
-            [(s.tls_id, s.link_index, s.s_m) for s in world.route.stop_lines],
-            cfg.world.step_length_s,
-        )
+        episode.reset()
         agent.reset()
-        x, y, yaw, v = world.ego_pose
-        planner.localize(x, y)
-        speeds: deque[float] = deque([0.0] * SPEED_HISTORY_LEN, maxlen=SPEED_HISTORY_LEN)
-        last_control = Control(0.0, 0.0, 0.0)
-        if recorder is not None:
-            recorder.route_info(
-                {
-                    "route_id": scenario.route_id,
-                    "route_set": route_set,
-                    "agent": getattr(agent, "name", type(agent).__name__),
-                    "seed": seed,
-                    "net_file": str(network.path),
-                    "route_file": str(scenario.path),
-                    "length_m": world.route.length_m,
-                    "waypoints": planner.waypoints[::2].round(2).tolist(),
-                    "ego_edges": list(scenario.ego.edges),
-                    "scenario_actors": [a.describe() for a in scenario.actors],
-                }
-            )
-        dt = cfg.world.step_length_s
-        while True:
-            progress = planner.update(x, y)
-            director.update(progress, v)
-            camera_step = (
-                log_path is not None and cfg.camera_every_n > 0 and steps % cfg.camera_every_n == 0
-            )
-            observer_step = (
-                cfg.observer_raster_every_n > 0 and steps % cfg.observer_raster_every_n == 0
-            )
-            render = rasterizer is not None and (agent_needs_raster or camera_step or observer_step)
-            state = world.state(
-                progress,
-                abs(planner.lateral_error_m),
-                (last_control.steer, last_control.throttle, last_control.brake),
-                with_signals=render,
-            )
-            mon = monitor.update(state, world.signal_state)
-            for inf in mon.events:
-                raw_events.append(inf)
-                events.append(_infraction_json(inf, director))
-                if recorder is not None:
-                    recorder.infraction(
-                        inf,
-                        {
-                            "route_id": scenario.route_id,
-                            "seed": seed,
-                            "route_progress_m": progress,
-                            "ego": asdict(state.ego),
-                            **events[-1]["details"],
-                        },
-                    )
-            passed = planner.s <= progress + 1e-6
-            rc = route_completion(
-                passed, cumulative_m=planner.s, ego_distance_to_goal_m=planner.remaining_m
-            )
-            if mon.terminated:
-                termination = mon.terminated
-                break
-            if rc >= 100.0:
-                termination = "completed"
-                break
-            if cfg.max_steps is not None and steps >= cfg.max_steps:
-                termination = "max_steps"
-                break
-            sensed = degradation.apply_to_state(state) if degradation is not None else state
-            raster = None
-            if render:
-                assert rasterizer is not None
-                raster = _draw_raster(rasterizer, sensed, planner.waypoints, degradation)
-            near = planner.near_waypoint()
-            target_ego = np.array(
-                point_to_ego_frame(float(near[0]), float(near[1]), x, y, yaw), dtype=np.float32
-            )
-            hazard = hazard_flags(state)
-            inputs = AgentInputs(
-                privileged=state,
-                raster=raster,
-                target_ego=target_ego,
-                speed_history=np.fromiter(speeds, dtype=np.float32, count=SPEED_HISTORY_LEN),
-                extras={"hazard": hazard},
-            )
-            decision = agent.decide(inputs)
-            control = controller.control(decision, state.ego, planner)
-            terms = reward_terms(
-                progress_m=float(np.hypot(*(np.array([x, y]) - planner.waypoints[planner.index]))),
-                speed_mps=v,
-                brake=decision.brake,
-                hazard=bool(hazard["brake"]),
-                stuck_hazard=bool(hazard["is_stuck_vehicle_hazard"]),
-                stopped_60s=monitor.stopped_60s,
-                collided=mon.collided,
-            )
-            reward = total_reward(terms)
-            if recorder is not None:
-                recorder.step(
-                    state,
-                    {"steer": control.steer, "throttle": control.throttle, "brake": control.brake},
-                    terms,
-                    {
-                        "name": decision.policy or getattr(agent, "name", ""),
-                        "brake": decision.brake,
-                        "lane_shift": decision.lane_shift,
-                    },
-                )
-                if raster is not None and camera_step:
-                    from defix_sumo.sensors.render import encode_png
-
-                    assert rasterizer is not None
-                    recorder.camera(state.time_s, encode_png(raster, rasterizer.channel_names))
-            if observers:
-                record = StepRecord(
-                    state, inputs, decision, control, terms, reward, hazard, mon.events
-                )
-                if rasterizer is not None:
-                    record.render_raster = _OnDemandRaster(
-                        raster, rasterizer, world, sensed, planner.waypoints, degradation
-                    )
-                for observer in observers:
-                    observer(record)
-            x, y, yaw, v = model.step(
-                x, y, yaw, v, control.steer, control.throttle, control.brake, dt
-            )
-            speeds.append(v)
-            last_control = control
-            world.place_ego(x, y, yaw, v)
-            world.step()
-            traffic.top_up()
-            steps += 1
-    except (SimulationError, libsumo.TraCIException) as exc:
-        failed = str(exc) if isinstance(exc, SimulationError) else f"SUMO error: {exc}"
-        termination = "simulation_error"
-        logger.warning("route %s seed %d failed: %s", scenario.route_id, seed, exc)
+        while not episode.done:
+            episode.step(agent.decide(episode.inputs_for(agent)))
     finally:
-        sim_time = world.time_s if world._running else 0.0
-        world.close()
-        outside_pct = monitor.outside_lanes_pct if monitor is not None else 0.0
-        is_ = infraction_score(deduplicate_collisions(raw_events), outside_pct)
-        ds = driving_score(rc, is_)
-        result = RouteResult(
-            route_id=scenario.route_id,
-            seed=seed,
-            length_m=round(world.route.length_m, 2),
-            rc=round(rc, 3),
-            is_=round(is_, 4),
-            ds=round(ds, 3),
-            infractions=_dedup_json(events, raw_events),
-            log=log_name,
-            termination=termination or "interrupted",
-            steps=steps,
-            sim_time_s=round(sim_time, 2),
-            wall_s=round(time.perf_counter() - t_wall, 3),
-            outside_lanes_pct=round(outside_pct, 3),
-            failed=failed,
-            warnings=list(director.warnings) if director is not None else [],
-        )
-        if recorder is not None:
-            for message in result.warnings:
-                recorder.log(result.sim_time_s, "WARNING", message)
-            recorder.result(result.to_json())
-            recorder.finish()
-    return result
+        episode.close()
+    return episode.result()
 
 
 def _dedup_json(events: list[dict[str, Any]], raw: list[Infraction]) -> list[dict[str, Any]]:
