@@ -3,6 +3,9 @@
 The pinned numbers are the autopilot's results on two `short` routes, seed 0, produced by the
 monolithic ``run_route`` loop before it became :class:`Episode` (commit 84215d8, `evaluate
 --agent autopilot --routes short --limit 8 --seeds 0`): the refactor must not change a step.
+Since then one number moved on purpose: RC counts the route from the ego's start, not from the
+start of its first edge (short_03: 65.882 → 65.087, the 7.7 m before the depart position; every
+step and infraction the same).
 """
 
 from __future__ import annotations
@@ -27,7 +30,7 @@ PINNED = {
     # route: (steps, rc, is, termination, sim_time_s, [(infraction, time_s, x, y)])
     "short_03": (
         4279,
-        65.882,
+        65.087,
         1.0,
         "agent_blocked",
         214.0,
@@ -114,3 +117,21 @@ def test_a_closed_episode_keeps_its_result_and_log(town: NetworkMap, tmp_path: P
     result = episode.result()
     assert result.termination == "interrupted" and result.steps == 10
     assert read_log(log).complete
+
+
+def test_a_looping_route_is_not_completed_at_step_0(town: NetworkMap, tmp_path: Path) -> None:
+    """Regression: the town's routes return near their start; a whole-route search placed a
+    long ego (its centre behind the route's first point) at the goal: RC 100 at step 0."""
+    text = (SHORT / "short_00.rou.xml").read_text()
+    text = text.replace(
+        '<vType id="ego_car" vClass="passenger" length="4.6"',
+        '<vType id="ego_car" vClass="passenger" length="7.5"',
+    )
+    path = tmp_path / "short_00.rou.xml"
+    path.write_text(text)
+    episode = Episode(town, load_scenario(path, town), 0, QUIET, needs_raster=False)
+    episode.reset()
+    assert not episode.done
+    assert episode.privileged_inputs.state.route_progress_m < 10.0
+    episode.close()
+    assert episode.result().rc < 1.0

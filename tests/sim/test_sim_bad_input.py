@@ -142,6 +142,28 @@ CASES: dict[str, Case] = {
         "<vehicle ego",
         ('type="no_such_type"', "<vType>"),
     ),
+    "ego_longer_than_a_car": Case(
+        kit.scenario_text(
+            EGO,
+            vtypes=kit.VTYPES.replace(
+                'id="ego_car" vClass="passenger" length="4.6"',
+                'id="ego_car" vClass="passenger" length="40"',
+            ),
+        ),
+        '<vType id="ego_car"> (the ego\'s type)',
+        ("attribute length", "within [2.5, 7.5] m", "got 40"),
+    ),
+    "ego_narrower_than_a_car": Case(
+        kit.scenario_text(
+            EGO,
+            vtypes=kit.VTYPES.replace(
+                'length="4.6" width="1.9" sigma="0"/>\n    <vType id="adversary',
+                'length="4.6" width="0.3" sigma="0"/>\n    <vType id="adversary',
+            ),
+        ),
+        '<vType id="ego_car"> (the ego\'s type)',
+        ("attribute width", "within [1.4, 2.6] m", "got 0.3"),
+    ),
     "traffic_type_names_no_vtype": Case(
         kit.scenario_text(
             EGO,

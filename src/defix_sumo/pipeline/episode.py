@@ -350,7 +350,15 @@ class Episode:
             self._pose = world.ego_pose
             if self.start is not None:
                 self._place_at_start(self.start)
-            self._planner.localize(self._pose[0], self._pose[1])
+            else:
+                # Anchor the projection at the depart position and search near it only: a
+                # whole-route search puts an ego that starts near the end of a looping route
+                # (the town's routes return to their start) at the goal, RC 100 at step 0.
+                self._planner.reset(
+                    max(0.0, self.scenario.ego.depart_pos_m - 0.5 * self.scenario.ego.length_m)
+                )
+                self._planner.update(self._pose[0], self._pose[1])
+            self._start_progress_m = self._planner.progress_m
             self._speeds: deque[float] = deque([0.0] * SPEED_HISTORY_LEN, maxlen=SPEED_HISTORY_LEN)
             self._last_control = Control(0.0, 0.0, 0.0)
             self._last_brake = False
@@ -591,9 +599,13 @@ class Episode:
                         **self._events[-1]["details"],
                     },
                 )
+        # RC counts the route from where the ego started: distance driven, not distance given
+        # (a mid-route start, or the few metres before the depart position, are not "completed")
         passed = planner.s <= progress + 1e-6
         self._rc = route_completion(
-            passed, cumulative_m=planner.s, ego_distance_to_goal_m=planner.remaining_m
+            passed,
+            cumulative_m=np.maximum(planner.s - self._start_progress_m, 0.0),
+            ego_distance_to_goal_m=planner.remaining_m,
         )
         if mon.terminated:
             self.termination = mon.terminated

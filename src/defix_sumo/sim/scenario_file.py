@@ -235,6 +235,28 @@ def _float_attr(path: Path, node: XmlNode, name: str, default: float) -> float:
     return value
 
 
+EGO_LENGTH_RANGE_M = (2.5, 7.5)
+"""Accepted ego lengths [m]: a city car to a large van. The world places the ego by its centre
+from SUMO's front-bumper position, the raster and the box tests scale with it, and an ego as long
+as a block reaches the goal of a looping route at step 0: outside this range a scenario is
+refused rather than scored."""
+EGO_WIDTH_RANGE_M = (1.4, 2.6)
+"""Accepted ego widths [m] (one lane is 3.2-3.5 m wide in the town)."""
+
+
+def _ego_size(
+    path: Path, vtype: str, value: float, name: str, bounds: tuple[float, float]
+) -> float:
+    lo, hi = bounds
+    if not lo <= value <= hi:
+        raise ScenarioError(
+            path,
+            f'<vType id="{vtype}"> (the ego\'s type)',
+            f"attribute {name}: an ego {name} within [{lo}, {hi}] m, got {value:g}",
+        )
+    return value
+
+
 def _size_attr(path: Path, vtype: str, attrs: dict[str, str], name: str, default: float) -> float:
     """A vType's length or width: a finite positive number [m]."""
     raw = attrs.get(name)
@@ -423,8 +445,20 @@ def load_scenario(path: Path | str, network: NetworkMap | None = None) -> Scenar
         depart_pos_m=_float_attr(path, ego_node, "departPos", 0.0),
         depart_lane=_lane_attr(path, ego_node),
         vtype=ego_type,
-        length_m=_size_attr(path, ego_type, type_attrs, "length", 4.6),
-        width_m=_size_attr(path, ego_type, type_attrs, "width", 1.9),
+        length_m=_ego_size(
+            path,
+            ego_type,
+            _size_attr(path, ego_type, type_attrs, "length", 4.6),
+            "length",
+            EGO_LENGTH_RANGE_M,
+        ),
+        width_m=_ego_size(
+            path,
+            ego_type,
+            _size_attr(path, ego_type, type_attrs, "width", 1.9),
+            "width",
+            EGO_WIDTH_RANGE_M,
+        ),
     )
     for actor in actors:
         if actor.vtype and actor.vtype not in vtypes and actor.vtype not in SUMO_DEFAULT_TYPES:
