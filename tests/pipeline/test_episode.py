@@ -10,6 +10,7 @@ step and infraction the same).
 
 from __future__ import annotations
 
+import dataclasses
 from pathlib import Path
 
 import numpy as np
@@ -119,17 +120,16 @@ def test_a_closed_episode_keeps_its_result_and_log(town: NetworkMap, tmp_path: P
     assert read_log(log).complete
 
 
-def test_a_looping_route_is_not_completed_at_step_0(town: NetworkMap, tmp_path: Path) -> None:
-    """Regression: the town's routes return near their start; a whole-route search placed a
-    long ego (its centre behind the route's first point) at the goal: RC 100 at step 0."""
-    text = (SHORT / "short_00.rou.xml").read_text()
-    text = text.replace(
-        '<vType id="ego_car" vClass="passenger" length="4.6"',
-        '<vType id="ego_car" vClass="passenger" length="7.5"',
-    )
-    path = tmp_path / "short_00.rou.xml"
-    path.write_text(text)
-    episode = Episode(town, load_scenario(path, town), 0, QUIET, needs_raster=False)
+def test_a_looping_route_is_not_completed_at_step_0(town: NetworkMap) -> None:
+    """Regression: the town's routes return near their start; a whole-route search placed an
+    ego whose centre lay behind the route's first point at the goal: RC 100 at step 0.
+
+    Scenario files can no longer ask for such an ego (sizes are validated), so the episode is
+    built around a 40 m ego directly.
+    """
+    scenario = load_scenario(SHORT / "short_00.rou.xml", town)
+    scenario = dataclasses.replace(scenario, ego=dataclasses.replace(scenario.ego, length_m=40.0))
+    episode = Episode(town, scenario, 0, QUIET, needs_raster=False)
     episode.reset()
     assert not episode.done
     assert episode.privileged_inputs.state.route_progress_m < 10.0
