@@ -84,7 +84,7 @@ def format_table(summary: dict[str, Any]) -> str:
 def cmd_evaluate(argv: list[str]) -> int:
     """Evaluate an agent on a route set and print the score table."""
     p = argparse.ArgumentParser(prog="defix_sumo evaluate", description=cmd_evaluate.__doc__)
-    p.add_argument("--agent", default="autopilot", help="autopilot | il")
+    p.add_argument("--agent", default="autopilot", help="autopilot | cruise | sumo | il")
     p.add_argument("--checkpoint", default=None, help="checkpoint of a learned agent")
     p.add_argument("--out", required=True, type=Path, help="output directory")
     p.add_argument("--no-log", action="store_true", help="do not write MCAP logs")

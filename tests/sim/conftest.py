@@ -18,6 +18,7 @@ import libsumo  # noqa: E402
 import sim_kit as kit  # noqa: E402
 
 from defix_sumo.agents.autopilot import Autopilot  # noqa: E402
+from defix_sumo.agents.baselines import CruiseAgent  # noqa: E402
 from defix_sumo.sim.network import NetworkMap  # noqa: E402
 
 
@@ -78,7 +79,7 @@ def pedestrian_hit_run(town: NetworkMap, tmp_path_factory: pytest.TempPathFactor
         kit.ego_xml(f"{kit.JAYWALK_EDGE} mid_r3_d_c5r3", depart_pos=5.0),
         kit.jaywalker_xml("jaywalker", trigger_m=34.0),
     )
-    return kit.run_scenario(town, path, kit.NeverBrake(), config=kit.quiet_config(max_steps=400))
+    return kit.run_scenario(town, path, CruiseAgent(), config=kit.quiet_config(max_steps=400))
 
 
 def _runner_probe(record: object) -> dict | None:

@@ -180,19 +180,6 @@ def actor(record: StepRecord, actor_id: str) -> ActorState | None:
 
 
 # ---------------------------------------------------------------------- agents
-class NeverBrake:
-    """Drives on whatever happens (the failure an IL agent may show)."""
-
-    name = "never_brake"
-    privileged = False
-
-    def reset(self) -> None:
-        pass
-
-    def decide(self, inputs: object) -> Decision:
-        return Decision(brake=False, policy=self.name)
-
-
 class ShiftPastStuck:
     """Shifts the waypoints one lane left around a stuck vehicle, then returns.
 

@@ -25,6 +25,18 @@ def _autopilot(spec: AgentSpec) -> Agent:
     return Autopilot()
 
 
+def _cruise(spec: AgentSpec) -> Agent:
+    from defix_sumo.agents.baselines import CruiseAgent
+
+    return CruiseAgent()
+
+
+def _sumo(spec: AgentSpec) -> Agent:
+    from defix_sumo.agents.baselines import SumoAgent
+
+    return SumoAgent()
+
+
 def _il(spec: AgentSpec) -> Agent:
     from defix_sumo.agents.il_agent import ILAgent
     from defix_sumo.sensors.raster_config import CHANNELS, RasterConfig
@@ -42,6 +54,8 @@ def _il(spec: AgentSpec) -> Agent:
 
 AGENTS: dict[str, Callable[[AgentSpec], Agent]] = {
     "autopilot": _autopilot,
+    "cruise": _cruise,
+    "sumo": _sumo,
     "il": _il,
 }
 """Agent kind → factory."""

@@ -37,12 +37,13 @@ from defix_sumo.metrics.leaderboard import (
     infraction_score,
     route_completion,
 )
+from defix_sumo.sim.contact import resolve_move
 from defix_sumo.sim.director import ScenarioDirector
 from defix_sumo.sim.infractions import InfractionMonitor
 from defix_sumo.sim.network import NetworkMap
 from defix_sumo.sim.reward import reward_terms, total_reward
 from defix_sumo.sim.scenario_file import Scenario
-from defix_sumo.sim.state import Infraction, PrivilegedState
+from defix_sumo.sim.state import ActorState, Infraction, PrivilegedState
 from defix_sumo.sim.traffic import BackgroundTraffic, TrafficConfig
 from defix_sumo.sim.world import World, WorldConfig
 
@@ -65,6 +66,10 @@ class EpisodeConfig:
     """Hard cap on steps (tests, mini-scenarios); ``None`` = until the route ends."""
     degradation: tuple[str, ...] = ()
     """Sensor degradation presets (off at evaluation by default)."""
+    contact_physics: bool = True
+    """The ego cannot move into a vehicle or static obstacle: it stops at its last free pose
+    (:mod:`defix_sumo.sim.contact`). ``False`` = the ego passes through whatever it hits (the
+    behaviour before contact physics; a collision then costs IS but not RC)."""
     observer_raster_every_n: int = 0
     """Render the raster every N steps for observers even if the agent needs none (dataset
     collection samples every 10 steps) [steps]; 0 = only when the agent or the log needs it."""
@@ -259,6 +264,8 @@ class Episode:
         log_name: the ``log`` field of the result (path relative to the run directory).
         observers: called with every :class:`StepRecord` (dataset writers, DAgger).
         route_set: name of the route set, for the log's metadata.
+        sumo_drives_ego: SUMO's own models drive the ego (the ``sumo`` peer agent); decisions
+            passed to :meth:`step` are then only logged.
     """
 
     def __init__(
@@ -276,8 +283,10 @@ class Episode:
         log_name: str = "",
         observers: tuple[Observer, ...] = (),
         route_set: str = "",
+        sumo_drives_ego: bool = False,
     ) -> None:
         self.network = network
+        self.sumo_drives_ego = sumo_drives_ego
         self.scenario = scenario
         self.seed = int(seed)
         self.config = config or EpisodeConfig()
@@ -358,10 +367,13 @@ class Episode:
                     max(0.0, self.scenario.ego.depart_pos_m - 0.5 * self.scenario.ego.length_m)
                 )
                 self._planner.update(self._pose[0], self._pose[1])
+            if self.sumo_drives_ego:
+                world.hand_ego_to_sumo(cfg.control.cruise_speed_mps)
             self._start_progress_m = self._planner.progress_m
             self._speeds: deque[float] = deque([0.0] * SPEED_HISTORY_LEN, maxlen=SPEED_HISTORY_LEN)
             self._last_control = Control(0.0, 0.0, 0.0)
             self._last_brake = False
+            self._contacts: tuple[ActorState, ...] = ()
             if self._recorder is not None:
                 self._recorder.route_info(self._route_info())
             self._observe()
@@ -510,28 +522,40 @@ class Episode:
                     )
                 for observer in self.observers:
                     observer(record)
-            x, y, yaw, v = self._model.step(
-                x,
-                y,
-                yaw,
-                v,
-                control.steer,
-                control.throttle,
-                control.brake,
-                self.config.world.step_length_s,
-            )
-            self._speeds.append(v)
             self._last_control = control
             self._last_brake = decision.brake
-            world.place_ego(x, y, yaw, v)
-            self._pose = (x, y, yaw, v)
-            world.step()
+            if self.sumo_drives_ego:
+                world.step()
+                self._pose = world.ego_pose
+                self._speeds.append(self._pose[3])
+            else:
+                x, y, yaw, v = self._move(state, control)
+                self._speeds.append(v)
+                world.place_ego(x, y, yaw, v)
+                self._pose = (x, y, yaw, v)
+                world.step()
             self._traffic.top_up()
             self.steps += 1
             self._observe()
         except (SimulationError, libsumo.TraCIException) as exc:
             self._fail(exc)
         return self._outcome
+
+    def _move(self, state: PrivilegedState, control: Control) -> tuple[float, float, float, float]:
+        """Integrate the ego one step; contact physics may stop it short (speed 0)."""
+        x, y, yaw, v = self._model.step(
+            *self._pose,
+            control.steer,
+            control.throttle,
+            control.brake,
+            self.config.world.step_length_s,
+        )
+        self._contacts = ()
+        if self.config.contact_physics:
+            moved = resolve_move(state.ego, x, y, yaw, v, state.actors)
+            self._contacts = moved.contacts
+            x, y, yaw, v = moved.x, moved.y, moved.yaw, moved.speed
+        return x, y, yaw, v
 
     def _reward_terms(
         self, brake: bool, hazard: dict[str, Any], collided: bool
@@ -584,7 +608,7 @@ class Episode:
             (lc.steer, lc.throttle, lc.brake),
             with_signals=render,
         )
-        mon = self._monitor.update(state, world.signal_state)
+        mon = self._monitor.update(state, world.signal_state, self._contacts)
         for inf in mon.events:
             self._raw_events.append(inf)
             self._events.append(_infraction_json(inf, self._director))
@@ -685,6 +709,7 @@ def run_route(
         log_name=log_name,
         observers=observers,
         route_set=route_set,
+        sumo_drives_ego=bool(getattr(agent, "drives_in_sumo", False)),
     )
     try:
         episode.reset()

@@ -24,6 +24,11 @@ from defix_sumo.metrics.leaderboard import (
 from defix_sumo.sim.scenario_file import STUCK_KINDS
 from defix_sumo.sim.state import ActorState, EgoState, Infraction, PrivilegedState
 
+CONTACT_RELEASE_MARGIN_M = 0.5
+"""A contact ends once the boxes are this much apart (length and width grown by it) [m]: the
+ego that contact physics stopped a few millimetres short of a stuck car, pushing against it,
+is one contact, not one per step it creeps back into touch."""
+
 COLLISION_TYPE_BY_KIND = {
     "vehicle": "collision_vehicle",
     "pedestrian": "collision_pedestrian",
@@ -153,8 +158,20 @@ class InfractionMonitor:
         """The reward's τ: the ego has stood still (< 0.1 m/s) for 60 s."""
         return self._still_time_s >= 60.0
 
-    def update(self, state: PrivilegedState, signal_of: Callable[[str, int], str]) -> MonitorResult:
-        """Check one step. ``signal_of(tls, link)`` gives a link's signal state at this step."""
+    def update(
+        self,
+        state: PrivilegedState,
+        signal_of: Callable[[str, int], str],
+        contacts: tuple[ActorState, ...] = (),
+    ) -> MonitorResult:
+        """Check one step.
+
+        Args:
+            state: The privileged state of this step.
+            signal_of: ``signal_of(tls, link)`` gives a link's signal state at this step.
+            contacts: Actors that stopped the ego's last move (contact physics,
+                :mod:`defix_sumo.sim.contact`): touching, though the boxes do not overlap.
+        """
         out = MonitorResult()
         ego = state.ego
         t = state.time_s
@@ -162,9 +179,21 @@ class InfractionMonitor:
             self._start_time = t
         # collisions (rising edge per actor; the leaderboard rules deduplicate further)
         mask = overlapping(ego, state.actors)
+        touched = {
+            state.actors[int(i)].actor_id: state.actors[int(i)] for i in np.flatnonzero(mask)
+        }
+        for actor in contacts:
+            touched.setdefault(actor.actor_id, actor)
+        if self._touching:
+            # hysteresis: a contact lasts until the boxes are clearly apart
+            held = tuple(a for a in state.actors if a.actor_id in self._touching)
+            for a, near in zip(
+                held, overlapping(ego, held, margin_m=CONTACT_RELEASE_MARGIN_M), strict=True
+            ):
+                if near:
+                    touched.setdefault(a.actor_id, a)
         touching_now: set[str] = set()
-        for i in np.flatnonzero(mask):
-            actor = state.actors[int(i)]
+        for actor in touched.values():
             touching_now.add(actor.actor_id)
             out.collided = True
             if actor.actor_id not in self._touching:

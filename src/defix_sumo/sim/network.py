@@ -8,6 +8,7 @@ route's centre line, and where along it are the signalised stop lines.
 from __future__ import annotations
 
 import logging
+import math
 from dataclasses import dataclass
 from functools import cached_property
 from pathlib import Path
@@ -91,6 +92,20 @@ class NetworkMap:
         """Whether vehicles can drive from one edge straight onto the next."""
         edge = self._net.getEdge(from_edge)
         return any(e.getID() == to_edge for e in edge.getOutgoing())
+
+    def successors(self, edge_id: str) -> tuple[str, ...]:
+        """Driving edges that follow ``edge_id``, the straightest continuation first."""
+        edge = self._net.getEdge(edge_id)
+        shape = np.asarray(edge.getShape(), dtype=np.float64)
+        heading = math.atan2(*(shape[-1] - shape[-2])[::-1])
+
+        def turn(e: sumolib.net.edge.Edge) -> tuple[float, str]:
+            s = np.asarray(e.getShape(), dtype=np.float64)
+            h = math.atan2(*(s[1] - s[0])[::-1])
+            return abs((h - heading + math.pi) % (2 * math.pi) - math.pi), e.getID()
+
+        nexts = [e for e in edge.getOutgoing() if e.allows("passenger")]
+        return tuple(e.getID() for e in sorted(nexts, key=turn))
 
     def junction_xy(self, node_id: str) -> tuple[float, float]:
         """Centre of a junction [m]."""

@@ -53,6 +53,8 @@ _PERSON_VARS = [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED]
 _PERSON_SIZE_M = 0.5
 """Footprint of a walker [m] (libsumo's person context results carry no length/width)."""
 _EGO_VARS = [tc.VAR_LANE_ID, tc.VAR_ROAD_ID, tc.VAR_LANEPOSITION_LAT]
+_SUMO_EGO_VARS = [*_EGO_VARS, tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED]
+"""The ego's pose too, when SUMO drives it (:meth:`World.hand_ego_to_sumo`)."""
 
 
 class SimulationError(RuntimeError):
@@ -119,6 +121,7 @@ class World:
         self._ego_road = ""
         self._ego_lat = 0.0
         self._repaired_on = ""
+        self._sumo_drives_ego = False
         self._ego_pose = (0.0, 0.0, 0.0, 0.0)
         self._route_edge_set = frozenset(scenario.ego.edges)
         self._tls_ids: tuple[str, ...] = ()
@@ -177,6 +180,7 @@ class World:
         self._running = True
         self._step = 0
         self._repaired_on = ""
+        self._sumo_drives_ego = False
         ego = self.scenario.ego
         libsumo.route.add("__ego_route", list(ego.edges))
         vtype = ego.vtype if ego.vtype in self.scenario.vtypes else "DEFAULT_VEHTYPE"
@@ -258,6 +262,34 @@ class World:
         """The ego's centre x, y [m], yaw [rad] and speed [m/s] as last placed."""
         return self._ego_pose
 
+    def hand_ego_to_sumo(self, max_speed_mps: float) -> None:
+        """Let SUMO's own models drive the ego from now on, as an ordinary vehicle on its route.
+
+        SUMO's car-following (Krauss), lane changing (LC2013) and junction model with their
+        default safety checks; the speed is capped at ``max_speed_mps`` so the peer drives at the
+        other agents' cruise speed. :meth:`place_ego` must no longer be called; the pose is read
+        back from SUMO after every step.
+        """
+        libsumo.vehicle.setSpeedMode(EGO_ID, 31)  # SUMO's default: all safety checks on
+        libsumo.vehicle.setLaneChangeMode(EGO_ID, 1621)  # SUMO's default lane-change mode
+        libsumo.vehicle.setSpeed(EGO_ID, -1)  # hand the speed back to the car-following model
+        libsumo.vehicle.setMaxSpeed(EGO_ID, max_speed_mps)
+        # A SUMO vehicle leaves the simulation as its front reaches the end of its route, a few
+        # metres before route completion counts the goal reached: it drives on one more edge
+        # (the episode ends at the goal), or stops at the end of a dead end.
+        edges = list(self.scenario.ego.edges)
+        after = self.network.successors(edges[-1])
+        if after:
+            # setRoute needs the vehicle's current edge first (a mid-route start is elsewhere)
+            here = edges.index(self._ego_road) if self._ego_road in edges else 0
+            libsumo.vehicle.setRoute(EGO_ID, [*edges[here:], after[0]])
+        else:
+            libsumo.vehicle.setStop(
+                EGO_ID, edges[-1], self.network.edge_length(edges[-1]) - 0.5, duration=1e6
+            )
+        libsumo.vehicle.subscribe(EGO_ID, _SUMO_EGO_VARS)
+        self._sumo_drives_ego = True
+
     def place_ego(self, x: float, y: float, yaw: float, speed: float) -> None:
         """Put the ego's centre at (x, y), heading ``yaw``, ``speed``, from the next step on."""
         fx = x + 0.5 * self.ego_length_m * math.cos(yaw)
@@ -300,6 +332,16 @@ class World:
         self._ego_road = sub.get(tc.VAR_ROAD_ID, "")
         lat = sub.get(tc.VAR_LANEPOSITION_LAT, 0.0)
         self._ego_lat = float(lat) if abs(lat) < 1e6 else 0.0
+        if self._sumo_drives_ego and tc.VAR_POSITION in sub:
+            fx, fy = sub[tc.VAR_POSITION]
+            yaw = sumo_angle_to_yaw(sub[tc.VAR_ANGLE])
+            half = 0.5 * self.ego_length_m
+            self._ego_pose = (
+                fx - half * math.cos(yaw),
+                fy - half * math.sin(yaw),
+                yaw,
+                float(sub[tc.VAR_SPEED]),
+            )
 
     def _repair_route(self) -> None:
         road = self._ego_road
