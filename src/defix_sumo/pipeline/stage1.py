@@ -28,6 +28,11 @@ from defix_sumo.resources import resolve_network, resolve_routes
 logger = logging.getLogger(__name__)
 
 
+BASELINES = (("Cruise", "cruise"), ("SUMO", "sumo"))
+"""Untrained peer rows beside the autopilot (label, agent kind): the autopilot's controllers
+that never brake, and SUMO's own driver models (agents/baselines.py)."""
+
+
 @dataclass(slots=True)
 class Stage1Config:
     """Scale of a Stage 1 run (defaults: the paper's scale, shrunk to fit 2 CPU cores)."""
@@ -117,7 +122,10 @@ def run_stage1(
     )
     timings["dagger_s"] = time.perf_counter() - t
 
-    agents: list[tuple[str, AgentSpec, str]] = [("Autopilot", AgentSpec("autopilot"), "N/A")]
+    agents: list[tuple[str, AgentSpec, str]] = [
+        ("Autopilot", AgentSpec("autopilot"), "N/A"),
+        *((label, AgentSpec(kind), "N/A") for label, kind in BASELINES),
+    ]
     agents.append(
         ("IL (D0)", AgentSpec("il", str(il_d0 / "best.pt")), _dataset_label(data, ["d0"]))
     )
