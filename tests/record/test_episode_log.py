@@ -304,6 +304,25 @@ def test_writing_after_finish_raises(tmp_path: Path) -> None:
         rec.log(0.0, "INFO", "late")
 
 
+def test_every_log_declares_every_channel_used_or_not(tmp_path: Path) -> None:
+    """Regression: a route without infractions had no /infractions channel, so a reader could
+    not tell "none happened" from "not recorded"."""
+    from defix_sumo.record.writer import TOPICS
+
+    path = tmp_path / "quiet.mcap"
+    rec = EpisodeRecorder(path)
+    rec.finish()
+    log = read_log(path)
+    assert log.declared == set(TOPICS)
+    assert log.infractions == [] and log.topic("/infractions") == []
+    # a file cut short still shows what it declared (channels come first)
+    full = tmp_path / "full.mcap"
+    write_episode(full, n_steps=50, chunk_size=4096)
+    cut = tmp_path / "cut.mcap"
+    cut.write_bytes(full.read_bytes()[: len(full.read_bytes()) // 2])
+    assert read_log(cut).declared == set(TOPICS)
+
+
 @pytest.mark.parametrize("keep", [0.5, 0.9, "minus_3_bytes"])
 def test_truncated_file_reads_partially(tmp_path: Path, keep: float | str) -> None:
     full = tmp_path / "full.mcap"

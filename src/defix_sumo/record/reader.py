@@ -56,6 +56,9 @@ class EpisodeLog:
         result: The ``/result`` message, if present (absent when the run was killed).
         skipped: What could not be read, human-readable; empty for an intact file.
         complete: Whether the file was finished (read through its index).
+        declared: Every topic the file declares a channel for, with or without messages
+            (the recorder declares all of its topics up front, so an empty ``/infractions``
+            means "none happened", a missing one "not recorded").
     """
 
     path: Path
@@ -65,6 +68,7 @@ class EpisodeLog:
     result: dict[str, Any] | None = None
     skipped: list[str] = field(default_factory=list)
     complete: bool = False
+    declared: set[str] = field(default_factory=set)
 
     def topic(self, name: str) -> list[tuple[float, dict[str, Any]]]:
         """Messages of ``name`` (empty list when the topic is absent)."""
@@ -110,13 +114,17 @@ class _Decoder:
         return LogMessage(topic, msg.log_time / 1e9, data)
 
 
-def _iter_indexed(f: IO[bytes], topics: list[str] | None, decode: _Decoder) -> Iterator[LogMessage]:
+def _iter_indexed(
+    f: IO[bytes], topics: list[str] | None, decode: _Decoder, declared: set[str] | None = None
+) -> Iterator[LogMessage]:
     """Messages via the summary index; raises if the file has no valid footer/summary."""
     reader = SeekingReader(f)
     summary = reader.get_summary()  # raises on a missing/corrupt footer (truncated file)
     if summary is None or not summary.chunk_indexes:
         # SeekingReader would silently stream instead; we want an explicit fallback.
         raise ValueError("file has no summary index")
+    if declared is not None:
+        declared.update(ch.topic for ch in summary.channels.values())
     for _schema, channel, msg in reader.iter_messages(topics=topics, log_time_order=False):
         decoded = decode(channel.topic, channel.message_encoding, msg)
         if decoded is not None:
@@ -124,7 +132,11 @@ def _iter_indexed(f: IO[bytes], topics: list[str] | None, decode: _Decoder) -> I
 
 
 def _iter_stream(
-    f: IO[bytes], topics: list[str] | None, decode: _Decoder, skipped: list[str]
+    f: IO[bytes],
+    topics: list[str] | None,
+    decode: _Decoder,
+    skipped: list[str],
+    declared: set[str] | None = None,
 ) -> Iterator[LogMessage]:
     """Messages in file order up to the first break; the break is described in ``skipped``."""
     f.seek(0)
@@ -147,6 +159,8 @@ def _iter_stream(
                     yield decoded
             elif isinstance(record, Channel):
                 channels[record.id] = record
+                if declared is not None:
+                    declared.add(record.topic)
             elif isinstance(record, Footer):
                 saw_footer = True
             elif isinstance(record, Schema):
@@ -190,7 +204,7 @@ def read_log(path: Path | str) -> EpisodeLog:
     with path.open("rb") as f:
         notes: list[str] = []
         try:
-            messages = list(_iter_indexed(f, None, _Decoder(notes)))
+            messages = list(_iter_indexed(f, None, _Decoder(notes), log.declared))
             log.complete = True
             log.skipped.extend(notes)
         except Exception as exc:  # noqa: BLE001 - fall back to streaming on any index failure
@@ -199,7 +213,8 @@ def read_log(path: Path | str) -> EpisodeLog:
                 f"indexed read failed, file not finished or damaged ({type(exc).__name__}: "
                 f"{exc}); read sequentially up to the break"
             )
-            messages = list(_iter_stream(f, None, _Decoder(log.skipped), log.skipped))
+            log.declared.clear()
+            messages = list(_iter_stream(f, None, _Decoder(log.skipped), log.skipped, log.declared))
     for m in messages:
         log.channels.setdefault(m.topic, []).append((m.time_s, m.data))
         if m.topic == "/route_info":

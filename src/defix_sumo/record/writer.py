@@ -215,6 +215,10 @@ class EpisodeRecorder:
         self._route_info: dict[str, Any] = {}
         self._finished = False
         self.message_count = 0
+        # every log declares every channel, used or not: a reader can tell "no infraction" (a
+        # declared, empty /infractions) from "not recorded" (no such channel)
+        for topic in TOPICS:
+            self._channel(topic)
 
     # ------------------------------------------------------------------ lifecycle
 
@@ -259,7 +263,7 @@ class EpisodeRecorder:
     # ------------------------------------------------------------------ plumbing
 
     def _channel(self, topic: str) -> int:
-        """Register ``topic`` (and its schema) on first use: files only list channels they use."""
+        """The channel id of ``topic``, registering it and its schema the first time."""
         cid = self._channels.get(topic)
         if cid is None:
             name = TOPICS[topic]
