@@ -6,6 +6,10 @@ Modes (each a fresh simulation, same seed, after a warm-up):
   control   + planner, autopilot hazard rules, PID control, kinematic model, infraction monitor
   agent     + bird's-eye raster and an IL network forward (random weights; the cost is the same),
             on each runtime named by --il-runtime (default: what ILAgent picks, ONNX Runtime)
+  episode   the package's own stepping loop, ``Episode.step`` driven by the autopilot (what
+            evaluate runs: monitor, reward terms, contact physics), no log
+  episode_nocontact   the same with ``contact_physics: false`` (the cost of contact physics)
+  episode_il          ``Episode.step`` driven by the IL agent (raster every step)
 
 Usage: python benchmarks/bench_world.py [--vehicles 100] [--pedestrians 30] [--steps 3000]
 Writes benchmarks/results/world.json. Run on a quiet machine; pin to one core with taskset.
@@ -65,27 +69,12 @@ def run(
     speeds = np.zeros(120, dtype=np.float32)
     rasterizer = il_agent = None
     if mode == "agent":
-        import tempfile
-
-        import torch
-
-        from defix_sumo.agents.checkpoint import save_checkpoint
-        from defix_sumo.agents.il_agent import ILAgent
-        from defix_sumo.agents.il_net import KIND, BrakeNet
         from defix_sumo.sensors.bev import BevRasterizer
-        from defix_sumo.sensors.raster_config import CHANNELS
 
-        torch.set_num_threads(1)
-        torch.manual_seed(0)
         rasterizer = BevRasterizer(net.path)
         # the evaluated agent's own path (checkpoint load, BN folding, tensor prep); random
         # weights cost the same as trained ones
-        brake_net = BrakeNet(in_channels=len(CHANNELS), image_size=128, speed_chunk=speed_chunk)
-        ckpt = Path(tempfile.mkdtemp(prefix="bench_world_")) / "random.pt"
-        save_checkpoint(
-            ckpt, brake_net, KIND, brake_net.init_kwargs, raster_channels=list(CHANNELS)
-        )
-        il_agent = ILAgent(ckpt, runtime=il_runtime)
+        il_agent = _random_il_agent(il_runtime, speed_chunk)
     n_actors = []
     t0 = cpu0 = 0.0
     for i in range(warmup + steps):
@@ -142,6 +131,76 @@ def run(
     }
 
 
+def _random_il_agent(il_runtime: str, speed_chunk: int = 10):  # noqa: ANN202
+    """An ILAgent on random weights: the evaluated agent's own path at a trained net's cost."""
+    import tempfile
+
+    import torch
+
+    from defix_sumo.agents.checkpoint import save_checkpoint
+    from defix_sumo.agents.il_agent import ILAgent
+    from defix_sumo.agents.il_net import KIND, BrakeNet
+    from defix_sumo.sensors.raster_config import CHANNELS
+
+    torch.set_num_threads(1)
+    torch.manual_seed(0)
+    brake_net = BrakeNet(in_channels=len(CHANNELS), image_size=128, speed_chunk=speed_chunk)
+    ckpt = Path(tempfile.mkdtemp(prefix="bench_world_")) / "random.pt"
+    save_checkpoint(ckpt, brake_net, KIND, brake_net.init_kwargs, raster_channels=list(CHANNELS))
+    return ILAgent(ckpt, runtime=il_runtime)
+
+
+def run_episode(
+    mode: str,
+    vehicles: int,
+    pedestrians: int,
+    steps: int,
+    warmup: int = 200,
+    il_runtime: str = "auto",
+) -> dict:
+    """Steps/s of ``Episode.step`` as evaluate drives it (no MCAP log, no camera)."""
+    from defix_sumo.pipeline.episode import Episode, EpisodeConfig
+
+    net = NetworkMap(ROOT / "networks" / "town05.net.xml")
+    scenario = load_scenario(ROOT / "routes" / "long" / "long_00.rou.xml", net)
+    cfg = EpisodeConfig(
+        traffic=TrafficConfig(vehicles=vehicles, pedestrians=pedestrians),
+        camera_every_n=0,
+        contact_physics=mode != "episode_nocontact",
+    )
+    agent = _random_il_agent(il_runtime) if mode == "episode_il" else Autopilot()
+    episode = Episode(net, scenario, 0, cfg, needs_raster=mode == "episode_il", driver=agent.name)
+    episode.reset()
+    agent.reset()
+    t0 = cpu0 = 0.0
+    done_at = None
+    for i in range(warmup + steps):
+        if i == warmup:
+            t0 = time.perf_counter()
+            cpu0 = time.process_time()
+        episode.step(agent.decide(episode.inputs_for(agent)))
+        if episode.done:
+            done_at = i
+            break
+    elapsed = time.perf_counter() - t0
+    cpu = time.process_time() - cpu0
+    n = (done_at - warmup + 1) if done_at is not None else steps
+    episode.close()
+    return {
+        "mode": mode,
+        "il_runtime": getattr(agent, "runtime", None),
+        "vehicles": vehicles,
+        "pedestrians": pedestrians,
+        "steps": n,
+        "steps_per_s": n / elapsed,
+        "ms_per_step": 1000 * elapsed / n,
+        "cpu_steps_per_s": n / cpu,
+        "cpu_ms_per_step": 1000 * cpu / n,
+        "alive_at_end": {},
+        "mean_actors_in_context": None,
+    }
+
+
 def main() -> None:
     p = argparse.ArgumentParser()
     p.add_argument("--vehicles", type=int, default=100)
@@ -160,16 +219,17 @@ def main() -> None:
     runs = [
         (mode, rt)
         for mode in args.modes.split(",")
-        for rt in (args.il_runtime.split(",") if mode == "agent" else ["auto"])
+        for rt in (args.il_runtime.split(",") if mode in ("agent", "episode_il") else ["auto"])
     ]
     for mode, runtime in runs:
-        row = run(
+        bench = run_episode if mode.startswith("episode") else run
+        row = bench(
             mode,
             args.vehicles,
             args.pedestrians,
             args.steps,
-            speed_chunk=args.speed_chunk,
             il_runtime=runtime,
+            **({} if bench is run_episode else {"speed_chunk": args.speed_chunk}),
         )
         rows.append(row)
         print(
