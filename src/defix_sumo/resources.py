@@ -11,7 +11,7 @@ import os
 from pathlib import Path
 
 DEFAULT_NETWORK = "town05"
-ROUTE_SETS = ("train", "short", "long")
+ROUTE_SETS = ("train", "short", "long", "mini")
 
 
 class ResourceError(FileNotFoundError):

@@ -79,3 +79,23 @@ def test_world_reports_a_junction_stop_line_and_its_signal(
         assert sumo_next[0] == stop.tls_id and sumo_next[1] == stop.link_index
         assert tls.distance_m == pytest.approx(sumo_next[2], abs=0.5)
         assert math.isfinite(tls.distance_m) and tls.distance_m > 0
+
+
+def test_a_second_world_replaces_the_first_and_closing_the_first_spares_it(
+    town: NetworkMap, scenario_file
+) -> None:
+    """libsumo runs one simulation per process: the replaced world must neither step on the
+    new simulation nor close it (the gym checker builds a second env in-process)."""
+    from defix_sumo.sim.world import SimulationError
+
+    path = scenario_file("two_worlds", kit.ego_xml(kit.ARTERIAL))
+    first = World(town, load_scenario(path, town), seed=0)
+    first.start()
+    second = World(town, load_scenario(path, town), seed=1)
+    second.start()
+    with pytest.raises(SimulationError, match="replaced"):
+        first.step()
+    first.close()
+    second.step()  # still running
+    assert second.step_index == 1
+    second.close()

@@ -303,6 +303,7 @@ class Episode:
         self.steps = 0
         self._world: World | None = None
         self._result: RouteResult | None = None
+        self._raster: np.ndarray | None = None
         self._recorder: Any = None
 
     # ------------------------------------------------------------------ lifecycle
@@ -461,6 +462,20 @@ class Episode:
     def privileged_inputs(self) -> PrivilegedInputs:
         """Ground truth of this step, with the sensors (privileged agents only)."""
         return self._privileged
+
+    def current_raster(self) -> np.ndarray | None:
+        """The raster of the current step, drawn now if the step was observed without one.
+
+        For drivers that need a sensor frame only now and then (the RL env holds an action for
+        several steps and needs the raster of the step it returns). ``None`` without a sensor.
+        """
+        if self._raster is None and self._rasterizer is not None and self._world is not None:
+            if self._world._running:
+                self._sensed.signal_states = self._world.sensor_signal_states()
+                self._raster = _draw_raster(
+                    self._rasterizer, self._sensed, self._planner.waypoints, self._degradation
+                )
+        return self._raster
 
     def inputs_for(self, agent: Agent) -> SensorObservation | PrivilegedInputs:
         """The input type ``agent`` declares: sensors only unless it is privileged."""
@@ -640,7 +655,7 @@ class Episode:
         self.done = bool(self.termination)
         degradation = self._degradation
         sensed = degradation.apply_to_state(state) if degradation is not None else state
-        raster = None
+        raster: np.ndarray | None = None
         if render:
             assert self._rasterizer is not None
             raster = _draw_raster(self._rasterizer, sensed, planner.waypoints, degradation)

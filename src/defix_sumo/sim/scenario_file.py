@@ -216,6 +216,9 @@ class Scenario:
     vtype_xml: tuple[str, ...]
     traffic_xml: tuple[str, ...]
     """Elements SUMO drives on its own (plain vehicles, flows, persons)."""
+    ego_params: dict[str, str] = field(default_factory=dict)
+    """The ego's ``<param>`` key → value (``defix.role``, ``defix.route_id``, and the
+    ``defix.mini.*`` params of a mini-scenario, :mod:`defix_sumo.sim.mini_scenario`)."""
 
 
 def _float_attr(path: Path, node: XmlNode, name: str, default: float) -> float:
@@ -477,6 +480,7 @@ def load_scenario(path: Path | str, network: NetworkMap | None = None) -> Scenar
         vtypes=vtypes,
         vtype_xml=tuple(vtype_xml),
         traffic_xml=tuple(traffic_xml),
+        ego_params=dict(ego_params),
     )
     if network is not None:
         validate_against_network(scenario, network, ego_node)

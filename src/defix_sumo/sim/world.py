@@ -88,12 +88,19 @@ class WorldConfig:
 class World:
     """One SUMO simulation of one scenario.
 
+    libsumo holds one simulation per process: starting a second ``World`` replaces the first
+    one's simulation. The replaced world notices (it is no longer :attr:`active`): stepping it
+    raises :class:`SimulationError` and closing it leaves the new simulation alone.
+
     Args:
         network: the loaded network.
         scenario: the validated scenario file.
         seed: fixes SUMO's ``--seed``; background traffic and adversaries derive from it too.
         config: start-up options.
     """
+
+    _active: World | None = None
+    """The world whose simulation libsumo holds now (one per process)."""
 
     def __init__(
         self,
@@ -117,6 +124,7 @@ class World:
         self._step = 0
         self._running = False
         self._tmpdir: tempfile.TemporaryDirectory[str] | None = None
+        self._replaced = False
         self._ego_lane = ""
         self._ego_road = ""
         self._ego_lat = 0.0
@@ -141,6 +149,17 @@ class World:
         """Start SUMO, insert the ego at its depart position and return the first state."""
         if self._running:
             self.close()
+        current = World._active
+        if current is not None and current is not self and current._running:
+            logger.warning(
+                "a second simulation in this process replaces the one of %s (libsumo runs one "
+                "simulation per process: use processes for parallel work)",
+                current.scenario.path,
+            )
+            current._running = False
+            current._replaced = True
+        World._active = self
+        self._replaced = False
         self._tmpdir = tempfile.TemporaryDirectory(prefix="defix_sumo_")
         route_file = self._write_route_file()
         cmd = [
@@ -230,12 +249,14 @@ class World:
         self._sig_lane_ends = np.asarray(ends, dtype=np.float64).reshape(-1, 2)
 
     def close(self) -> None:
-        """End the simulation (idempotent)."""
+        """End the simulation (idempotent; a replaced simulation is not this world's to end)."""
         if self._running:
             try:
                 libsumo.close()
             finally:
                 self._running = False
+                if World._active is self:
+                    World._active = None
         if self._tmpdir is not None:
             self._tmpdir.cleanup()
             self._tmpdir = None
@@ -316,6 +337,11 @@ class World:
 
     def step(self) -> None:
         """Advance SUMO by one step."""
+        if self._replaced:
+            raise SimulationError(
+                f"the simulation of {self.scenario.path} was replaced by another one started in "
+                "this process (libsumo runs one simulation per process)"
+            )
         try:
             libsumo.simulationStep()
         except libsumo.TraCIException as exc:

@@ -1,0 +1,337 @@
+"""Gymnasium environments over the shared stepping :class:`~defix_sumo.pipeline.episode.Episode`.
+
+* ``defix_sumo/MiniScenario-v0`` — one mined failure at a time (``sim/mini_scenario.py``): each
+  reset draws a mini-scenario and a start 3–10 m (the file's range) before the failure spot;
+  success is passing the spot (the file's rule) without a collision.
+* ``defix_sumo/Route-v0`` — the same spaces on whole routes (``routes=short|DIR|FILE``); success
+  is completing the route.
+
+Observation: a ``Dict`` of the sensor observation and nothing privileged — ``raster`` (uint8
+C×H×W bird's-eye raster), ``target`` (the near waypoint in the ego frame [m]) and
+``speed_history`` (the last 120 speeds [m/s]). Action: ``Discrete(4)`` — 0 brake, 1 lane left,
+2 keep lane, 3 lane right (the waypoints shifted ±3.5 m at 90° to the ego's heading; the shared
+PID controllers drive). An action is held for ``decision_period`` simulation steps (20 Hz); the
+reward is the paper's R summed over them, its named terms in ``info["reward_terms"]``.
+
+The environment never loops on its own: every simulation step is one ``Episode.step``. Ground
+truth is used for the reward, termination and success (as the paper's privileged reward), never
+for the observation.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+
+from defix_sumo.agents.base import Decision, SensorObservation
+from defix_sumo.pipeline.episode import SPEED_HISTORY_LEN, EgoStart, Episode, EpisodeConfig
+from defix_sumo.sensors.raster_config import RasterConfig
+from defix_sumo.sim.mini_scenario import MiniSpec, mini_spec
+from defix_sumo.sim.network import NetworkMap
+from defix_sumo.sim.scenario_file import Scenario, load_scenario
+
+ACTION_NAMES = ("brake", "lane_left", "keep_lane", "lane_right")
+"""Meaning of each discrete action (the paper's high-level RL actions)."""
+ACTION_DECISIONS: tuple[Decision, ...] = (
+    Decision(brake=True, lane_shift=0, policy="rl"),
+    Decision(brake=False, lane_shift=+1, policy="rl"),
+    Decision(brake=False, lane_shift=0, policy="rl"),
+    Decision(brake=False, lane_shift=-1, policy="rl"),
+)
+"""Action index → the decision the shared controllers execute."""
+
+TARGET_BOUND_M = 100.0
+"""Bound of the target's coordinates [m]: the near waypoint is 4-8 m ahead, and an episode ends
+when the ego is 30 m off its route (route deviation)."""
+SPEED_BOUND_MPS = 60.0
+"""Bound of the speed history [m/s] (the kinematic ego tops out near 18 m/s)."""
+
+FAILURE_TERMINATIONS = frozenset({"route_deviation", "simulation_error"})
+"""Episode ends that are a failure state (terminated, not truncated)."""
+
+
+def action_decision(action: int, policy: str = "rl") -> Decision:
+    """The :class:`Decision` of a discrete action, tagged with the acting policy's name."""
+    base = ACTION_DECISIONS[int(action)]
+    return replace(base, policy=policy) if policy != base.policy else base
+
+
+@dataclass(slots=True)
+class EnvConfig:
+    """Options of both environments."""
+
+    decision_period: int = 5
+    """Simulation steps an action is held [steps] (5 = 4 Hz decisions at 20 Hz). The issue's
+    probe: deciding every step, a DQN passed 46 % of held-out stuck cars; every 5th step 93 %."""
+    episode: EpisodeConfig = field(default_factory=lambda: EpisodeConfig(camera_every_n=0))
+    """Simulation options (traffic, controllers, contact physics; no MCAP log)."""
+    policy_name: str = "rl"
+    """Name the decisions carry (``/policy`` channel when a log is written)."""
+
+
+def observation_space(raster_shape: tuple[int, int, int]) -> spaces.Dict:
+    """The sensor observation as a gymnasium space."""
+    return spaces.Dict(
+        {
+            "raster": spaces.Box(0, 255, raster_shape, np.uint8),
+            "target": spaces.Box(-TARGET_BOUND_M, TARGET_BOUND_M, (2,), np.float32),
+            "speed_history": spaces.Box(0.0, SPEED_BOUND_MPS, (SPEED_HISTORY_LEN,), np.float32),
+        }
+    )
+
+
+def to_gym_observation(obs: SensorObservation, raster_shape: tuple[int, ...]) -> dict[str, Any]:
+    """The ``Dict`` observation of a :class:`SensorObservation` (zeros where no raster exists)."""
+    raster = obs.raster if obs.raster is not None else np.zeros(raster_shape, np.uint8)
+    return {
+        "raster": np.ascontiguousarray(raster, dtype=np.uint8),
+        "target": np.clip(np.asarray(obs.target_ego, np.float32), -TARGET_BOUND_M, TARGET_BOUND_M),
+        "speed_history": np.clip(
+            np.asarray(obs.speed_history, dtype=np.float32), 0.0, SPEED_BOUND_MPS
+        ),
+    }
+
+
+class DrivingEnv(gym.Env[dict[str, Any], int]):
+    """Common machinery: pick a scenario, drive an :class:`Episode`, judge success."""
+
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 20}
+
+    def __init__(
+        self,
+        scenario_files: list[Path],
+        net: str | Path | None = None,
+        config: EnvConfig | None = None,
+        render_mode: str | None = None,
+    ) -> None:
+        from defix_sumo.resources import resolve_network
+
+        if not scenario_files:
+            raise ValueError("no scenario files to draw episodes from")
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise ValueError(f"render_mode {render_mode!r}: expected one of rgb_array, None")
+        self.config = config or EnvConfig()
+        if self.config.decision_period < 1:
+            raise ValueError(f"decision_period must be >= 1, got {self.config.decision_period}")
+        self.render_mode = render_mode
+        self.network = NetworkMap(resolve_network(None if net is None else str(net)))
+        # validated up front: a broken file stops here, not in the middle of training
+        self.scenarios: list[Scenario] = [load_scenario(p, self.network) for p in scenario_files]
+        self.specs: list[MiniSpec | None] = [mini_spec(s) for s in self.scenarios]
+        self._raster_shape = RasterConfig().shape
+        self.observation_space = observation_space(self._raster_shape)
+        self.action_space: spaces.Discrete = spaces.Discrete(len(ACTION_DECISIONS))  # type: ignore[assignment]
+        self._episode: Episode | None = None
+        self._spec: MiniSpec | None = None
+        self._last_raster: np.ndarray | None = None
+
+    # ------------------------------------------------------------------ gymnasium API
+    def reset(
+        self, *, seed: int | None = None, options: dict[str, Any] | None = None
+    ) -> tuple[dict[str, Any], dict[str, Any]]:
+        """Draw a scenario and a start from the env's RNG, start SUMO, return the observation.
+
+        ``options``: ``scenario`` (index or file path) pins the scenario, ``start_m`` the start
+        arc length [m].
+        """
+        super().reset(seed=seed)
+        options = options or {}
+        index = self._scenario_index(options.get("scenario"))
+        scenario, spec = self.scenarios[index], self.specs[index]
+        start = self._draw_start(spec, options.get("start_m"))
+        sumo_seed = int(self.np_random.integers(0, 2**31 - 1))
+        episode_cfg = self.config.episode
+        if spec is not None:
+            episode_cfg = replace(episode_cfg, max_steps=spec.max_steps)
+        if self._episode is not None:
+            self._episode.close()
+        self._episode = Episode(
+            self.network,
+            scenario,
+            sumo_seed,
+            episode_cfg,
+            needs_raster=True,
+            driver=self.config.policy_name,
+            start=start,
+        )
+        self._spec = spec
+        self._collided = False
+        obs = self._episode.reset()
+        self._last_raster = obs.raster
+        info = {
+            "scenario": str(scenario.path),
+            "route_id": scenario.route_id,
+            "start_m": start.progress_m if start is not None else None,
+            "sumo_seed": sumo_seed,
+        }
+        return to_gym_observation(obs, self._raster_shape), info
+
+    def step(self, action: int) -> tuple[dict[str, Any], float, bool, bool, dict[str, Any]]:
+        """Hold ``action`` for ``decision_period`` simulation steps (fewer if the episode ends)."""
+        episode = self._episode
+        if episode is None:
+            raise RuntimeError("step() before reset()")
+        if not self.action_space.contains(action):
+            raise ValueError(f"action {action!r}: expected an int in [0, {self.action_space.n})")
+        decision = action_decision(int(action), self.config.policy_name)
+        period = self.config.decision_period
+        reward = 0.0
+        terms: dict[str, float] = {}
+        infractions: list[str] = []
+        success = False
+        outcome = None
+        for k in range(period):
+            # the raster is only needed for the observation returned after the last held step
+            episode.needs_raster = k == period - 1
+            outcome = episode.step(decision)
+            reward += outcome.reward
+            for name, value in outcome.reward_terms.items():
+                terms[name] = terms.get(name, 0.0) + value
+            infractions.extend(e.type for e in outcome.events)
+            self._collided |= outcome.collided
+            success = self._success(outcome.termination)
+            if outcome.done or outcome.collided or success or self._forbidden(infractions):
+                break
+        assert outcome is not None
+        obs_raster = episode.current_raster()  # drawn if the loop stopped before the last step
+        self._last_raster = obs_raster if obs_raster is not None else self._last_raster
+        failed = self._collided or self._forbidden(infractions)
+        terminated = bool(success or failed or outcome.termination in FAILURE_TERMINATIONS)
+        truncated = bool(not terminated and outcome.done)
+        if terminated or truncated:
+            episode.close()
+        state = episode.privileged_inputs.state
+        info = {
+            "reward_terms": terms,
+            "infractions": infractions,
+            "is_success": bool(success and not failed),
+            "termination": outcome.termination or ("success" if success else ""),
+            "sim_steps": episode.steps,
+            "route_progress_m": state.route_progress_m,
+            "distance_to_route_m": state.distance_to_route_m,
+        }
+        obs = to_gym_observation(outcome.observation, self._raster_shape)
+        if obs_raster is not None:
+            obs["raster"] = np.ascontiguousarray(obs_raster, dtype=np.uint8)
+        return obs, reward, terminated, truncated, info
+
+    def render(self) -> np.ndarray | None:  # type: ignore[override]
+        """The last raster in colour, H×W×3 uint8 (``render_mode="rgb_array"``)."""
+        if self.render_mode != "rgb_array":
+            return None
+        from defix_sumo.sensors.render import colorize
+
+        raster = self._last_raster
+        if raster is None:
+            raster = np.zeros(self._raster_shape, np.uint8)
+        return colorize(raster)
+
+    def close(self) -> None:
+        """End the simulation (idempotent)."""
+        if self._episode is not None:
+            self._episode.close()
+            self._episode = None
+
+    # ------------------------------------------------------------------ rules
+    def _scenario_index(self, pinned: Any) -> int:
+        if pinned is None:
+            return int(self.np_random.integers(len(self.scenarios)))
+        if isinstance(pinned, int | np.integer):
+            if not 0 <= int(pinned) < len(self.scenarios):
+                raise ValueError(f"options['scenario'] {pinned}: out of range")
+            return int(pinned)
+        wanted = Path(pinned).resolve()
+        for i, s in enumerate(self.scenarios):
+            if Path(s.path).resolve() == wanted:
+                return i
+        raise ValueError(f"options['scenario'] {pinned}: not one of this env's scenario files")
+
+    def _draw_start(self, spec: MiniSpec | None, pinned: float | None) -> EgoStart | None:
+        if spec is None:
+            return None if pinned is None else EgoStart(float(pinned))
+        lo, hi = spec.start_range_m()
+        s = float(pinned) if pinned is not None else float(self.np_random.uniform(lo, hi))
+        return EgoStart(s, spec.start_speed_mps)
+
+    def _success(self, termination: str) -> bool:
+        """Mini-scenario: past the pass point and back on the route; route: completed."""
+        if self._collided:
+            return False
+        spec = self._spec
+        if spec is None:
+            return termination == "completed"
+        assert self._episode is not None
+        state = self._episode.privileged_inputs.state
+        return (
+            state.route_progress_m >= spec.pass_progress_m
+            and state.distance_to_route_m <= spec.back_on_route_m
+        )
+
+    def _forbidden(self, infractions: list[str]) -> bool:
+        spec = self._spec
+        return spec is not None and any(i in spec.forbid for i in infractions)
+
+
+class MiniScenarioEnv(DrivingEnv):
+    """``defix_sumo/MiniScenario-v0``: episodes on mined failures.
+
+    Args:
+        scenarios: a mini-scenario file, a directory of them (``*.rou.xml``), or a list of
+            files; default: the bundled ``routes/mini`` examples.
+        net: the network (default: the bundled town).
+        config: :class:`EnvConfig`.
+        render_mode: ``"rgb_array"`` or ``None``.
+    """
+
+    def __init__(
+        self,
+        scenarios: str | Path | list[str | Path] | None = None,
+        net: str | Path | None = None,
+        config: EnvConfig | None = None,
+        render_mode: str | None = None,
+    ) -> None:
+        files = _scenario_files(scenarios, default="mini")
+        super().__init__(files, net, config, render_mode)
+        plain = [
+            str(s.path) for s, spec in zip(self.scenarios, self.specs, strict=True) if not spec
+        ]
+        if plain:
+            raise ValueError(
+                f"not mini-scenarios (no defix.mini.* params on the ego): {', '.join(plain[:3])}"
+                " — use defix_sumo/Route-v0 for whole routes"
+            )
+
+
+class RouteEnv(DrivingEnv):
+    """``defix_sumo/Route-v0``: the same spaces on whole routes.
+
+    Args:
+        routes: ``train``/``short``/``long``, a directory of scenario files, one file, or a list.
+        net: the network (default: the bundled town).
+        config: :class:`EnvConfig`.
+        render_mode: ``"rgb_array"`` or ``None``.
+    """
+
+    def __init__(
+        self,
+        routes: str | Path | list[str | Path] = "short",
+        net: str | Path | None = None,
+        config: EnvConfig | None = None,
+        render_mode: str | None = None,
+    ) -> None:
+        super().__init__(_scenario_files(routes, default="short"), net, config, render_mode)
+
+
+def _scenario_files(source: str | Path | list[str | Path] | None, default: str) -> list[Path]:
+    from defix_sumo.resources import resolve_routes
+
+    if source is None:
+        source = default
+    if isinstance(source, list | tuple):
+        return [Path(p) for p in source]
+    return resolve_routes(str(source))[1]

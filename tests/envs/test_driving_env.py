@@ -1,0 +1,136 @@
+"""The gymnasium environments: contract, determinism, actions, success and failure."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env
+
+import defix_sumo.envs  # noqa: F401  (registers the ids)
+from defix_sumo.envs.driving import ACTION_NAMES, EnvConfig, action_decision
+from defix_sumo.pipeline.episode import EpisodeConfig
+from defix_sumo.resources import project_root
+from defix_sumo.sim.traffic import TrafficConfig
+
+ROOT = project_root()
+MINI = ROOT / "routes" / "mini" / "stuck_arterial.rou.xml"
+QUIET = EnvConfig(
+    episode=EpisodeConfig(camera_every_n=0, traffic=TrafficConfig(vehicles=0, pedestrians=0))
+)
+
+
+def test_actions_are_the_papers_high_level_commands() -> None:
+    assert ACTION_NAMES == ("brake", "lane_left", "keep_lane", "lane_right")
+    shifts = [(action_decision(a).brake, action_decision(a).lane_shift) for a in range(4)]
+    assert shifts == [(True, 0), (False, +1), (False, 0), (False, -1)]
+    assert action_decision(1, "rl:stuck").policy == "rl:stuck"
+
+
+@pytest.mark.filterwarnings("ignore::UserWarning")
+@pytest.mark.parametrize(
+    ("env_id", "kwargs"),
+    [
+        ("defix_sumo/MiniScenario-v0", {}),
+        ("defix_sumo/Route-v0", {"routes": str(ROOT / "routes" / "short" / "short_04.rou.xml")}),
+    ],
+)
+def test_registered_envs_pass_the_gymnasium_checker(env_id: str, kwargs: dict) -> None:
+    env = gym.make(env_id, **kwargs)
+    check_env(env.unwrapped, skip_render_check=False)
+    obs, _ = env.reset(seed=3)
+    assert env.observation_space.contains(obs)
+    assert set(obs) == {"raster", "target", "speed_history"}  # nothing privileged
+    env.close()
+
+
+def _rollout(seed: int, actions: list[int]) -> list[tuple]:
+    env = gym.make("defix_sumo/MiniScenario-v0", scenarios=str(MINI))
+    obs, info = env.reset(seed=seed)
+    trace = [(info["start_m"], info["sumo_seed"], obs["raster"].tobytes(), obs["target"].tobytes())]
+    for a in actions:
+        obs, r, term, trunc, info = env.step(a)
+        trace.append((r, term, trunc, obs["raster"].tobytes(), obs["speed_history"].tobytes()))
+        if term or trunc:
+            break
+    env.close()
+    return trace
+
+
+def test_same_seed_same_episode_other_seed_other_start() -> None:
+    actions = [2, 2, 1, 1, 1, 2, 0, 2, 3, 2]
+    a, b = _rollout(7, actions), _rollout(7, actions)
+    assert a == b
+    assert _rollout(8, actions)[0][:2] != a[0][:2]
+
+
+def _drive(env: gym.Env, policy) -> tuple[float, dict, bool, bool]:  # noqa: ANN001
+    total = 0.0
+    while True:
+        state = env.unwrapped._episode.privileged_inputs.state
+        obs, r, term, trunc, info = env.step(policy(state))
+        total += r
+        if term or trunc:
+            return total, info, term, trunc
+
+
+def test_lane_left_shifts_the_ego_one_lane_and_passing_the_stuck_car_succeeds() -> None:
+    env = gym.make("defix_sumo/MiniScenario-v0", scenarios=str(MINI), config=QUIET)
+    env.reset(seed=0)
+    offsets = []
+    for _ in range(12):  # 3 s of "lane left"
+        env.step(1)
+        offsets.append(env.unwrapped._episode.privileged_inputs.state.distance_to_route_m)
+    assert 3.0 < offsets[-1] < 4.0  # one lane (3.5 m) left of the route
+    total, info, term, trunc = _drive(env, lambda s: 1 if s.route_progress_m < 66.0 else 2)
+    assert term and not trunc and info["is_success"], info
+    assert info["infractions"] == [] and total > 0
+    env.close()
+
+
+def test_keeping_the_lane_behind_a_stuck_car_is_a_terminated_collision() -> None:
+    env = gym.make("defix_sumo/MiniScenario-v0", scenarios=str(MINI), config=QUIET)
+    env.reset(seed=0)
+    total, info, term, trunc = _drive(env, lambda s: 2)
+    assert term and not trunc and not info["is_success"]
+    assert info["infractions"] == ["collision_vehicle"]
+    assert info["reward_terms"]["collision"] == -1500.0 and total < 0
+    env.close()
+
+
+def test_braking_until_the_limit_is_truncated() -> None:
+    env = gym.make("defix_sumo/MiniScenario-v0", scenarios=str(MINI), config=QUIET)
+    env.reset(seed=0)
+    _, info, term, trunc = _drive(env, lambda s: 0)
+    assert trunc and not term and not info["is_success"]
+    assert info["sim_steps"] == 250 and info["termination"] == "max_steps"
+    env.close()
+
+
+def test_route_env_refuses_nothing_and_mini_env_refuses_plain_routes(tmp_path: Path) -> None:
+    with pytest.raises(ValueError, match="not mini-scenarios"):
+        gym.make("defix_sumo/MiniScenario-v0", scenarios=str(ROOT / "routes" / "short"))
+    env = gym.make("defix_sumo/Route-v0", routes="short", config=QUIET)
+    assert len(env.unwrapped.scenarios) == 32
+    env.close()
+
+
+def test_a_bad_mini_scenario_names_the_param(tmp_path: Path) -> None:
+    from defix_sumo.sim.scenario_file import ScenarioError
+
+    bad = tmp_path / "bad.rou.xml"
+    bad.write_text(MINI.read_text().replace('value="250"', 'value="many"'))
+    with pytest.raises(ScenarioError, match="defix.mini.max_steps"):
+        gym.make("defix_sumo/MiniScenario-v0", scenarios=str(bad))
+
+
+def test_render_gives_a_colour_frame() -> None:
+    env = gym.make("defix_sumo/MiniScenario-v0", render_mode="rgb_array", config=QUIET)
+    env.reset(seed=1)
+    env.step(2)
+    frame = env.render()
+    assert frame.dtype == np.uint8 and frame.ndim == 3 and frame.shape[2] == 3
+    assert frame.std() > 0
+    env.close()
