@@ -1,24 +1,25 @@
-"""CLI verbs of Stage 1 learning: ``collect``, ``train-il``, ``dagger``; merged by ``cli.main``."""
+"""CLI verbs of Stage 1 learning: ``collect``, ``train-il``, ``dagger`` and ``stage1``.
+
+They form one chain and sit together: ``collect`` writes the dataset the others train on, and
+``train-il``, ``dagger`` (retraining each round) and ``stage1`` (the whole chain) read the same
+IL training config through :func:`_train_config`.
+"""
 
 from __future__ import annotations
 
 import argparse
 import json
-from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-
-def _route_files(args: argparse.Namespace) -> tuple[str, list[Path]]:
-    from defix_sumo.resources import resolve_routes
-
-    name, files = resolve_routes(args.routes)
-    if args.limit is not None:
-        files = files[: args.limit]
-    return name, files
+from defix_sumo.cli.common import _add_run_args, _episode_config, _progress, _route_files
 
 
 def _train_config(args: argparse.Namespace) -> Any:
+    """``TrainILConfig`` from ``args.config`` (default ``configs/il.yaml``), ``--epochs`` on top.
+
+    ``dagger`` and ``stage1`` call it with a hand-made namespace, hence the tolerant ``getattr``.
+    """
     from dataclasses import replace
 
     from defix_sumo.pipeline.train_il import TrainILConfig, default_config_path
@@ -31,8 +32,6 @@ def _train_config(args: argparse.Namespace) -> Any:
 
 def cmd_collect(argv: list[str]) -> int:
     """Drive routes with the autopilot and store a dataset sample every 10 steps (D0)."""
-    from defix_sumo.cli import _add_run_args, _episode_config, _progress
-
     p = argparse.ArgumentParser(prog="defix_sumo collect", description=cmd_collect.__doc__)
     p.add_argument("--agent", default="autopilot")
     p.add_argument("--checkpoint", default=None)
@@ -110,8 +109,6 @@ def cmd_train_il(argv: list[str]) -> int:
 
 def cmd_dagger(argv: list[str]) -> int:
     """DAgger: the IL agent drives, the autopilot corrects; append D1, D2 and retrain each round."""
-    from defix_sumo.cli import _add_run_args, _episode_config
-
     p = argparse.ArgumentParser(prog="defix_sumo dagger", description=cmd_dagger.__doc__)
     p.add_argument("--checkpoint", required=True, type=Path, help="IL checkpoint trained on D0")
     p.add_argument("--data", required=True, type=Path)
@@ -175,11 +172,3 @@ def cmd_stage1(argv: list[str]) -> int:
     )
     print(render_markdown(table, args.out))
     return 0
-
-
-VERBS: dict[str, Callable[[list[str]], int]] = {
-    "stage1": cmd_stage1,
-    "collect": cmd_collect,
-    "train-il": cmd_train_il,
-    "dagger": cmd_dagger,
-}

@@ -1,4 +1,4 @@
-"""CLI verb ``replay``: inspect an episode log; merged into ``cli.VERBS`` by ``cli.main``.
+"""CLI verb ``replay``: inspect an episode log.
 
     python -m defix_sumo replay LOG.mcap                      # summary
     python -m defix_sumo replay LOG.mcap --json               # summary as JSON
@@ -15,11 +15,11 @@ import argparse
 import json
 import math
 import sys
-from collections.abc import Callable
 from pathlib import Path
 
 
 def _time(text: str) -> float:
+    """An argparse type for times [s]: NaN or inf would silently select nothing, so refuse them."""
     try:
         value = float(text)
     except ValueError as exc:
@@ -153,7 +153,3 @@ def cmd_replay(argv: list[str]) -> int:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     return 0
-
-
-VERBS: dict[str, Callable[[list[str]], int]] = {"replay": cmd_replay}
-"""Verbs of this module, merged into :data:`defix_sumo.cli.VERBS`."""

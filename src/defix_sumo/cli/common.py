@@ -1,0 +1,81 @@
+"""Argument helpers shared by the verb modules of :mod:`defix_sumo.cli`.
+
+Every verb module imports from here and from no other verb module, so verbs can be added or
+removed one module at a time without an import cycle. Anything two verb groups need (the
+route/seed/worker options, the episode config they build, the progress bar) lives here, so that
+the same option means the same thing in every verb.
+
+Heavy imports (pipeline, SUMO, tqdm) stay inside the functions: ``python -m defix_sumo --help``
+then loads nothing but argparse.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+from typing import Any
+
+
+def _seeds(text: str) -> tuple[int, ...]:
+    """Parse ``--seeds 0,1,2``; an argparse type, so a bad value is a usage error, not a crash."""
+    try:
+        return tuple(int(s) for s in text.split(",") if s.strip())
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(
+            f"--seeds: comma-separated integers, got {text!r}"
+        ) from exc
+
+
+def _add_run_args(p: argparse.ArgumentParser) -> None:
+    """Add the options of every verb that drives routes, so they read the same everywhere."""
+    p.add_argument(
+        "--routes", default="short", help="route set (train/short/long), a directory or a .rou.xml"
+    )
+    p.add_argument("--net", default=None, help="SUMO network (default: the bundled town)")
+    p.add_argument("--limit", type=int, default=None, help="use only the first N routes")
+    p.add_argument("--seeds", type=_seeds, default=(0,), help="comma-separated seeds, e.g. 0,1,2")
+    p.add_argument("--workers", type=int, default=1, help="parallel SUMO processes")
+    p.add_argument("--backend", choices=("process", "ray"), default="process")
+    p.add_argument("--address", default=None, help="Ray cluster address (with --backend ray)")
+    p.add_argument("--config", default=None, help="YAML episode config (see docs/configuration.md)")
+    p.add_argument("--vehicles", type=int, default=None, help="background vehicles [count]")
+    p.add_argument("--pedestrians", type=int, default=None, help="background pedestrians [count]")
+
+
+def _route_files(args: argparse.Namespace) -> tuple[str, list[Path]]:
+    """Resolve ``--routes`` / ``--limit`` (from :func:`_add_run_args`) to ``(set name, files)``.
+
+    ``--limit`` keeps the first N files of the resolved (sorted) set, so a limited run is a
+    prefix of the full one and its results can be compared route by route.
+    """
+    from defix_sumo.resources import resolve_routes
+
+    name, files = resolve_routes(args.routes)
+    if args.limit is not None:
+        files = files[: args.limit]
+    return name, files
+
+
+def _episode_config(args: argparse.Namespace) -> Any:
+    """Build the ``EpisodeConfig`` from ``--config``, then let the traffic flags override it.
+
+    The flags win over the YAML so a config file can be reused with a different traffic density
+    without editing it.
+    """
+    from defix_sumo.config import load_yaml
+    from defix_sumo.pipeline.episode import EpisodeConfig
+
+    cfg = load_yaml(EpisodeConfig, args.config)
+    if args.vehicles is not None:
+        cfg.traffic.vehicles = args.vehicles
+    if args.pedestrians is not None:
+        cfg.traffic.pedestrians = args.pedestrians
+    return cfg
+
+
+def _progress(total: int, desc: str) -> Any:
+    """A per-route progress bar on stderr, so stdout keeps only the verb's result for pipes."""
+    from tqdm import tqdm
+
+    return tqdm(total=total, desc=desc, unit="route", dynamic_ncols=True, file=sys.stderr)

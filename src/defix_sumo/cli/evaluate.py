@@ -1,0 +1,74 @@
+"""CLI verb ``evaluate``: score an agent on a route set and print the table.
+
+The table formatting sits beside the verb because only ``evaluate`` prints it; the scores
+themselves come from :func:`defix_sumo.pipeline.evaluate.evaluate`, so Python callers get the
+same numbers without the CLI.
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+from typing import Any
+
+from defix_sumo.cli.common import _add_run_args, _episode_config, _progress, _route_files
+
+
+def format_table(summary: dict[str, Any]) -> str:
+    """A plain-text score table: one row per route × seed, then mean ± std."""
+    rows = [
+        f"{'route':<14} {'seed':>4} {'len[m]':>7} {'RC%':>7} {'IS':>6} {'DS%':>7}  "
+        "end / infractions"
+    ]
+    for e in summary["routes"]:
+        kinds = ",".join(sorted({i["type"] for i in e["infractions"]})) or "-"
+        rows.append(
+            f"{e['route_id']:<14} {e['seed']:>4} {e['length_m']:>7.0f} {e['rc']:>7.2f} "
+            f"{e['is']:>6.3f} "
+            f"{e['ds']:>7.2f}  {e['termination']} / {kinds}"
+        )
+    m, s = summary["mean"], summary["std"]
+    rows.append("-" * 72)
+    rows.append(
+        f"{summary['agent']} on {summary['route_set']} ({len(summary['routes'])} runs): "
+        f"RC {m['rc']:.2f} ± {s['rc']:.2f}   IS {m['is']:.3f} ± {s['is']:.3f}   "
+        f"DS {m['ds']:.2f} ± {s['ds']:.2f}"
+    )
+    return "\n".join(rows)
+
+
+def cmd_evaluate(argv: list[str]) -> int:
+    """Evaluate an agent on a route set and print the score table."""
+    p = argparse.ArgumentParser(prog="defix_sumo evaluate", description=cmd_evaluate.__doc__)
+    p.add_argument("--agent", default="autopilot", help="autopilot | cruise | sumo | il")
+    p.add_argument("--checkpoint", default=None, help="checkpoint of a learned agent")
+    p.add_argument("--out", required=True, type=Path, help="output directory")
+    p.add_argument("--no-log", action="store_true", help="do not write MCAP logs")
+    _add_run_args(p)
+    args = p.parse_args(argv)
+    from defix_sumo.agents.registry import AgentSpec
+    from defix_sumo.pipeline.evaluate import EvalRequest, evaluate
+    from defix_sumo.resources import resolve_network
+
+    name, files = _route_files(args)
+    req = EvalRequest(
+        agent=AgentSpec(args.agent, args.checkpoint),
+        net_file=resolve_network(args.net),
+        route_set=name,
+        route_files=files,
+        out_dir=args.out,
+        seeds=args.seeds,
+        workers=args.workers,
+        episode=_episode_config(args),
+        record=not args.no_log,
+        backend=args.backend,
+        ray_address=args.address,
+    )
+    bar = _progress(len(files) * len(args.seeds), f"evaluate {args.agent} on {name}")
+    try:
+        summary = evaluate(req, on_result=lambda _i, _r: bar.update(1))
+    finally:
+        bar.close()
+    print(format_table(summary))
+    print(f"wrote {args.out / 'summary.json'}")
+    return 0

@@ -1,0 +1,47 @@
+"""CLI verbs that regenerate bundled inputs: ``build-town`` and ``make-routes``.
+
+They (re)write the project's own inputs (by default the network and the route sets under the
+project root) rather than results, so they take none of the run options of
+:func:`~defix_sumo.cli.common._add_run_args`.
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+
+def cmd_build_town(argv: list[str]) -> int:
+    """Rebuild networks/town05.net.xml from the plain sources in networks/town05/."""
+    p = argparse.ArgumentParser(prog="defix_sumo build-town", description=cmd_build_town.__doc__)
+    p.add_argument("--source", type=Path, default=None)
+    p.add_argument("--out", type=Path, default=None)
+    args = p.parse_args(argv)
+    from defix_sumo.authoring.town import build_town
+    from defix_sumo.resources import project_root
+
+    root = project_root()
+    out = build_town(
+        args.source or root / "networks" / "town05",
+        args.out or root / "networks" / "town05.net.xml",
+    )
+    print(f"wrote {out}")
+    return 0
+
+
+def cmd_make_routes(argv: list[str]) -> int:
+    """Regenerate the bundled route sets (train/short/long) from the town."""
+    p = argparse.ArgumentParser(prog="defix_sumo make-routes", description=cmd_make_routes.__doc__)
+    p.add_argument("--net", default=None)
+    p.add_argument("--out", type=Path, default=None)
+    p.add_argument("--seed", type=int, default=0)
+    args = p.parse_args(argv)
+    from defix_sumo.authoring.route_sets import generate_route_sets
+    from defix_sumo.resources import project_root, resolve_network
+
+    sets = generate_route_sets(
+        resolve_network(args.net), args.out or project_root() / "routes", seed=args.seed
+    )
+    for name, files in sets.items():
+        print(f"{name}: {len(files)} routes")
+    return 0
