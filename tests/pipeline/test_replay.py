@@ -11,14 +11,9 @@ import numpy as np
 import pytest
 
 from defix_sumo import cli
-from defix_sumo.pipeline.replay import (
-    ReplayError,
-    export_scenario,
-    format_summary,
-    load_replay,
-    render,
-    summarize,
-)
+from defix_sumo.pipeline.replay import ReplayError, format_summary, load_replay, summarize
+from defix_sumo.pipeline.replay_export import export_scenario
+from defix_sumo.pipeline.replay_render import render
 from defix_sumo.record import EpisodeRecorder, read_log
 from defix_sumo.resources import project_root
 from defix_sumo.sim.network import NetworkMap
@@ -409,10 +404,10 @@ def test_export_without_the_route_file_rebuilds_actors(
     tmp_path: Path, town: NetworkMap, monkeypatch: pytest.MonkeyPatch
 ) -> None:
     log = write_synthetic_log(tmp_path / "a.mcap", town, steps=40, camera_every=0)
-    from defix_sumo.pipeline import replay
+    from defix_sumo.pipeline import replay_export
 
     monkeypatch.setattr(
-        replay, "_resolve_file", lambda raw: NET if str(raw).endswith(".net.xml") else None
+        replay_export, "_resolve_file", lambda raw: NET if str(raw).endswith(".net.xml") else None
     )
     export_scenario(log, tmp_path / "r.rou.xml", 1.0)
     sc = load_scenario(tmp_path / "r.rou.xml", town)

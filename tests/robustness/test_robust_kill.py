@@ -19,8 +19,10 @@ from pathlib import Path
 import pytest
 
 from defix_sumo.io_utils import read_json
-from defix_sumo.pipeline import replay
-from defix_sumo.pipeline.replay import ReplayError, export_scenario, render, summarize
+from defix_sumo.pipeline import replay_render
+from defix_sumo.pipeline.replay import ReplayError, summarize
+from defix_sumo.pipeline.replay_export import export_scenario
+from defix_sumo.pipeline.replay_render import render
 from defix_sumo.record import read_log
 from defix_sumo.resources import project_root
 
@@ -129,7 +131,7 @@ def test_replay_outputs_are_atomic(
     render(real_log, out, t_from=1.0, t_to=1.5)
     before = out.read_bytes()
 
-    real = replay._draw_overlays
+    real = replay_render._draw_overlays
     calls = {"n": 0}
 
     def broken(*args, **kwargs):  # noqa: ANN002, ANN003, ANN202
@@ -138,7 +140,7 @@ def test_replay_outputs_are_atomic(
             raise RuntimeError("disk on fire")
         return real(*args, **kwargs)
 
-    monkeypatch.setattr(replay, "_draw_overlays", broken)
+    monkeypatch.setattr(replay_render, "_draw_overlays", broken)
     with pytest.raises(RuntimeError, match="disk on fire"):
         render(real_log, out, t_from=1.0, t_to=3.0)
     assert out.read_bytes() == before  # the old video is untouched

@@ -89,16 +89,9 @@ def cmd_replay(argv: list[str]) -> int:
     )
     args = p.parse_args(argv)
 
-    from defix_sumo.pipeline.replay import (
-        DEFAULT_WINDOW_S,
-        ReplayError,
-        export_scenario,
-        format_summary,
-        load_replay,
-        render,
-        summarize,
-        time_window,
-    )
+    from defix_sumo.pipeline.replay import ReplayError, format_summary, load_replay, summarize
+    from defix_sumo.pipeline.replay_export import export_scenario
+    from defix_sumo.pipeline.replay_render import DEFAULT_WINDOW_S, render, time_window
     from defix_sumo.record.reader import LogReadError
 
     window = DEFAULT_WINDOW_S if args.window is None else args.window
