@@ -53,6 +53,8 @@ SPEED_BOUND_MPS = 60.0
 
 FAILURE_TERMINATIONS = frozenset({"route_deviation", "simulation_error"})
 """Episode ends that are a failure state (terminated, not truncated)."""
+TRUNCATIONS = ("agent_blocked", "route_timeout")
+"""Episode ends that only cut time short (truncated): the leaderboard's clocks."""
 
 
 def action_decision(action: int, policy: str = "rl") -> Decision:
@@ -127,7 +129,6 @@ class DrivingEnv(gym.Env[dict[str, Any], int]):
         self.observation_space = observation_space(self._raster_shape)
         self.action_space: spaces.Discrete = spaces.Discrete(len(ACTION_DECISIONS))  # type: ignore[assignment]
         self._episode: Episode | None = None
-        self._spec: MiniSpec | None = None
         self._last_raster: np.ndarray | None = None
 
     # ------------------------------------------------------------------ gymnasium API
@@ -145,22 +146,18 @@ class DrivingEnv(gym.Env[dict[str, Any], int]):
         scenario, spec = self.scenarios[index], self.specs[index]
         start = self._draw_start(spec, options.get("start_m"))
         sumo_seed = int(self.np_random.integers(0, 2**31 - 1))
-        episode_cfg = self.config.episode
-        if spec is not None:
-            episode_cfg = replace(episode_cfg, max_steps=spec.max_steps)
         if self._episode is not None:
             self._episode.close()
         self._episode = Episode(
             self.network,
             scenario,
             sumo_seed,
-            episode_cfg,
+            self.config.episode,
             needs_raster=True,
             driver=self.config.policy_name,
             start=start,
+            mini=spec,
         )
-        self._spec = spec
-        self._collided = False
         obs = self._episode.reset()
         self._last_raster = obs.raster
         info = {
@@ -183,7 +180,6 @@ class DrivingEnv(gym.Env[dict[str, Any], int]):
         reward = 0.0
         terms: dict[str, float] = {}
         infractions: list[str] = []
-        success = False
         outcome = None
         for k in range(period):
             # the raster is only needed for the observation returned after the last held step
@@ -193,15 +189,22 @@ class DrivingEnv(gym.Env[dict[str, Any], int]):
             for name, value in outcome.reward_terms.items():
                 terms[name] = terms.get(name, 0.0) + value
             infractions.extend(e.type for e in outcome.events)
-            self._collided |= outcome.collided
-            success = self._success(outcome.termination)
-            if outcome.done or outcome.collided or success or self._forbidden(infractions):
+            if outcome.done or outcome.collided:
                 break
         assert outcome is not None
         obs_raster = episode.current_raster()  # drawn if the loop stopped before the last step
         self._last_raster = obs_raster if obs_raster is not None else self._last_raster
-        failed = self._collided or self._forbidden(infractions)
-        terminated = bool(success or failed or outcome.termination in FAILURE_TERMINATIONS)
+        end = outcome.termination
+        success = end == ("success" if episode.mini is not None else "completed")
+        # a collision of any kind, a forbidden infraction or leaving the route is a failure
+        # state (terminated); the step limit and the leaderboard's blocked/timeout clocks only
+        # cut the episode short (truncated)
+        terminated = bool(
+            success
+            or outcome.collided
+            or end in FAILURE_TERMINATIONS
+            or (episode.mini is not None and end not in ("", "max_steps", *TRUNCATIONS))
+        )
         truncated = bool(not terminated and outcome.done)
         if terminated or truncated:
             episode.close()
@@ -209,8 +212,8 @@ class DrivingEnv(gym.Env[dict[str, Any], int]):
         info = {
             "reward_terms": terms,
             "infractions": infractions,
-            "is_success": bool(success and not failed),
-            "termination": outcome.termination or ("success" if success else ""),
+            "is_success": bool(success),
+            "termination": end,
             "sim_steps": episode.steps,
             "route_progress_m": state.route_progress_m,
             "distance_to_route_m": state.distance_to_route_m,
@@ -257,24 +260,6 @@ class DrivingEnv(gym.Env[dict[str, Any], int]):
         lo, hi = spec.start_range_m()
         s = float(pinned) if pinned is not None else float(self.np_random.uniform(lo, hi))
         return EgoStart(s, spec.start_speed_mps)
-
-    def _success(self, termination: str) -> bool:
-        """Mini-scenario: past the pass point and back on the route; route: completed."""
-        if self._collided:
-            return False
-        spec = self._spec
-        if spec is None:
-            return termination == "completed"
-        assert self._episode is not None
-        state = self._episode.privileged_inputs.state
-        return (
-            state.route_progress_m >= spec.pass_progress_m
-            and state.distance_to_route_m <= spec.back_on_route_m
-        )
-
-    def _forbidden(self, infractions: list[str]) -> bool:
-        spec = self._spec
-        return spec is not None and any(i in spec.forbid for i in infractions)
 
 
 class MiniScenarioEnv(DrivingEnv):

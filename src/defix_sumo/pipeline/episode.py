@@ -40,6 +40,7 @@ from defix_sumo.metrics.leaderboard import (
 from defix_sumo.sim.contact import resolve_move
 from defix_sumo.sim.director import ScenarioDirector
 from defix_sumo.sim.infractions import InfractionMonitor
+from defix_sumo.sim.mini_scenario import MiniSpec, mini_outcome
 from defix_sumo.sim.network import NetworkMap
 from defix_sumo.sim.reward import reward_terms, total_reward
 from defix_sumo.sim.scenario_file import Scenario
@@ -151,6 +152,8 @@ class RouteResult:
     """Non-empty when SUMO failed mid-route: the reason (the route is still scored so far)."""
     warnings: list[str] = field(default_factory=list)
     """Scenario actors SUMO refused to insert, and similar non-fatal problems."""
+    success: bool | None = None
+    """Mini-scenarios only: whether the episode ended in ``success`` (``None`` on a route)."""
 
     def to_json(self) -> dict[str, Any]:
         """The summary.json entry (``is`` is a Python keyword, hence ``is_`` here)."""
@@ -266,6 +269,9 @@ class Episode:
         route_set: name of the route set, for the log's metadata.
         sumo_drives_ego: SUMO's own models drive the ego (the ``sumo`` peer agent); decisions
             passed to :meth:`step` are then only logged.
+        mini: play ``scenario`` as this mini-scenario: its step limit, and its end rules
+            (``success`` once past the failure, any collision or forbidden infraction ends it;
+            :func:`~defix_sumo.sim.mini_scenario.mini_outcome`). The start is ``start``'s.
     """
 
     def __init__(
@@ -284,9 +290,11 @@ class Episode:
         observers: tuple[Observer, ...] = (),
         route_set: str = "",
         sumo_drives_ego: bool = False,
+        mini: MiniSpec | None = None,
     ) -> None:
         self.network = network
         self.sumo_drives_ego = sumo_drives_ego
+        self.mini = mini
         self.scenario = scenario
         self.seed = int(seed)
         self.config = config or EpisodeConfig()
@@ -436,6 +444,7 @@ class Episode:
             outside_lanes_pct=round(outside_pct, 3),
             failed=self._failed,
             warnings=list(self._director.warnings) if self._director is not None else [],
+            success=(self.termination == "success") if self.mini is not None else None,
         )
         self.done = True
         if self._recorder is not None:
@@ -646,11 +655,26 @@ class Episode:
             cumulative_m=np.maximum(planner.s - self._start_progress_m, 0.0),
             ego_distance_to_goal_m=planner.remaining_m,
         )
-        if mon.terminated:
+        mini = (
+            mini_outcome(
+                self.mini,
+                progress,
+                state.distance_to_route_m,
+                mon.collided,
+                [e.type for e in mon.events],
+            )
+            if self.mini is not None
+            else ""
+        )
+        if mini:
+            self.termination = mini
+        elif mon.terminated:
             self.termination = mon.terminated
         elif self._rc >= 100.0:
             self.termination = "completed"
         elif cfg.max_steps is not None and steps >= cfg.max_steps:
+            self.termination = "max_steps"
+        elif self.mini is not None and steps >= self.mini.max_steps:
             self.termination = "max_steps"
         self.done = bool(self.termination)
         degradation = self._degradation
@@ -696,6 +720,7 @@ def run_route(
     observers: tuple[Observer, ...] = (),
     route_set: str = "",
     start: EgoStart | None = None,
+    mini: MiniSpec | None = None,
 ) -> RouteResult:
     """Drive ``scenario`` with ``agent`` and score it with the leaderboard rules.
 
@@ -710,6 +735,7 @@ def run_route(
         observers: called with every :class:`StepRecord` (dataset writers, DAgger).
         route_set: name of the route set, for the log's metadata.
         start: start the ego mid-route (``None`` = the scenario's depart position).
+        mini: play the scenario as this mini-scenario (see :class:`Episode`).
     """
     episode = Episode(
         network,
@@ -725,6 +751,7 @@ def run_route(
         observers=observers,
         route_set=route_set,
         sumo_drives_ego=bool(getattr(agent, "drives_in_sumo", False)),
+        mini=mini,
     )
     try:
         episode.reset()

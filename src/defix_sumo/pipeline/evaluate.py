@@ -17,8 +17,9 @@ from defix_sumo.agents.registry import AgentSpec, build_agent
 from defix_sumo.config import ConfigError, to_dict
 from defix_sumo.io_utils import atomic_write_json, read_json
 from defix_sumo.metrics.aggregate import count_infractions, summarize
-from defix_sumo.pipeline.episode import EpisodeConfig, run_route
+from defix_sumo.pipeline.episode import EgoStart, EpisodeConfig, run_route
 from defix_sumo.pipeline.workers import run_jobs
+from defix_sumo.sim.mini_scenario import mini_spec, seeded_start
 from defix_sumo.sim.network import NetworkMap
 from defix_sumo.sim.scenario_file import STUCK_KINDS, Scenario, load_scenario
 
@@ -81,12 +82,18 @@ def run_eval_job(job: EvalJob) -> dict[str, Any]:
     key = job_key(scenario.route_id, job.seed)
     out = Path(job.out_dir)
     log_rel = f"logs/{key}.mcap" if job.record else ""
+    # a mini-scenario starts before its failure spot (a seeded draw from its range) and ends
+    # by its own rules; an ordinary route file runs as authored
+    spec = mini_spec(scenario)
+    start = EgoStart(seeded_start(spec, job.seed), spec.start_speed_mps) if spec else None
     result = run_route(
         network,
         scenario,
         agent,
         job.seed,
         job.episode,
+        start=start,
+        mini=spec,
         log_path=out / log_rel if job.record else None,
         log_name=log_rel,
         route_set=job.route_set,

@@ -145,6 +145,37 @@ class MiniSpec:
         return spec
 
 
+def seeded_start(spec: MiniSpec, seed: int) -> float:
+    """The start arc length [m] ``evaluate`` uses for a mini-scenario and seed (reproducible)."""
+    import numpy as np
+
+    lo, hi = spec.start_range_m()
+    return float(np.random.default_rng(seed).uniform(lo, hi))
+
+
+def mini_outcome(
+    spec: MiniSpec,
+    progress_m: float,
+    distance_to_route_m: float,
+    collided: bool,
+    new_events: list[str],
+) -> str:
+    """How a mini-scenario episode ends at this step: ``""`` (goes on) or the termination.
+
+    A collision of any kind ends it (its infraction type, a failure); so does an infraction the
+    spec forbids; ``"success"`` once the ego's centre is past ``pass_progress_m`` and within
+    ``back_on_route_m`` of its route.
+    """
+    for event in new_events:
+        if event.startswith("collision") or event in spec.forbid:
+            return event
+    if collided:
+        return "collision"
+    if progress_m >= spec.pass_progress_m and distance_to_route_m <= spec.back_on_route_m:
+        return "success"
+    return ""
+
+
 def mini_spec(scenario: Scenario) -> MiniSpec | None:
     """The mini-scenario spec of a scenario (``None``: an ordinary route file)."""
     if not any(k.startswith(MINI_PREFIX) for k in scenario.ego_params):
