@@ -26,6 +26,9 @@ def _seeds(text: str) -> tuple[int, ...]:
 
 
 def _add_run_args(p: argparse.ArgumentParser) -> None:
+    # the registry imports only the backends' own modules (stdlib; Ray is imported when used)
+    from defix_sumo.pipeline.workers import BACKENDS
+
     p.add_argument(
         "--routes", default="short", help="route set (train/short/long), a directory or a .rou.xml"
     )
@@ -33,7 +36,7 @@ def _add_run_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--limit", type=int, default=None, help="use only the first N routes")
     p.add_argument("--seeds", type=_seeds, default=(0,), help="comma-separated seeds, e.g. 0,1,2")
     p.add_argument("--workers", type=int, default=1, help="parallel SUMO processes")
-    p.add_argument("--backend", choices=("process", "ray"), default="process")
+    p.add_argument("--backend", choices=tuple(BACKENDS), default="process")
     p.add_argument("--address", default=None, help="Ray cluster address (with --backend ray)")
     p.add_argument("--config", default=None, help="YAML episode config (see docs/configuration.md)")
     p.add_argument("--vehicles", type=int, default=None, help="background vehicles [count]")

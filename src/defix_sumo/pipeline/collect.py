@@ -377,7 +377,7 @@ def collect(
                     part,
                     workers=req.workers,
                     backend=req.backend,
-                    ray_address=req.ray_address,
+                    address=req.ray_address,
                 )
                 for k, out in enumerate(outs):
                     store(start + k, out)
@@ -387,7 +387,7 @@ def collect(
                 jobs,
                 workers=req.workers,
                 backend=req.backend,
-                ray_address=req.ray_address,
+                address=req.ray_address,
                 on_result=store_in_order,
             )
     finally:

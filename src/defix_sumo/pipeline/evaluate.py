@@ -181,7 +181,7 @@ def evaluate(
         todo,
         workers=req.workers,
         backend=req.backend,
-        ray_address=req.ray_address,
+        address=req.ray_address,
         on_result=on_result,
         cost=lambda job: job.estimated_steps,
     )
