@@ -1,7 +1,7 @@
 """``--backend ray`` runs the same route × seed jobs as Ray tasks and writes the same summary.
 
-Needs the optional extra (``pip install -e '.[ray]'``); skipped where Ray is not installed, which
-includes CI (it installs only ``.[test]``). Uses a local Ray instance with two CPUs.
+Needs the optional extra (``pip install -e '.[test,ray]'``, which CI installs); skipped where Ray
+is not installed. Uses a local Ray instance with two CPUs.
 """
 
 from __future__ import annotations
