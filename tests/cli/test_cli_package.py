@@ -51,6 +51,7 @@ def test_registry_lists_every_verb_in_help_order(capsys: pytest.CaptureFixture[s
         "collect",
         "train-il",
         "dagger",
+        "mine",
     ]
     assert {fn.__module__.rsplit(".", 1)[1] for fn in VERBS.values()} == set(VERB_MODULES)
     assert main([]) == 0

@@ -16,7 +16,7 @@ import logging
 import sys
 from collections.abc import Callable
 
-from defix_sumo.cli import evaluate, learning, replay, town
+from defix_sumo.cli import evaluate, learning, mine, replay, town
 
 logger = logging.getLogger("defix_sumo")
 
@@ -29,6 +29,7 @@ VERBS: dict[str, Callable[[list[str]], int]] = {
     "collect": learning.cmd_collect,
     "train-il": learning.cmd_train_il,
     "dagger": learning.cmd_dagger,
+    "mine": mine.cmd_mine,
 }
 """Verb → handler, in the order ``--help`` lists them; later stages register theirs here."""
 

@@ -1,0 +1,33 @@
+"""CLI verb ``mine``: failures of evaluation logs → ``failures.json`` and mini-scenarios."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+
+def cmd_mine(argv: list[str]) -> int:
+    """Extract, group and rebuild the failures of evaluation logs as mini-scenarios."""
+    p = argparse.ArgumentParser(prog="defix_sumo mine", description=cmd_mine.__doc__)
+    p.add_argument(
+        "--runs",
+        nargs="+",
+        type=Path,
+        required=True,
+        help="evaluation directories (their logs/*.mcap), directories of logs, or .mcap files",
+    )
+    p.add_argument("--out", type=Path, required=True, help="where failures.json and *.rou.xml go")
+    args = p.parse_args(argv)
+    from defix_sumo.pipeline.mine import mine
+
+    result = mine(args.runs, args.out)
+    for note in result.skipped:
+        print(f"skipped: {note}")
+    print(f"{'group':<58} {'kind':<20} {'scenario':<18} count")
+    for g in result.groups:
+        print(f"{g.group:<58} {g.type:<20} {g.scenario_kind:<18} {len(g.occurrences):>5}")
+    print(
+        f"{len(result.groups)} failure groups from {result.logs_read} logs; "
+        f"wrote {result.out_dir / 'failures.json'} and the mini-scenarios beside it"
+    )
+    return 0

@@ -1,0 +1,383 @@
+"""Detect: failures mined from evaluation logs, grouped, and rebuilt as mini-scenarios.
+
+``mine(runs, out)`` reads every MCAP log under the given evaluation directories (``evaluate``'s
+``DIR/logs/*.mcap``; damaged files are read up to the break and said so), extracts each failure
+(collisions with vehicles, walkers and static objects, red lights, agent blocked, route
+deviation, route timeout), and groups the same failure across seeds and agents:
+
+* caused by a scenario actor (the collided actor, or a blocked ego's root cause): the same
+  infraction type, route and actor;
+* otherwise: the same infraction type within :data:`SPOT_RADIUS_M` of an earlier one.
+
+Each group becomes one mini-scenario (``sim/mini_scenario.py``): the original scenario file with
+``defix.mini.*`` params on the ego saying where the failure happened, where an episode starts and
+what counts as fixing it. ``OUT/failures.json`` ranks the groups (most frequent first).
+
+Starting points, as in the paper: for a failure at standstill (blocked behind, or driven into, a
+stuck car or an obstacle) the ego starts a random 3-10 m before the spot at rest; for a failure
+a triggered actor causes (a red-light runner, a jaywalker, a braking leader, an oncoming car) it
+starts far enough before the spot for the actor's trigger to fire as it did, at cruise speed.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import xml.etree.ElementTree as ET
+from collections.abc import Iterable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from defix_sumo.io_utils import atomic_write_bytes, atomic_write_json
+from defix_sumo.sim.mini_scenario import MINI_PREFIX, MiniSpec
+from defix_sumo.sim.scenario_file import STUCK_KINDS
+
+logger = logging.getLogger(__name__)
+
+FAILURE_TYPES = (
+    "collision_vehicle",
+    "collision_pedestrian",
+    "collision_static",
+    "red_light",
+    "agent_blocked",
+    "route_deviation",
+    "route_timeout",
+)
+"""Infraction types that are failures worth fixing (``outside_lanes`` is a score, not one)."""
+
+SPOT_RADIUS_M = 5.0
+"""Failures without a scenario actor within this distance of each other are one group [m]."""
+PASS_MARGIN_M = 15.0
+"""Success: the ego's centre this far past the failure (past the stuck actor's front) [m]."""
+TRIGGER_DEFAULTS_M = {
+    "red_light_runner": 45.0,
+    "jaywalker": 25.0,
+    "leading_brake": 20.0,
+    "oncoming_left_turn": 40.0,
+}
+"""Default trigger distances of the triggered kinds (docs/scenarios.md), when a log's actor
+description carries none [m]."""
+TRIGGER_LEAD_M = (10.0, 20.0)
+"""A triggered actor's mini-scenario starts this much farther than its trigger distance before
+the spot [m] (min, max): the trigger fires on the way, as it did."""
+TRIGGERED_START_SPEED_MPS = 7.0
+"""Start speed before a triggered actor's spot [m/s] (the cruise speed the ego arrived at)."""
+
+
+@dataclass(slots=True)
+class Occurrence:
+    """One failure in one log."""
+
+    type: str
+    log: str
+    time_s: float
+    route_id: str
+    route_file: str
+    net_file: str
+    route_set: str
+    agent: str
+    seed: int
+    x: float
+    y: float
+    progress_m: float
+    actor: str
+    """The scenario actor that caused it (``""``: none)."""
+    scenario_kind: str
+    actor_distance_m: float = math.nan
+    """Ego centre → actor centre at the failure [m]."""
+    actor_length_m: float = math.nan
+    trigger_m: float = math.nan
+
+
+@dataclass(slots=True)
+class FailureGroup:
+    """The same failure across seeds and agents, and the mini-scenario rebuilt from it."""
+
+    group: str
+    type: str
+    scenario_kind: str
+    actor: str
+    occurrences: list[Occurrence] = field(default_factory=list)
+    mini_scenario: str = ""
+
+    def to_json(self) -> dict[str, Any]:
+        """The ``failures.json`` entry."""
+        occ = self.occurrences
+        return {
+            "group": self.group,
+            "kind": self.type,
+            "scenario_kind": self.scenario_kind,
+            "actor": self.actor,
+            "count": len(occ),
+            "routes": sorted({o.route_id for o in occ}),
+            "seeds": sorted({o.seed for o in occ}),
+            "agents": sorted({o.agent for o in occ}),
+            "spot": {"x": round(occ[0].x, 2), "y": round(occ[0].y, 2)},
+            "occurrences": [
+                {
+                    "log": o.log,
+                    "time_s": round(o.time_s, 3),
+                    "route": o.route_id,
+                    "seed": o.seed,
+                    "agent": o.agent,
+                }
+                for o in occ
+            ],
+            "mini_scenario": self.mini_scenario,
+        }
+
+
+@dataclass(slots=True)
+class MineResult:
+    """What ``mine`` found and wrote."""
+
+    groups: list[FailureGroup]
+    logs_read: int
+    skipped: list[str]
+    """Human-readable notes: files that could not be read (or only in part)."""
+    out_dir: Path
+
+
+def _num(value: Any, default: float = math.nan) -> float:
+    try:
+        out = float(value)
+    except (TypeError, ValueError):
+        return default
+    return out if math.isfinite(out) else default
+
+
+def _cause(inf: dict[str, Any]) -> tuple[str, str, dict[str, Any] | None]:
+    """(actor id, scenario kind, actor state) of the scenario actor behind an infraction."""
+    details = inf.get("details") or {}
+    root = details.get("root_cause")
+    if isinstance(root, dict) and root.get("role") in (*STUCK_KINDS, *TRIGGER_DEFAULTS_M):
+        return str(root.get("id", "")), str(root.get("role")), root
+    actor = details.get("scenario_actor")
+    kind = str(details.get("scenario_kind") or "background")
+    if isinstance(actor, dict) and kind != "background":
+        state = details.get("other_state") if isinstance(details.get("other_state"), dict) else None
+        return str(actor.get("id", "")), str(actor.get("kind", kind)), state
+    return "", "background", None
+
+
+def read_failures(log_path: Path) -> tuple[list[Occurrence], list[str]]:
+    """The failures of one log, and notes on what could not be read."""
+    from defix_sumo.record.reader import LogReadError, read_log
+
+    notes: list[str] = []
+    try:
+        log = read_log(log_path)
+    except LogReadError as exc:
+        return [], [f"{log_path}: skipped ({exc})"]
+    if log.skipped:
+        notes.append(f"{log_path}: read in part ({'; '.join(log.skipped)})")
+    info = log.route_info
+    if not info:
+        notes.append(f"{log_path}: skipped (no /route_info message: not an episode log)")
+        return [], notes
+    name = str(log_path)
+    out: list[Occurrence] = []
+    for inf in log.infractions:
+        kind = inf.get("type")
+        if kind not in FAILURE_TYPES:
+            continue
+        details = inf.get("details") or {}
+        actor, scenario_kind, state = _cause(inf)
+        raw_ego = details.get("ego")
+        ego: dict[str, Any] = raw_ego if isinstance(raw_ego, dict) else {}
+        ex, ey = _num(ego.get("x"), _num(inf.get("x"))), _num(ego.get("y"), _num(inf.get("y")))
+        occ = Occurrence(
+            type=str(kind),
+            log=name,
+            time_s=_num(inf.get("time_s"), 0.0),
+            route_id=str(info.get("route_id", "")),
+            route_file=str(info.get("route_file", "")),
+            net_file=str(info.get("net_file", "")),
+            route_set=str(info.get("route_set", "")),
+            agent=str(info.get("agent", "")),
+            seed=int(_num(info.get("seed"), 0.0)),
+            x=ex,
+            y=ey,
+            progress_m=_num(details.get("route_progress_m"), 0.0),
+            actor=actor,
+            scenario_kind=scenario_kind,
+        )
+        if state:
+            occ.actor_distance_m = math.hypot(_num(state.get("x")) - ex, _num(state.get("y")) - ey)
+            occ.actor_length_m = _num(state.get("length"))
+        described = details.get("scenario_actor")
+        if isinstance(described, dict):
+            occ.trigger_m = _num((described.get("params") or {}).get("trigger_m"))
+        out.append(occ)
+    return out, notes
+
+
+def group_failures(occurrences: Iterable[Occurrence]) -> list[FailureGroup]:
+    """Group the same failure (see the module docs), most frequent first, ids stable."""
+    groups: list[FailureGroup] = []
+    by_actor: dict[tuple[str, str, str], FailureGroup] = {}
+    for occ in sorted(occurrences, key=lambda o: (o.route_id, o.seed, o.agent, o.time_s, o.type)):
+        if occ.actor:
+            key = (occ.type, occ.route_id, occ.actor)
+            g = by_actor.get(key)
+            if g is None:
+                g = by_actor[key] = FailureGroup("", occ.type, occ.scenario_kind, occ.actor)
+                groups.append(g)
+            g.occurrences.append(occ)
+            continue
+        near = next(
+            (
+                g
+                for g in groups
+                if not g.actor
+                and g.type == occ.type
+                and math.hypot(g.occurrences[0].x - occ.x, g.occurrences[0].y - occ.y)
+                <= SPOT_RADIUS_M
+            ),
+            None,
+        )
+        if near is None:
+            near = FailureGroup("", occ.type, occ.scenario_kind, "")
+            groups.append(near)
+        near.occurrences.append(occ)
+    groups.sort(key=lambda g: (-len(g.occurrences), g.type, g.occurrences[0].route_id, g.actor))
+    for i, g in enumerate(groups):
+        first = g.occurrences[0]
+        who = g.actor or f"{first.x:.0f}_{first.y:.0f}"
+        g.group = f"f{i:03d}_{g.type}_{first.route_id}_{who}".replace("/", "_")
+    return groups
+
+
+def mini_spec_for(group: FailureGroup) -> MiniSpec:
+    """Where a group's mini-scenario starts and what fixing it means (module docs)."""
+    occ = group.occurrences[0]
+    spot = occ.progress_m
+    forbid: tuple[str, ...] = ("red_light",) if group.type == "red_light" else ()
+    if group.scenario_kind in TRIGGER_DEFAULTS_M:
+        trigger = (
+            occ.trigger_m
+            if math.isfinite(occ.trigger_m)
+            else TRIGGER_DEFAULTS_M[group.scenario_kind]
+        )
+        lo, hi = TRIGGER_LEAD_M
+        start_min, start_max = trigger + lo, trigger + hi
+        start_speed = TRIGGERED_START_SPEED_MPS
+        passed = spot + PASS_MARGIN_M
+    else:
+        start_min, start_max, start_speed = 3.0, 10.0, 0.0
+        ahead = occ.actor_distance_m if math.isfinite(occ.actor_distance_m) else 0.0
+        half = 0.5 * occ.actor_length_m if math.isfinite(occ.actor_length_m) else 0.0
+        passed = spot + ahead + half + PASS_MARGIN_M
+    return MiniSpec(
+        failure=group.type,
+        spot_progress_m=round(spot, 2),
+        pass_progress_m=round(passed, 2),
+        scenario_kind=group.scenario_kind,
+        actor=group.actor,
+        start_min_m=start_min,
+        start_max_m=start_max,
+        start_speed_mps=start_speed,
+        forbid=forbid,
+        spot_x=round(occ.x, 2),
+        spot_y=round(occ.y, 2),
+        source_log=occ.log,
+        source_time_s=round(occ.time_s, 3),
+        group=group.group,
+    )
+
+
+def write_mini_scenario(route_file: Path, spec: MiniSpec, out: Path, route_id: str) -> Path:
+    """The original scenario file with the mini-scenario params on its ego, written to ``out``.
+
+    Existing ``defix.mini.*`` params are replaced; the rest of the file (actors, traffic,
+    vTypes) is kept, so the failure's situation is the original one.
+    """
+    from defix_sumo.sim.scenario_file import ScenarioError
+
+    try:
+        tree = ET.parse(route_file)
+    except (OSError, ET.ParseError) as exc:
+        raise ScenarioError(route_file, "file", f"a readable scenario file ({exc})") from exc
+    root = tree.getroot()
+    ego = next(
+        (
+            v
+            for v in root.iter("vehicle")
+            if any(
+                p.get("key") == "defix.role" and p.get("value") == "ego" for p in v.iter("param")
+            )
+        ),
+        None,
+    )
+    if ego is None:
+        raise ScenarioError(route_file, root.tag, 'a <vehicle> with defix.role "ego"')
+    for p in list(ego.findall("param")):
+        key = p.get("key", "")
+        if key.startswith(MINI_PREFIX) or key == "defix.route_id":
+            ego.remove(p)
+    ET.SubElement(ego, "param", {"key": "defix.route_id", "value": route_id})
+    for key, value in spec.to_params().items():
+        ET.SubElement(ego, "param", {"key": key, "value": value})
+    ET.indent(tree, space="    ")
+    body = ET.tostring(root, encoding="unicode")
+    header = (
+        '<?xml version="1.0" encoding="UTF-8"?>\n'
+        f"<!-- mini-scenario mined by defix_sumo.pipeline.mine from {spec.source_log} "
+        f"(t={spec.source_time_s} s): {spec.failure}"
+        f"{' at ' + spec.actor if spec.actor else ''}; edit freely (docs/scenarios.md) -->\n"
+    )
+    atomic_write_bytes(out, (header + body + "\n").encode())
+    return out
+
+
+def _logs(runs: Iterable[Path]) -> list[Path]:
+    from defix_sumo.resources import ResourceError
+
+    files: list[Path] = []
+    for run in runs:
+        run = Path(run)
+        if not run.exists():
+            raise ResourceError(f"{run}: no such evaluation directory or log file")
+        if run.is_file():
+            files.append(run)
+        elif (run / "logs").is_dir():
+            files.extend(sorted((run / "logs").glob("*.mcap")))
+        else:
+            files.extend(sorted(run.rglob("*.mcap")))
+    return files
+
+
+def mine(runs: Iterable[Path], out_dir: Path) -> MineResult:
+    """Mine every log of ``runs`` and write the mini-scenarios and ``failures.json``."""
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    runs = [Path(r) for r in runs]
+    occurrences: list[Occurrence] = []
+    skipped: list[str] = []
+    logs = _logs(runs)
+    for path in logs:
+        found, notes = read_failures(path)
+        occurrences.extend(found)
+        skipped.extend(notes)
+    groups = group_failures(occurrences)
+    for g in groups:
+        occ = g.occurrences[0]
+        route_file = Path(occ.route_file)
+        if not route_file.is_file():
+            skipped.append(f"{g.group}: no mini-scenario (route file {route_file} not found)")
+            continue
+        spec = mini_spec_for(g)
+        target = out_dir / f"{g.group}.rou.xml"
+        write_mini_scenario(route_file, spec, target, route_id=f"mini_{g.group}")
+        g.mini_scenario = target.name
+    atomic_write_json(
+        out_dir / "failures.json",
+        {
+            "runs": [str(r) for r in runs],
+            "logs_read": len(logs),
+            "skipped": skipped,
+            "groups": [g.to_json() for g in groups],
+        },
+    )
+    return MineResult(groups, len(logs), skipped, out_dir)

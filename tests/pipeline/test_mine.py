@@ -1,0 +1,125 @@
+"""Mining: failures of logs the test writes itself → groups → mini-scenarios that re-create them."""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+import pytest
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "sim"))
+import sim_kit as kit  # noqa: E402
+
+from defix_sumo.agents.autopilot import Autopilot  # noqa: E402
+from defix_sumo.agents.baselines import CruiseAgent  # noqa: E402
+from defix_sumo.pipeline.episode import EgoStart, run_route  # noqa: E402
+from defix_sumo.pipeline.mine import mine  # noqa: E402
+from defix_sumo.sim.mini_scenario import MiniSpec, mini_spec, seeded_start  # noqa: E402
+from defix_sumo.sim.network import NetworkMap  # noqa: E402
+from defix_sumo.sim.scenario_file import load_scenario  # noqa: E402
+
+
+@pytest.fixture(scope="module")
+def town() -> NetworkMap:
+    return NetworkMap(kit.TOWN_NET)
+
+
+@pytest.fixture(scope="module")
+def logs(town: NetworkMap, tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """Two agents on one stuck-car scenario, two seeds: the logs ``evaluate`` would write."""
+    root = tmp_path_factory.mktemp("eval")
+    path = kit.write_scenario(
+        root / "scenarios",
+        "stuck",
+        kit.ego_xml(f"{kit.STREET} c2r1_c3r1", depart_pos=5.0),
+        kit.stuck_xml("stuck", kit.STREET, 80.0),
+    )
+    scenario = load_scenario(path, town)
+    cfg = kit.quiet_config(max_steps=4000)
+    for agent in (CruiseAgent(), Autopilot()):
+        for seed in (0, 1):
+            run_route(
+                town,
+                scenario,
+                agent,
+                seed,
+                cfg,
+                log_path=root / agent.name / "logs" / f"stuck_s{seed}.mcap",
+            )
+    return root
+
+
+def test_the_same_failure_is_one_group_across_seeds_and_agents(logs: Path, tmp_path: Path) -> None:
+    result = mine([logs / "cruise", logs / "autopilot"], tmp_path / "mined")
+    kinds = {(g.type, g.actor): len(g.occurrences) for g in result.groups}
+    # cruise: a collision with the stuck car, then blocked; autopilot: blocked only
+    assert kinds == {("agent_blocked", "stuck"): 4, ("collision_vehicle", "stuck"): 2}
+    blocked = result.groups[0]
+    assert blocked.type == "agent_blocked" and blocked.scenario_kind == "stuck_vehicle"
+    report = json.loads((tmp_path / "mined" / "failures.json").read_text())
+    entry = report["groups"][0]
+    assert entry["count"] == 4 and entry["seeds"] == [0, 1]
+    assert entry["agents"] == ["autopilot", "cruise"] and entry["routes"] == ["stuck"]
+    assert len(entry["occurrences"]) == 4 and all(
+        o["log"].endswith(".mcap") for o in entry["occurrences"]
+    )
+    assert (tmp_path / "mined" / entry["mini_scenario"]).is_file()
+
+
+def test_the_mini_scenario_reproduces_the_failure_and_an_overtake_fixes_it(
+    town: NetworkMap, logs: Path, tmp_path: Path
+) -> None:
+    result = mine([logs / "autopilot"], tmp_path / "mined")
+    (group,) = result.groups
+    scenario = load_scenario(tmp_path / "mined" / group.mini_scenario, town)
+    spec = mini_spec(scenario)
+    assert spec is not None and spec.failure == "agent_blocked" and spec.actor == "stuck"
+    assert spec.max_steps == 250 and (spec.start_min_m, spec.start_max_m) == (3.0, 10.0)
+    cfg = kit.quiet_config()
+    for seed in (0, 1, 2):
+        start = EgoStart(seeded_start(spec, seed), spec.start_speed_mps)
+        again = run_route(town, scenario, Autopilot(), seed, cfg, start=start, mini=spec)
+        assert again.success is False and again.termination == "max_steps"  # stays behind it
+        fixed = run_route(
+            town, scenario, kit.ShiftPastStuck(clear_m=12.0), seed, cfg, start=start, mini=spec
+        )
+        assert fixed.success is True and fixed.termination == "success", fixed
+        assert not any(i["type"].startswith("collision") for i in fixed.infractions)
+
+
+def test_written_read_written_is_unchanged(logs: Path, tmp_path: Path) -> None:
+    first = mine([logs / "autopilot", logs / "cruise"], tmp_path / "a")
+    mine([logs / "autopilot", logs / "cruise"], tmp_path / "b")
+    for g in first.groups:
+        assert (tmp_path / "a" / g.mini_scenario).read_text() == (
+            tmp_path / "b" / g.mini_scenario
+        ).read_text()
+        scenario = load_scenario(tmp_path / "a" / g.mini_scenario)
+        spec = mini_spec(scenario)
+        assert spec is not None
+        assert MiniSpec.from_params(scenario.path, spec.to_params()) == spec
+
+
+def test_truncated_and_foreign_logs_are_mined_as_far_as_readable(
+    logs: Path, tmp_path: Path
+) -> None:
+    src = logs / "cruise" / "logs" / "stuck_s0.mcap"
+    broken = tmp_path / "logs"
+    broken.mkdir()
+    data = src.read_bytes()
+    (broken / "cut.mcap").write_bytes(data[: int(len(data) * 0.9)])
+    (broken / "junk.mcap").write_bytes(b"not an mcap file at all")
+    result = mine([broken], tmp_path / "mined")
+    assert result.logs_read == 2
+    assert any("junk.mcap" in s and "skipped" in s for s in result.skipped)
+    assert any("cut.mcap" in s and "in part" in s for s in result.skipped)
+    # the collision happened early: it is in the readable part
+    assert any(g.type == "collision_vehicle" for g in result.groups)
+
+
+def test_a_missing_run_directory_is_a_clear_error(tmp_path: Path) -> None:
+    from defix_sumo.resources import ResourceError
+
+    with pytest.raises(ResourceError, match="no such evaluation directory"):
+        mine([tmp_path / "nope"], tmp_path / "out")
