@@ -31,7 +31,10 @@ FORMAT_VERSION = 1
 MODEL_REGISTRY: dict[str, Callable[..., nn.Module]] = {}
 """Checkpoint kind → model constructor (filled by :func:`register_model` and lazily below)."""
 
-_BUILTIN_KINDS = {"il_brake_net": "defix_sumo.agents.il_net:BrakeNet"}
+_BUILTIN_KINDS = {
+    "il_brake_net": "defix_sumo.agents.il_net:BrakeNet",
+    "dqn_policy": "defix_sumo.agents.dqn:DQNPolicyNet",
+}
 """Kinds importable on demand, so loading a checkpoint needs no prior import of its module."""
 
 

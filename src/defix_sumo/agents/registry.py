@@ -52,11 +52,27 @@ def _il(spec: AgentSpec) -> Agent:
     return ILAgent(Path(spec.checkpoint), **options)
 
 
+def _rl(spec: AgentSpec) -> Agent:
+    from defix_sumo.agents.dqn import RLAgent
+
+    options = dict(spec.options)
+    library, policy = options.pop("library", None), options.pop("policy", None)
+    if spec.checkpoint:
+        return RLAgent(Path(spec.checkpoint), name=str(policy or Path(spec.checkpoint).stem))
+    if not (library and policy):
+        raise ValueError("--agent rl needs --library LIB_DIR --policy NAME (or --checkpoint)")
+    from defix_sumo.pipeline.library import PolicyLibrary
+
+    path = PolicyLibrary(str(library)).checkpoint(str(policy))
+    return RLAgent(path, name=str(policy))
+
+
 AGENTS: dict[str, Callable[[AgentSpec], Agent]] = {
     "autopilot": _autopilot,
     "cruise": _cruise,
     "sumo": _sumo,
     "il": _il,
+    "rl": _rl,
 }
 """Agent kind → factory."""
 

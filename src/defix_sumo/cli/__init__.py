@@ -16,7 +16,7 @@ import logging
 import sys
 from collections.abc import Callable
 
-from defix_sumo.cli import evaluate, learning, mine, replay, town
+from defix_sumo.cli import evaluate, learning, mine, replay, rl, town
 
 logger = logging.getLogger("defix_sumo")
 
@@ -30,6 +30,7 @@ VERBS: dict[str, Callable[[list[str]], int]] = {
     "train-il": learning.cmd_train_il,
     "dagger": learning.cmd_dagger,
     "mine": mine.cmd_mine,
+    "train-rl": rl.cmd_train_rl,
 }
 """Verb → handler, in the order ``--help`` lists them; later stages register theirs here."""
 

@@ -40,8 +40,10 @@ def format_table(summary: dict[str, Any]) -> str:
 def cmd_evaluate(argv: list[str]) -> int:
     """Evaluate an agent on a route set and print the score table."""
     p = argparse.ArgumentParser(prog="defix_sumo evaluate", description=cmd_evaluate.__doc__)
-    p.add_argument("--agent", default="autopilot", help="autopilot | cruise | sumo | il")
+    p.add_argument("--agent", default="autopilot", help="autopilot | cruise | sumo | il | rl")
     p.add_argument("--checkpoint", default=None, help="checkpoint of a learned agent")
+    p.add_argument("--library", default=None, help="policy library directory (--agent rl)")
+    p.add_argument("--policy", default=None, help="policy name in the library (--agent rl)")
     p.add_argument("--out", required=True, type=Path, help="output directory")
     p.add_argument("--no-log", action="store_true", help="do not write MCAP logs")
     _add_run_args(p)
@@ -51,8 +53,11 @@ def cmd_evaluate(argv: list[str]) -> int:
     from defix_sumo.resources import resolve_network
 
     name, files = _route_files(args)
+    options = tuple(
+        (k, v) for k, v in (("library", args.library), ("policy", args.policy)) if v is not None
+    )
     req = EvalRequest(
-        agent=AgentSpec(args.agent, args.checkpoint),
+        agent=AgentSpec(args.agent, args.checkpoint, options),
         net_file=resolve_network(args.net),
         route_set=name,
         route_files=files,

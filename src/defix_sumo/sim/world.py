@@ -313,6 +313,7 @@ class World:
 
     def place_ego(self, x: float, y: float, yaw: float, speed: float) -> None:
         """Put the ego's centre at (x, y), heading ``yaw``, ``speed``, from the next step on."""
+        self._check_current()
         fx = x + 0.5 * self.ego_length_m * math.cos(yaw)
         fy = y + 0.5 * self.ego_length_m * math.sin(yaw)
         # the current lane as a hint spares SUMO a search of the network around the ego
@@ -335,13 +336,16 @@ class World:
         libsumo.vehicle.setSpeed(EGO_ID, max(0.0, speed))
         self._ego_pose = (x, y, yaw, speed)
 
-    def step(self) -> None:
-        """Advance SUMO by one step."""
+    def _check_current(self) -> None:
         if self._replaced:
             raise SimulationError(
                 f"the simulation of {self.scenario.path} was replaced by another one started in "
                 "this process (libsumo runs one simulation per process)"
             )
+
+    def step(self) -> None:
+        """Advance SUMO by one step."""
+        self._check_current()
         try:
             libsumo.simulationStep()
         except libsumo.TraCIException as exc:

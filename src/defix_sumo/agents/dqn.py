@@ -1,0 +1,207 @@
+"""The RL policies of DeFIX: a Q-head on the frozen features of the IL brake net.
+
+As in the paper, an RL agent's state is the output of the IL agent's frozen backbone (here the
+704-d fused feature of :class:`~defix_sumo.agents.il_net.BrakeNet`: raster 512 + target 64 +
+speed history 128) and only fully connected layers learn. :class:`DQNPolicyNet` keeps both in one
+module, so a policy checkpoint is self-contained (the frozen net travels with its head, a few
+MB): :class:`RLAgent` needs nothing but that file.
+
+Actions are the paper's high-level commands (``envs/driving.py``: brake, lane left, keep lane,
+lane right), held for ``decision_period`` simulation steps.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Sequence
+from pathlib import Path
+
+import numpy as np
+import torch
+from torch import nn
+
+from defix_sumo.agents.base import Decision, SensorObservation
+from defix_sumo.agents.checkpoint import register_model
+from defix_sumo.agents.il_net import BrakeNet
+
+KIND = "dqn_policy"
+"""Checkpoint kind of :class:`DQNPolicyNet`."""
+N_ACTIONS = 4
+FEATURES = 704
+"""Width of the frozen IL feature (512 + 64 + 128)."""
+
+
+class QHead(nn.Module):
+    """Q-values from features: an MLP, or a dueling head (value + advantage streams).
+
+    Args:
+        in_features: feature width (704).
+        hidden: widths of the hidden layers (the paper's 64-64; the issue's probe 128-64).
+        n_actions: number of discrete actions.
+        dueling: split the last layer into V(s) and A(s, a) − mean A (Wang et al. 2016).
+    """
+
+    def __init__(
+        self,
+        in_features: int = FEATURES,
+        hidden: Sequence[int] = (128, 64),
+        n_actions: int = N_ACTIONS,
+        dueling: bool = False,
+    ) -> None:
+        super().__init__()
+        layers: list[nn.Module] = []
+        width = in_features
+        for h in hidden:
+            layers += [nn.Linear(width, int(h)), nn.ReLU()]
+            width = int(h)
+        self.body = nn.Sequential(*layers)
+        self.dueling = bool(dueling)
+        if self.dueling:
+            self.value = nn.Linear(width, 1)
+            self.advantage = nn.Linear(width, n_actions)
+        else:
+            self.out = nn.Linear(width, n_actions)
+
+    def forward(self, features: torch.Tensor) -> torch.Tensor:
+        """Q-values ``[..., n_actions]``."""
+        h = self.body(features)
+        if self.dueling:
+            adv = self.advantage(h)
+            return self.value(h) + adv - adv.mean(dim=-1, keepdim=True)
+        return self.out(h)
+
+
+class FrozenFeatures(nn.Module):
+    """The IL brake net's fused feature, frozen (no gradients, inference mode, BN folded)."""
+
+    def __init__(self, net: BrakeNet) -> None:
+        super().__init__()
+        self.net = net.eval()
+        for p in self.net.parameters():
+            p.requires_grad_(False)
+
+    @torch.no_grad()
+    def forward(
+        self, raster: torch.Tensor, target: torch.Tensor, speed_history: torch.Tensor
+    ) -> torch.Tensor:
+        """Features ``[..., 704]`` for any leading batch shape."""
+        lead = raster.shape[:-3]
+        feats = self.net.features(
+            raster.reshape(-1, *raster.shape[-3:]),
+            target.reshape(-1, target.shape[-1]),
+            speed_history.reshape(-1, speed_history.shape[-1]),
+        )
+        return feats.reshape(*lead, feats.shape[-1])
+
+
+@register_model(KIND)
+class DQNPolicyNet(nn.Module):
+    """Frozen IL features + a trainable Q-head: what a policy checkpoint holds.
+
+    Args:
+        il_kwargs: the IL net's constructor kwargs (from its checkpoint).
+        hidden: Q-head hidden widths.
+        dueling: dueling Q-head.
+        n_actions: number of actions.
+    """
+
+    def __init__(
+        self,
+        il_kwargs: dict,
+        hidden: Sequence[int] = (128, 64),
+        dueling: bool = False,
+        n_actions: int = N_ACTIONS,
+    ) -> None:
+        super().__init__()
+        self.il_kwargs = dict(il_kwargs)
+        self.features = FrozenFeatures(BrakeNet(**self.il_kwargs))
+        self.head = QHead(FEATURES, hidden, n_actions, dueling)
+        self.init_kwargs = {
+            "il_kwargs": self.il_kwargs,
+            "hidden": [int(h) for h in hidden],
+            "dueling": bool(dueling),
+            "n_actions": int(n_actions),
+        }
+
+    def forward(
+        self, raster: torch.Tensor, target: torch.Tensor, speed_history: torch.Tensor
+    ) -> torch.Tensor:
+        """Q-values from the sensor observation."""
+        return self.head(self.features(raster, target, speed_history))
+
+
+def policy_from_il(
+    il_checkpoint: str | os.PathLike[str], hidden: Sequence[int], dueling: bool
+) -> DQNPolicyNet:
+    """A fresh policy net whose frozen features are the given IL checkpoint's."""
+    from defix_sumo.agents.checkpoint import load_model
+    from defix_sumo.agents.il_net import KIND as IL_KIND
+
+    il, _ = load_model(il_checkpoint, IL_KIND)
+    assert isinstance(il, BrakeNet)
+    policy = DQNPolicyNet(il.init_kwargs, hidden=hidden, dueling=dueling)
+    policy.features.net.load_state_dict(il.state_dict())
+    policy.features.net.eval()
+    return policy
+
+
+class RLAgent:
+    """A trained DQN policy driving from sensors alone; each action held ``decision_period`` steps.
+
+    Args:
+        checkpoint_path: a ``dqn_policy`` checkpoint (``train-rl``'s ``best.pt``).
+        name: the policy's name (``/policy`` channel: ``rl:NAME``).
+        decision_period: simulation steps an action is held (default: the checkpoint's).
+    """
+
+    needs_raster = True
+    privileged = False
+
+    def __init__(
+        self,
+        checkpoint_path: str | os.PathLike[str],
+        name: str = "rl",
+        decision_period: int | None = None,
+    ) -> None:
+        from defix_sumo.agents.checkpoint import load_model
+        from defix_sumo.envs.driving import ACTION_DECISIONS
+
+        model, ckpt = load_model(checkpoint_path, KIND)
+        assert isinstance(model, DQNPolicyNet)
+        self.model = model.eval()
+        self.checkpoint = ckpt
+        self.policy_name = name
+        self.name = f"rl:{name}"
+        period = decision_period or int(ckpt.config.get("decision_period", 5))
+        if period < 1:
+            raise ValueError(f"decision_period must be >= 1, got {period}")
+        self.decision_period = period
+        self._decisions = [
+            Decision(d.brake, d.lane_shift, policy=self.name) for d in ACTION_DECISIONS
+        ]
+        self.path = Path(checkpoint_path)
+        self.reset()
+
+    def reset(self) -> None:
+        """Start a new episode: the next step decides afresh."""
+        self._held = 0
+        self._action = 2  # keep lane until the first decision
+
+    def q_values(self, obs: SensorObservation) -> np.ndarray:
+        """Q-values of one observation, float32 ``[4]``."""
+        if obs.raster is None:
+            raise ValueError("RLAgent needs a bird's-eye raster (observation.raster is None)")
+        with torch.no_grad():
+            q = self.model(
+                torch.from_numpy(np.ascontiguousarray(obs.raster, dtype=np.uint8))[None],
+                torch.from_numpy(np.asarray(obs.target_ego, dtype=np.float32))[None],
+                torch.from_numpy(np.asarray(obs.speed_history, dtype=np.float32))[None],
+            )
+        return q[0].numpy()
+
+    def decide(self, inputs: SensorObservation) -> Decision:
+        """The greedy action, re-decided every ``decision_period`` steps."""
+        if self._held == 0:
+            self._action = int(np.argmax(self.q_values(inputs)))
+        self._held = (self._held + 1) % self.decision_period
+        return self._decisions[self._action]

@@ -1,0 +1,75 @@
+"""CLI verb ``train-rl``: a TorchRL DQN on mini-scenario(s), added to a policy library."""
+
+from __future__ import annotations
+
+import argparse
+from collections import Counter
+from pathlib import Path
+
+
+def cmd_train_rl(argv: list[str]) -> int:
+    """Train one DQN policy on mini-scenarios and add it to the policy library."""
+    p = argparse.ArgumentParser(prog="defix_sumo train-rl", description=cmd_train_rl.__doc__)
+    p.add_argument("--scenarios", required=True, help="a mini-scenario file or a directory of them")
+    p.add_argument(
+        "--out", required=True, type=Path, help="LIB_DIR/NAME: the policy's folder in a library"
+    )
+    p.add_argument("--config", default=None, help="YAML (default: configs/rl.yaml)")
+    p.add_argument("--frames", type=int, default=None, help="decisions to collect")
+    p.add_argument("--workers", type=int, default=None, help="collector processes")
+    p.add_argument("--seed", type=int, default=None)
+    p.add_argument(
+        "--il-checkpoint",
+        default=None,
+        help="IL net whose frozen features are the state (default: models/il_d2/best.pt)",
+    )
+    args = p.parse_args(argv)
+    from dataclasses import replace
+
+    from defix_sumo.config import load_yaml
+    from defix_sumo.pipeline.library import PolicyEntry, PolicyLibrary
+    from defix_sumo.pipeline.train_rl import TrainRLConfig, train_rl
+    from defix_sumo.resources import project_root, resolve_routes
+    from defix_sumo.sim.mini_scenario import mini_spec
+    from defix_sumo.sim.scenario_file import load_scenario
+
+    cfg = TrainRLConfig.default() if args.config is None else load_yaml(TrainRLConfig, args.config)
+    overrides = {k: getattr(args, k) for k in ("frames", "workers", "seed")}
+    cfg = replace(cfg, **{k: v for k, v in overrides.items() if v is not None})
+    _, files = resolve_routes(args.scenarios)
+    specs = [mini_spec(load_scenario(f)) for f in files]
+    plain = [str(f) for f, s in zip(files, specs, strict=True) if s is None]
+    if plain:
+        from defix_sumo.resources import ResourceError
+
+        raise ResourceError(f"not mini-scenarios (no defix.mini.* params): {', '.join(plain[:3])}")
+    il = Path(args.il_checkpoint or project_root() / "models" / "il_d2" / "best.pt")
+    failure = Counter(s.failure for s in specs if s).most_common(1)[0][0]
+    scenario_kind = Counter(s.scenario_kind for s in specs if s).most_common(1)[0][0]
+    out: Path = args.out
+    summary = train_rl(
+        files,
+        il,
+        out,
+        cfg,
+        meta={"failure_kind": failure, "scenario_kind": scenario_kind},
+    )
+    library = PolicyLibrary(out.parent)
+    library.add(
+        PolicyEntry(
+            name=out.name,
+            failure_kind=failure,
+            scenario_kind=scenario_kind,
+            scenarios=[str(f) for f in files],
+            success_rate=float(summary.get("best_eval_success_rate", 0.0)),
+            checkpoint=f"{out.name}/best.pt",
+            frames=int(summary.get("frames", 0)),
+            wall_s=float(summary.get("wall_s", 0.0)),
+        )
+    )
+    print(
+        f"{out.name}: {summary.get('frames')} frames in {summary.get('wall_s', 0):.0f} s, "
+        f"best greedy success {summary.get('best_eval_success_rate', 0):.2f} on held-out seeds; "
+        f"added to {library.manifest_path}"
+    )
+    return 0

@@ -1,0 +1,97 @@
+"""The policy library: trained RL policies by name, listed in ``LIB_DIR/manifest.json``.
+
+Each policy lives in ``LIB_DIR/NAME/`` (``best.pt``, ``metrics.json``, ``config.yaml``, the
+learning curve); the manifest lists name, failure kind, scenario kind, training scenarios,
+evaluation success rate and checkpoint path (relative to the library). The manifest is rewritten
+atomically, so a crash never leaves a half-written library, and adding a policy under a name that
+exists replaces that entry.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+from defix_sumo.errors import CheckpointError
+from defix_sumo.io_utils import atomic_write_json, read_json
+
+MANIFEST = "manifest.json"
+FORMAT = "defix_sumo.policy_library"
+
+
+@dataclass(slots=True)
+class PolicyEntry:
+    """One policy of the library."""
+
+    name: str
+    failure_kind: str
+    scenario_kind: str
+    scenarios: list[str]
+    success_rate: float
+    checkpoint: str
+    """Path of the checkpoint, relative to the library directory."""
+    frames: int = 0
+    wall_s: float = 0.0
+    created: str = ""
+    extra: dict[str, Any] = field(default_factory=dict)
+
+
+class PolicyLibrary:
+    """Read and extend a library directory."""
+
+    def __init__(self, root: Path | str) -> None:
+        self.root = Path(root)
+
+    @property
+    def manifest_path(self) -> Path:
+        """``LIB_DIR/manifest.json``."""
+        return self.root / MANIFEST
+
+    def entries(self) -> list[PolicyEntry]:
+        """The policies, in the order they were added (empty for a new library)."""
+        if not self.manifest_path.exists():
+            return []
+        data = read_json(self.manifest_path)
+        if not isinstance(data, dict) or data.get("format") != FORMAT:
+            raise CheckpointError(
+                f"{self.manifest_path}: not a policy library manifest (expected a JSON object "
+                f'with "format": "{FORMAT}")'
+            )
+        try:
+            return [PolicyEntry(**e) for e in data.get("policies", [])]
+        except TypeError as exc:
+            raise CheckpointError(f"{self.manifest_path}: malformed policy entry ({exc})") from exc
+
+    def names(self) -> list[str]:
+        """Policy names."""
+        return [e.name for e in self.entries()]
+
+    def get(self, name: str) -> PolicyEntry:
+        """The entry called ``name``; :class:`CheckpointError` lists the names there are."""
+        for e in self.entries():
+            if e.name == name:
+                return e
+        raise CheckpointError(
+            f"{self.manifest_path}: no policy {name!r}; the library has "
+            f"{', '.join(self.names()) or 'none'}"
+        )
+
+    def checkpoint(self, name: str) -> Path:
+        """Absolute path of a policy's checkpoint (checked to exist)."""
+        path = self.root / self.get(name).checkpoint
+        if not path.is_file():
+            raise CheckpointError(f"{path}: checkpoint of policy {name!r} is missing")
+        return path
+
+    def add(self, entry: PolicyEntry) -> None:
+        """Add (or replace, by name) a policy and rewrite the manifest atomically."""
+        if not entry.created:
+            entry.created = time.strftime("%Y-%m-%dT%H:%M:%S%z")
+        entries = [e for e in self.entries() if e.name != entry.name] + [entry]
+        self.root.mkdir(parents=True, exist_ok=True)
+        atomic_write_json(
+            self.manifest_path,
+            {"format": FORMAT, "policies": [asdict(e) for e in entries]},
+        )

@@ -1,0 +1,425 @@
+"""Fix: a TorchRL DQN per failure, trained on its mini-scenario(s).
+
+The machinery is TorchRL's, assembled as in its ``sota-implementations/dqn`` scripts: the
+gymnasium env (``defix_sumo/MiniScenario-v0``) behind ``GymWrapper``, a transform computing the
+frozen IL features once per step (the replay buffer stores 704 floats a frame, not rasters), a
+``QValueActor`` on the Q-head, ``EGreedyModule`` exploration, a ``MultiSyncCollector`` of
+``workers`` collector processes (one simulation each), a ``TensorDictReplayBuffer``,
+``DQNLoss`` (double DQN) with an n-step return (``MultiStep``) and a ``HardUpdate`` target. The
+loop below is the usual one: collect → extend → sample → loss → step → target update → log.
+
+Every ``eval_every_frames`` the greedy policy is evaluated on held-out seeds of the training
+scenarios; the best checkpoint is kept with its metadata. ``last.pt`` (weights, optimizer,
+exploration, counters) is written atomically after every batch, so a killed run resumes from it
+(its replay buffer restarts empty: refilled within a few batches).
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+
+from defix_sumo.agents.dqn import FEATURES, KIND, DQNPolicyNet, FrozenFeatures, policy_from_il
+from defix_sumo.config import dump_yaml, to_dict
+from defix_sumo.io_utils import atomic_write_json, read_json
+
+logger = logging.getLogger(__name__)
+
+OBS_KEYS = ("raster", "target", "speed_history")
+
+
+@dataclass(slots=True)
+class TrainRLConfig:
+    """Hyper-parameters of one DQN training run (``configs/rl.yaml``)."""
+
+    frames: int = 30000
+    """Environment decisions to collect [count] (one frame = one held action)."""
+    decision_period: int = 5
+    """Simulation steps an action is held [steps] (4 Hz decisions at 20 Hz)."""
+    frames_per_batch: int = 64
+    """Frames a collector batch holds [count]."""
+    init_random_frames: int = 1000
+    """Uniformly random frames before learning starts [count]."""
+    buffer_size: int = 200000
+    """Replay capacity [frames]: 704 float32 features + 704 of the next state ≈ 5.6 kB a frame,
+    so 200k frames ≈ 1.1 GB (the raster frames would be 2 × 164 kB)."""
+    batch_size: int = 64
+    updates_per_batch: int = 16
+    """Gradient steps per collected batch (replay ratio = updates × batch / frames = 16)."""
+    lr: float = 5e-4
+    gamma: float = 0.99
+    n_steps: int = 5
+    """n-step return (the paper's 5; 1 = one-step)."""
+    double_dqn: bool = True
+    dueling: bool = False
+    hidden: list[int] = field(default_factory=lambda: [128, 64])
+    target_update_every: int = 500
+    """Gradient steps between hard target-network copies."""
+    eps_init: float = 1.0
+    eps_end: float = 0.05
+    eps_anneal_frames: int = 15000
+    """Frames over which ε falls from ``eps_init`` to ``eps_end``."""
+    eval_every_frames: int = 5000
+    eval_episodes: int = 20
+    eval_seed: int = 10000
+    """Evaluation episodes use seeds eval_seed, eval_seed+1, ... (never used in training)."""
+    seed: int = 0
+    workers: int = 1
+    """Collector processes (libsumo runs one simulation per process)."""
+    traffic_vehicles: int | None = None
+    """Background vehicles [count] (``None`` = the episode default)."""
+    traffic_pedestrians: int | None = None
+    torch_threads: int = 1
+
+    @classmethod
+    def default(cls) -> TrainRLConfig:
+        """``configs/rl.yaml`` as shipped."""
+        from defix_sumo.config import load_yaml
+
+        return load_yaml(cls, Path(__file__).resolve().parents[1] / "configs" / "rl.yaml")
+
+
+def _env_config(cfg: TrainRLConfig) -> Any:
+    from defix_sumo.envs.driving import EnvConfig
+    from defix_sumo.pipeline.episode import EpisodeConfig
+
+    episode = EpisodeConfig(camera_every_n=0)
+    if cfg.traffic_vehicles is not None:
+        episode.traffic.vehicles = cfg.traffic_vehicles
+    if cfg.traffic_pedestrians is not None:
+        episode.traffic.pedestrians = cfg.traffic_pedestrians
+    return EnvConfig(decision_period=cfg.decision_period, episode=episode)
+
+
+class _FrozenFeatureTransform:
+    """Factory of the TorchRL transform (built lazily: torchrl's import is slow)."""
+
+    @staticmethod
+    def build(features: FrozenFeatures) -> Any:
+        from torchrl.data import Unbounded
+        from torchrl.envs.transforms import Transform
+
+        class FrozenILFeatures(Transform):
+            """raster + target + speed history → the frozen 704-d IL feature (inputs dropped)."""
+
+            def __init__(self) -> None:
+                super().__init__(in_keys=list(OBS_KEYS), out_keys=["features"])
+                self.features = features
+
+            def _call(self, next_tensordict):  # type: ignore[no-untyped-def]
+                values = [next_tensordict.get(k) for k in OBS_KEYS]
+                next_tensordict.set("features", self.features(*values))
+                return next_tensordict.exclude(*OBS_KEYS)
+
+            forward = _call
+
+            def _reset(self, tensordict, tensordict_reset):  # type: ignore[no-untyped-def]
+                return self._call(tensordict_reset)
+
+            def transform_observation_spec(self, observation_spec):  # type: ignore[no-untyped-def]
+                for k in OBS_KEYS:
+                    del observation_spec[k]
+                observation_spec["features"] = Unbounded(shape=(FEATURES,), dtype=torch.float32)
+                return observation_spec
+
+        return FrozenILFeatures()
+
+
+def make_env(
+    scenarios: Sequence[Path], cfg: TrainRLConfig, il_state: dict[str, Any]
+) -> Callable[[], Any]:
+    """A picklable factory of the transformed TorchRL env (one per collector process)."""
+    return _EnvFactory([str(p) for p in scenarios], cfg, il_state)
+
+
+class _EnvFactory:
+    def __init__(self, scenarios: list[str], cfg: TrainRLConfig, il_state: dict[str, Any]) -> None:
+        self.scenarios = scenarios
+        self.cfg = cfg
+        self.il_state = il_state
+
+    def __call__(self) -> Any:
+        from torchrl.envs import GymWrapper, TransformedEnv
+
+        from defix_sumo.agents.il_net import BrakeNet
+        from defix_sumo.envs.driving import MiniScenarioEnv
+
+        torch.set_num_threads(self.cfg.torch_threads)
+        net = BrakeNet(**self.il_state["kwargs"])
+        net.load_state_dict(self.il_state["state_dict"])
+        env = GymWrapper(
+            MiniScenarioEnv([Path(p) for p in self.scenarios], config=_env_config(self.cfg))
+        )
+        return TransformedEnv(env, _FrozenFeatureTransform.build(FrozenFeatures(net)))
+
+
+def evaluate_greedy(
+    policy: DQNPolicyNet,
+    scenarios: Sequence[Path],
+    cfg: TrainRLConfig,
+    seeds: Sequence[int],
+) -> dict[str, float]:
+    """Greedy success rate of ``policy`` on the scenarios, one episode per seed.
+
+    Runs in this process (the Q-head argmax on the env's own observations), not through the
+    collector: evaluation must not explore and must not touch the replay buffer.
+    """
+    from defix_sumo.envs.driving import MiniScenarioEnv
+
+    env = MiniScenarioEnv(list(scenarios), config=_env_config(cfg))
+    successes, returns, lengths = [], [], []
+    try:
+        for seed in seeds:
+            obs, _ = env.reset(seed=int(seed))
+            total, n = 0.0, 0
+            while True:
+                with torch.no_grad():
+                    q = policy(*(torch.from_numpy(np.asarray(obs[k]))[None] for k in OBS_KEYS))
+                obs, reward, terminated, truncated, info = env.step(int(q.argmax(-1)[0]))
+                total += float(reward)
+                n += 1
+                if terminated or truncated:
+                    break
+            successes.append(bool(info["is_success"]))
+            returns.append(total)
+            lengths.append(n)
+    finally:
+        env.close()
+    return {
+        "success_rate": float(np.mean(successes)),
+        "return": float(np.mean(returns)),
+        "length": float(np.mean(lengths)),
+        "episodes": float(len(seeds)),
+    }
+
+
+def train_rl(
+    scenarios: Sequence[Path],
+    il_checkpoint: Path,
+    out_dir: Path,
+    cfg: TrainRLConfig,
+    *,
+    meta: dict[str, Any] | None = None,
+    progress: bool = True,
+) -> dict[str, Any]:
+    """Train (or resume) one DQN policy; returns the metrics of its best checkpoint."""
+    from tensordict.nn import TensorDictSequential
+    from torchrl.collectors import MultiSyncCollector
+    from torchrl.data import LazyTensorStorage, TensorDictReplayBuffer
+    from torchrl.data.postprocs import MultiStep
+    from torchrl.modules import EGreedyModule, QValueActor
+    from torchrl.objectives import DQNLoss, HardUpdate
+    from torchrl.record.loggers import CSVLogger
+
+    from defix_sumo.agents.checkpoint import load_checkpoint, save_checkpoint
+
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    torch.manual_seed(cfg.seed)
+    np.random.seed(cfg.seed)
+    torch.set_num_threads(cfg.torch_threads)
+    scenarios = [Path(s) for s in scenarios]
+    dump_yaml(cfg, out_dir / "config.yaml")
+
+    policy_net = policy_from_il(il_checkpoint, cfg.hidden, cfg.dueling)
+    il_state = {
+        "kwargs": policy_net.il_kwargs,
+        "state_dict": policy_net.features.net.state_dict(),
+    }
+    env_fn = make_env(scenarios, cfg, il_state)
+    probe = env_fn()
+    action_spec = probe.action_spec
+    probe.close()
+
+    actor = QValueActor(policy_net.head, in_keys=["features"], spec=action_spec)
+    greedy = EGreedyModule(
+        action_spec,
+        eps_init=cfg.eps_init,
+        eps_end=cfg.eps_end,
+        annealing_num_steps=cfg.eps_anneal_frames,
+    )
+    explore = TensorDictSequential(actor, greedy)
+    loss = DQNLoss(actor, delay_value=True, double_dqn=cfg.double_dqn, loss_function="l2")
+    loss.make_value_estimator(gamma=cfg.gamma)
+    target = HardUpdate(loss, value_network_update_interval=cfg.target_update_every)
+    optim = torch.optim.Adam(loss.parameters(), lr=cfg.lr)
+
+    frames, updates, best_success, wall_before = 0, 0, -1.0, 0.0
+    history: list[dict[str, Any]] = []
+    last = out_dir / "last.pt"
+    if last.is_file():
+        state = load_checkpoint(last, KIND)
+        policy_net.load_state_dict(state.state_dict)
+        extra = state.extra
+        loss.load_state_dict(extra["loss"])
+        optim.load_state_dict(extra["optim"])
+        greedy.eps.fill_(float(extra["eps"]))
+        frames, updates = int(extra["frames"]), int(extra["updates"])
+        best_success = float(extra["best_success"])
+        wall_before = float(extra["wall_s"])
+        history = list(extra.get("history", []))
+        logger.info("resuming %s at %d frames", out_dir, frames)
+    remaining = cfg.frames - frames
+    if remaining <= 0:
+        return _final_metrics(out_dir)
+
+    postproc = MultiStep(gamma=cfg.gamma, n_steps=cfg.n_steps) if cfg.n_steps > 1 else None
+    random_left = max(0, cfg.init_random_frames - frames)
+    collector_kwargs = dict(
+        frames_per_batch=cfg.frames_per_batch,
+        total_frames=remaining,
+        init_random_frames=random_left or None,
+        postproc=postproc,
+    )
+    # the envs live in collector processes even with one worker: libsumo runs one simulation
+    # per process, and the greedy evaluation runs its own in this one
+    collector = MultiSyncCollector([env_fn] * max(1, cfg.workers), explore, **collector_kwargs)
+    buffer = TensorDictReplayBuffer(
+        storage=LazyTensorStorage(cfg.buffer_size), batch_size=cfg.batch_size
+    )
+    csv = CSVLogger(exp_name="dqn", log_dir=str(out_dir / "logs"))
+    t0 = time.perf_counter()
+    bar = _progress(cfg.frames, frames, progress)
+    next_eval = (frames // cfg.eval_every_frames + 1) * cfg.eval_every_frames
+    train_meta = {**(meta or {}), "scenarios": [str(s) for s in scenarios]}
+    try:
+        for batch in collector:
+            batch = batch.reshape(-1)
+            n = batch.numel()
+            frames += n
+            greedy.step(n)
+            buffer.extend(batch)
+            losses = []
+            if frames >= cfg.init_random_frames:
+                for _ in range(cfg.updates_per_batch):
+                    sample = buffer.sample()
+                    value = loss(sample)["loss"]
+                    optim.zero_grad()
+                    value.backward()
+                    torch.nn.utils.clip_grad_norm_(loss.parameters(), 10.0)
+                    optim.step()
+                    target.step()
+                    updates += 1
+                    losses.append(float(value.detach()))
+            collector.update_policy_weights_()
+            done = batch.get(("next", "done")).squeeze(-1)
+            rewards = batch.get(("next", "reward")).squeeze(-1)
+            wall = wall_before + time.perf_counter() - t0
+            row: dict[str, Any] = {
+                "frames": frames,
+                "train/reward_mean": float(rewards.mean()),
+                "train/episodes_done": int(done.sum()),
+                "train/epsilon": float(greedy.eps),
+                "train/loss": float(np.mean(losses)) if losses else float("nan"),
+                "time/wall_s": wall,
+                "time/fps": frames / max(wall, 1e-9),
+            }
+            if frames >= next_eval or frames >= cfg.frames:
+                seeds = range(cfg.eval_seed, cfg.eval_seed + cfg.eval_episodes)
+                metrics = evaluate_greedy(policy_net, scenarios, cfg, list(seeds))
+                row.update({f"eval/{k}": v for k, v in metrics.items()})
+                next_eval += cfg.eval_every_frames
+                if metrics["success_rate"] > best_success:
+                    best_success = metrics["success_rate"]
+                    save_checkpoint(
+                        out_dir / "best.pt",
+                        policy_net,
+                        KIND,
+                        policy_net.init_kwargs,
+                        config={**to_dict(cfg)},
+                        metrics={**row, **train_meta},
+                    )
+            for key, value in row.items():
+                if key != "frames" and np.isfinite(value):
+                    csv.log_scalar(key, value, step=frames)
+            history.append(row)
+            save_checkpoint(
+                last,
+                policy_net,
+                KIND,
+                policy_net.init_kwargs,
+                config=to_dict(cfg),
+                extra={
+                    "loss": loss.state_dict(),
+                    "optim": optim.state_dict(),
+                    "eps": float(greedy.eps),
+                    "frames": frames,
+                    "updates": updates,
+                    "best_success": best_success,
+                    "wall_s": wall,
+                    "history": history,
+                },
+            )
+            if bar is not None:
+                bar.update(n)
+                bar.set_postfix(eps=f"{float(greedy.eps):.2f}", best=f"{best_success:.2f}")
+    finally:
+        collector.shutdown()
+        if bar is not None:
+            bar.close()
+    atomic_write_json(out_dir / "history.json", history)
+    _plot_curves(history, out_dir / "learning_curve.png")
+    summary = {
+        **train_meta,
+        "frames": frames,
+        "updates": updates,
+        "wall_s": wall_before + time.perf_counter() - t0,
+        "best_eval_success_rate": best_success,
+        "il_checkpoint": str(il_checkpoint),
+        "config": to_dict(cfg),
+    }
+    atomic_write_json(out_dir / "metrics.json", summary)
+    return summary
+
+
+def _final_metrics(out_dir: Path) -> dict[str, Any]:
+    record = read_json(out_dir / "metrics.json")
+    return record if isinstance(record, dict) else {}
+
+
+def _progress(total: int, start: int, enabled: bool) -> Any:
+    if not enabled:
+        return None
+    import sys
+
+    from tqdm import tqdm
+
+    return tqdm(total=total, initial=start, desc="train-rl", unit="frame", file=sys.stderr)
+
+
+def _plot_curves(history: list[dict[str, Any]], path: Path) -> None:
+    """Return, success rate, ε and loss against frames (matplotlib PNG)."""
+    if not history:
+        return
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    f = [h["frames"] for h in history]
+    fig, axes = plt.subplots(2, 2, figsize=(10, 6), sharex=True)
+    panels = (
+        ("train/reward_mean", "reward / frame"),
+        ("eval/success_rate", "greedy success rate (held-out seeds)"),
+        ("train/epsilon", "ε"),
+        ("train/loss", "TD loss"),
+    )
+    for ax, (key, title) in zip(axes.flat, panels, strict=True):
+        xs = [x for x, h in zip(f, history, strict=True) if key in h and np.isfinite(h[key])]
+        ys = [h[key] for h in history if key in h and np.isfinite(h[key])]
+        ax.plot(xs, ys, marker="o" if key.startswith("eval") else None)
+        ax.set_title(title)
+        ax.grid(alpha=0.3)
+    for ax in axes[1]:
+        ax.set_xlabel("frames (decisions)")
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=100)
+    plt.close(fig)

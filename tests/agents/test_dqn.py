@@ -1,0 +1,121 @@
+"""The DQN policy net, the RL agent, and the policy library."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+
+from defix_sumo.agents.base import SensorObservation
+from defix_sumo.agents.checkpoint import save_checkpoint
+from defix_sumo.agents.dqn import KIND, DQNPolicyNet, QHead, RLAgent, policy_from_il
+from defix_sumo.agents.il_net import KIND as IL_KIND
+from defix_sumo.agents.il_net import BrakeNet
+from defix_sumo.errors import CheckpointError
+from defix_sumo.pipeline.library import PolicyEntry, PolicyLibrary
+
+
+@pytest.fixture
+def il_ckpt(tmp_path: Path) -> Path:
+    torch.manual_seed(0)
+    net = BrakeNet(in_channels=10, image_size=32)
+    return save_checkpoint(tmp_path / "il.pt", net, IL_KIND, net.init_kwargs)
+
+
+def _obs(rng: np.random.Generator) -> SensorObservation:
+    # arrays only: no world exists for the agent to read
+    return SensorObservation(
+        raster=rng.integers(0, 256, (10, 32, 32), dtype=np.uint8),
+        target_ego=rng.normal(size=2).astype(np.float32),
+        speed_history=rng.uniform(0, 8, 120).astype(np.float32),
+    )
+
+
+@pytest.mark.parametrize("dueling", [False, True])
+def test_q_head_shapes_and_only_the_head_learns(il_ckpt: Path, dueling: bool) -> None:
+    policy = policy_from_il(il_ckpt, hidden=(32, 16), dueling=dueling)
+    assert QHead(704, (8,), 4, dueling)(torch.zeros(3, 704)).shape == (3, 4)
+    raster = torch.randint(0, 255, (5, 10, 32, 32), dtype=torch.uint8)
+    q = policy(raster, torch.zeros(5, 2), torch.zeros(5, 120))
+    assert q.shape == (5, 4)
+    q.sum().backward()
+    assert all(p.grad is None for p in policy.features.parameters())
+    assert any(p.grad is not None and p.grad.abs().sum() > 0 for p in policy.head.parameters())
+
+
+def test_frozen_features_are_the_il_nets(il_ckpt: Path) -> None:
+    from defix_sumo.agents.checkpoint import load_model
+
+    il, _ = load_model(il_ckpt, IL_KIND)
+    policy = policy_from_il(il_ckpt, hidden=(8,), dueling=False)
+    args = (
+        torch.randint(0, 255, (2, 10, 32, 32), dtype=torch.uint8),
+        torch.ones(2, 2),
+        torch.ones(2, 120),
+    )
+    with torch.no_grad():
+        torch.testing.assert_close(policy.features(*args), il.features(*args))
+
+
+def test_rl_agent_round_trip_and_holds_its_action(il_ckpt: Path, tmp_path: Path) -> None:
+    policy = policy_from_il(il_ckpt, hidden=(16,), dueling=False)
+    path = save_checkpoint(
+        tmp_path / "p.pt", policy, KIND, policy.init_kwargs, config={"decision_period": 3}
+    )
+    agent = RLAgent(path, name="stuck")
+    assert agent.name == "rl:stuck" and agent.decision_period == 3 and not agent.privileged
+    obs = _obs(np.random.default_rng(0))
+    with torch.no_grad():
+        expected = policy(
+            torch.from_numpy(obs.raster)[None],
+            torch.from_numpy(obs.target_ego)[None],
+            torch.from_numpy(obs.speed_history)[None],
+        )[0].numpy()
+    np.testing.assert_allclose(agent.q_values(obs), expected, rtol=1e-5, atol=1e-6)
+    agent.reset()
+    first = agent.decide(obs)
+    other = _obs(np.random.default_rng(1))
+    assert agent.decide(other) == first and agent.decide(other) == first  # held 3 steps
+    assert first.policy == "rl:stuck"
+
+
+def test_a_corrupt_policy_checkpoint_names_the_file(tmp_path: Path) -> None:
+    bad = tmp_path / "best.pt"
+    bad.write_bytes(b"\x80\x04 definitely not a checkpoint")
+    with pytest.raises(CheckpointError, match=str(bad)):
+        RLAgent(bad)
+
+
+def test_library_manifest_round_trip(il_ckpt: Path, tmp_path: Path) -> None:
+    lib = PolicyLibrary(tmp_path / "lib")
+    assert lib.entries() == []
+    policy = policy_from_il(il_ckpt, hidden=(8,), dueling=False)
+    save_checkpoint(tmp_path / "lib" / "stuck" / "best.pt", policy, KIND, policy.init_kwargs)
+    entry = PolicyEntry(
+        "stuck", "agent_blocked", "stuck_vehicle", ["a.rou.xml"], 0.9, "stuck/best.pt", frames=100
+    )
+    lib.add(entry)
+    lib.add(PolicyEntry("runner", "collision_vehicle", "red_light_runner", [], 0.5, "r/best.pt"))
+    again = PolicyLibrary(tmp_path / "lib")
+    assert again.names() == ["stuck", "runner"]
+    assert again.get("stuck") == entry
+    assert again.checkpoint("stuck") == tmp_path / "lib" / "stuck" / "best.pt"
+    with pytest.raises(CheckpointError, match="missing"):
+        again.checkpoint("runner")
+    with pytest.raises(CheckpointError, match="no policy 'nope'.*stuck, runner"):
+        again.get("nope")
+    lib.add(PolicyEntry("stuck", "agent_blocked", "stuck_vehicle", [], 1.0, "stuck/best.pt"))
+    assert [e.success_rate for e in again.entries()] == [0.5, 1.0]  # replaced by name
+    (tmp_path / "lib" / "manifest.json").write_text("[1, 2]")
+    with pytest.raises(CheckpointError, match="manifest"):
+        again.entries()
+
+
+def test_dqn_policy_rebuilds_from_its_kwargs(il_ckpt: Path) -> None:
+    policy = policy_from_il(il_ckpt, hidden=(8, 8), dueling=True)
+    twin = DQNPolicyNet(**policy.init_kwargs)
+    twin.load_state_dict(policy.state_dict())
+    x = (torch.zeros(1, 10, 32, 32, dtype=torch.uint8), torch.zeros(1, 2), torch.zeros(1, 120))
+    torch.testing.assert_close(twin(*x), policy.eval()(*x))

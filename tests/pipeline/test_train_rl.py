@@ -1,0 +1,162 @@
+"""train-rl end to end with a tiny budget (TorchRL collector → buffer → DQNLoss), the library it
+fills, evaluate with the trained policy, and (slow) learning on a trivial stuck-car scenario."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+import torch
+import yaml
+
+from defix_sumo.agents.checkpoint import save_checkpoint
+from defix_sumo.agents.il_net import KIND as IL_KIND
+from defix_sumo.agents.il_net import BrakeNet
+from defix_sumo.cli import main
+from defix_sumo.pipeline.library import PolicyLibrary
+from defix_sumo.resources import project_root
+from defix_sumo.sensors.raster_config import CHANNELS, RasterConfig
+
+MINI = project_root() / "routes" / "mini" / "stuck_arterial.rou.xml"
+
+
+@pytest.fixture(scope="module")
+def il_ckpt(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    torch.manual_seed(0)
+    net = BrakeNet(in_channels=len(CHANNELS), image_size=RasterConfig().shape[1:])
+    path = tmp_path_factory.mktemp("il") / "il.pt"
+    return save_checkpoint(path, net, IL_KIND, net.init_kwargs, raster_channels=list(CHANNELS))
+
+
+def _config(tmp: Path, **overrides: object) -> Path:
+    cfg = {
+        "frames": 96,
+        "frames_per_batch": 32,
+        "init_random_frames": 32,
+        "updates_per_batch": 2,
+        "batch_size": 16,
+        "eval_every_frames": 96,
+        "eval_episodes": 1,
+        "eps_anneal_frames": 64,
+        "n_steps": 3,
+        "traffic_vehicles": 0,
+        "traffic_pedestrians": 0,
+        **overrides,
+    }
+    path = tmp / "rl.yaml"
+    path.write_text(yaml.safe_dump(cfg))
+    return path
+
+
+def test_train_rl_smoke_fills_the_library_and_the_policy_drives(
+    il_ckpt: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    lib = tmp_path / "lib"
+    argv = [
+        "train-rl",
+        "--scenarios",
+        str(MINI),
+        "--out",
+        str(lib / "stuck"),
+        "--config",
+        str(_config(tmp_path)),
+        "--il-checkpoint",
+        str(il_ckpt),
+    ]
+    assert main(argv) == 0
+    out = lib / "stuck"
+    for name in ("best.pt", "last.pt", "metrics.json", "history.json", "learning_curve.png"):
+        assert (out / name).is_file(), name
+    metrics = json.loads((out / "metrics.json").read_text())
+    assert metrics["frames"] >= 96 and metrics["failure_kind"] == "agent_blocked"
+    assert (out / "logs" / "dqn" / "scalars").is_dir()  # TorchRL's CSV logger
+    entry = PolicyLibrary(lib).get("stuck")
+    assert entry.scenario_kind == "stuck_vehicle" and entry.checkpoint == "stuck/best.pt"
+    # rerun = resume: nothing left to do, same result
+    assert main(argv) == 0
+    assert json.loads((out / "metrics.json").read_text())["frames"] == metrics["frames"]
+    # the policy drives a mini-scenario through evaluate
+    ev = tmp_path / "eval"
+    assert (
+        main(
+            [
+                "evaluate",
+                "--agent",
+                "rl",
+                "--library",
+                str(lib),
+                "--policy",
+                "stuck",
+                "--routes",
+                str(MINI),
+                "--out",
+                str(ev),
+                "--vehicles",
+                "0",
+                "--pedestrians",
+                "0",
+            ]
+        )
+        == 0
+    )
+    route = json.loads(next((ev / "routes").glob("*.json")).read_text())
+    assert route["success"] in (True, False) and route["steps"] > 0
+    capsys.readouterr()
+
+
+@pytest.mark.slow
+def test_a_short_training_run_changes_lane_past_a_stuck_car_more_than_chance(
+    il_ckpt: Path, tmp_path: Path
+) -> None:
+    """A trivial mini-scenario (a car stuck ahead, the left lane free): after a short run the
+    greedy policy passes it more often than a uniformly random policy does."""
+    import numpy as np
+
+    from defix_sumo.agents.dqn import RLAgent
+    from defix_sumo.envs.driving import MiniScenarioEnv
+    from defix_sumo.pipeline.train_rl import TrainRLConfig, _env_config
+
+    cfg_path = _config(
+        tmp_path,
+        frames=2500,
+        eval_every_frames=2500,
+        eval_episodes=10,
+        eps_anneal_frames=1500,
+        updates_per_batch=16,
+        batch_size=64,
+        init_random_frames=500,
+        n_steps=5,
+    )
+    lib = tmp_path / "lib"
+    assert (
+        main(
+            [
+                "train-rl",
+                "--scenarios",
+                str(MINI),
+                "--out",
+                str(lib / "stuck"),
+                "--config",
+                str(cfg_path),
+                "--il-checkpoint",
+                str(il_ckpt),
+            ]
+        )
+        == 0
+    )
+    learned = PolicyLibrary(lib).get("stuck").success_rate
+    cfg = TrainRLConfig(traffic_vehicles=0, traffic_pedestrians=0)
+    env = MiniScenarioEnv([MINI], config=_env_config(cfg))
+    rng = np.random.default_rng(0)
+    wins = 0
+    for seed in range(10000, 10010):
+        env.reset(seed=seed)
+        while True:
+            _, _, term, trunc, info = env.step(int(rng.integers(4)))
+            if term or trunc:
+                wins += info["is_success"]
+                break
+    env.close()
+    assert RLAgent(lib / "stuck" / "best.pt").decision_period == 5
+    assert learned > wins / 10, (learned, wins / 10)
