@@ -6,9 +6,10 @@
   every car, walker and red light on the way.
 * :class:`SumoAgent` — SUMO's own car-following, lane-changing and junction models drive the
   ego as an ordinary SUMO vehicle on its route (what a SUMO user gets for free), capped at the
-  cruise speed and scored by the same monitor. It changes lanes by itself, so it may pass a
-  stuck car where a free adjacent lane of its direction exists; it never enters the opposite
-  lane.
+  cruise speed and scored by the same monitor. It changes lanes by itself: past a stuck car it
+  takes a free lane of its direction, or on a one-lane street overtakes through the opposite
+  lane (the town records opposite lanes, so LC2013 may), which the monitor scores as driving
+  outside the route lanes.
 """
 
 from __future__ import annotations
