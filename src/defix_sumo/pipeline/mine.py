@@ -167,7 +167,7 @@ def read_failures(log_path: Path) -> tuple[list[Occurrence], list[str]]:
 
     notes: list[str] = []
     try:
-        log = read_log(log_path)
+        log = read_log(log_path, topics=("/route_info", "/infractions"))
     except LogReadError as exc:
         return [], [f"{log_path}: skipped ({exc})"]
     if log.skipped:

@@ -185,11 +185,13 @@ def _tell(f: IO[bytes]) -> int | str:
         return "?"
 
 
-def read_log(path: Path | str) -> EpisodeLog:
+def read_log(path: Path | str, topics: Iterable[str] | None = None) -> EpisodeLog:
     """Read a whole episode file, partially if it is damaged.
 
     Args:
         path: An MCAP file written by :class:`~defix_sumo.record.writer.EpisodeRecorder`.
+        topics: Decode only these topics (``None`` = all); mining needs two of the ten, and
+            decoding the per-step ones is most of the time a full read takes.
 
     Returns:
         The decoded log; ``skipped`` says what was lost when the file was cut short.
@@ -199,12 +201,13 @@ def read_log(path: Path | str) -> EpisodeLog:
     """
     path = Path(path)
     _check_magic(path)
+    wanted = None if topics is None else list(topics)
     log = EpisodeLog(path=path)
     messages: list[LogMessage] = []
     with path.open("rb") as f:
         notes: list[str] = []
         try:
-            messages = list(_iter_indexed(f, None, _Decoder(notes), log.declared))
+            messages = list(_iter_indexed(f, wanted, _Decoder(notes), log.declared))
             log.complete = True
             log.skipped.extend(notes)
         except Exception as exc:  # noqa: BLE001 - fall back to streaming on any index failure
@@ -214,7 +217,9 @@ def read_log(path: Path | str) -> EpisodeLog:
                 f"{exc}); read sequentially up to the break"
             )
             log.declared.clear()
-            messages = list(_iter_stream(f, None, _Decoder(log.skipped), log.skipped, log.declared))
+            messages = list(
+                _iter_stream(f, wanted, _Decoder(log.skipped), log.skipped, log.declared)
+            )
     for m in messages:
         log.channels.setdefault(m.topic, []).append((m.time_s, m.data))
         if m.topic == "/route_info":

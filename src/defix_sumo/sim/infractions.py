@@ -249,29 +249,37 @@ class InfractionMonitor:
             out.events.append(Infraction("route_deviation", t, ego.x, ego.y))
             out.terminated = "route_deviation"
         elif self._still_time_s >= BLOCKED_TIME_S:
-            blocker = _closest_ahead(ego, state.actors)
-            # a queue behind a stuck car is the stuck car's doing: attribute to the root cause
-            root = _closest_ahead(ego, state.actors, max_ahead_m=60.0, roles=STUCK_KINDS)
-            cause = root or blocker
-            out.events.append(
-                Infraction(
-                    "agent_blocked",
-                    t,
-                    ego.x,
-                    ego.y,
-                    other=blocker.actor_id if blocker else "",
-                    details={
-                        "root_cause": _actor_dict(root) if root else None,
-                        "scenario_kind": cause.role if cause else "background",
-                        "other_state": _actor_dict(blocker) if blocker else None,
-                    },
-                )
-            )
+            out.events.append(_held_up("agent_blocked", t, ego, state.actors))
             out.terminated = "agent_blocked"
         elif t - self._start_time > self.timeout_s:
-            out.events.append(Infraction("route_timeout", t, ego.x, ego.y))
+            # an agent that creeps behind a stuck car (restarting the blocked clock) times out:
+            # the same attribution says which actor held it up
+            out.events.append(_held_up("route_timeout", t, ego, state.actors))
             out.terminated = "route_timeout"
         return out
+
+
+def _held_up(kind: str, t: float, ego: EgoState, actors: tuple[ActorState, ...]) -> Infraction:
+    """A route-ending infraction saying who held the ego up.
+
+    The nearest actor ahead, and the root cause: a queue behind a stuck car is the stuck car's
+    doing.
+    """
+    blocker = _closest_ahead(ego, actors)
+    root = _closest_ahead(ego, actors, max_ahead_m=60.0, roles=STUCK_KINDS)
+    cause = root or blocker
+    return Infraction(
+        kind,
+        t,
+        ego.x,
+        ego.y,
+        other=blocker.actor_id if blocker else "",
+        details={
+            "root_cause": _actor_dict(root) if root else None,
+            "scenario_kind": cause.role if cause else "background",
+            "other_state": _actor_dict(blocker) if blocker else None,
+        },
+    )
 
 
 def _actor_dict(actor: ActorState | None) -> dict | None:
