@@ -248,8 +248,15 @@ EGO_WIDTH_RANGE_M = (1.4, 2.6)
 
 
 def _ego_size(
-    path: Path, vtype: str, value: float, name: str, bounds: tuple[float, float]
+    path: Path,
+    vtype: str,
+    attrs: dict[str, str],
+    name: str,
+    default: float,
+    bounds: tuple[float, float],
 ) -> float:
+    """The ego vType's length or width, within the accepted range [m]."""
+    value = _size_attr(path, vtype, attrs, name, default)
     lo, hi = bounds
     if not lo <= value <= hi:
         raise ScenarioError(
@@ -448,20 +455,8 @@ def load_scenario(path: Path | str, network: NetworkMap | None = None) -> Scenar
         depart_pos_m=_float_attr(path, ego_node, "departPos", 0.0),
         depart_lane=_lane_attr(path, ego_node),
         vtype=ego_type,
-        length_m=_ego_size(
-            path,
-            ego_type,
-            _size_attr(path, ego_type, type_attrs, "length", 4.6),
-            "length",
-            EGO_LENGTH_RANGE_M,
-        ),
-        width_m=_ego_size(
-            path,
-            ego_type,
-            _size_attr(path, ego_type, type_attrs, "width", 1.9),
-            "width",
-            EGO_WIDTH_RANGE_M,
-        ),
+        length_m=_ego_size(path, ego_type, type_attrs, "length", 4.6, EGO_LENGTH_RANGE_M),
+        width_m=_ego_size(path, ego_type, type_attrs, "width", 1.9, EGO_WIDTH_RANGE_M),
     )
     for actor in actors:
         if actor.vtype and actor.vtype not in vtypes and actor.vtype not in SUMO_DEFAULT_TYPES:
