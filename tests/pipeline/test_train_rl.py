@@ -160,3 +160,56 @@ def test_a_short_training_run_changes_lane_past_a_stuck_car_more_than_chance(
     env.close()
     assert RLAgent(lib / "stuck" / "best.pt").decision_period == 5
     assert learned > wins / 10, (learned, wins / 10)
+
+
+def test_kill_9_mid_training_then_the_same_command_resumes(il_ckpt: Path, tmp_path: Path) -> None:
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    from defix_sumo.agents.checkpoint import load_checkpoint
+    from defix_sumo.agents.dqn import KIND
+
+    out = tmp_path / "lib" / "stuck"
+    cmd = [
+        sys.executable,
+        "-m",
+        "defix_sumo",
+        "train-rl",
+        "--scenarios",
+        str(MINI),
+        "--out",
+        str(out),
+        "--il-checkpoint",
+        str(il_ckpt),
+        "--config",
+        str(_config(tmp_path, frames=320, eval_every_frames=320)),
+    ]
+    proc = subprocess.Popen(
+        cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True
+    )
+    deadline = time.monotonic() + 240
+    frames_at_kill = 0
+    try:
+        while time.monotonic() < deadline and proc.poll() is None:
+            if (out / "last.pt").is_file():
+                try:
+                    frames_at_kill = int(load_checkpoint(out / "last.pt", KIND).extra["frames"])
+                except Exception:  # noqa: BLE001 - being written: try again
+                    frames_at_kill = 0
+                if frames_at_kill >= 64:
+                    break
+            time.sleep(0.2)
+    finally:
+        os.killpg(proc.pid, signal.SIGKILL)  # the trainer and its collector process
+        proc.wait()
+    assert 64 <= frames_at_kill < 320, "the run was not caught mid-way"
+    assert not (out / "metrics.json").exists()
+    assert subprocess.run(cmd, capture_output=True, timeout=300).returncode == 0
+    metrics = json.loads((out / "metrics.json").read_text())
+    assert metrics["frames"] >= 320
+    history = json.loads((out / "history.json").read_text())
+    frames = [h["frames"] for h in history]
+    assert frames == sorted(frames) and frames[0] < frames_at_kill  # kept from before the kill
