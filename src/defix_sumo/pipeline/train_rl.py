@@ -217,6 +217,7 @@ def train_rl(
     from torchrl.modules import EGreedyModule, QValueActor
     from torchrl.objectives import DQNLoss, HardUpdate
     from torchrl.record.loggers import CSVLogger
+    from torchrl.weight_update import SharedMemWeightSyncScheme
 
     from defix_sumo.agents.checkpoint import load_checkpoint, save_checkpoint
 
@@ -280,7 +281,14 @@ def train_rl(
     )
     # the envs live in collector processes even with one worker: libsumo runs one simulation
     # per process, and the greedy evaluation runs its own in this one
-    collector = MultiSyncCollector([env_fn] * max(1, cfg.workers), explore, **collector_kwargs)
+    # atomic weight sync: workers act on a private copy refreshed by update_policy_weights_()
+    # after each batch's updates, never on weights an optimizer step is halfway through
+    collector = MultiSyncCollector(
+        [env_fn] * max(1, cfg.workers),
+        explore,
+        weight_sync_schemes={"policy": SharedMemWeightSyncScheme(atomic=True)},
+        **collector_kwargs,
+    )
     buffer = TensorDictReplayBuffer(
         storage=LazyTensorStorage(cfg.buffer_size), batch_size=cfg.batch_size
     )
