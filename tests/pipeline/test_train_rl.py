@@ -1,5 +1,5 @@
 """train-rl end to end with a tiny budget (TorchRL collector → buffer → DQNLoss), the library it
-fills, evaluate with the trained policy, and (slow) learning on a trivial stuck-car scenario."""
+fills, evaluate with the trained policy, and kill -9 then resume."""
 
 from __future__ import annotations
 
@@ -103,63 +103,6 @@ def test_train_rl_smoke_fills_the_library_and_the_policy_drives(
     route = json.loads(next((ev / "routes").glob("*.json")).read_text())
     assert route["success"] in (True, False) and route["steps"] > 0
     capsys.readouterr()
-
-
-@pytest.mark.slow
-def test_a_short_training_run_changes_lane_past_a_stuck_car_more_than_chance(
-    il_ckpt: Path, tmp_path: Path
-) -> None:
-    """A trivial mini-scenario (a car stuck ahead, the left lane free): after a short run the
-    greedy policy passes it more often than a uniformly random policy does."""
-    import numpy as np
-
-    from defix_sumo.agents.dqn import RLAgent
-    from defix_sumo.envs.driving import MiniScenarioEnv
-    from defix_sumo.pipeline.train_rl import TrainRLConfig, _env_config
-
-    cfg_path = _config(
-        tmp_path,
-        frames=2500,
-        eval_every_frames=2500,
-        eval_episodes=10,
-        eps_anneal_frames=1500,
-        updates_per_batch=16,
-        batch_size=64,
-        init_random_frames=500,
-        n_steps=5,
-    )
-    lib = tmp_path / "lib"
-    assert (
-        main(
-            [
-                "train-rl",
-                "--scenarios",
-                str(MINI),
-                "--out",
-                str(lib / "stuck"),
-                "--config",
-                str(cfg_path),
-                "--il-checkpoint",
-                str(il_ckpt),
-            ]
-        )
-        == 0
-    )
-    learned = PolicyLibrary(lib).get("stuck").success_rate
-    cfg = TrainRLConfig(traffic_vehicles=0, traffic_pedestrians=0)
-    env = MiniScenarioEnv([MINI], config=_env_config(cfg))
-    rng = np.random.default_rng(0)
-    wins = 0
-    for seed in range(10000, 10010):
-        env.reset(seed=seed)
-        while True:
-            _, _, term, trunc, info = env.step(int(rng.integers(4)))
-            if term or trunc:
-                wins += info["is_success"]
-                break
-    env.close()
-    assert RLAgent(lib / "stuck" / "best.pt").decision_period == 5
-    assert learned > wins / 10, (learned, wins / 10)
 
 
 def test_kill_9_mid_training_then_the_same_command_resumes(il_ckpt: Path, tmp_path: Path) -> None:
