@@ -100,35 +100,25 @@ class StepRecord:
     costs ~0.5 ms a step."""
 
 
-class _OnDemandRaster:
-    """Draws one step's raster at most once, after the agent decided (see StepRecord)."""
+class _StepRaster:
+    """``StepRecord.render_raster``: :meth:`Episode.current_raster` of the record's own step.
 
-    __slots__ = ("_degradation", "_raster", "_rasterizer", "_sensed", "_waypoints", "_world")
+    Observers call it during their call, while that step is current; called later it would
+    draw another step's scene, so it refuses.
+    """
 
-    def __init__(
-        self,
-        raster: np.ndarray | None,
-        rasterizer: Any,
-        world: World,
-        sensed: PrivilegedState,
-        waypoints: np.ndarray,
-        degradation: Any,
-    ) -> None:
-        self._raster = raster
-        self._rasterizer = rasterizer
-        self._world = world
-        self._sensed = sensed
-        self._waypoints = waypoints
-        self._degradation = degradation
+    __slots__ = ("_episode", "_step")
+
+    def __init__(self, episode: Episode, step: int) -> None:
+        self._episode = episode
+        self._step = step
 
     def __call__(self) -> np.ndarray:
-        if self._raster is None:
-            # a step without a raster read its state without the sensor's signal states
-            self._sensed.signal_states = self._world.sensor_signal_states()
-            self._raster = _draw_raster(
-                self._rasterizer, self._sensed, self._waypoints, self._degradation
-            )
-        return self._raster
+        if self._episode.steps != self._step:
+            raise RuntimeError("render_raster() after its step: call it from the observer")
+        raster = self._episode.current_raster()
+        assert raster is not None, "render_raster is only set when a rasterizer exists"
+        return raster
 
 
 @dataclass(slots=True)
@@ -475,11 +465,13 @@ class Episode:
     def current_raster(self) -> np.ndarray | None:
         """The raster of the current step, drawn now if the step was observed without one.
 
-        For drivers that need a sensor frame only now and then (the RL env holds an action for
-        several steps and needs the raster of the step it returns). ``None`` without a sensor.
+        For drivers and observers that need a sensor frame only now and then (the RL env holds
+        an action for several steps and needs the raster of the step it returns; collection
+        samples a drive-off off its 10-step grid). ``None`` without a sensor.
         """
         if self._raster is None and self._rasterizer is not None and self._world is not None:
             if self._world._running:
+                # a step without a raster read its state without the sensor's signal states
                 self._sensed.signal_states = self._world.sensor_signal_states()
                 self._raster = _draw_raster(
                     self._rasterizer, self._sensed, self._planner.waypoints, self._degradation
@@ -536,14 +528,7 @@ class Episode:
                     self._privileged.extras,
                 )
                 if self._rasterizer is not None:
-                    record.render_raster = _OnDemandRaster(
-                        self._raster,
-                        self._rasterizer,
-                        world,
-                        self._sensed,
-                        planner.waypoints,
-                        self._degradation,
-                    )
+                    record.render_raster = _StepRaster(self, self.steps)
                 for observer in self.observers:
                     observer(record)
             self._last_control = control
