@@ -25,6 +25,8 @@ from typing import Any
 
 import numpy as np
 import torch
+from torchrl.data import Unbounded
+from torchrl.envs.transforms import Transform
 
 from defix_sumo.agents.dqn import FEATURES, KIND, DQNPolicyNet, FrozenFeatures, policy_from_il
 from defix_sumo.config import dump_yaml, to_dict
@@ -98,38 +100,33 @@ def _env_config(cfg: TrainRLConfig) -> Any:
     return EnvConfig(decision_period=cfg.decision_period, episode=episode)
 
 
-class _FrozenFeatureTransform:
-    """Factory of the TorchRL transform (built lazily: torchrl's import is slow)."""
+class FrozenILFeatures(Transform):
+    """raster + target + speed history → the frozen 704-d IL feature (the inputs are dropped).
 
-    @staticmethod
-    def build(features: FrozenFeatures) -> Any:
-        from torchrl.data import Unbounded
-        from torchrl.envs.transforms import Transform
+    Computed once per environment step, in the collector process, so the replay buffer stores
+    features rather than rasters.
+    """
 
-        class FrozenILFeatures(Transform):
-            """raster + target + speed history → the frozen 704-d IL feature (inputs dropped)."""
+    def __init__(self, features: FrozenFeatures) -> None:
+        super().__init__(in_keys=list(OBS_KEYS), out_keys=["features"])
+        self.features = features
 
-            def __init__(self) -> None:
-                super().__init__(in_keys=list(OBS_KEYS), out_keys=["features"])
-                self.features = features
+    def _call(self, next_tensordict):  # type: ignore[no-untyped-def]
+        values = [next_tensordict.get(k) for k in OBS_KEYS]
+        next_tensordict.set("features", self.features(*values))
+        return next_tensordict.exclude(*OBS_KEYS)
 
-            def _call(self, next_tensordict):  # type: ignore[no-untyped-def]
-                values = [next_tensordict.get(k) for k in OBS_KEYS]
-                next_tensordict.set("features", self.features(*values))
-                return next_tensordict.exclude(*OBS_KEYS)
+    forward = _call
 
-            forward = _call
+    def _reset(self, tensordict, tensordict_reset):  # type: ignore[no-untyped-def]
+        return self._call(tensordict_reset)
 
-            def _reset(self, tensordict, tensordict_reset):  # type: ignore[no-untyped-def]
-                return self._call(tensordict_reset)
-
-            def transform_observation_spec(self, observation_spec):  # type: ignore[no-untyped-def]
-                for k in OBS_KEYS:
-                    del observation_spec[k]
-                observation_spec["features"] = Unbounded(shape=(FEATURES,), dtype=torch.float32)
-                return observation_spec
-
-        return FrozenILFeatures()
+    def transform_observation_spec(self, observation_spec):  # type: ignore[no-untyped-def]
+        """The raw sensor keys give way to ``features`` (704 float32)."""
+        for k in OBS_KEYS:
+            del observation_spec[k]
+        observation_spec["features"] = Unbounded(shape=(FEATURES,), dtype=torch.float32)
+        return observation_spec
 
 
 def make_env(
@@ -157,7 +154,7 @@ class _EnvFactory:
         env = GymWrapper(
             MiniScenarioEnv([Path(p) for p in self.scenarios], config=_env_config(self.cfg))
         )
-        return TransformedEnv(env, _FrozenFeatureTransform.build(FrozenFeatures(net)))
+        return TransformedEnv(env, FrozenILFeatures(FrozenFeatures(net)))
 
 
 def evaluate_greedy(
