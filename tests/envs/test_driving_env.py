@@ -85,9 +85,34 @@ def test_lane_left_shifts_the_ego_one_lane_and_passing_the_stuck_car_succeeds() 
         offsets.append(env.unwrapped._episode.privileged_inputs.state.distance_to_route_m)
     assert 3.0 < offsets[-1] < 4.0  # one lane (3.5 m) left of the route
     total, info, term, trunc = _drive(env, lambda s: 1 if s.route_progress_m < 66.0 else 2)
-    assert term and not trunc and info["is_success"], info
+    # success cuts the episode (truncated: the drive goes on, a learner bootstraps past it)
+    assert trunc and not term and info["is_success"], info
     assert info["infractions"] == [] and total > 0
+    assert info["reward_terms"]["success"] == env.unwrapped.config.success_bonus > 0
     env.close()
+
+
+def test_passing_and_rejoining_pays_more_than_braking_or_staying_a_lane_over() -> None:
+    """The reward must rank the three ways of meeting a stuck car the way the task does.
+
+    Compared per simulation step: success truncates the episode (the drive, and its reward, go
+    on), so raw episode sums would favour whatever lasts longest.
+    """
+    returns = {}
+    policies = {
+        "overtake": lambda s: 1 if s.route_progress_m < 66.0 else 2,
+        "stay_left": lambda s: 1,
+        "brake": lambda s: 0,
+    }
+    for name, policy in policies.items():
+        env = gym.make("defix_sumo/MiniScenario-v0", scenarios=str(MINI), config=QUIET)
+        env.reset(seed=0)
+        total, info, _, _ = _drive(env, policy)
+        returns[name] = total / info["sim_steps"]
+        env.close()
+    # staying a lane over is not paid for by the along-route progress term (the paper's
+    # Euclidean δ paid it more than rejoining)
+    assert returns["overtake"] > returns["stay_left"] > returns["brake"], returns
 
 
 def test_keeping_the_lane_behind_a_stuck_car_is_a_terminated_collision() -> None:
@@ -133,4 +158,22 @@ def test_render_gives_a_colour_frame() -> None:
     frame = env.render()
     assert frame.dtype == np.uint8 and frame.ndim == 3 and frame.shape[2] == 3
     assert frame.std() > 0
+    env.close()
+
+
+def test_a_start_that_is_over_at_once_is_drawn_again_then_refused(tmp_path: Path) -> None:
+    """A reset never hands a learner an episode that already ended (a car where the ego appears)."""
+    from defix_sumo.envs.driving import RESET_ATTEMPTS
+
+    blocked = tmp_path / "blocked.rou.xml"
+    # the stuck car's front at 43 m: every start in 38-45 m overlaps it
+    blocked.write_text(MINI.read_text().replace('departPos="60.0"', 'departPos="43.0"'))
+    env = gym.make("defix_sumo/MiniScenario-v0", scenarios=str(blocked), config=QUIET)
+    with pytest.raises(RuntimeError, match=f"{RESET_ATTEMPTS} starts in a row"):
+        env.reset(seed=0)
+    env.close()
+    # the bundled mini never needs a second draw, so the redraw loop leaves seeds as they were
+    env = gym.make("defix_sumo/MiniScenario-v0", scenarios=str(MINI), config=QUIET)
+    _, info = env.reset(seed=3)
+    assert not env.unwrapped._episode.done and 38.0 <= info["start_m"] <= 45.0
     env.close()

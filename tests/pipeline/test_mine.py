@@ -123,3 +123,36 @@ def test_a_missing_run_directory_is_a_clear_error(tmp_path: Path) -> None:
 
     with pytest.raises(ResourceError, match="no such evaluation directory"):
         mine([tmp_path / "nope"], tmp_path / "out")
+
+
+def test_collision_minis_start_short_of_the_contact_and_kinds_can_be_kept(
+    logs: Path, tmp_path: Path
+) -> None:
+    from defix_sumo.pipeline.mine import CONTACT_STANDOFF_M
+
+    result = mine([logs / "cruise"], tmp_path / "mined")
+    collision = next(g for g in result.groups if g.type == "collision_vehicle")
+    spec = mini_spec(load_scenario(tmp_path / "mined" / collision.mini_scenario))
+    assert spec is not None
+    # the contact is not where an agent stands: 3-10 m before the standing spot
+    assert (spec.start_min_m, spec.start_max_m) == (
+        3.0 + CONTACT_STANDOFF_M,
+        10.0 + CONTACT_STANDOFF_M,
+    )
+    kept = mine([logs / "cruise"], tmp_path / "only", scenario_kinds=["red_light_runner"])
+    assert kept.groups == [] and not list((tmp_path / "only").glob("*.rou.xml"))
+    kept = mine([logs / "cruise"], tmp_path / "stuck", scenario_kinds=["stuck_vehicle"])
+    assert {g.scenario_kind for g in kept.groups} == {"stuck_vehicle"}
+    report = json.loads((tmp_path / "stuck" / "failures.json").read_text())
+    assert report["scenario_kinds"] == ["stuck_vehicle"]
+
+
+def test_a_log_naming_another_checkout_finds_the_bundled_route_file(tmp_path: Path) -> None:
+    from defix_sumo.pipeline.mine import find_route_file
+    from defix_sumo.resources import project_root
+
+    bundled = project_root() / "routes" / "short" / "short_02.rou.xml"
+    assert find_route_file(bundled) == bundled
+    elsewhere = Path("/some/other/checkout/routes/short/short_02.rou.xml")
+    assert find_route_file(elsewhere) == bundled
+    assert find_route_file(Path("/some/other/checkout/routes/short/nope.rou.xml")) is None

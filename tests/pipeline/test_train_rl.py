@@ -156,3 +156,48 @@ def test_kill_9_mid_training_then_the_same_command_resumes(il_ckpt: Path, tmp_pa
     history = json.loads((out / "history.json").read_text())
     frames = [h["frames"] for h in history]
     assert frames == sorted(frames) and frames[0] < frames_at_kill  # kept from before the kill
+
+
+def test_a_short_training_run_learns_to_pass_the_stuck_car(tmp_path: Path) -> None:
+    """On the trivial mini-scenario (open lane beside a stuck car), ~6k decisions of DQN on the
+    shipped IL features pass the car greedily, where uniformly random actions never do."""
+    import numpy as np
+
+    from defix_sumo.envs.driving import EnvConfig, MiniScenarioEnv
+    from defix_sumo.pipeline.episode import EpisodeConfig
+    from defix_sumo.sim.traffic import TrafficConfig
+
+    seeds = range(10000, 10010)  # the training run's evaluation seeds
+    quiet = EnvConfig(
+        episode=EpisodeConfig(camera_every_n=0, traffic=TrafficConfig(vehicles=0, pedestrians=0))
+    )
+    env = MiniScenarioEnv(MINI, config=quiet)
+    rng = np.random.default_rng(0)
+    random_successes = 0
+    for seed in seeds:
+        env.reset(seed=seed)
+        while True:
+            *_, term, trunc, info = env.step(int(rng.integers(4)))
+            if term or trunc:
+                break
+        random_successes += info["is_success"]
+    env.close()
+
+    cfg = _config(
+        tmp_path,
+        frames=6016,
+        frames_per_batch=64,
+        init_random_frames=1000,
+        updates_per_batch=16,
+        batch_size=64,
+        eval_every_frames=6016,
+        eval_episodes=len(seeds),
+        eps_anneal_frames=4000,
+        n_steps=5,
+    )
+    out = tmp_path / "lib" / "stuck"
+    argv = ["train-rl", "--scenarios", str(MINI), "--out", str(out), "--config", str(cfg)]
+    assert main([*argv, "--workers", "2"]) == 0
+    metrics = json.loads((out / "metrics.json").read_text())
+    assert random_successes == 0
+    assert metrics["best_eval_success_rate"] >= 0.5, metrics

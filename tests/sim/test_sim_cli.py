@@ -108,3 +108,34 @@ def test_cli_evaluate_writes_summary_and_log_and_resumes(
     assert "resuming: 1 of 1 route runs already finished" in caplog.text
     assert "runner" in capsys.readouterr().out  # the score table is printed again
     assert json.loads((out / "summary.json").read_text())["routes"] == summary["routes"]
+
+
+def test_evaluate_on_mini_scenarios_reports_their_success_rate(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """The autopilot waits behind the bundled mini's stuck car: 0 successes, said so."""
+    mini = kit.REPO_ROOT / "routes" / "mini"
+    rc = main(
+        [
+            "evaluate",
+            "--agent",
+            "autopilot",
+            "--routes",
+            str(mini),
+            "--out",
+            str(tmp_path / "out"),
+            "--seeds",
+            "0,1",
+            "--no-log",
+            "--vehicles",
+            "0",
+            "--pedestrians",
+            "0",
+        ]
+    )
+    assert rc == 0
+    summary = json.loads((tmp_path / "out" / "summary.json").read_text())
+    m = summary["mini_success"]
+    assert (m["episodes"], m["successes"], m["rate"]) == (2, 0, 0.0)
+    assert m["per_scenario"] == {"mini_stuck_arterial": {"rate": 0.0, "episodes": 2}}
+    assert "mini-scenario success: 0 of 2 episodes" in capsys.readouterr().out

@@ -34,6 +34,12 @@ def format_table(summary: dict[str, Any]) -> str:
         f"RC {m['rc']:.2f} ± {s['rc']:.2f}   IS {m['is']:.3f} ± {s['is']:.3f}   "
         f"DS {m['ds']:.2f} ± {s['ds']:.2f}"
     )
+    mini = summary.get("mini_success")
+    if mini:
+        rows.append(
+            f"mini-scenario success: {mini['successes']} of {mini['episodes']} episodes "
+            f"({100.0 * mini['rate']:.1f} %) over {len(mini['per_scenario'])} mini-scenarios"
+        )
     return "\n".join(rows)
 
 

@@ -17,10 +17,17 @@ def cmd_mine(argv: list[str]) -> int:
         help="evaluation directories (their logs/*.mcap), directories of logs, or .mcap files",
     )
     p.add_argument("--out", type=Path, required=True, help="where failures.json and *.rou.xml go")
+    p.add_argument(
+        "--scenario-kind",
+        action="append",
+        default=None,
+        help="keep only failures caused by this scenario kind (stuck_vehicle, red_light_runner, "
+        "..., or background); repeatable",
+    )
     args = p.parse_args(argv)
     from defix_sumo.pipeline.mine import mine
 
-    result = mine(args.runs, args.out)
+    result = mine(args.runs, args.out, scenario_kinds=args.scenario_kind)
     for note in result.skipped:
         print(f"skipped: {note}")
     print(f"{'group':<58} {'kind':<20} {'scenario':<18} count")
@@ -28,6 +35,7 @@ def cmd_mine(argv: list[str]) -> int:
         print(f"{g.group:<58} {g.type:<20} {g.scenario_kind:<18} {len(g.occurrences):>5}")
     print(
         f"{len(result.groups)} failure groups from {result.logs_read} logs; "
-        f"wrote {result.out_dir / 'failures.json'} and the mini-scenarios beside it"
+        f"wrote {result.out_dir / 'failures.json'} and "
+        f"{sum(1 for g in result.groups if g.mini_scenario)} mini-scenarios beside it"
     )
     return 0

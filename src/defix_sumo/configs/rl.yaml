@@ -3,11 +3,12 @@
 frames: 30000               # decisions collected
 decision_period: 5          # [steps] an action is held (4 Hz at 20 Hz)
 frames_per_batch: 64
-init_random_frames: 1000
+init_random_frames: 1000     # frames before the first gradient step
 buffer_size: 200000         # [frames]; ~5.6 kB a frame (704 + 704 float32): 200k ~ 1.1 GB
 batch_size: 64
 updates_per_batch: 16
 lr: 0.0005
+reward_scale: 0.01         # the learner sees R x 0.01 (Q-targets ~1-50, not 10^3)
 gamma: 0.99
 n_steps: 5                  # n-step return (paper: 5)
 double_dqn: true
@@ -17,6 +18,7 @@ target_update_every: 500    # gradient steps between hard target copies
 eps_init: 1.0
 eps_end: 0.05
 eps_anneal_frames: 15000
+explore_hold_max: 20        # [decisions] an exploratory action is held 1..20 decisions (ez-greedy)
 eval_every_frames: 5000
 eval_episodes: 20
 eval_seed: 10000            # evaluation seeds 10000.. are never used in training

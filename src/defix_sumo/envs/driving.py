@@ -2,7 +2,9 @@
 
 * ``defix_sumo/MiniScenario-v0`` — one mined failure at a time (``sim/mini_scenario.py``): each
   reset draws a mini-scenario and a start 3–10 m (the file's range) before the failure spot;
-  success is passing the spot (the file's rule) without a collision.
+  success is passing the spot (the file's rule) without a collision; it ends the episode as
+  *truncated* (the drive goes on, so a value learner bootstraps past it), a collision as
+  *terminated*.
 * ``defix_sumo/Route-v0`` — the same spaces on whole routes (``routes=short|DIR|FILE``); success
   is completing the route.
 
@@ -51,6 +53,8 @@ when the ego is 30 m off its route (route deviation)."""
 SPEED_BOUND_MPS = 60.0
 """Bound of the speed history [m/s] (the kinematic ego tops out near 18 m/s)."""
 
+RESET_ATTEMPTS = 10
+"""Starts drawn before a reset gives up on a scenario whose every start ends at once."""
 FAILURE_TERMINATIONS = frozenset({"route_deviation", "simulation_error"})
 """Episode ends that are a failure state (terminated, not truncated)."""
 TRUNCATIONS = ("agent_blocked", "route_timeout")
@@ -74,6 +78,10 @@ class EnvConfig:
     """Simulation options (traffic, controllers, contact physics; no MCAP log)."""
     policy_name: str = "rl"
     """Name the decisions carry (``/policy`` channel when a log is written)."""
+    success_bonus: float = 500.0
+    """Reward added on the decision that reaches success [reward units] (term ``success``).
+    Without it nothing but the small off-route term tells passing-and-rejoining from passing
+    and staying a lane over, and a DQN learned the latter (docs/stage2.md)."""
 
 
 def observation_space(raster_shape: tuple[int, int, int]) -> spaces.Dict:
@@ -144,21 +152,33 @@ class DrivingEnv(gym.Env[dict[str, Any], int]):
         options = options or {}
         index = self._scenario_index(options.get("scenario"))
         scenario, spec = self.scenarios[index], self.specs[index]
-        start = self._draw_start(spec, options.get("start_m"))
-        sumo_seed = int(self.np_random.integers(0, 2**31 - 1))
-        if self._episode is not None:
-            self._episode.close()
-        self._episode = Episode(
-            self.network,
-            scenario,
-            sumo_seed,
-            self.config.episode,
-            needs_raster=True,
-            driver=self.config.policy_name,
-            start=start,
-            mini=spec,
-        )
-        obs = self._episode.reset()
+        # a start can be over before the first decision (a background car parked where the ego
+        # appears: about 1 reset in 75 on the stuck-car minis of `train`); draw again, from the
+        # same RNG, so a seed still fixes the episode
+        for _ in range(RESET_ATTEMPTS):
+            start = self._draw_start(spec, options.get("start_m"))
+            sumo_seed = int(self.np_random.integers(0, 2**31 - 1))
+            if self._episode is not None:
+                self._episode.close()
+            episode = Episode(
+                self.network,
+                scenario,
+                sumo_seed,
+                self.config.episode,
+                needs_raster=True,
+                driver=self.config.policy_name,
+                start=start,
+                mini=spec,
+            )
+            self._episode = episode
+            obs = episode.reset()
+            if not episode.done:
+                break
+        else:
+            raise RuntimeError(
+                f"{scenario.path}: {RESET_ATTEMPTS} starts in a row ended before the first "
+                f"decision ({episode.termination}); is the start range clear of traffic?"
+            )
         self._last_raster = obs.raster
         info = {
             "scenario": str(scenario.path),
@@ -196,14 +216,21 @@ class DrivingEnv(gym.Env[dict[str, Any], int]):
         self._last_raster = obs_raster if obs_raster is not None else self._last_raster
         end = outcome.termination
         success = end == ("success" if episode.mini is not None else "completed")
+        if success and self.config.success_bonus:
+            reward += self.config.success_bonus
+            terms["success"] = terms.get("success", 0.0) + self.config.success_bonus
         # a collision of any kind, a forbidden infraction or leaving the route is a failure
-        # state (terminated); the step limit and the leaderboard's blocked/timeout clocks only
-        # cut the episode short (truncated)
+        # state (terminated); success, the step limit and the leaderboard's blocked/timeout
+        # clocks only cut the episode short (truncated). Success is not an absorbing state: the
+        # ego drives on, and a learner that saw it as terminal (no value after it) learned that
+        # never succeeding pays more (docs/stage2.md, "Why success truncates")
         terminated = bool(
-            success
-            or outcome.collided
-            or end in FAILURE_TERMINATIONS
-            or (episode.mini is not None and end not in ("", "max_steps", *TRUNCATIONS))
+            not success
+            and (
+                outcome.collided
+                or end in FAILURE_TERMINATIONS
+                or (episode.mini is not None and end not in ("", "max_steps", *TRUNCATIONS))
+            )
         )
         truncated = bool(not terminated and outcome.done)
         if terminated or truncated:

@@ -571,16 +571,17 @@ class Episode:
     ) -> dict[str, float]:
         """The paper's reward terms at the current pose, with brake command ``brake``."""
         assert self._monitor is not None
-        x, y, _, v = self._pose
+        v = self._pose[3]
         planner = self._planner
         return reward_terms(
-            progress_m=float(np.hypot(*(np.array([x, y]) - planner.waypoints[planner.index]))),
+            progress_m=max(0.0, planner.progress_m - float(planner.s[planner.index])),
             speed_mps=v,
             brake=brake,
             hazard=bool(hazard["brake"]),
             stuck_hazard=bool(hazard["is_stuck_vehicle_hazard"]),
             stopped_60s=self._monitor.stopped_60s,
             collided=collided,
+            off_route_m=abs(planner.lateral_error_m),
         )
 
     def _fail(self, exc: Exception) -> None:

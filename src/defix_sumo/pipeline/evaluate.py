@@ -223,4 +223,29 @@ def build_summary(
         },
         "infraction_counts": counts,
         "failed_routes": [job_key(e["route_id"], e["seed"]) for e in entries if e.get("failed")],
+        **mini_success(entries),
+    }
+
+
+def mini_success(entries: list[dict[str, Any]]) -> dict[str, Any]:
+    """``{"mini_success": ...}`` when the runs were mini-scenarios, else ``{}``.
+
+    The success rate over all episodes, and per mini-scenario (its rate and episode count):
+    what "the RL policy fixes this failure" is measured by.
+    """
+    minis = [e for e in entries if e.get("success") is not None]
+    if not minis:
+        return {}
+    per: dict[str, list[bool]] = {}
+    for e in minis:
+        per.setdefault(str(e["route_id"]), []).append(bool(e["success"]))
+    return {
+        "mini_success": {
+            "episodes": len(minis),
+            "successes": sum(bool(e["success"]) for e in minis),
+            "rate": sum(bool(e["success"]) for e in minis) / len(minis),
+            "per_scenario": {
+                k: {"rate": sum(v) / len(v), "episodes": len(v)} for k, v in per.items()
+            },
+        }
     }

@@ -14,7 +14,8 @@ Each group becomes one mini-scenario (``sim/mini_scenario.py``): the original sc
 what counts as fixing it. ``OUT/failures.json`` ranks the groups (most frequent first).
 
 Starting points, as in the paper: for a failure at standstill (blocked behind, or driven into, a
-stuck car or an obstacle) the ego starts a random 3-10 m before the spot at rest; for a failure
+stuck car or an obstacle) the ego starts a random 3-10 m before the spot at rest (before where it
+would stand: ``CONTACT_STANDOFF_M`` more when the spot is a collision's contact); for a failure
 a triggered actor causes (a red-light runner, a jaywalker, a braking leader, an oncoming car) it
 starts far enough before the spot for the actor's trigger to fire as it did, at cruise speed.
 """
@@ -249,6 +250,15 @@ def group_failures(occurrences: Iterable[Occurrence]) -> list[FailureGroup]:
     return groups
 
 
+STANDSTILL_START_M = (3.0, 10.0)
+"""Start range before a failure at standstill [m] (the paper's)."""
+CONTACT_STANDOFF_M = 5.0
+"""How far short of a collision's contact spot a braking agent stands [m] (the autopilot stops
+4-6 m behind a stuck car). Starting 3-10 m before the contact itself put the ego's bumper 3 m
+from the car in 1 start of 7, closer than the 4 m a full-lock lane change needs to clear it
+(swept on the bundled mini-scenario: 4.1 m gap passes, 3.1 m collides)."""
+
+
 def mini_spec_for(group: FailureGroup) -> MiniSpec:
     """Where a group's mini-scenario starts and what fixing it means (module docs)."""
     occ = group.occurrences[0]
@@ -265,7 +275,12 @@ def mini_spec_for(group: FailureGroup) -> MiniSpec:
         start_speed = TRIGGERED_START_SPEED_MPS
         passed = spot + PASS_MARGIN_M
     else:
-        start_min, start_max, start_speed = 3.0, 10.0, 0.0
+        start_min, start_max, start_speed = STANDSTILL_START_M[0], STANDSTILL_START_M[1], 0.0
+        if group.type.startswith("collision"):
+            # the spot of a collision is the contact, not where an agent stands behind the
+            # actor: start 3-10 m before the standing spot, ~5 m short of the contact
+            start_min += CONTACT_STANDOFF_M
+            start_max += CONTACT_STANDOFF_M
         ahead = occ.actor_distance_m if math.isfinite(occ.actor_distance_m) else 0.0
         half = 0.5 * occ.actor_length_m if math.isfinite(occ.actor_length_m) else 0.0
         passed = spot + ahead + half + PASS_MARGIN_M
@@ -348,8 +363,29 @@ def _logs(runs: Iterable[Path]) -> list[Path]:
     return files
 
 
-def mine(runs: Iterable[Path], out_dir: Path) -> MineResult:
-    """Mine every log of ``runs`` and write the mini-scenarios and ``failures.json``."""
+def find_route_file(recorded: Path) -> Path | None:
+    """The scenario file a log names, or its namesake in this checkout's bundled route sets.
+
+    Logs store the absolute path of the file they ran; an evaluation made in another checkout
+    (or copied from another machine) names a path that does not exist here, while the bundled
+    ``routes/<set>/<file>`` it came from does.
+    """
+    from defix_sumo.resources import project_root
+
+    if recorded.is_file():
+        return recorded
+    bundled = project_root() / "routes" / recorded.parent.name / recorded.name
+    return bundled if recorded.name and bundled.is_file() else None
+
+
+def mine(
+    runs: Iterable[Path], out_dir: Path, scenario_kinds: Iterable[str] | None = None
+) -> MineResult:
+    """Mine every log of ``runs`` and write the mini-scenarios and ``failures.json``.
+
+    ``scenario_kinds``: keep only the groups a scenario of these kinds caused (e.g. the
+    stuck-vehicle failures one RL policy is trained on); ``None`` keeps every group.
+    """
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     runs = [Path(r) for r in runs]
@@ -361,11 +397,14 @@ def mine(runs: Iterable[Path], out_dir: Path) -> MineResult:
         occurrences.extend(found)
         skipped.extend(notes)
     groups = group_failures(occurrences)
+    kinds = None if scenario_kinds is None else sorted(set(scenario_kinds))
+    if kinds is not None:
+        groups = [g for g in groups if g.scenario_kind in kinds]
     for g in groups:
         occ = g.occurrences[0]
-        route_file = Path(occ.route_file)
-        if not route_file.is_file():
-            skipped.append(f"{g.group}: no mini-scenario (route file {route_file} not found)")
+        route_file = find_route_file(Path(occ.route_file))
+        if route_file is None:
+            skipped.append(f"{g.group}: no mini-scenario (route file {occ.route_file} not found)")
             continue
         spec = mini_spec_for(g)
         target = out_dir / f"{g.group}.rou.xml"
@@ -375,6 +414,7 @@ def mine(runs: Iterable[Path], out_dir: Path) -> MineResult:
         out_dir / "failures.json",
         {
             "runs": [str(r) for r in runs],
+            "scenario_kinds": kinds,
             "logs_read": len(logs),
             "skipped": skipped,
             "groups": [g.to_json() for g in groups],

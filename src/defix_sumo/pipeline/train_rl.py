@@ -48,7 +48,7 @@ class TrainRLConfig:
     frames_per_batch: int = 64
     """Frames a collector batch holds [count]."""
     init_random_frames: int = 1000
-    """Uniformly random frames before learning starts [count]."""
+    """Frames collected before the first gradient step [count]."""
     buffer_size: int = 200000
     """Replay capacity [frames]: 704 float32 features + 704 of the next state ≈ 5.6 kB a frame,
     so 200k frames ≈ 1.1 GB (the raster frames would be 2 × 164 kB)."""
@@ -56,6 +56,11 @@ class TrainRLConfig:
     updates_per_batch: int = 16
     """Gradient steps per collected batch (replay ratio = updates × batch / frames = 16)."""
     lr: float = 5e-4
+    reward_scale: float = 0.01
+    """Factor on the reward the learner sees (TorchRL ``RewardScaling``; the policy it optimises
+    is unchanged). The paper's R runs to thousands a decision (−1500 a collision, 5 × V + δ a
+    held action), so unscaled Q-targets are ~10³–10⁴ and Adam's ~lr-sized steps need far more
+    updates than a 10-minute budget has to reach them."""
     gamma: float = 0.99
     n_steps: int = 5
     """n-step return (the paper's 5; 1 = one-step)."""
@@ -68,6 +73,9 @@ class TrainRLConfig:
     eps_end: float = 0.05
     eps_anneal_frames: int = 15000
     """Frames over which ε falls from ``eps_init`` to ``eps_end``."""
+    explore_hold_max: int = 20
+    """Longest hold of an exploratory action [decisions] (``pipeline/exploration.py``: a random
+    action is held 1..N decisions; 1 = plain ε-greedy, which never passed a stuck car)."""
     eval_every_frames: int = 5000
     eval_episodes: int = 20
     eval_seed: int = 10000
@@ -143,7 +151,7 @@ class _EnvFactory:
         self.il_state = il_state
 
     def __call__(self) -> Any:
-        from torchrl.envs import GymWrapper, TransformedEnv
+        from torchrl.envs import Compose, GymWrapper, RewardScaling, TransformedEnv
 
         from defix_sumo.agents.il_net import BrakeNet
         from defix_sumo.envs.driving import MiniScenarioEnv
@@ -154,7 +162,13 @@ class _EnvFactory:
         env = GymWrapper(
             MiniScenarioEnv([Path(p) for p in self.scenarios], config=_env_config(self.cfg))
         )
-        return TransformedEnv(env, FrozenILFeatures(FrozenFeatures(net)))
+        return TransformedEnv(
+            env,
+            Compose(
+                FrozenILFeatures(FrozenFeatures(net)),
+                RewardScaling(loc=0.0, scale=self.cfg.reward_scale),
+            ),
+        )
 
 
 def evaluate_greedy(
@@ -211,12 +225,13 @@ def train_rl(
     from torchrl.collectors import MultiSyncCollector
     from torchrl.data import LazyTensorStorage, TensorDictReplayBuffer
     from torchrl.data.postprocs import MultiStep
-    from torchrl.modules import EGreedyModule, QValueActor
+    from torchrl.modules import QValueActor
     from torchrl.objectives import DQNLoss, HardUpdate
     from torchrl.record.loggers import CSVLogger
     from torchrl.weight_update import SharedMemWeightSyncScheme
 
     from defix_sumo.agents.checkpoint import load_checkpoint, save_checkpoint
+    from defix_sumo.pipeline.exploration import HeldEGreedyModule
 
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
@@ -237,11 +252,12 @@ def train_rl(
     probe.close()
 
     actor = QValueActor(policy_net.head, in_keys=["features"], spec=action_spec)
-    greedy = EGreedyModule(
+    greedy = HeldEGreedyModule(
         action_spec,
         eps_init=cfg.eps_init,
         eps_end=cfg.eps_end,
         annealing_num_steps=cfg.eps_anneal_frames,
+        max_hold=cfg.explore_hold_max,
     )
     explore = TensorDictSequential(actor, greedy)
     loss = DQNLoss(actor, delay_value=True, double_dqn=cfg.double_dqn, loss_function="l2")
@@ -269,11 +285,11 @@ def train_rl(
         return _final_metrics(out_dir)
 
     postproc = MultiStep(gamma=cfg.gamma, n_steps=cfg.n_steps) if cfg.n_steps > 1 else None
-    random_left = max(0, cfg.init_random_frames - frames)
+    # no collector-side uniform warm-up: ε starts at 1 with held random actions, which is the
+    # warm-up; ``init_random_frames`` only delays the first gradient step
     collector_kwargs = dict(
         frames_per_batch=cfg.frames_per_batch,
         total_frames=remaining,
-        init_random_frames=random_left or None,
         postproc=postproc,
     )
     # the envs live in collector processes even with one worker: libsumo runs one simulation

@@ -1,15 +1,22 @@
 """The paper's reward, Eq. (reward_function), as named terms.
 
-    R = δ + (1 − ξ)·[(1 − φ)·V + 50·φ·β − φ·V] + ξ·V − 100·τ − 1500·ζ
+    R = δ + (1 − ξ)·[(1 − φ)·V + 50·φ·β − φ·V] + ξ·V − 100·τ − 1500·ζ  (− w·ρ, ours)
 
-* δ — distance from the ego to the latest passed route waypoint [m] (progress within a segment);
+* δ — distance from the ego to the latest passed route waypoint [m] (progress within a segment),
+  measured *along the route*: the paper's Euclidean distance grows when the ego drives beside
+  the route, so it paid an RL agent for staying one lane off after an overtake (2,423 vs 620 for
+  braking on the bundled mini-scenario, docs/stage2.md); on the route both are the same;
 * V — ego speed [m/s]; β — brake command (0/1);
 * φ — a hazard the rule-based expert reacts to: red/yellow light, a vehicle or walker in its field
   of influence (:func:`defix_sumo.agents.autopilot` hazard rules);
 * ξ — the paper's ``ĉ(s_i) = 2`` case. The paper does not define it further; we read it as "the
   hazard is a stuck vehicle or static obstacle", the one situation in which driving on (around
   it) is the right thing, so speed is rewarded despite φ;
-* τ — standing still (< 0.1 m/s) for 60 consecutive seconds; ζ — any collision this step.
+* τ — standing still (< 0.1 m/s) for 60 consecutive seconds; ζ — any collision this step;
+* ρ — our addition: how far the ego's centre is off the route beyond ``OFF_ROUTE_FREE_M`` [m],
+  weighted ``OFF_ROUTE_PENALTY_PER_M``: without it nothing in R asks an overtaking agent to come
+  back to its route (which a mini-scenario's success needs), and the paper's lane changes make
+  leaving it a single action. Small beside V (−1.25 a step while one lane over, V ≈ 5–7).
 
 The terms are returned separately (HighwayEnv's ``_rewards`` habit) so logs and labels can say why
 a reward was negative.
@@ -25,8 +32,14 @@ REWARD_TERMS = (
     "speed_stuck",
     "blocked",
     "collision",
+    "off_route",
 )
 """Names of the reward terms, in a fixed order (datasets store them as a vector)."""
+
+OFF_ROUTE_FREE_M = 1.0
+"""Distance from the route the reward tolerates [m] (a mini-scenario's ``back_on_route_m``)."""
+OFF_ROUTE_PENALTY_PER_M = 0.5
+"""Weight of the off-route term [reward per m per step]."""
 
 
 def reward_terms(
@@ -38,6 +51,7 @@ def reward_terms(
     stuck_hazard: bool,
     stopped_60s: bool,
     collided: bool,
+    off_route_m: float = 0.0,
 ) -> dict[str, float]:
     """Every term of the reward for one step; the reward is their sum."""
     xi = 1.0 if stuck_hazard else 0.0
@@ -52,6 +66,7 @@ def reward_terms(
         "speed_stuck": xi * v,
         "blocked": -100.0 if stopped_60s else 0.0,
         "collision": -1500.0 if collided else 0.0,
+        "off_route": -OFF_ROUTE_PENALTY_PER_M * max(0.0, float(off_route_m) - OFF_ROUTE_FREE_M),
     }
 
 

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# n-step return and dueling head, measured (issue 11): one stuck-vehicle policy per variant, the
+# same budget as configs/rl.yaml, greedy success on the held-out `short` stuck-vehicle minis.
+# Needs the mined mini-scenarios of benchmarks/stage2_targets.sh OUT.
+#
+#   bash benchmarks/stage2_ablation.sh OUT
+set -euo pipefail
+OUT=${1:?usage: stage2_ablation.sh OUT}
+W=${WORKERS:-2}
+SEEDS20=$(python -c "print(','.join(map(str, range(20))))")
+run() { echo "+ $*" >&2; python -m defix_sumo "$@"; }
+mkdir -p $OUT/ablation
+for variant in "n1:n_steps: 1" "dueling:dueling: true"; do
+  name=${variant%%:*}
+  cfg=$OUT/ablation/$name.yaml
+  python - "$cfg" "${variant#*:}" <<'PY'
+import sys, yaml
+from pathlib import Path
+base = yaml.safe_load(Path("src/defix_sumo/configs/rl.yaml").read_text())
+base.update(yaml.safe_load(sys.argv[2]))
+Path(sys.argv[1]).write_text(yaml.safe_dump(base))
+PY
+  run train-rl --scenarios $OUT/mined/train/stuck_vehicle --out $OUT/ablation_lib/$name --seed 0 \
+    --workers $W --config $cfg
+  run evaluate --agent rl --library $OUT/ablation_lib --policy $name \
+    --routes $OUT/mined/short/stuck_vehicle --seeds $SEEDS20 --workers $W --no-log \
+    --out $OUT/heldout/stuck_vehicle/ablation_$name/short
+done
