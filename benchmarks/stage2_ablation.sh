@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # n-step return and dueling head, measured (issue 11): one stuck-vehicle policy per variant, the
-# same budget as configs/rl.yaml, greedy success on the held-out `short` stuck-vehicle minis.
+# same budget as configs/rl.yaml, greedy success on the held-out `short` stuck-vehicle minis;
+# and the scripted `overtaker` oracle on the same held-out minis (the ceiling of a scripted fix).
 # Needs the mined mini-scenarios of benchmarks/stage2_targets.sh OUT.
 #
 #   bash benchmarks/stage2_ablation.sh OUT
@@ -9,6 +10,10 @@ OUT=${1:?usage: stage2_ablation.sh OUT}
 W=${WORKERS:-2}
 SEEDS20=$(python -c "print(','.join(map(str, range(20))))")
 run() { echo "+ $*" >&2; python -m defix_sumo "$@"; }
+for set in short long; do
+  run evaluate --agent overtaker --routes $OUT/mined/$set/stuck_vehicle --seeds $SEEDS20 --workers $W \
+    --no-log --out $OUT/heldout/stuck_vehicle/overtaker/$set
+done
 mkdir -p $OUT/ablation
 for variant in "n1:n_steps: 1" "dueling:dueling: true"; do
   name=${variant%%:*}

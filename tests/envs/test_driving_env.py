@@ -177,3 +177,13 @@ def test_a_start_that_is_over_at_once_is_drawn_again_then_refused(tmp_path: Path
     _, info = env.reset(seed=3)
     assert not env.unwrapped._episode.done and 38.0 <= info["start_m"] <= 45.0
     env.close()
+
+
+def test_passing_over_the_sidewalk_ends_the_episode_off_the_road() -> None:
+    """ "Lane right" from the rightmost lane is the sidewalk: a failure, not a way past the car."""
+    env = gym.make("defix_sumo/MiniScenario-v0", scenarios=str(MINI), config=QUIET)
+    env.reset(seed=0)
+    total, info, term, trunc = _drive(env, lambda s: 3)
+    assert term and not trunc and not info["is_success"]
+    assert info["termination"] == "off_road" and info["reward_terms"]["off_road"] == -1500.0
+    env.close()

@@ -37,6 +37,12 @@ def _sumo(spec: AgentSpec) -> Agent:
     return SumoAgent()
 
 
+def _overtaker(spec: AgentSpec) -> Agent:
+    from defix_sumo.agents.overtaker import Overtaker
+
+    return Overtaker()
+
+
 def _il(spec: AgentSpec) -> Agent:
     from defix_sumo.agents.il_agent import ILAgent
     from defix_sumo.sensors.raster_config import CHANNELS, RasterConfig
@@ -71,6 +77,7 @@ AGENTS: dict[str, Callable[[AgentSpec], Agent]] = {
     "autopilot": _autopilot,
     "cruise": _cruise,
     "sumo": _sumo,
+    "overtaker": _overtaker,
     "il": _il,
     "rl": _rl,
 }

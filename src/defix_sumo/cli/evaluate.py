@@ -46,7 +46,9 @@ def format_table(summary: dict[str, Any]) -> str:
 def cmd_evaluate(argv: list[str]) -> int:
     """Evaluate an agent on a route set and print the score table."""
     p = argparse.ArgumentParser(prog="defix_sumo evaluate", description=cmd_evaluate.__doc__)
-    p.add_argument("--agent", default="autopilot", help="autopilot | cruise | sumo | il | rl")
+    p.add_argument(
+        "--agent", default="autopilot", help="autopilot | cruise | sumo | overtaker | il | rl"
+    )
     p.add_argument("--checkpoint", default=None, help="checkpoint of a learned agent")
     p.add_argument("--library", default=None, help="policy library directory (--agent rl)")
     p.add_argument("--policy", default=None, help="policy name in the library (--agent rl)")

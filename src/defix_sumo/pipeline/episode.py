@@ -170,6 +170,14 @@ class _RasterCache:
         return cls._cache[key]
 
 
+def road_map(net_path: Path, raster_config: Any = None) -> Any:
+    """The static map whose ``road`` layer says where the ego is off the road (shared)."""
+    from defix_sumo.sensors.raster_config import RasterConfig
+    from defix_sumo.sensors.static_map import load_static_map
+
+    return load_static_map(net_path, (raster_config or RasterConfig()).m_per_px)
+
+
 def get_rasterizer(net_path: Path, raster_config: Any = None) -> Any:
     """The process-wide rasterizer of a network."""
     from defix_sumo.sensors.raster_config import RasterConfig
@@ -373,6 +381,13 @@ class Episode:
             self._last_control = Control(0.0, 0.0, 0.0)
             self._last_brake = False
             self._contacts: tuple[ActorState, ...] = ()
+            self._road_map = (
+                self._rasterizer.static_map
+                if self._rasterizer is not None
+                else road_map(self.network.path, self.raster_config)
+            )
+            self._on_road = True
+            self._left_road = False
             if self._recorder is not None:
                 self._recorder.route_info(self._route_info())
             self._observe()
@@ -582,6 +597,7 @@ class Episode:
             stopped_60s=self._monitor.stopped_60s,
             collided=collided,
             off_route_m=abs(planner.lateral_error_m),
+            left_road=self._left_road,
         )
 
     def _fail(self, exc: Exception) -> None:
@@ -619,6 +635,9 @@ class Episode:
             with_signals=render,
         )
         mon = self._monitor.update(state, world.signal_state, self._contacts)
+        on_road = self._road_map.is_road(x, y)
+        self._left_road = self._on_road and not on_road
+        self._on_road = on_road
         for inf in mon.events:
             self._raw_events.append(inf)
             self._events.append(_infraction_json(inf, self._director))
@@ -648,6 +667,7 @@ class Episode:
                 state.distance_to_route_m,
                 mon.collided,
                 [e.type for e in mon.events],
+                off_road=not on_road,
             )
             if self.mini is not None
             else ""

@@ -52,6 +52,17 @@ class StaticMap:
     m_per_px: float
     stop_lines: dict[str, np.ndarray]
 
+    def is_road(self, x: float, y: float) -> bool:
+        """Whether the world point lies on the ``road`` layer (a vehicle lane or a junction).
+
+        Sidewalks, verges and everything off the map are not road. Used to tell driving around
+        an obstacle through another lane (on the road) from driving over the sidewalk (off it).
+        """
+        col = int(round((x - self.origin_xy[0]) / self.m_per_px))
+        row = int(round((self.origin_xy[1] - y) / self.m_per_px))
+        h, w = self.layers.shape[:2]
+        return 0 <= row < h and 0 <= col < w and bool(self.layers[row, col, 0])
+
     def world_to_map_px(self, xy: np.ndarray) -> np.ndarray:
         """Map pixel coordinates ``(col, row)`` of world points ``(..., 2)``."""
         xy = np.asarray(xy, dtype=np.float64)

@@ -159,18 +159,22 @@ def mini_outcome(
     distance_to_route_m: float,
     collided: bool,
     new_events: list[str],
+    off_road: bool = False,
 ) -> str:
     """How a mini-scenario episode ends at this step: ``""`` (goes on) or the termination.
 
-    A collision of any kind ends it (its infraction type, a failure); so does an infraction the
-    spec forbids; ``"success"`` once the ego's centre is past ``pass_progress_m`` and within
-    ``back_on_route_m`` of its route.
+    A collision of any kind ends it (its infraction type, a failure); so does leaving the road
+    (``off_road``: over a sidewalk or verge, which a pass through the opposite lane never needs)
+    and an infraction the spec forbids; ``"success"`` once the ego's centre is past
+    ``pass_progress_m`` and within ``back_on_route_m`` of its route.
     """
     for event in new_events:
         if event.startswith("collision") or event in spec.forbid:
             return event
     if collided:
         return "collision"
+    if off_road:
+        return "off_road"
     if progress_m >= spec.pass_progress_m and distance_to_route_m <= spec.back_on_route_m:
         return "success"
     return ""

@@ -1,6 +1,6 @@
 """The paper's reward, Eq. (reward_function), as named terms.
 
-    R = δ + (1 − ξ)·[(1 − φ)·V + 50·φ·β − φ·V] + ξ·V − 100·τ − 1500·ζ  (− w·ρ, ours)
+    R = δ + (1 − ξ)·[(1 − φ)·V + 50·φ·β − φ·V] + ξ·V − 100·τ − 1500·ζ  (− w·ρ − 1500·λ, ours)
 
 * δ — distance from the ego to the latest passed route waypoint [m] (progress within a segment),
   measured *along the route*: the paper's Euclidean distance grows when the ego drives beside
@@ -13,6 +13,8 @@
   hazard is a stuck vehicle or static obstacle", the one situation in which driving on (around
   it) is the right thing, so speed is rewarded despite φ;
 * τ — standing still (< 0.1 m/s) for 60 consecutive seconds; ζ — any collision this step;
+* leaving the road (ours): −1500 on the step the ego's centre leaves every vehicle lane and
+  junction (a sidewalk, a verge), ``OFF_ROAD_PENALTY``;
 * ρ — our addition: how far the ego's centre is off the route beyond ``OFF_ROUTE_FREE_M`` [m],
   weighted ``OFF_ROUTE_PENALTY_PER_M``: without it nothing in R asks an overtaking agent to come
   back to its route (which a mini-scenario's success needs), and the paper's lane changes make
@@ -33,9 +35,14 @@ REWARD_TERMS = (
     "blocked",
     "collision",
     "off_route",
+    "off_road",
 )
 """Names of the reward terms, in a fixed order (datasets store them as a vector)."""
 
+OFF_ROAD_PENALTY = 1500.0
+"""Reward lost on the step the ego's centre leaves the road (ours; as a collision: in CARLA the
+kerb, poles and walls beside the road make leaving it one). Without it a DQN passed stuck cars
+on one-lane streets over the sidewalk, where nothing else stood in its way."""
 OFF_ROUTE_FREE_M = 1.0
 """Distance from the route the reward tolerates [m] (a mini-scenario's ``back_on_route_m``)."""
 OFF_ROUTE_PENALTY_PER_M = 0.5
@@ -52,6 +59,7 @@ def reward_terms(
     stopped_60s: bool,
     collided: bool,
     off_route_m: float = 0.0,
+    left_road: bool = False,
 ) -> dict[str, float]:
     """Every term of the reward for one step; the reward is their sum."""
     xi = 1.0 if stuck_hazard else 0.0
@@ -67,6 +75,7 @@ def reward_terms(
         "blocked": -100.0 if stopped_60s else 0.0,
         "collision": -1500.0 if collided else 0.0,
         "off_route": -OFF_ROUTE_PENALTY_PER_M * max(0.0, float(off_route_m) - OFF_ROUTE_FREE_M),
+        "off_road": -OFF_ROAD_PENALTY if left_road else 0.0,
     }
 
 
