@@ -34,6 +34,7 @@ MODEL_REGISTRY: dict[str, Callable[..., nn.Module]] = {}
 _BUILTIN_KINDS = {
     "il_brake_net": "defix_sumo.agents.il_net:BrakeNet",
     "dqn_policy": "defix_sumo.agents.dqn:DQNPolicyNet",
+    "policy_classifier": "defix_sumo.agents.policy_classifier:PolicyClassifierNet",
 }
 """Kinds importable on demand, so loading a checkpoint needs no prior import of its module."""
 

@@ -73,6 +73,20 @@ def _rl(spec: AgentSpec) -> Agent:
     return RLAgent(path, name=str(policy))
 
 
+def _defix(spec: AgentSpec) -> Agent:
+    from defix_sumo.agents.defix_agent import defix_from_library
+
+    options = dict(spec.options)
+    library = options.get("library")
+    if not library:
+        raise ValueError("--agent defix needs --library LIB_DIR (with LIB_DIR/classifier/best.pt)")
+    return defix_from_library(
+        str(library),
+        il_checkpoint=spec.checkpoint,
+        classifier_checkpoint=str(options["classifier"]) if options.get("classifier") else None,
+    )
+
+
 AGENTS: dict[str, Callable[[AgentSpec], Agent]] = {
     "autopilot": _autopilot,
     "cruise": _cruise,
@@ -80,6 +94,7 @@ AGENTS: dict[str, Callable[[AgentSpec], Agent]] = {
     "overtaker": _overtaker,
     "il": _il,
     "rl": _rl,
+    "defix": _defix,
 }
 """Agent kind → factory."""
 

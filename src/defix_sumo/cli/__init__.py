@@ -16,7 +16,7 @@ import logging
 import sys
 from collections.abc import Callable
 
-from defix_sumo.cli import evaluate, learning, mine, replay, rl, town
+from defix_sumo.cli import classifier, evaluate, learning, mine, replay, rl, town
 
 logger = logging.getLogger("defix_sumo")
 
@@ -31,6 +31,7 @@ VERBS: dict[str, Callable[[list[str]], int]] = {
     "dagger": learning.cmd_dagger,
     "mine": mine.cmd_mine,
     "train-rl": rl.cmd_train_rl,
+    "train-classifier": classifier.cmd_train_classifier,
 }
 """Verb → handler, in the order ``--help`` lists them; later stages register theirs here."""
 

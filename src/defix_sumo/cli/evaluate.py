@@ -47,10 +47,19 @@ def cmd_evaluate(argv: list[str]) -> int:
     """Evaluate an agent on a route set and print the score table."""
     p = argparse.ArgumentParser(prog="defix_sumo evaluate", description=cmd_evaluate.__doc__)
     p.add_argument(
-        "--agent", default="autopilot", help="autopilot | cruise | sumo | overtaker | il | rl"
+        "--agent",
+        default="autopilot",
+        help="autopilot | cruise | sumo | overtaker | il | rl | defix",
     )
     p.add_argument("--checkpoint", default=None, help="checkpoint of a learned agent")
-    p.add_argument("--library", default=None, help="policy library directory (--agent rl)")
+    p.add_argument(
+        "--library", default=None, help="policy library directory (--agent rl, --agent defix)"
+    )
+    p.add_argument(
+        "--classifier",
+        default=None,
+        help="policy classifier checkpoint (--agent defix; default LIB/classifier/best.pt)",
+    )
     p.add_argument("--policy", default=None, help="policy name in the library (--agent rl)")
     p.add_argument("--out", required=True, type=Path, help="output directory")
     p.add_argument("--no-log", action="store_true", help="do not write MCAP logs")
@@ -62,7 +71,13 @@ def cmd_evaluate(argv: list[str]) -> int:
 
     name, files = _route_files(args)
     options = tuple(
-        (k, v) for k, v in (("library", args.library), ("policy", args.policy)) if v is not None
+        (k, v)
+        for k, v in (
+            ("library", args.library),
+            ("policy", args.policy),
+            ("classifier", args.classifier),
+        )
+        if v is not None
     )
     req = EvalRequest(
         agent=AgentSpec(args.agent, args.checkpoint, options),

@@ -1,0 +1,120 @@
+"""The DeFIX agent: the IL agent, the policy library and the classifier that switches between them.
+
+Every step the policy classifier votes (IL or one library policy) from the sensor observation;
+:class:`~defix_sumo.agents.switching.PolicySwitch` turns the votes into the acting policy with a
+documented hysteresis, and that policy decides. Sensors only: the agent is ``privileged =
+False`` and every part of it reads a :class:`~defix_sumo.agents.base.SensorObservation`.
+
+Handing back: an RL policy keeps control for the switch's hold, and after it only while the
+classifier votes for it *or* the policy is still shifting lanes — the classifier never saw
+states in the middle of an overtake (its data are the IL agent's drives), so handing control to
+IL there would steer back into the car being passed. "Settled" is the RL policy's own last
+action being *keep lane*.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from defix_sumo.agents.base import Decision, SensorObservation
+from defix_sumo.agents.switching import IL_CLASS, PolicySwitch, SwitchConfig
+
+KEEP_LANE = 2
+"""The RL action index of *keep lane* (``envs.driving.ACTION_NAMES``)."""
+
+
+class DefixAgent:
+    """IL + library RL policies + the policy classifier.
+
+    Args:
+        il_checkpoint: the IL brake net (``models/il_d2/best.pt``).
+        classifier_checkpoint: a ``policy_classifier`` checkpoint; its class names (``il``,
+            then policy names) pick the library policies.
+        library: the policy library directory.
+        switch: hysteresis thresholds.
+    """
+
+    name = "defix"
+    needs_raster = True
+    privileged = False
+
+    def __init__(
+        self,
+        il_checkpoint: str | os.PathLike[str],
+        classifier_checkpoint: str | os.PathLike[str],
+        library: str | os.PathLike[str],
+        switch: SwitchConfig | None = None,
+    ) -> None:
+        from defix_sumo.agents.checkpoint import load_model
+        from defix_sumo.agents.dqn import RLAgent
+        from defix_sumo.agents.il_agent import ILAgent
+        from defix_sumo.agents.policy_classifier import KIND, PolicyClassifierNet
+        from defix_sumo.pipeline.library import PolicyLibrary
+        from defix_sumo.sensors.raster_config import CHANNELS, RasterConfig
+
+        self.il = ILAgent(
+            il_checkpoint, raster_channels=CHANNELS, raster_shape=RasterConfig().shape
+        )
+        model, ckpt = load_model(classifier_checkpoint, KIND, expected_raster_channels=CHANNELS)
+        assert isinstance(model, PolicyClassifierNet)
+        self.classifier = model.for_inference()
+        self.class_names = list(model.class_names)
+        lib = PolicyLibrary(Path(library))
+        self.policies = [RLAgent(lib.checkpoint(n), name=n) for n in self.class_names[1:]]
+        self.switch = PolicySwitch(len(self.class_names), switch)
+        self.last_vote = IL_CLASS
+        self.active = IL_CLASS
+
+    def reset(self) -> None:
+        """A new route: IL in control."""
+        self.il.reset()
+        for p in self.policies:
+            p.reset()
+        self.switch.reset()
+        self.last_vote = IL_CLASS
+        self.active = IL_CLASS
+
+    def vote(self, obs: SensorObservation) -> int:
+        """The classifier's class for this observation."""
+        if obs.raster is None:
+            raise ValueError("DefixAgent needs a bird's-eye raster (observation.raster is None)")
+        with torch.no_grad():
+            logits = self.classifier(
+                torch.from_numpy(np.ascontiguousarray(obs.raster, dtype=np.uint8))[None],
+                torch.from_numpy(np.asarray(obs.target_ego, dtype=np.float32))[None],
+                torch.from_numpy(np.asarray(obs.speed_history, dtype=np.float32))[None],
+            )
+        return int(logits[0].argmax())
+
+    def decide(self, inputs: SensorObservation) -> Decision:
+        """Vote, switch, and let the acting policy decide."""
+        vote = self.vote(inputs)
+        if self.active != IL_CLASS:
+            rl = self.policies[self.active - 1]
+            if rl._action != KEEP_LANE and vote == IL_CLASS:
+                vote = self.active  # mid-manoeuvre: the policy keeps the wheel
+        active = self.switch.update(vote)
+        if active != self.active and active != IL_CLASS:
+            self.policies[active - 1].reset()  # decides afresh on its first step
+        self.active, self.last_vote = active, vote
+        if active == IL_CLASS:
+            return self.il.decide(inputs)
+        return self.policies[active - 1].decide(inputs)
+
+
+def defix_from_library(
+    library: str | os.PathLike[str],
+    il_checkpoint: str | os.PathLike[str] | None = None,
+    classifier_checkpoint: str | os.PathLike[str] | None = None,
+) -> DefixAgent:
+    """The DeFIX agent of a library: its ``classifier/best.pt`` and the shipped IL model."""
+    from defix_sumo.resources import project_root
+
+    lib = Path(library)
+    il = il_checkpoint or project_root() / "models" / "il_d2" / "best.pt"
+    clf = classifier_checkpoint or lib / "classifier" / "best.pt"
+    return DefixAgent(il, clf, lib)

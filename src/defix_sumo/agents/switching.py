@@ -1,0 +1,80 @@
+"""Hysteresis between the IL agent and the library's RL policies (the DeFIX agent's switch).
+
+The policy classifier votes every step for IL (class 0) or one RL policy (class k ≥ 1). Acting
+on every vote would flicker between policies whose actions contradict each other (IL keeps the
+lane, the RL policy holds "lane left" for 20 decisions to pass a car). The paper switches to RL
+"after a few positive votes" and lets it act for 100 steps before handing back; this module
+makes those rules explicit and testable:
+
+* IL → policy k after ``votes_to_switch`` consecutive votes for k;
+* policy k keeps control for at least ``hold_steps`` steps, whatever the votes;
+* after that, back to IL after ``votes_to_return`` consecutive IL votes, or over to another
+  policy j after ``votes_to_switch`` consecutive votes for j (its hold starts afresh).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+IL_CLASS = 0
+"""Class index of the IL agent; RL policies are 1..N in library order."""
+
+
+@dataclass(frozen=True, slots=True)
+class SwitchConfig:
+    """Thresholds of the hysteresis (steps are simulation steps, 20 Hz)."""
+
+    votes_to_switch: int = 3
+    """Consecutive votes for one RL policy that hand it control [steps]."""
+    hold_steps: int = 100
+    """Steps an RL policy keeps control once given it (the paper's 100)."""
+    votes_to_return: int = 5
+    """Consecutive IL votes, after the hold, that hand control back to IL [steps]."""
+
+    def __post_init__(self) -> None:
+        for name in ("votes_to_switch", "hold_steps", "votes_to_return"):
+            if getattr(self, name) < 1:
+                raise ValueError(f"SwitchConfig.{name} must be >= 1, got {getattr(self, name)}")
+
+
+class PolicySwitch:
+    """Turns per-step classifier votes into the active policy's class index."""
+
+    def __init__(self, n_classes: int, config: SwitchConfig | None = None) -> None:
+        if n_classes < 1:
+            raise ValueError(f"n_classes must be >= 1, got {n_classes}")
+        self.n_classes = int(n_classes)
+        self.config = config or SwitchConfig()
+        self.reset()
+
+    def reset(self) -> None:
+        """IL in control, no votes counted."""
+        self.active = IL_CLASS
+        self._held = 0
+        self._streak_class = IL_CLASS
+        self._streak = 0
+        self.switches = 0
+
+    def update(self, vote: int) -> int:
+        """Count this step's vote and return the class that acts this step."""
+        if not 0 <= vote < self.n_classes:
+            raise ValueError(f"vote {vote} outside 0..{self.n_classes - 1}")
+        c = self.config
+        if vote == self._streak_class:
+            self._streak += 1
+        else:
+            self._streak_class, self._streak = vote, 1
+        if self.active != IL_CLASS:
+            self._held += 1
+            if self._held < c.hold_steps:
+                return self.active
+        if vote != IL_CLASS and vote != self.active and self._streak >= c.votes_to_switch:
+            self._give(vote)
+        elif vote == IL_CLASS and self.active != IL_CLASS and self._streak >= c.votes_to_return:
+            self._give(IL_CLASS)
+        return self.active
+
+    def _give(self, cls: int) -> None:
+        self.active = cls
+        self._held = 0
+        self.switches += 1

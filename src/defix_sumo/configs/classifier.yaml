@@ -1,0 +1,12 @@
+# The DeFIX policy classifier (pipeline/train_classifier.py): IL + one class per library policy,
+# trained from scratch on the IL agent's labelled drives.
+label_rule: window        # window: from the first stop behind a stuck actor (docs/defix.md); paper: reward <= 0
+epochs: 6
+batch_size: 64
+lr: 0.001
+weight_decay: 0.0001
+widths: [16, 32, 64, 128, 128]
+speed_chunk: 10           # speeds per LSTM step, as the IL configs
+class_weighting: true     # loss weight n / (K n_k) per class
+seed: 0
+torch_threads: 2
