@@ -16,7 +16,7 @@ import logging
 import sys
 from collections.abc import Callable
 
-from defix_sumo.cli import classifier, evaluate, learning, mine, replay, rl, town
+from defix_sumo.cli import classifier, evaluate, learning, loop, mine, replay, rl, town
 
 logger = logging.getLogger("defix_sumo")
 
@@ -32,6 +32,8 @@ VERBS: dict[str, Callable[[list[str]], int]] = {
     "mine": mine.cmd_mine,
     "train-rl": rl.cmd_train_rl,
     "train-classifier": classifier.cmd_train_classifier,
+    "loop": loop.cmd_loop,
+    "report": loop.cmd_report,
 }
 """Verb → handler, in the order ``--help`` lists them; later stages register theirs here."""
 

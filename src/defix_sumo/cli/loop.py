@@ -1,0 +1,50 @@
+"""CLI verbs ``loop`` (the DeFIX loop, resumable) and ``report`` (Table II of a run)."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+
+def cmd_loop(argv: list[str]) -> int:
+    """Run the DeFIX loop: evaluate, mine, fix with RL, retrain the classifier, evaluate."""
+    p = argparse.ArgumentParser(prog="defix_sumo loop", description=cmd_loop.__doc__)
+    p.add_argument("--config", required=True, help="loop YAML (configs/tiny|quick|full.yaml)")
+    p.add_argument("--run", required=True, type=Path, help="run directory (resumed when it exists)")
+    p.add_argument("--iterations", type=int, default=None, help="override the config's")
+    p.add_argument("--workers", type=int, default=None, help="parallel SUMO processes")
+    args = p.parse_args(argv)
+    from dataclasses import replace
+
+    from defix_sumo.pipeline.loop import LoopConfig, run_loop
+    from defix_sumo.pipeline.report import render_report
+    from defix_sumo.resources import project_root
+
+    path = Path(args.config)
+    if (
+        not path.is_file()
+        and (project_root() / "src" / "defix_sumo" / "configs" / path.name).is_file()
+    ):
+        path = project_root() / "src" / "defix_sumo" / "configs" / path.name
+    cfg = LoopConfig.load(path)
+    if args.workers is not None:
+        cfg = replace(cfg, workers=args.workers)
+    out = run_loop(cfg, args.run, iterations=args.iterations, say=lambda m: print(f"[loop] {m}"))
+    print(f"[loop] stopped: {out['stopped']}")
+    if not out["iterations"]:
+        print("[loop] no iteration finished: nothing to report")
+        return 0
+    print(render_report(args.run))
+    return 0
+
+
+def cmd_report(argv: list[str]) -> int:
+    """Render a loop run's Table II (markdown) and infractions chart."""
+    p = argparse.ArgumentParser(prog="defix_sumo report", description=cmd_report.__doc__)
+    p.add_argument("run", type=Path, help="a loop run directory")
+    args = p.parse_args(argv)
+    from defix_sumo.pipeline.report import render_report
+
+    print(render_report(args.run))
+    print(f"wrote {args.run / 'report.md'} and {args.run / 'infractions.png'}")
+    return 0

@@ -1,0 +1,16 @@
+# The paper's scale: full route sets, 3 evaluation seeds, up to 3 iterations (one failure kind
+# fixed per iteration), every baseline row of Table II. Hours on 2 cores (docs/defix.md).
+iterations: 3
+il_checkpoint: models/il_d2/best.pt
+train_routes: train
+train_seeds: [0]
+eval_sets: [short, long]
+eval_seeds: [0, 1, 2]
+rl: {}                     # configs/rl.yaml as shipped
+classifier: {}             # configs/classifier.yaml as shipped
+classifier_routes: train
+classifier_held_out: short
+classifier_seeds: [0]
+baselines: [autopilot, cruise, sumo, overtaker, il, rl]
+workers: 2
+episode: {camera_every_n: 0}

@@ -1,0 +1,19 @@
+# The README's main job: one DeFIX iteration from the shipped IL model on a subset, ending with
+# Table II (about 12 minutes on 2 cores; docs/defix.md). Train failures come from the first 12
+# `train` routes; DeFIX and the baselines are scored on the first 8 `short` and 2 `long` routes.
+iterations: 1
+il_checkpoint: models/il_d2/best.pt
+train_routes: train
+train_limit: 12
+train_seeds: [0]
+eval_sets: [short, long]
+eval_seeds: [0]
+eval_limit: 8
+rl: {frames: 12000, eps_anneal_frames: 7000, eval_every_frames: 6000, eval_episodes: 10}
+classifier: {epochs: 3}
+classifier_routes: train
+classifier_held_out: short
+classifier_limit: 8
+baselines: [autopilot, il, rl]
+workers: 2
+episode: {camera_every_n: 0}

@@ -1,0 +1,315 @@
+"""The DeFIX loop: evaluate → mine → fix one failure with RL → retrain the classifier → evaluate.
+
+Each iteration K writes ``RUN/iter_K/``:
+
+========================  ==========================================================
+``eval_train/``           the current agent on the training routes (MCAP logs)
+``mined/``                every failure group of those logs and its mini-scenario
+``pick.json``             the failure kind this iteration fixes, and why (or why none)
+``minis/``                the mini-scenarios of that kind (``mine --scenario-kind``)
+``classifier/``           the policy classifier, retrained from scratch on the library
+``eval_SET/``             the DeFIX agent of this iteration on each evaluation set
+``scores.json``           its RC / IS / DS per set (the iteration is finished)
+========================  ==========================================================
+
+and ``RUN/lib/`` accumulates the policies (one per fixed kind). The current agent of
+iteration 0 is the IL agent; of iteration K + 1, iteration K's DeFIX agent.
+
+Pick rule: among the failure groups of the current agent on the training routes whose scenario
+kind is one RL can fix (``fixable_kinds``) and no library policy covers yet, the kind with the
+most failure occurrences; the loop stops when there is none, or after ``iterations``.
+
+Resumable at every point (``kill -9`` included): every step is skipped when its output says it
+finished (``scores.json``, ``metrics.json``, ``pick.json``), and the steps it calls resume on
+their own (``evaluate`` keeps finished routes, ``train-rl`` continues from ``last.pt``, classifier
+data keep finished drives).
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from collections import Counter
+from collections.abc import Callable
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from typing import Any
+
+from defix_sumo.agents.registry import AgentSpec
+from defix_sumo.config import dump_yaml, load_yaml, to_dict
+from defix_sumo.io_utils import atomic_write_json, read_json
+from defix_sumo.pipeline.episode import EpisodeConfig
+
+logger = logging.getLogger(__name__)
+
+FIXABLE_KINDS = ("stuck_vehicle", "static_obstacle", "red_light_runner", "jaywalker")
+"""Scenario kinds an RL policy is trained for by default (background failures have no actor to
+rebuild a mini-scenario around)."""
+
+
+@dataclass(slots=True)
+class LoopConfig:
+    """Scale and parts of a DeFIX run (``configs/tiny.yaml``, ``quick.yaml``, ``full.yaml``)."""
+
+    iterations: int = 2
+    il_checkpoint: str = "models/il_d2/best.pt"
+    """The IL agent DeFIX starts from (relative paths: to the project root)."""
+    train_routes: str = "train"
+    train_seeds: list[int] = field(default_factory=lambda: [0])
+    train_limit: int | None = None
+    """Use only the first N training routes (None = all)."""
+    eval_sets: list[str] = field(default_factory=lambda: ["short", "long"])
+    eval_seeds: list[int] = field(default_factory=lambda: [0, 1, 2])
+    eval_limit: int | None = None
+    fixable_kinds: list[str] = field(default_factory=lambda: list(FIXABLE_KINDS))
+    rl: dict[str, Any] = field(default_factory=dict)
+    """Overrides of ``configs/rl.yaml`` (e.g. ``frames``)."""
+    classifier: dict[str, Any] = field(default_factory=dict)
+    """Overrides of ``configs/classifier.yaml``."""
+    classifier_routes: str = "train"
+    classifier_held_out: str = "short"
+    classifier_limit: int | None = None
+    classifier_seeds: list[int] = field(default_factory=lambda: [0])
+    baselines: list[str] = field(
+        default_factory=lambda: ["autopilot", "cruise", "sumo", "overtaker", "il", "rl"]
+    )
+    """Rows of the report besides DeFIX, evaluated once on the evaluation sets (``rl`` = the
+    first library policy driving alone)."""
+    workers: int = 2
+    episode: EpisodeConfig = field(default_factory=EpisodeConfig)
+
+    @classmethod
+    def load(cls, path: Path | str) -> LoopConfig:
+        """A config file (the YAML of this dataclass)."""
+        return load_yaml(cls, path)
+
+
+def _project_path(p: str) -> Path:
+    from defix_sumo.resources import project_root
+
+    path = Path(p)
+    return path if path.is_absolute() else project_root() / path
+
+
+def _routes(name: str, limit: int | None) -> tuple[str, list[Path]]:
+    from defix_sumo.resources import resolve_routes
+
+    set_name, files = resolve_routes(name)
+    return set_name, files[:limit] if limit else files
+
+
+def _evaluate(
+    cfg: LoopConfig,
+    agent: AgentSpec,
+    routes: str,
+    seeds: list[int],
+    limit: int | None,
+    out: Path,
+    record: bool,
+) -> dict[str, Any]:
+    from defix_sumo.pipeline.evaluate import EvalRequest, evaluate
+    from defix_sumo.resources import resolve_network
+
+    set_name, files = _routes(routes, limit)
+    return evaluate(
+        EvalRequest(
+            agent=agent,
+            net_file=resolve_network(None),
+            route_set=set_name,
+            route_files=files,
+            out_dir=out,
+            seeds=tuple(seeds),
+            workers=cfg.workers,
+            episode=cfg.episode,
+            record=record,
+        )
+    )
+
+
+def pick_failure(
+    groups: list[dict[str, Any]], covered: set[str], fixable: list[str]
+) -> dict[str, Any]:
+    """The pick rule (module docs) on ``failures.json`` groups: ``{"kind": K or None, ...}``."""
+    counts: Counter[str] = Counter()
+    for g in groups:
+        kind = str(g.get("scenario_kind", ""))
+        if kind in fixable and kind not in covered:
+            counts[kind] += int(g.get("count", 1))
+    if not counts:
+        return {
+            "kind": None,
+            "why": "no failure of a fixable kind the library does not cover",
+            "covered": sorted(covered),
+        }
+    kind, n = counts.most_common(1)[0]
+    return {"kind": kind, "occurrences": n, "candidates": dict(counts), "covered": sorted(covered)}
+
+
+def run_loop(
+    cfg: LoopConfig,
+    run_dir: Path,
+    *,
+    iterations: int | None = None,
+    say: Callable[[str], None] | None = None,
+) -> dict[str, Any]:
+    """Run (or resume) the loop; returns ``{"iterations": [...], "stopped": why}``."""
+    from defix_sumo.agents.policy_classifier import KIND as CLF_KIND  # noqa: F401 (registers)
+    from defix_sumo.pipeline.classifier_data import collect_classifier_data, load_labelled
+    from defix_sumo.pipeline.library import PolicyEntry, PolicyLibrary
+    from defix_sumo.pipeline.mine import mine
+    from defix_sumo.pipeline.train_classifier import (
+        TrainClassifierConfig,
+        library_classes,
+        train_classifier,
+    )
+    from defix_sumo.pipeline.train_rl import TrainRLConfig, train_rl
+    from defix_sumo.resources import resolve_network
+
+    say = say or (lambda msg: logger.info("%s", msg))
+    run_dir.mkdir(parents=True, exist_ok=True)
+    dump_yaml(cfg, run_dir / "config.yaml")
+    il = str(_project_path(cfg.il_checkpoint))
+    if not Path(il).is_file():
+        raise FileNotFoundError(f"{il}: the IL checkpoint the loop starts from is missing")
+    lib_dir = run_dir / "lib"
+    library = PolicyLibrary(lib_dir)
+    n_iter = cfg.iterations if iterations is None else iterations
+    agent = AgentSpec("il", il)
+    done: list[dict[str, Any]] = []
+    stopped = f"{n_iter} iterations done"
+    for k in range(n_iter):
+        it = run_dir / f"iter_{k}"
+        finished = read_json(it / "scores.json")
+        if isinstance(finished, dict):
+            done.append(finished)
+            agent = _defix_spec(il, lib_dir, it)
+            continue
+        t0 = time.perf_counter()
+        say(f"iteration {k}: evaluate {agent.kind} on {cfg.train_routes}")
+        _evaluate(
+            cfg,
+            agent,
+            cfg.train_routes,
+            cfg.train_seeds,
+            cfg.train_limit,
+            it / "eval_train",
+            record=True,
+        )
+        say(f"iteration {k}: mine")
+        result = mine([it / "eval_train"], it / "mined")
+        pick = read_json(it / "pick.json")
+        if not isinstance(pick, dict):
+            covered = {e.scenario_kind for e in library.entries()}
+            groups = [g.to_json() for g in result.groups]
+            pick = pick_failure(groups, covered, cfg.fixable_kinds)
+            atomic_write_json(it / "pick.json", pick)
+        kind = pick.get("kind")
+        if not kind:
+            stopped = f"iteration {k}: {pick['why']}"
+            say(stopped)
+            break
+        say(f"iteration {k}: fix {kind} ({pick['occurrences']} occurrences)")
+        minis = mine([it / "eval_train"], it / "minis", scenario_kinds=[kind])
+        files = [it / "minis" / g.mini_scenario for g in minis.groups if g.mini_scenario]
+        name = f"{kind}_iter{k}"
+        rl_cfg = replace(TrainRLConfig.default(), **cfg.rl, workers=cfg.workers)
+        summary = train_rl(
+            files,
+            Path(il),
+            lib_dir / name,
+            rl_cfg,
+            meta={"failure_kind": minis.groups[0].type, "scenario_kind": kind},
+        )
+        library.add(
+            PolicyEntry(
+                name=name,
+                failure_kind=minis.groups[0].type,
+                scenario_kind=kind,
+                scenarios=[str(f) for f in files],
+                success_rate=float(summary.get("best_eval_success_rate", 0.0)),
+                checkpoint=f"{name}/best.pt",
+                frames=int(summary.get("frames", 0)),
+                wall_s=float(summary.get("wall_s", 0.0)),
+            )
+        )
+        say(f"iteration {k}: policy classifier")
+        clf_dir = it / "classifier"
+        if read_json(clf_dir / "metrics.json") is None:
+            names, class_of_kind = library_classes(lib_dir)
+            data = {}
+            for split, routes in (
+                ("train", cfg.classifier_routes),
+                ("held_out", cfg.classifier_held_out),
+            ):
+                _, rfiles = _routes(routes, cfg.classifier_limit)
+                npz = collect_classifier_data(
+                    rfiles,
+                    cfg.classifier_seeds,
+                    AgentSpec("il", il),
+                    run_dir / "classifier_data" / split,
+                    net_file=resolve_network(None),
+                    episode=replace(cfg.episode, camera_every_n=0),
+                    workers=cfg.workers,
+                )
+                data[split] = load_labelled(
+                    npz, class_of_kind, cfg.classifier.get("label_rule", "window")
+                )
+            ccfg = replace(TrainClassifierConfig(), **cfg.classifier)
+            train_classifier(
+                data["train"], data["held_out"], names, clf_dir, ccfg, meta={"iteration": k}
+            )
+        agent = _defix_spec(il, lib_dir, it)
+        scores: dict[str, Any] = {"iteration": k, "fixed": kind, "policy": name, "sets": {}}
+        for set_name in cfg.eval_sets:
+            say(f"iteration {k}: evaluate DeFIX on {set_name}")
+            s = _evaluate(
+                cfg,
+                agent,
+                set_name,
+                cfg.eval_seeds,
+                cfg.eval_limit,
+                it / f"eval_{set_name}",
+                record=False,
+            )
+            scores["sets"][set_name] = {
+                "mean": s["mean"],
+                "std": s["std"],
+                "per_seed_mean": s["per_seed_mean"],
+            }
+        scores["wall_s"] = time.perf_counter() - t0
+        atomic_write_json(it / "scores.json", scores)
+        done.append(scores)
+    if library.entries():
+        _baselines(cfg, run_dir, il, lib_dir, say)
+    out = {"iterations": done, "stopped": stopped, "config": to_dict(cfg)}
+    atomic_write_json(run_dir / "loop.json", out)
+    return out
+
+
+def _defix_spec(il: str, lib_dir: Path, it: Path) -> AgentSpec:
+    return AgentSpec(
+        "defix",
+        il,
+        (("library", str(lib_dir)), ("classifier", str(it / "classifier" / "best.pt"))),
+    )
+
+
+def _baselines(
+    cfg: LoopConfig, run_dir: Path, il: str, lib_dir: Path, say: Callable[[str], None]
+) -> None:
+    """The report's other rows, each evaluated once on every evaluation set."""
+    from defix_sumo.pipeline.library import PolicyLibrary
+
+    first = PolicyLibrary(lib_dir).entries()[0].name
+    specs = {
+        "il": AgentSpec("il", il),
+        "rl": AgentSpec("rl", None, (("library", str(lib_dir)), ("policy", first))),
+    }
+    for name in cfg.baselines:
+        spec = specs.get(name, AgentSpec(name))
+        for set_name in cfg.eval_sets:
+            out = run_dir / "baselines" / name / set_name
+            if read_json(out / "summary.json") is not None:
+                continue
+            say(f"baseline {name} on {set_name}")
+            _evaluate(cfg, spec, set_name, cfg.eval_seeds, cfg.eval_limit, out, record=False)

@@ -1,0 +1,127 @@
+"""``report RUN_DIR``: the paper's Table II on our town, and infractions by kind per agent.
+
+Reads what ``loop`` wrote (``baselines/AGENT/SET/summary.json`` and each iteration's
+``eval_SET/summary.json``) and renders docs-ready markdown: RC, IS and DS per set as the mean ±
+std over seeds (the std of the per-seed means), one row per baseline and one per DeFIX
+iteration; and a PNG bar chart of infractions per km by kind and agent (the paper's Fig. 4).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from defix_sumo.io_utils import read_json
+
+LABELS = {
+    "autopilot": "Autopilot (privileged)",
+    "cruise": "Cruise (never brakes)",
+    "sumo": "SUMO's own driver",
+    "overtaker": "Overtaker (privileged oracle)",
+    "il": "IL",
+    "rl": "RL agent alone",
+}
+
+
+def _rows(run: Path) -> list[tuple[str, dict[str, dict[str, Any]]]]:
+    cfg = read_json(run / "loop.json") or {}
+    sets = (cfg.get("config") or {}).get("eval_sets") or ["short", "long"]
+    order = (cfg.get("config") or {}).get("baselines") or list(LABELS)
+    rows: list[tuple[str, dict[str, dict[str, Any]]]] = []
+    for name in order:
+        found = {s: read_json(run / "baselines" / name / s / "summary.json") for s in sets}
+        if any(isinstance(v, dict) for v in found.values()):
+            rows.append((LABELS.get(name, name), {k: v for k, v in found.items() if v}))
+    for it in sorted(run.glob("iter_*"), key=lambda p: int(p.name.split("_")[1])):
+        scores = read_json(it / "scores.json")
+        if not isinstance(scores, dict):
+            continue
+        found = {s: read_json(it / f"eval_{s}" / "summary.json") for s in sets}
+        label = f"DeFIX, iteration {scores['iteration']} (+ {scores['fixed']})"
+        rows.append((label, {k: v for k, v in found.items() if v}))
+    return rows
+
+
+def _cell(summary: dict[str, Any] | None, key: str) -> str:
+    if not summary:
+        return "—"
+    per_seed = [float(v[key]) for v in summary.get("per_seed_mean", {}).values()]
+    mean = float(np.mean(per_seed)) if per_seed else float(summary["mean"][key])
+    std = float(np.std(per_seed)) if len(per_seed) > 1 else 0.0
+    fmt = "{:.3f} ± {:.3f}" if key == "is" else "{:.2f} ± {:.2f}"
+    return fmt.format(mean, std)
+
+
+def render_report(run: Path) -> str:
+    """Table II as markdown; also writes ``report.md`` and ``infractions.png`` into ``run``."""
+    rows = _rows(run)
+    if not rows:
+        raise FileNotFoundError(f"{run}: no evaluation summaries (run `loop` first)")
+    sets = sorted(
+        {s for _, r in rows for s in r},
+        key=lambda s: ["short", "long"].index(s) if s in ("short", "long") else 9,
+    )
+    head = "| agent | " + " | ".join(f"{s} RC | {s} IS | {s} DS" for s in sets) + " |"
+    lines = [
+        f"# DeFIX on the SUMO town — Table II ({run})",
+        "",
+        "Mean ± std over seeds (the std of the per-seed means); RC and DS in percent.",
+        "",
+        head,
+        "|---|" + "---|" * (3 * len(sets)),
+    ]
+    for label, by_set in rows:
+        cells = [_cell(by_set.get(s), k) for s in sets for k in ("rc", "is", "ds")]
+        lines.append(f"| {label} | " + " | ".join(cells) + " |")
+    seeds = sorted({int(x) for _, r in rows for v in r.values() for x in v.get("seeds", [])})
+    lines += [
+        "",
+        f"Seeds {seeds}; routes per set: "
+        + ", ".join(
+            f"{s} {len(next(iter(r[s] for _, r in rows if s in r))['routes'])} runs" for s in sets
+        ),
+        "",
+    ]
+    png = run / "infractions.png"
+    plot_infractions(rows, png)
+    lines += [f"![infractions per km by kind]({png.name})", ""]
+    text = "\n".join(lines)
+    (run / "report.md").write_text(text)
+    return text
+
+
+def plot_infractions(rows: list[tuple[str, dict[str, dict[str, Any]]]], path: Path) -> None:
+    """Infractions per km driven, by kind, one bar per agent (all sets pooled)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    per_agent: dict[str, dict[str, float]] = {}
+    kinds: set[str] = set()
+    for label, by_set in rows:
+        km = (
+            sum(e["length_m"] * e["rc"] / 100.0 for s in by_set.values() for e in s["routes"]) / 1e3
+        )
+        counts: dict[str, float] = {}
+        for s in by_set.values():
+            for t, n in s.get("infraction_counts", {}).get("by_type", {}).items():
+                if t != "outside_lanes":
+                    counts[t] = counts.get(t, 0.0) + n
+        per_agent[label] = {t: n / km if km > 0 else 0.0 for t, n in counts.items()}
+        kinds |= set(counts)
+    kinds_sorted = sorted(kinds)
+    fig, ax = plt.subplots(figsize=(max(6, 1.6 * len(kinds_sorted)), 4))
+    width = 0.8 / max(1, len(per_agent))
+    for i, (label, counts) in enumerate(per_agent.items()):
+        xs = np.arange(len(kinds_sorted)) + i * width
+        ax.bar(xs, [counts.get(t, 0.0) for t in kinds_sorted], width, label=label)
+    ax.set_xticks(np.arange(len(kinds_sorted)) + 0.4 - width / 2, kinds_sorted, rotation=20)
+    ax.set_ylabel("infractions per km driven")
+    ax.legend(fontsize=7)
+    ax.grid(axis="y", alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)

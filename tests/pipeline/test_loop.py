@@ -1,0 +1,63 @@
+"""The DeFIX loop on configs/tiny.yaml: killed with -9 after its first step, the same command
+finishes the run without redoing what was finished; then ``report`` renders Table II; and the
+pick rule on hand-made failure groups."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+from defix_sumo.cli import main
+from defix_sumo.pipeline.loop import pick_failure
+
+
+def test_pick_rule_takes_the_most_frequent_uncovered_fixable_kind() -> None:
+    groups = [
+        {"scenario_kind": "background", "count": 9},
+        {"scenario_kind": "stuck_vehicle", "count": 2},
+        {"scenario_kind": "stuck_vehicle", "count": 2},
+        {"scenario_kind": "static_obstacle", "count": 3},
+    ]
+    fixable = ["stuck_vehicle", "static_obstacle"]
+    assert pick_failure(groups, set(), fixable)["kind"] == "stuck_vehicle"
+    assert pick_failure(groups, {"stuck_vehicle"}, fixable)["kind"] == "static_obstacle"
+    assert pick_failure(groups, set(fixable), fixable)["kind"] is None
+
+
+def test_tiny_loop_killed_then_resumed_then_reported(tmp_path: Path) -> None:
+    run = tmp_path / "run"
+    cmd = [sys.executable, "-m", "defix_sumo", "loop", "--config", "tiny.yaml", "--run", str(run)]
+    proc = subprocess.Popen(
+        cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True
+    )
+    first = run / "iter_0" / "eval_train" / "summary.json"
+    deadline = time.monotonic() + 400
+    try:
+        while time.monotonic() < deadline and proc.poll() is None and not first.exists():
+            time.sleep(0.2)
+    finally:
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.wait()
+    assert first.exists(), "the loop did not finish its first step"
+    assert not (run / "iter_0" / "scores.json").exists(), "killed too late to test resuming"
+    driven = sorted((run / "iter_0" / "eval_train" / "routes").glob("*.json"))
+    stamps = [p.stat().st_mtime_ns for p in driven]
+    done = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+    assert done.returncode == 0, done.stderr[-3000:]
+    # the routes driven before the kill were not driven again
+    assert driven and [p.stat().st_mtime_ns for p in driven] == stamps
+    scores = json.loads((run / "iter_0" / "scores.json").read_text())
+    assert scores["fixed"] == "stuck_vehicle" and "short" in scores["sets"]
+    manifest = json.loads((run / "lib" / "manifest.json").read_text())
+    assert [p["name"] for p in manifest["policies"]] == ["stuck_vehicle_iter0"]
+    assert "| DeFIX, iteration 0 (+ stuck_vehicle) |" in done.stdout
+
+    assert main(["report", str(run)]) == 0
+    report = (run / "report.md").read_text()
+    assert "| Autopilot (privileged) |" in report and "| RL agent alone |" in report
+    assert (run / "infractions.png").stat().st_size > 0
