@@ -10,6 +10,9 @@ Modes (each a fresh simulation, same seed, after a warm-up):
             evaluate runs: monitor, reward terms, contact physics), no log
   episode_nocontact   the same with ``contact_physics: false`` (the cost of contact physics)
   episode_il          ``Episode.step`` driven by the IL agent (raster every step)
+  episode_defix_il    driven by the DeFIX agent (IL + policy classifier + one RL policy; random
+                      weights) with the classifier voting IL: IL acts, the classifier runs
+  episode_defix_rl    the same with the classifier voting the RL policy: the RL head acts
 
 Usage: python benchmarks/bench_world.py [--vehicles 100] [--pedestrians 30] [--steps 3000]
 Writes benchmarks/results/world.json. Run on a quiet machine; pin to one core with taskset.
@@ -150,6 +153,40 @@ def _random_il_agent(il_runtime: str, speed_chunk: int = 10):  # noqa: ANN202
     return ILAgent(ckpt, runtime=il_runtime)
 
 
+def _random_defix_agent(vote: int):  # noqa: ANN202
+    """A DefixAgent on random weights whose classifier always votes ``vote``."""
+    import tempfile
+
+    import torch
+
+    from defix_sumo.agents.checkpoint import save_checkpoint
+    from defix_sumo.agents.defix_agent import DefixAgent
+    from defix_sumo.agents.dqn import KIND as DQN_KIND
+    from defix_sumo.agents.dqn import policy_from_il
+    from defix_sumo.agents.policy_classifier import KIND as CLF_KIND
+    from defix_sumo.agents.policy_classifier import PolicyClassifierNet
+    from defix_sumo.pipeline.library import PolicyEntry, PolicyLibrary
+    from defix_sumo.sensors.raster_config import CHANNELS
+
+    il = _random_il_agent("auto")
+    tmp = Path(tempfile.mkdtemp(prefix="bench_defix_"))
+    policy = policy_from_il(il.checkpoint.path, [128, 64], False)
+    save_checkpoint(tmp / "lib" / "p" / "best.pt", policy, DQN_KIND, policy.init_kwargs)
+    PolicyLibrary(tmp / "lib").add(
+        PolicyEntry("p", "agent_blocked", "stuck_vehicle", [], 1.0, "p/best.pt")
+    )
+    clf = PolicyClassifierNet(
+        ["il", "p"], in_channels=len(CHANNELS), image_size=128, speed_chunk=10
+    )
+    with torch.no_grad():
+        clf.head[-1].weight.zero_()
+        clf.head[-1].bias.copy_(torch.tensor([5.0, 0.0] if vote == 0 else [0.0, 5.0]))
+    path = save_checkpoint(
+        tmp / "clf.pt", clf, CLF_KIND, clf.init_kwargs, raster_channels=list(CHANNELS)
+    )
+    return DefixAgent(il.checkpoint.path, path, tmp / "lib")
+
+
 def run_episode(
     mode: str,
     vehicles: int,
@@ -168,8 +205,14 @@ def run_episode(
         camera_every_n=0,
         contact_physics=mode != "episode_nocontact",
     )
-    agent = _random_il_agent(il_runtime) if mode == "episode_il" else Autopilot()
-    episode = Episode(net, scenario, 0, cfg, needs_raster=mode == "episode_il", driver=agent.name)
+    if mode == "episode_il":
+        agent = _random_il_agent(il_runtime)
+    elif mode.startswith("episode_defix"):
+        agent = _random_defix_agent(0 if mode == "episode_defix_il" else 1)
+    else:
+        agent = Autopilot()
+    learned = mode == "episode_il" or mode.startswith("episode_defix")
+    episode = Episode(net, scenario, 0, cfg, needs_raster=learned, driver=agent.name)
     episode.reset()
     agent.reset()
     t0 = cpu0 = 0.0

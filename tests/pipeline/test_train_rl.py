@@ -159,8 +159,9 @@ def test_kill_9_mid_training_then_the_same_command_resumes(il_ckpt: Path, tmp_pa
 
 
 def test_a_short_training_run_learns_to_pass_the_stuck_car(tmp_path: Path) -> None:
-    """On the trivial mini-scenario (open lane beside a stuck car), ~6k decisions of DQN on the
-    shipped IL features pass the car greedily, where uniformly random actions never do."""
+    """On the trivial mini-scenario (open lane beside a stuck car), 10k decisions of DQN on the
+    shipped IL features pass the car greedily, where uniformly random actions never do
+    (measured: success 0 at 7.5k frames, 10 of 10 at 10k; ~90 s with 2 workers)."""
     import numpy as np
 
     from defix_sumo.envs.driving import EnvConfig, MiniScenarioEnv
@@ -185,14 +186,14 @@ def test_a_short_training_run_learns_to_pass_the_stuck_car(tmp_path: Path) -> No
 
     cfg = _config(
         tmp_path,
-        frames=6016,
+        frames=10048,
         frames_per_batch=64,
         init_random_frames=1000,
         updates_per_batch=16,
         batch_size=64,
-        eval_every_frames=6016,
+        eval_every_frames=5024,
         eval_episodes=len(seeds),
-        eps_anneal_frames=4000,
+        eps_anneal_frames=6000,
         n_steps=5,
     )
     out = tmp_path / "lib" / "stuck"

@@ -52,6 +52,7 @@ class DefixAgent:
         from defix_sumo.agents.checkpoint import load_model
         from defix_sumo.agents.dqn import RLAgent
         from defix_sumo.agents.il_agent import ILAgent
+        from defix_sumo.agents.il_runtime import compile_forward
         from defix_sumo.agents.policy_classifier import KIND, PolicyClassifierNet
         from defix_sumo.pipeline.library import PolicyLibrary
         from defix_sumo.sensors.raster_config import CHANNELS, RasterConfig
@@ -63,6 +64,11 @@ class DefixAgent:
         assert isinstance(model, PolicyClassifierNet)
         self.classifier = model.for_inference()
         self.class_names = list(model.class_names)
+        # the IL agent's runtime (ONNX Runtime when it works) for the classifier too: a vote a
+        # step at batch 1 is what the DeFIX agent adds to the IL agent's cost
+        self._vote_logits = compile_forward(
+            self.classifier, RasterConfig().shape, torch.device("cpu")
+        ).logits
         lib = PolicyLibrary(Path(library))
         self.policies = [RLAgent(lib.checkpoint(n), name=n) for n in self.class_names[1:]]
         self.switch = PolicySwitch(len(self.class_names), switch)
@@ -82,13 +88,12 @@ class DefixAgent:
         """The classifier's class for this observation."""
         if obs.raster is None:
             raise ValueError("DefixAgent needs a bird's-eye raster (observation.raster is None)")
-        with torch.no_grad():
-            logits = self.classifier(
-                torch.from_numpy(np.ascontiguousarray(obs.raster, dtype=np.uint8))[None],
-                torch.from_numpy(np.asarray(obs.target_ego, dtype=np.float32))[None],
-                torch.from_numpy(np.asarray(obs.speed_history, dtype=np.float32))[None],
-            )
-        return int(logits[0].argmax())
+        logits = self._vote_logits(
+            np.ascontiguousarray(obs.raster, dtype=np.uint8)[None],
+            np.ascontiguousarray(obs.target_ego, dtype=np.float32)[None],
+            np.ascontiguousarray(obs.speed_history, dtype=np.float32)[None],
+        )
+        return int(np.argmax(logits))
 
     def decide(self, inputs: SensorObservation) -> Decision:
         """Vote, switch, and let the acting policy decide."""
