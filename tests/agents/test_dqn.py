@@ -119,3 +119,20 @@ def test_dqn_policy_rebuilds_from_its_kwargs(il_ckpt: Path) -> None:
     twin.load_state_dict(policy.state_dict())
     x = (torch.zeros(1, 10, 32, 32, dtype=torch.uint8), torch.zeros(1, 2), torch.zeros(1, 120))
     torch.testing.assert_close(twin(*x), policy.eval()(*x))
+
+
+def test_vehicle_grid_appends_the_pooled_vehicles_channel(il_ckpt: Path, tmp_path: Path) -> None:
+    from defix_sumo.sensors.raster_config import channel_index
+
+    policy = policy_from_il(il_ckpt, hidden=(8,), dueling=False, vehicle_grid=4)
+    assert policy.features.dim == 704 + 16
+    raster = torch.zeros(1, 10, 32, 32, dtype=torch.uint8)
+    raster[0, channel_index("vehicles"), :8, :8] = 255  # a car in the top-left cell only
+    with torch.no_grad():
+        f = policy.features(raster, torch.zeros(1, 2), torch.zeros(1, 120))
+    grid = f[0, 704:].reshape(4, 4)
+    assert grid[0, 0] == 1.0 and grid.sum() == 1.0
+    path = save_checkpoint(tmp_path / "p.pt", policy, KIND, policy.init_kwargs)
+    agent = RLAgent(path)  # rebuilt from the checkpoint's kwargs, grid included
+    assert agent.model.features.vehicle_grid == 4
+    assert agent.q_values(_obs(np.random.default_rng(0))).shape == (4,)

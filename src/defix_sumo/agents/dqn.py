@@ -72,13 +72,31 @@ class QHead(nn.Module):
 
 
 class FrozenFeatures(nn.Module):
-    """The IL brake net's fused feature, frozen (no gradients, inference mode, BN folded)."""
+    """The IL brake net's fused feature, frozen (no gradients, inference mode, BN folded).
 
-    def __init__(self, net: BrakeNet) -> None:
+    ``vehicle_grid`` > 0 appends the raster's ``vehicles`` channel average-pooled to
+    ``grid × grid`` cells (values 0–1): the documented alternative state for when the brake
+    features do not show what a pass needs. The IL expert ignores oncoming traffic, and a linear
+    probe finds a car in the left lane from the frozen features at 0.81 balanced accuracy, from
+    the pooled channel at 0.91 (16×16) – 0.98 (32×32) (``benchmarks/probe_features.py``).
+    """
+
+    def __init__(self, net: BrakeNet, vehicle_grid: int = 0) -> None:
         super().__init__()
         self.net = net.eval()
         for p in self.net.parameters():
             p.requires_grad_(False)
+        if vehicle_grid < 0:
+            raise ValueError(f"vehicle_grid must be >= 0, got {vehicle_grid}")
+        self.vehicle_grid = int(vehicle_grid)
+        from defix_sumo.sensors.raster_config import channel_index
+
+        self._vehicles = channel_index("vehicles")
+
+    @property
+    def dim(self) -> int:
+        """Width of the feature vector."""
+        return FEATURES + self.vehicle_grid**2
 
     @torch.no_grad()
     def forward(
@@ -86,11 +104,18 @@ class FrozenFeatures(nn.Module):
     ) -> torch.Tensor:
         """Features ``[..., 704]`` for any leading batch shape."""
         lead = raster.shape[:-3]
+        flat = raster.reshape(-1, *raster.shape[-3:])
         feats = self.net.features(
-            raster.reshape(-1, *raster.shape[-3:]),
+            flat,
             target.reshape(-1, target.shape[-1]),
             speed_history.reshape(-1, speed_history.shape[-1]),
         )
+        if self.vehicle_grid:
+            vehicles = flat[:, self._vehicles : self._vehicles + 1].float()
+            if flat.dtype == torch.uint8:
+                vehicles = vehicles / 255.0
+            pooled = nn.functional.adaptive_avg_pool2d(vehicles, self.vehicle_grid).flatten(1)
+            feats = torch.cat([feats, pooled], dim=1)
         return feats.reshape(*lead, feats.shape[-1])
 
 
@@ -103,6 +128,7 @@ class DQNPolicyNet(nn.Module):
         hidden: Q-head hidden widths.
         dueling: dueling Q-head.
         n_actions: number of actions.
+        vehicle_grid: also feed the pooled ``vehicles`` channel (:class:`FrozenFeatures`).
     """
 
     def __init__(
@@ -111,16 +137,18 @@ class DQNPolicyNet(nn.Module):
         hidden: Sequence[int] = (128, 64),
         dueling: bool = False,
         n_actions: int = N_ACTIONS,
+        vehicle_grid: int = 0,
     ) -> None:
         super().__init__()
         self.il_kwargs = dict(il_kwargs)
-        self.features = FrozenFeatures(BrakeNet(**self.il_kwargs))
-        self.head = QHead(FEATURES, hidden, n_actions, dueling)
+        self.features = FrozenFeatures(BrakeNet(**self.il_kwargs), vehicle_grid)
+        self.head = QHead(self.features.dim, hidden, n_actions, dueling)
         self.init_kwargs = {
             "il_kwargs": self.il_kwargs,
             "hidden": [int(h) for h in hidden],
             "dueling": bool(dueling),
             "n_actions": int(n_actions),
+            "vehicle_grid": int(vehicle_grid),
         }
 
     def forward(
@@ -131,7 +159,10 @@ class DQNPolicyNet(nn.Module):
 
 
 def policy_from_il(
-    il_checkpoint: str | os.PathLike[str], hidden: Sequence[int], dueling: bool
+    il_checkpoint: str | os.PathLike[str],
+    hidden: Sequence[int],
+    dueling: bool,
+    vehicle_grid: int = 0,
 ) -> DQNPolicyNet:
     """A fresh policy net whose frozen features are the given IL checkpoint's."""
     from defix_sumo.agents.checkpoint import load_model
@@ -139,7 +170,7 @@ def policy_from_il(
 
     il, _ = load_model(il_checkpoint, IL_KIND)
     assert isinstance(il, BrakeNet)
-    policy = DQNPolicyNet(il.init_kwargs, hidden=hidden, dueling=dueling)
+    policy = DQNPolicyNet(il.init_kwargs, hidden=hidden, dueling=dueling, vehicle_grid=vehicle_grid)
     policy.features.net.load_state_dict(il.state_dict())
     policy.features.net.eval()
     return policy

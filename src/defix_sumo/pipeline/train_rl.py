@@ -28,7 +28,7 @@ import torch
 from torchrl.data import Unbounded
 from torchrl.envs.transforms import Transform
 
-from defix_sumo.agents.dqn import FEATURES, KIND, DQNPolicyNet, FrozenFeatures, policy_from_il
+from defix_sumo.agents.dqn import KIND, DQNPolicyNet, FrozenFeatures, policy_from_il
 from defix_sumo.config import dump_yaml, to_dict
 from defix_sumo.io_utils import atomic_write_json, read_json
 
@@ -66,6 +66,9 @@ class TrainRLConfig:
     """n-step return (the paper's 5; 1 = one-step)."""
     double_dqn: bool = True
     dueling: bool = False
+    vehicle_grid: int = 0
+    """> 0: the state also holds the raster's ``vehicles`` channel pooled to N×N (the documented
+    alternative to the frozen features alone; ``agents/dqn.FrozenFeatures``)."""
     hidden: list[int] = field(default_factory=lambda: [128, 64])
     target_update_every: int = 500
     """Gradient steps between hard target-network copies."""
@@ -133,7 +136,7 @@ class FrozenILFeatures(Transform):
         """The raw sensor keys give way to ``features`` (704 float32)."""
         for k in OBS_KEYS:
             del observation_spec[k]
-        observation_spec["features"] = Unbounded(shape=(FEATURES,), dtype=torch.float32)
+        observation_spec["features"] = Unbounded(shape=(self.features.dim,), dtype=torch.float32)
         return observation_spec
 
 
@@ -165,7 +168,7 @@ class _EnvFactory:
         return TransformedEnv(
             env,
             Compose(
-                FrozenILFeatures(FrozenFeatures(net)),
+                FrozenILFeatures(FrozenFeatures(net, self.cfg.vehicle_grid)),
                 RewardScaling(loc=0.0, scale=self.cfg.reward_scale),
             ),
         )
@@ -241,7 +244,7 @@ def train_rl(
     scenarios = [Path(s) for s in scenarios]
     dump_yaml(cfg, out_dir / "config.yaml")
 
-    policy_net = policy_from_il(il_checkpoint, cfg.hidden, cfg.dueling)
+    policy_net = policy_from_il(il_checkpoint, cfg.hidden, cfg.dueling, cfg.vehicle_grid)
     il_state = {
         "kwargs": policy_net.il_kwargs,
         "state_dict": policy_net.features.net.state_dict(),
