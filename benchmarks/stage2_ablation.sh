@@ -14,6 +14,7 @@ for set in short long; do
   run evaluate --agent overtaker --routes $OUT/mined/$set/stuck_vehicle --seeds $SEEDS20 --workers $W \
     --no-log --out $OUT/heldout/stuck_vehicle/overtaker/$set
 done
+[ "${SKIP_ABLATION:-0}" = 1 ] && exit 0
 mkdir -p $OUT/ablation
 for variant in "n1:n_steps: 1" "dueling:dueling: true"; do
   name=${variant%%:*}

@@ -22,6 +22,7 @@ def main(out: Path) -> None:
     print("| failure kind | agent | held-out short | held-out long | training frames / wall |")
     print("|---|---|---|---|---|")
     for kind_dir in sorted((out / "heldout").glob("*")):
+        rates: dict[str, list[float]] = {"short": [], "long": []}
         for agent_dir in sorted(kind_dir.glob("*")):
             cells = []
             for split in ("short", "long"):
@@ -41,6 +42,19 @@ def main(out: Path) -> None:
                 if metrics:
                     cost = f"{metrics['frames']} / {metrics['wall_s']:.0f} s"
             print(f"| {kind_dir.name} | {agent_dir.name} | {cells[0]} | {cells[1]} | {cost} |")
+            if agent_dir.name.startswith("rl_s"):
+                for split in ("short", "long"):
+                    m = (_load(agent_dir / split / "summary.json") or {}).get("mini_success")
+                    if m:
+                        rates[split].append(100 * m["rate"])
+        if len(rates["short"]) > 1:
+            import numpy as np
+
+            cells = [
+                f"**{np.mean(rates[k]):.1f} ± {np.std(rates[k]):.1f} %** ({len(rates[k])} seeds)"
+                for k in ("short", "long")
+            ]
+            print(f"| {kind_dir.name} | RL, mean over seeds | {cells[0]} | {cells[1]} | |")
     alone = _load(out / "rl_alone" / "short" / "summary.json")
     if alone:
         m, sd = alone["mean"], alone["std"]

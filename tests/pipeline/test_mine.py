@@ -156,3 +156,12 @@ def test_a_log_naming_another_checkout_finds_the_bundled_route_file(tmp_path: Pa
     elsewhere = Path("/some/other/checkout/routes/short/short_02.rou.xml")
     assert find_route_file(elsewhere) == bundled
     assert find_route_file(Path("/some/other/checkout/routes/short/nope.rou.xml")) is None
+
+
+def test_a_far_start_gets_the_time_to_reach_success() -> None:
+    from defix_sumo.pipeline.mine import episode_limit
+
+    assert episode_limit(10.0, 25.0) == 250  # a stuck car: the paper's limit
+    # a red-light runner's mini starts 65 m before the spot at 7 m/s: 80 m is 11.4 s of the
+    # paper's 12.5 s; the limit leaves 1.5x that
+    assert episode_limit(65.0, 15.0) == 343

@@ -55,18 +55,7 @@ def cmd_train_rl(argv: list[str]) -> int:
         meta={"failure_kind": failure, "scenario_kind": scenario_kind},
     )
     library = PolicyLibrary(out.parent)
-    library.add(
-        PolicyEntry(
-            name=out.name,
-            failure_kind=failure,
-            scenario_kind=scenario_kind,
-            scenarios=[str(f) for f in files],
-            success_rate=float(summary.get("best_eval_success_rate", 0.0)),
-            checkpoint=f"{out.name}/best.pt",
-            frames=int(summary.get("frames", 0)),
-            wall_s=float(summary.get("wall_s", 0.0)),
-        )
-    )
+    library.add(PolicyEntry.from_training(out.name, failure, scenario_kind, list(files), summary))
     print(
         f"{out.name}: {summary.get('frames')} frames in {summary.get('wall_s', 0):.0f} s, "
         f"best greedy success {summary.get('best_eval_success_rate', 0):.2f} on held-out seeds; "

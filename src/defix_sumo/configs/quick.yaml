@@ -9,6 +9,7 @@ train_seeds: [0]
 eval_sets: [short, long]
 eval_seeds: [0]
 eval_limit: 8
+eval_limit_per_set: {long: 2}
 rl: {frames: 12000, eps_anneal_frames: 7000, eval_every_frames: 6000, eval_episodes: 10}
 classifier: {epochs: 3}
 classifier_routes: train

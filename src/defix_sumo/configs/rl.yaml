@@ -13,7 +13,7 @@ gamma: 0.99
 n_steps: 5                  # n-step return (paper: 5)
 double_dqn: true
 dueling: false
-vehicle_grid: 0             # >0: also the vehicles channel pooled to NxN (agents/dqn.FrozenFeatures)
+vehicle_grid: 16            # the vehicles channel pooled to 16x16 beside the frozen features (docs/results.md: 76.7 vs 68.7 % held out); 0 = frozen features alone
 hidden: [128, 64]
 target_update_every: 500    # gradient steps between hard target copies
 eps_init: 1.0

@@ -37,6 +37,27 @@ class PolicyEntry:
     created: str = ""
     extra: dict[str, Any] = field(default_factory=dict)
 
+    @classmethod
+    def from_training(
+        cls,
+        name: str,
+        failure_kind: str,
+        scenario_kind: str,
+        scenarios: list[Any],
+        summary: dict[str, Any],
+    ) -> PolicyEntry:
+        """The entry of a policy ``train_rl`` just wrote to ``LIB/NAME`` (its summary dict)."""
+        return cls(
+            name=name,
+            failure_kind=failure_kind,
+            scenario_kind=scenario_kind,
+            scenarios=[str(f) for f in scenarios],
+            success_rate=float(summary.get("best_eval_success_rate", 0.0)),
+            checkpoint=f"{name}/best.pt",
+            frames=int(summary.get("frames", 0)),
+            wall_s=float(summary.get("wall_s", 0.0)),
+        )
+
 
 class PolicyLibrary:
     """Read and extend a library directory."""

@@ -61,6 +61,9 @@ class LoopConfig:
     eval_sets: list[str] = field(default_factory=lambda: ["short", "long"])
     eval_seeds: list[int] = field(default_factory=lambda: [0, 1, 2])
     eval_limit: int | None = None
+    """Evaluate only the first N routes of each set (None = all)."""
+    eval_limit_per_set: dict[str, int] = field(default_factory=dict)
+    """Per-set override of ``eval_limit``, e.g. ``{long: 2}``."""
     fixable_kinds: list[str] = field(default_factory=lambda: list(FIXABLE_KINDS))
     rl: dict[str, Any] = field(default_factory=dict)
     """Overrides of ``configs/rl.yaml`` (e.g. ``frames``)."""
@@ -221,16 +224,7 @@ def run_loop(
             meta={"failure_kind": minis.groups[0].type, "scenario_kind": kind},
         )
         library.add(
-            PolicyEntry(
-                name=name,
-                failure_kind=minis.groups[0].type,
-                scenario_kind=kind,
-                scenarios=[str(f) for f in files],
-                success_rate=float(summary.get("best_eval_success_rate", 0.0)),
-                checkpoint=f"{name}/best.pt",
-                frames=int(summary.get("frames", 0)),
-                wall_s=float(summary.get("wall_s", 0.0)),
-            )
+            PolicyEntry.from_training(name, minis.groups[0].type, kind, list(files), summary)
         )
         say(f"iteration {k}: policy classifier")
         clf_dir = it / "classifier"
@@ -267,7 +261,7 @@ def run_loop(
                 agent,
                 set_name,
                 cfg.eval_seeds,
-                cfg.eval_limit,
+                _eval_limit(cfg, set_name),
                 it / f"eval_{set_name}",
                 record=False,
             )
@@ -284,6 +278,10 @@ def run_loop(
     out = {"iterations": done, "stopped": stopped, "config": to_dict(cfg)}
     atomic_write_json(run_dir / "loop.json", out)
     return out
+
+
+def _eval_limit(cfg: LoopConfig, set_name: str) -> int | None:
+    return cfg.eval_limit_per_set.get(set_name, cfg.eval_limit)
 
 
 def _defix_spec(il: str, lib_dir: Path, it: Path) -> AgentSpec:
@@ -312,4 +310,6 @@ def _baselines(
             if read_json(out / "summary.json") is not None:
                 continue
             say(f"baseline {name} on {set_name}")
-            _evaluate(cfg, spec, set_name, cfg.eval_seeds, cfg.eval_limit, out, record=False)
+            _evaluate(
+                cfg, spec, set_name, cfg.eval_seeds, _eval_limit(cfg, set_name), out, record=False
+            )

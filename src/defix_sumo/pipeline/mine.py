@@ -31,7 +31,7 @@ from pathlib import Path
 from typing import Any
 
 from defix_sumo.io_utils import atomic_write_bytes, atomic_write_json
-from defix_sumo.sim.mini_scenario import MINI_PREFIX, MiniSpec
+from defix_sumo.sim.mini_scenario import DEFAULT_MAX_STEPS, MINI_PREFIX, MiniSpec
 from defix_sumo.sim.scenario_file import STUCK_KINDS
 
 logger = logging.getLogger(__name__)
@@ -250,6 +250,10 @@ def group_failures(occurrences: Iterable[Occurrence]) -> list[FailureGroup]:
     return groups
 
 
+LIMIT_SLACK = 1.5
+"""Episode limit = this × the cruise-speed time from the farthest start to success."""
+STEP_S = 0.05
+"""Simulation step [s] (the episode default) for the limit in steps."""
 STANDSTILL_START_M = (3.0, 10.0)
 """Start range before a failure at standstill [m] (the paper's)."""
 CONTACT_STANDOFF_M = 5.0
@@ -285,6 +289,7 @@ def mini_spec_for(group: FailureGroup) -> MiniSpec:
         half = 0.5 * occ.actor_length_m if math.isfinite(occ.actor_length_m) else 0.0
         passed = spot + ahead + half + PASS_MARGIN_M
     return MiniSpec(
+        max_steps=episode_limit(start_max, passed - spot),
         failure=group.type,
         spot_progress_m=round(spot, 2),
         pass_progress_m=round(passed, 2),
@@ -300,6 +305,18 @@ def mini_spec_for(group: FailureGroup) -> MiniSpec:
         source_time_s=round(occ.time_s, 3),
         group=group.group,
     )
+
+
+def episode_limit(start_max_m: float, past_spot_m: float) -> int:
+    """The paper's 250 steps, or more when the drive to success needs more at cruise speed.
+
+    A triggered actor's mini-scenario starts up to 65 m before the spot at 7 m/s and succeeds
+    15 m past it: 80 m, 11.4 s of the 12.5 s the paper's limit gives, so one brake for the
+    red-light runner timed the episode out (66 of 80 held-out RL episodes ended so). The limit
+    is ``LIMIT_SLACK`` times the time to cover the distance at cruise speed, at least 250.
+    """
+    needed_s = (start_max_m + past_spot_m) / TRIGGERED_START_SPEED_MPS
+    return max(DEFAULT_MAX_STEPS, math.ceil(LIMIT_SLACK * needed_s / STEP_S))
 
 
 def write_mini_scenario(route_file: Path, spec: MiniSpec, out: Path, route_id: str) -> Path:
