@@ -100,7 +100,7 @@ class DefixAgent:
         vote = self.vote(inputs)
         if self.active != IL_CLASS:
             rl = self.policies[self.active - 1]
-            if rl._action != KEEP_LANE and vote == IL_CLASS:
+            if rl.last_action != KEEP_LANE and vote == IL_CLASS:
                 vote = self.active  # mid-manoeuvre: the policy keeps the wheel
         active = self.switch.update(vote)
         if active != self.active and active != IL_CLASS:

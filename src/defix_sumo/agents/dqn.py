@@ -218,6 +218,11 @@ class RLAgent:
         self._held = 0
         self._action = 2  # keep lane until the first decision
 
+    @property
+    def last_action(self) -> int:
+        """The action being held (``envs.driving.ACTION_NAMES`` index; 2 = keep lane)."""
+        return self._action
+
     def q_values(self, obs: SensorObservation) -> np.ndarray:
         """Q-values of one observation, float32 ``[4]``."""
         if obs.raster is None:

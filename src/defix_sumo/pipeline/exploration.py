@@ -11,6 +11,8 @@ Here an exploratory draw picks a random action *and a duration* (uniform in
 ``1..max_hold`` decisions) and holds it; greedy actions resume when the hold runs out. This is
 TorchRL's :class:`~torchrl.modules.EGreedyModule` (same ε schedule, same spec handling, same
 ``step`` annealing, ε synced to collector workers as a buffer) with a per-environment hold state.
+A hold may run on into the next episode for a few decisions: harmless for exploration, and it
+spares the module knowing where episodes end.
 """
 
 from __future__ import annotations
