@@ -86,14 +86,8 @@ class DefixAgent:
 
     def vote(self, obs: SensorObservation) -> int:
         """The classifier's class for this observation."""
-        if obs.raster is None:
-            raise ValueError("DefixAgent needs a bird's-eye raster (observation.raster is None)")
-        logits = self._vote_logits(
-            np.ascontiguousarray(obs.raster, dtype=np.uint8)[None],
-            np.ascontiguousarray(obs.target_ego, dtype=np.float32)[None],
-            np.ascontiguousarray(obs.speed_history, dtype=np.float32)[None],
-        )
-        return int(np.argmax(logits))
+        # the IL agent's checked, contiguous batch-1 inputs: both nets read the same sensor
+        return int(np.argmax(self._vote_logits(*self.il._arrays([obs]))))
 
     def decide(self, inputs: SensorObservation) -> Decision:
         """Vote, switch, and let the acting policy decide."""

@@ -23,9 +23,7 @@ from typing import Any
 
 from defix_sumo.agents.autopilot import AutopilotConfig, hazard_flags
 from defix_sumo.agents.base import Decision, PrivilegedInputs
-
-STANDSTILL_MPS = 0.1
-"""Below this speed the ego counts as standing [m/s] (the leaderboard's blocked threshold)."""
+from defix_sumo.metrics.leaderboard import BLOCKED_SPEED_MPS as STANDSTILL_MPS
 
 
 @dataclass(frozen=True, slots=True)

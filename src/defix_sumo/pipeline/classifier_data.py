@@ -30,6 +30,7 @@ from typing import Any
 import numpy as np
 
 from defix_sumo.agents.registry import AgentSpec, build_agent
+from defix_sumo.metrics.leaderboard import BLOCKED_SPEED_MPS as STANDSTILL_MPS
 from defix_sumo.pipeline.episode import EpisodeConfig, StepRecord, run_route
 from defix_sumo.pipeline.evaluate import job_key, network_for
 from defix_sumo.pipeline.workers import run_jobs
@@ -37,8 +38,6 @@ from defix_sumo.sim.scenario_file import load_scenario
 
 logger = logging.getLogger(__name__)
 
-STANDSTILL_MPS = 0.1
-"""The ego stands when slower than this [m/s]."""
 STANDSTILL_KEEP_ONE_IN = 4
 """Of the sampled standstill states only one in this many is kept: the IL agent waits up to
 180 s behind a stuck car, 360 samples of one view that would swamp every other state."""

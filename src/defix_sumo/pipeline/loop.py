@@ -156,7 +156,6 @@ def run_loop(
     say: Callable[[str], None] | None = None,
 ) -> dict[str, Any]:
     """Run (or resume) the loop; returns ``{"iterations": [...], "stopped": why}``."""
-    from defix_sumo.agents.policy_classifier import KIND as CLF_KIND  # noqa: F401 (registers)
     from defix_sumo.pipeline.classifier_data import collect_classifier_data, load_labelled
     from defix_sumo.pipeline.library import PolicyEntry, PolicyLibrary
     from defix_sumo.pipeline.mine import mine
