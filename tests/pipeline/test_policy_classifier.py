@@ -36,6 +36,10 @@ def test_window_labels_start_at_the_first_stop_behind_the_actor() -> None:
         rewards=[7, 4, 2, 2, 2, 5, 2, -98],
     )
     assert label_states(drive, STUCK, "window").tolist() == [0, 0, 1, 1, 1, 0, 2, 2]
+    # the hazard variant opens the window while the ego still approaches
+    assert label_states(drive, STUCK, "hazard").tolist() == [0, 1, 1, 1, 1, 0, 2, 2]
+    with pytest.raises(ValueError, match="label rule 'nope'"):
+        label_states(drive, STUCK, "nope")
 
 
 def test_the_papers_rule_on_our_reward_fires_only_at_the_60_s_term() -> None:
@@ -138,8 +142,11 @@ def test_train_classifier_then_evaluate_defix_from_the_cli(tmp_path: Path) -> No
     lib_dir = tmp_path / "lib"
     policy = policy_from_il(root / "models" / "il_d2" / "best.pt", [16], False)
     save_checkpoint(lib_dir / "stuck" / "best.pt", policy, DQN_KIND, policy.init_kwargs)
+    mini_file = root / "routes" / "mini" / "stuck_arterial.rou.xml"
     PolicyLibrary(lib_dir).add(
-        PolicyEntry("stuck", "agent_blocked", "stuck_vehicle", [], 1.0, "stuck/best.pt")
+        PolicyEntry(
+            "stuck", "agent_blocked", "stuck_vehicle", [str(mini_file)], 1.0, "stuck/best.pt"
+        )
     )
     cfg = tmp_path / "clf.yaml"
     cfg.write_text("epochs: 1\n")
@@ -154,7 +161,11 @@ def test_train_classifier_then_evaluate_defix_from_the_cli(tmp_path: Path) -> No
                 "--data",
                 str(tmp_path / "data"),
                 "--routes",
-                mini,
+                "short",
+                "--limit",
+                "1",
+                "--mini-seeds",
+                "0",
                 "--held-out-routes",
                 mini,
                 "--config",
@@ -166,8 +177,10 @@ def test_train_classifier_then_evaluate_defix_from_the_cli(tmp_path: Path) -> No
     )
     metrics = json.loads((lib_dir / "classifier" / "metrics.json").read_text())
     assert metrics["class_names"] == ["il", "stuck"]
-    # the IL agent stops behind the bundled mini's stuck car: both classes are in the data
+    # a route drive gives IL states, the IL agent standing behind the stuck car of the library
+    # policy's training mini the policy's: both classes are in the data
     assert all(n > 0 for n in metrics["train_counts"])
+    assert len(list((tmp_path / "data" / "minis").glob("*.npz"))) == 1
     assert (lib_dir / "classifier" / "confusion.png").stat().st_size > 0
     out = tmp_path / "eval"
     assert (
@@ -189,3 +202,21 @@ def test_train_classifier_then_evaluate_defix_from_the_cli(tmp_path: Path) -> No
     )
     (route,) = json.loads((out / "summary.json").read_text())["routes"]
     assert route["steps"] > 0
+
+
+def test_library_minis_lists_each_training_mini_once_and_names_a_missing_one(
+    tmp_path: Path,
+) -> None:
+    from defix_sumo.pipeline.classifier_data import library_minis
+    from defix_sumo.pipeline.library import PolicyEntry, PolicyLibrary
+
+    a, b = tmp_path / "a.rou.xml", tmp_path / "b.rou.xml"
+    a.write_text("<routes/>")
+    b.write_text("<routes/>")
+    lib = PolicyLibrary(tmp_path / "lib")
+    lib.add(PolicyEntry("p0", "agent_blocked", "stuck_vehicle", [str(a), str(b)], 1.0, "p0.pt"))
+    lib.add(PolicyEntry("p1", "collision_static", "static_obstacle", [str(b)], 1.0, "p1.pt"))
+    assert library_minis(tmp_path / "lib") == [a, b]
+    b.unlink()
+    with pytest.raises(FileNotFoundError, match=r"manifest\.json.*'p0'.*b\.rou\.xml"):
+        library_minis(tmp_path / "lib")

@@ -159,9 +159,14 @@ def test_kill_9_mid_training_then_the_same_command_resumes(il_ckpt: Path, tmp_pa
 
 
 def test_a_short_training_run_learns_to_pass_the_stuck_car(tmp_path: Path) -> None:
-    """On the trivial mini-scenario (open lane beside a stuck car), 10k decisions of DQN on the
-    shipped IL features pass the car greedily, where uniformly random actions never do
-    (measured: success 0 at 7.5k frames, 10 of 10 at 10k; ~90 s with 2 workers)."""
+    """On the trivial mini-scenario (open lane beside a stuck car), 15k decisions of DQN on the
+    shipped IL features pass the car greedily, where uniformly random actions never do.
+
+    Measured here, greedy success on the 10 evaluation seeds at 5k / 7.5k / 10k / 12.6k / 15k
+    frames: training seed 0 0.3 / 0.4 / 1.0 / 1.0 / 1.0, seed 1 0.0 / 0.4 / 0.6 / 1.0 / 1.0,
+    seed 2 0.7 / 0.3 / 1.0 / 1.0 / 1.0; a CI host reached only 0.4 by 10k with seed 0 (the
+    collector processes' float paths differ between CPUs), hence 15k frames (~2 min on 2
+    workers) for a margin."""
     import numpy as np
 
     from defix_sumo.envs.driving import EnvConfig, MiniScenarioEnv
@@ -186,7 +191,7 @@ def test_a_short_training_run_learns_to_pass_the_stuck_car(tmp_path: Path) -> No
 
     cfg = _config(
         tmp_path,
-        frames=10048,
+        frames=15104,
         frames_per_batch=64,
         init_random_frames=1000,
         updates_per_batch=16,

@@ -42,14 +42,25 @@ def cmd_train_classifier(argv: list[str]) -> int:
     p.add_argument("--seeds", type=_seeds, default=(0,), help="comma-separated seeds")
     p.add_argument("--workers", type=int, default=1, help="parallel SUMO processes")
     p.add_argument(
+        "--mini-seeds",
+        type=_seeds,
+        default=(0, 1),
+        help="seeds of the drives through the library's training minis (DATA/minis)",
+    )
+    p.add_argument(
+        "--no-minis", action="store_true", help="train on the route drives only (no DATA/minis)"
+    )
+    p.add_argument(
         "--checkpoint", default=None, help="IL agent that drives (default: models/il_d2/best.pt)"
     )
     args = p.parse_args(argv)
     from defix_sumo.agents.registry import AgentSpec
     from defix_sumo.config import load_yaml
     from defix_sumo.pipeline.classifier_data import (
+        MINI_EVERY_N,
         collect_classifier_data,
         labels_report,
+        library_minis,
         load_labelled,
     )
     from defix_sumo.pipeline.train_classifier import (
@@ -84,6 +95,22 @@ def cmd_train_classifier(argv: list[str]) -> int:
             )
         finally:
             bar.close()
+        if split == "train" and not args.no_minis:
+            minis = library_minis(args.library)
+            bar = _progress(len(minis) * len(args.mini_seeds), "classifier data (minis)")
+            try:
+                npz += collect_classifier_data(
+                    minis,
+                    args.mini_seeds,
+                    agent,
+                    args.data / "minis",
+                    net_file=net,
+                    workers=args.workers,
+                    every_n=MINI_EVERY_N,
+                    on_result=_tick(bar),
+                )
+            finally:
+                bar.close()
         data[split] = load_labelled(npz, class_of_kind, cfg.label_rule)
         print(f"{split}: {labels_report(data[split], names)}")
     out = args.out or args.library / "classifier"

@@ -1,7 +1,7 @@
 # The DeFIX policy classifier (pipeline/train_classifier.py): IL + one class per library policy,
 # trained from scratch on the IL agent's labelled drives.
-label_rule: window        # window: from the first stop behind a stuck actor (docs/defix.md); paper: reward <= 0
-epochs: 6
+label_rule: hazard        # hazard: while a stuck actor is the hazard ahead, moving too (docs/defix.md); window: from the first stop behind it; paper: reward <= 0
+epochs: 3
 batch_size: 64
 lr: 0.001
 weight_decay: 0.0001

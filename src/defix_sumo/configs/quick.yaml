@@ -10,8 +10,9 @@ eval_sets: [short, long]
 eval_seeds: [0]
 eval_limit: 8
 eval_limit_per_set: {long: 2}
-rl: {frames: 12000, eps_anneal_frames: 7000, eval_every_frames: 6000, eval_episodes: 10}
-classifier: {epochs: 3}
+rl: {frames: 16000, eps_anneal_frames: 8000, eval_every_frames: 8000, eval_episodes: 10}
+classifier: {epochs: 4}
+classifier_mini_seeds: [0, 1, 2]
 classifier_routes: train
 classifier_held_out: short
 classifier_limit: 8

@@ -5,7 +5,7 @@ the sensor observation is kept with what the labels need (the reward, and from g
 hazard the autopilot would brake for: is it a stuck vehicle or obstacle, and of which scenario
 kind). Ground truth is used for labels only; the classifier sees the sensors.
 
-Two label rules (:func:`label_states`):
+Three label rules (:func:`label_states`):
 
 * ``"paper"`` — the paper's Eq. (policy_classes): a state whose reward is positive is IL;
   otherwise the class of the library policy for the scenario kind of the hazard in front of the
@@ -14,6 +14,11 @@ Two label rules (:func:`label_states`):
   actor of kind K for as long as that actor stays the hazard, the class of K's policy. Why: on
   our reward a state behind a stuck car earns δ ≥ 0 and ξ·V = 0, so the paper's rule calls it a
   failure only once the 60-s standstill term fires (``labels_report`` gives the numbers).
+
+* ``"hazard"`` — every state where a stuck actor of kind K is the hazard ahead (within the
+  label range, which grows with speed), moving or not: the window opened before the ego stops,
+  so that the policy takes over while the IL agent is still approaching, rather than after it
+  has driven into the car.
 
 One job's samples go to one compressed ``.npz`` (rasters are sparse 0/255 planes: ~100× smaller
 than raw), written atomically, so an interrupted collection resumes by skipping finished jobs.
@@ -29,11 +34,13 @@ from typing import Any
 
 import numpy as np
 
+from defix_sumo.agents.autopilot import AutopilotConfig, hazard_flags
 from defix_sumo.agents.registry import AgentSpec, build_agent
 from defix_sumo.metrics.leaderboard import BLOCKED_SPEED_MPS as STANDSTILL_MPS
-from defix_sumo.pipeline.episode import EpisodeConfig, StepRecord, run_route
+from defix_sumo.pipeline.episode import EgoStart, EpisodeConfig, StepRecord, run_route
 from defix_sumo.pipeline.evaluate import job_key, network_for
 from defix_sumo.pipeline.workers import run_jobs
+from defix_sumo.sim.mini_scenario import mini_spec, seeded_start
 from defix_sumo.sim.scenario_file import load_scenario
 
 logger = logging.getLogger(__name__)
@@ -42,7 +49,15 @@ STANDSTILL_KEEP_ONE_IN = 4
 """Of the sampled standstill states only one in this many is kept: the IL agent waits up to
 180 s behind a stuck car, 360 samples of one view that would swamp every other state."""
 
-LABEL_RULES = ("window", "paper")
+LABEL_RULES = ("window", "hazard", "paper")
+
+LABEL_VEHICLE_RANGE_M = 20.0
+"""Labels look this far ahead at standstill for the stuck actor the ego stands behind [m]. The
+autopilot's own vehicle rule looks 10 m: the IL agent stops farther back than that behind a
+stuck car (and a mini-scenario starts it 8–15 m behind), which the window label must still
+call a failure's state. Moving, the range grows with speed as the autopilot's does."""
+
+LABEL_HAZARD_RULES = AutopilotConfig(vehicle_min_range_m=LABEL_VEHICLE_RANGE_M)
 
 
 @dataclass(frozen=True, slots=True)
@@ -98,7 +113,8 @@ class StateSampler:
             raster = rec.render_raster()
         if raster is None:
             return
-        stuck = bool(rec.hazard.get("is_stuck_vehicle_hazard"))
+        hazard = hazard_flags(rec.state, LABEL_HAZARD_RULES)
+        stuck = bool(hazard["is_stuck_vehicle_hazard"])
         r = self.rows
         r["raster"].append(np.asarray(raster, np.uint8))
         r["target"].append(np.asarray(rec.sensors.target_ego, np.float32))
@@ -106,8 +122,8 @@ class StateSampler:
         r["reward"].append(float(rec.reward))
         r["speed"].append(speed)
         r["stuck_hazard"].append(stuck)
-        r["hazard_role"].append(str(rec.hazard.get("vehicle_role", "")) if stuck else "")
-        r["hazard_actor"].append(str(rec.hazard.get("vehicle_id", "")) if stuck else "")
+        r["hazard_role"].append(str(hazard["vehicle_role"]) if stuck else "")
+        r["hazard_actor"].append(str(hazard["vehicle_id"]) if stuck else "")
         r["step"].append(step)
 
     def arrays(self) -> dict[str, np.ndarray]:
@@ -138,6 +154,11 @@ def label_states(
     roles = samples["hazard_role"]
     n = len(roles)
     labels = np.zeros(n, dtype=np.int64)
+    if rule == "hazard":
+        for i in range(n):
+            if str(roles[i]):
+                labels[i] = class_of_kind.get(str(roles[i]), 0)
+        return labels
     if rule == "paper":
         for i in range(n):
             if float(samples["reward"][i]) <= 0.0:
@@ -167,6 +188,10 @@ def run_classifier_data_job(job: ClassifierDataJob) -> dict[str, Any]:
     sampler = StateSampler(job.every_n)
     # the raster is drawn on the sampling grid even for an agent that needs none (autopilot)
     episode = replace(job.episode, observer_raster_every_n=job.every_n)
+    # a mini-scenario plays as one (its seeded start, limit and end rules), as in evaluate:
+    # the states around a failure without the whole route before and after it
+    spec = mini_spec(scenario)
+    start = EgoStart(seeded_start(spec, job.seed), spec.start_speed_mps) if spec else None
     result = run_route(
         network,
         scenario,
@@ -174,6 +199,8 @@ def run_classifier_data_job(job: ClassifierDataJob) -> dict[str, Any]:
         job.seed,
         episode,
         observers=(sampler,),
+        start=start,
+        mini=spec,
     )
     import io
 
@@ -222,6 +249,35 @@ def collect_classifier_data(
         logger.info("resuming: %d of %d drives already sampled", len(files) - len(jobs), len(files))
     run_jobs(run_classifier_data_job, jobs, workers=workers, on_result=on_result)
     return files
+
+
+MINI_EVERY_N = 2
+"""Sampling period in mini-scenario drives [steps]: a mini is a 250-step window on a failure, so
+it is sampled densely (whole routes: every 10th step)."""
+
+
+def library_minis(library: Path) -> list[Path]:
+    """The training mini-scenarios of every policy in ``library`` (each file once, in order).
+
+    The IL agent's drives through them are the classifier's main source of states of each
+    policy's failure: a route set holds a handful of stuck cars, the minis of one kind dozens.
+    A relative path is taken from the working directory, else from the library's folder.
+    """
+    from defix_sumo.pipeline.library import PolicyLibrary
+
+    seen: dict[str, Path] = {}
+    for entry in PolicyLibrary(library).entries():
+        for s in entry.scenarios:
+            path = Path(s)
+            if not path.is_absolute() and not path.is_file():
+                path = Path(library) / s  # a shipped library names its minis from its folder
+            if not path.is_file():
+                raise FileNotFoundError(
+                    f"{library / 'manifest.json'}: policy {entry.name!r} lists the "
+                    f"mini-scenario {s}, which does not exist"
+                )
+            seen.setdefault(str(path.resolve()), path)
+    return list(seen.values())
 
 
 def load_labelled(

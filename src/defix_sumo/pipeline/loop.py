@@ -73,6 +73,10 @@ class LoopConfig:
     classifier_held_out: str = "short"
     classifier_limit: int | None = None
     classifier_seeds: list[int] = field(default_factory=lambda: [0])
+    classifier_minis: bool = True
+    """Also drive the IL agent through every library policy's training minis for the classifier's
+    training data (``classifier_data.library_minis``); without them it sees a few stuck cars."""
+    classifier_mini_seeds: list[int] = field(default_factory=lambda: [0, 1])
     baselines: list[str] = field(
         default_factory=lambda: ["autopilot", "cruise", "sumo", "overtaker", "il", "rl"]
     )
@@ -156,7 +160,12 @@ def run_loop(
     say: Callable[[str], None] | None = None,
 ) -> dict[str, Any]:
     """Run (or resume) the loop; returns ``{"iterations": [...], "stopped": why}``."""
-    from defix_sumo.pipeline.classifier_data import collect_classifier_data, load_labelled
+    from defix_sumo.pipeline.classifier_data import (
+        MINI_EVERY_N,
+        collect_classifier_data,
+        library_minis,
+        load_labelled,
+    )
     from defix_sumo.pipeline.library import PolicyEntry, PolicyLibrary
     from defix_sumo.pipeline.mine import mine
     from defix_sumo.pipeline.train_classifier import (
@@ -229,6 +238,7 @@ def run_loop(
         clf_dir = it / "classifier"
         if read_json(clf_dir / "metrics.json") is None:
             names, class_of_kind = library_classes(lib_dir)
+            ccfg = replace(TrainClassifierConfig.default(), **cfg.classifier)
             data = {}
             for split, routes in (
                 ("train", cfg.classifier_routes),
@@ -244,10 +254,18 @@ def run_loop(
                     episode=replace(cfg.episode, camera_every_n=0),
                     workers=cfg.workers,
                 )
-                data[split] = load_labelled(
-                    npz, class_of_kind, cfg.classifier.get("label_rule", "window")
-                )
-            ccfg = replace(TrainClassifierConfig(), **cfg.classifier)
+                if split == "train" and cfg.classifier_minis:
+                    npz += collect_classifier_data(
+                        library_minis(lib_dir),
+                        cfg.classifier_mini_seeds,
+                        AgentSpec("il", il),
+                        run_dir / "classifier_data" / "minis",
+                        net_file=resolve_network(None),
+                        episode=replace(cfg.episode, camera_every_n=0),
+                        workers=cfg.workers,
+                        every_n=MINI_EVERY_N,
+                    )
+                data[split] = load_labelled(npz, class_of_kind, ccfg.label_rule)
             train_classifier(
                 data["train"], data["held_out"], names, clf_dir, ccfg, meta={"iteration": k}
             )

@@ -31,9 +31,10 @@ logger = logging.getLogger(__name__)
 class TrainClassifierConfig:
     """Hyper-parameters (``configs/classifier.yaml``)."""
 
-    label_rule: str = "window"
-    """``window`` (a failure's window from the first stop behind the actor) or ``paper``."""
-    epochs: int = 6
+    label_rule: str = "hazard"
+    """``hazard`` (while a stuck actor is the hazard ahead, moving too), ``window`` (from the
+    first stop behind it) or ``paper`` (classifier_data.label_states; docs/defix.md)."""
+    epochs: int = 3
     batch_size: int = 64
     lr: float = 1e-3
     weight_decay: float = 1e-4
@@ -43,6 +44,13 @@ class TrainClassifierConfig:
     """Weight the loss ``n / (K · n_k)`` per class (False: plain cross-entropy)."""
     seed: int = 0
     torch_threads: int = 2
+
+    @classmethod
+    def default(cls) -> TrainClassifierConfig:
+        """``configs/classifier.yaml`` as shipped."""
+        from defix_sumo.config import load_yaml
+
+        return load_yaml(cls, Path(__file__).resolve().parents[1] / "configs" / "classifier.yaml")
 
 
 def library_classes(

@@ -1,0 +1,39 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- mini-scenario mined by defix_sumo.pipeline.mine from runs/t11/eval/train_il/logs/train_24_s0.mcap (t=220.5 s): agent_blocked at stuck_vehicle_0; edit freely (docs/scenarios.md) -->
+<routes>
+    <vType id="ego_car" vClass="passenger" length="4.6" width="1.9" sigma="0" />
+    <vType id="adversary_car" vClass="passenger" length="4.6" width="1.9" sigma="0" />
+    <vType id="runner_car" vClass="passenger" length="4.6" width="1.9" sigma="0" jmDriveAfterRedTime="1000" jmDriveRedSpeed="13.89" />
+    <vType id="obstacle_box" vClass="passenger" length="2.0" width="1.5" sigma="0" />
+    <vType id="jaywalker_ped" vClass="pedestrian" jmIgnoreFoeProb="1" jmIgnoreFoeSpeed="50" />
+    <vehicle id="ego" type="ego_car" depart="0" departPos="10.0" departLane="1">
+        <route edges="c2r3_c2r4 c2r4_c3r4 c3r4_mid_c3_c mid_c3_c_c3r3 c3r3_c3r2" />
+        <param key="defix.role" value="ego" />
+        <param key="defix.description" value="667 m, 2 scenarios: stuck_vehicle, stuck_vehicle" />
+        <param key="defix.route_id" value="mini_f018_agent_blocked_train_24_stuck_vehicle_0" />
+        <param key="defix.mini.failure" value="agent_blocked" />
+        <param key="defix.mini.spot_progress_m" value="277.37" />
+        <param key="defix.mini.pass_progress_m" value="299.27" />
+        <param key="defix.mini.scenario_kind" value="stuck_vehicle" />
+        <param key="defix.mini.actor" value="stuck_vehicle_0" />
+        <param key="defix.mini.start_min_m" value="3" />
+        <param key="defix.mini.start_max_m" value="10" />
+        <param key="defix.mini.start_speed_mps" value="0" />
+        <param key="defix.mini.max_steps" value="250" />
+        <param key="defix.mini.back_on_route_m" value="1" />
+        <param key="defix.mini.forbid" value="" />
+        <param key="defix.mini.spot_x" value="460.6" />
+        <param key="defix.mini.spot_y" value="698.25" />
+        <param key="defix.mini.source_log" value="runs/t11/eval/train_il/logs/train_24_s0.mcap" />
+        <param key="defix.mini.source_time_s" value="220.5" />
+        <param key="defix.mini.group" value="f018_agent_blocked_train_24_stuck_vehicle_0" />
+    </vehicle>
+    <vehicle id="stuck_vehicle_0" type="adversary_car" depart="0" departPos="110.0" departLane="1">
+        <route edges="c2r4_c3r4" />
+        <param key="defix.kind" value="stuck_vehicle" />
+    </vehicle>
+    <vehicle id="stuck_vehicle_1" type="adversary_car" depart="0" departPos="35.0" departLane="1">
+        <route edges="c3r3_c3r2" />
+        <param key="defix.kind" value="stuck_vehicle" />
+    </vehicle>
+</routes>

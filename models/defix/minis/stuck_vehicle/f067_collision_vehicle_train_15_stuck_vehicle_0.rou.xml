@@ -1,0 +1,49 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- mini-scenario mined by defix_sumo.pipeline.mine from runs/t11/eval/train_il/logs/train_15_s0.mcap (t=8.4 s): collision_vehicle at stuck_vehicle_0; edit freely (docs/scenarios.md) -->
+<routes>
+    <vType id="ego_car" vClass="passenger" length="4.6" width="1.9" sigma="0" />
+    <vType id="adversary_car" vClass="passenger" length="4.6" width="1.9" sigma="0" />
+    <vType id="runner_car" vClass="passenger" length="4.6" width="1.9" sigma="0" jmDriveAfterRedTime="1000" jmDriveRedSpeed="13.89" />
+    <vType id="obstacle_box" vClass="passenger" length="2.0" width="1.5" sigma="0" />
+    <vType id="jaywalker_ped" vClass="pedestrian" jmIgnoreFoeProb="1" jmIgnoreFoeSpeed="50" />
+    <vehicle id="ego" type="ego_car" depart="0" departPos="10.0" departLane="1">
+        <route edges="c2r0_c1r0 c1r0_c1r1 c1r1_c2r1 c2r1_c2r2 c2r2_mid_r2_b" />
+        <param key="defix.role" value="ego" />
+        <param key="defix.description" value="728 m, 4 scenarios: stuck_vehicle, stuck_vehicle, static_obstacle, leading_brake" />
+        <param key="defix.route_id" value="mini_f067_collision_vehicle_train_15_stuck_vehicle_0" />
+        <param key="defix.mini.failure" value="collision_vehicle" />
+        <param key="defix.mini.spot_progress_m" value="58.1" />
+        <param key="defix.mini.pass_progress_m" value="80" />
+        <param key="defix.mini.scenario_kind" value="stuck_vehicle" />
+        <param key="defix.mini.actor" value="stuck_vehicle_0" />
+        <param key="defix.mini.start_min_m" value="8" />
+        <param key="defix.mini.start_max_m" value="15" />
+        <param key="defix.mini.start_speed_mps" value="0" />
+        <param key="defix.mini.max_steps" value="250" />
+        <param key="defix.mini.back_on_route_m" value="1" />
+        <param key="defix.mini.forbid" value="" />
+        <param key="defix.mini.spot_x" value="284.4" />
+        <param key="defix.mini.spot_y" value="1.75" />
+        <param key="defix.mini.source_log" value="runs/t11/eval/train_il/logs/train_15_s0.mcap" />
+        <param key="defix.mini.source_time_s" value="8.4" />
+        <param key="defix.mini.group" value="f067_collision_vehicle_train_15_stuck_vehicle_0" />
+    </vehicle>
+    <vehicle id="stuck_vehicle_0" type="adversary_car" depart="0" departPos="65.0" departLane="1">
+        <route edges="c2r0_c1r0" />
+        <param key="defix.kind" value="stuck_vehicle" />
+    </vehicle>
+    <vehicle id="stuck_vehicle_1" type="adversary_car" depart="0" departPos="65.0" departLane="1">
+        <route edges="c1r0_c1r1" />
+        <param key="defix.kind" value="stuck_vehicle" />
+    </vehicle>
+    <vehicle id="static_obstacle_2" type="obstacle_box" depart="0" departPos="50.0" departLane="1">
+        <route edges="c1r1_c2r1" />
+        <param key="defix.kind" value="static_obstacle" />
+        <param key="defix.length_m" value="2.0" />
+        <param key="defix.width_m" value="1.5" />
+    </vehicle>
+    <vehicle id="leading_brake_3" type="adversary_car" depart="0" departPos="35.0" departLane="1">
+        <route edges="c2r1_c2r2 c2r2_mid_r2_b" />
+        <param key="defix.kind" value="leading_brake" />
+    </vehicle>
+</routes>

@@ -1,0 +1,45 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- mini-scenario mined by defix_sumo.pipeline.mine from runs/t11/eval/train_il/logs/train_47_s0.mcap (t=54.5 s): collision_vehicle at stuck_vehicle_0; edit freely (docs/scenarios.md) -->
+<routes>
+    <vType id="ego_car" vClass="passenger" length="4.6" width="1.9" sigma="0" />
+    <vType id="adversary_car" vClass="passenger" length="4.6" width="1.9" sigma="0" />
+    <vType id="runner_car" vClass="passenger" length="4.6" width="1.9" sigma="0" jmDriveAfterRedTime="1000" jmDriveRedSpeed="13.89" />
+    <vType id="obstacle_box" vClass="passenger" length="2.0" width="1.5" sigma="0" />
+    <vType id="jaywalker_ped" vClass="pedestrian" jmIgnoreFoeProb="1" jmIgnoreFoeSpeed="50" />
+    <vehicle id="ego" type="ego_car" depart="0" departPos="10.0" departLane="1">
+        <route edges="mid_r2_b_c2r2 c2r2_c2r3 c2r3_c3r3 c3r3_mid_c3_c mid_c3_c_c3r4 c3r4_c4r4 c4r4_c5r4 c5r4_c5r3 c5r3_mid_r3_d" />
+        <param key="defix.role" value="ego" />
+        <param key="defix.description" value="1187 m, 3 scenarios: stuck_vehicle, stuck_vehicle, static_obstacle" />
+        <param key="defix.route_id" value="mini_f091_collision_vehicle_train_47_stuck_vehicle_0" />
+        <param key="defix.mini.failure" value="collision_vehicle" />
+        <param key="defix.mini.spot_progress_m" value="43.1" />
+        <param key="defix.mini.pass_progress_m" value="65" />
+        <param key="defix.mini.scenario_kind" value="stuck_vehicle" />
+        <param key="defix.mini.actor" value="stuck_vehicle_0" />
+        <param key="defix.mini.start_min_m" value="8" />
+        <param key="defix.mini.start_max_m" value="15" />
+        <param key="defix.mini.start_speed_mps" value="0" />
+        <param key="defix.mini.max_steps" value="250" />
+        <param key="defix.mini.back_on_route_m" value="1" />
+        <param key="defix.mini.forbid" value="" />
+        <param key="defix.mini.spot_x" value="394.9" />
+        <param key="defix.mini.spot_y" value="355.25" />
+        <param key="defix.mini.source_log" value="runs/t11/eval/train_il/logs/train_47_s0.mcap" />
+        <param key="defix.mini.source_time_s" value="54.5" />
+        <param key="defix.mini.group" value="f091_collision_vehicle_train_47_stuck_vehicle_0" />
+    </vehicle>
+    <vehicle id="stuck_vehicle_0" type="adversary_car" depart="0" departPos="50.0" departLane="1">
+        <route edges="mid_r2_b_c2r2" />
+        <param key="defix.kind" value="stuck_vehicle" />
+    </vehicle>
+    <vehicle id="stuck_vehicle_1" type="adversary_car" depart="0" departPos="125.0" departLane="1">
+        <route edges="c2r3_c3r3" />
+        <param key="defix.kind" value="stuck_vehicle" />
+    </vehicle>
+    <vehicle id="static_obstacle_2" type="obstacle_box" depart="0" departPos="35.0" departLane="1">
+        <route edges="mid_c3_c_c3r4" />
+        <param key="defix.kind" value="static_obstacle" />
+        <param key="defix.length_m" value="2.0" />
+        <param key="defix.width_m" value="1.5" />
+    </vehicle>
+</routes>

@@ -1,0 +1,69 @@
+"""The DeFIX agent shipped in models/defix: intact, documented, and it drives with its policies."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from pathlib import Path
+
+from defix_sumo.resources import project_root
+
+MODEL_DIR = project_root() / "models" / "defix"
+
+
+def test_the_shipped_defix_agent_is_documented_and_intact() -> None:
+    card = json.loads((MODEL_DIR / "model.json").read_text())
+    for key in ("command", "commit", "machine", "classifier", "policies", "evaluation", "sha256"):
+        assert card.get(key), key
+    for rel, digest in card["sha256"].items():
+        data = (MODEL_DIR / rel).read_bytes()
+        assert hashlib.sha256(data).hexdigest() == digest, (
+            f"{rel} is not the file model.json describes"
+        )
+        assert len(data) < 8 * 2**20  # a few MB each
+    assert (MODEL_DIR / "README.md").is_file()
+
+
+def test_the_shipped_library_lists_its_policies_and_their_minis() -> None:
+    from defix_sumo.pipeline.classifier_data import library_minis
+    from defix_sumo.pipeline.library import PolicyLibrary
+
+    entries = {e.name: e for e in PolicyLibrary(MODEL_DIR).entries()}
+    assert {"stuck_vehicle", "static_obstacle"} <= set(entries)
+    minis = library_minis(MODEL_DIR)  # every training mini ships beside the policies
+    assert len(minis) == sum(len(e.scenarios) for e in entries.values())
+
+
+def test_the_shipped_defix_agent_hands_the_stuck_car_to_its_policy(tmp_path: Path) -> None:
+    """On the bundled stuck-car mini the classifier votes for the stuck-vehicle policy, which then
+    drives (the IL agent alone just waits there)."""
+    from defix_sumo.agents.registry import AgentSpec, build_agent
+    from defix_sumo.pipeline.episode import EgoStart, EpisodeConfig, StepRecord, run_route
+    from defix_sumo.pipeline.evaluate import network_for
+    from defix_sumo.resources import resolve_network
+    from defix_sumo.sim.mini_scenario import mini_spec, seeded_start
+    from defix_sumo.sim.scenario_file import load_scenario
+
+    agent = build_agent(AgentSpec("defix", None, (("library", str(MODEL_DIR)),)))
+    assert not agent.privileged
+    network = network_for(str(resolve_network(None)))
+    scenario = load_scenario(project_root() / "routes" / "mini" / "stuck_arterial.rou.xml", network)
+    spec = mini_spec(scenario)
+    assert spec is not None
+    acting: list[str] = []
+
+    def watch(rec: StepRecord) -> None:
+        acting.append(str(rec.decision.policy))
+
+    result = run_route(
+        network,
+        scenario,
+        agent,
+        0,
+        EpisodeConfig(camera_every_n=0),
+        observers=(watch,),
+        start=EgoStart(seeded_start(spec, 0), spec.start_speed_mps),
+        mini=spec,
+    )
+    assert result.steps > 0
+    assert any(p.startswith("rl:stuck_vehicle") for p in acting), set(acting)
