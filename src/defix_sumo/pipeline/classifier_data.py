@@ -10,15 +10,14 @@ Three label rules (:func:`label_states`):
 * ``"paper"`` — the paper's Eq. (policy_classes): a state whose reward is positive is IL;
   otherwise the class of the library policy for the scenario kind of the hazard in front of the
   ego (IL when no policy covers it).
-* ``"window"`` (default) — a mined failure's window: from the ego's first stop behind a stuck
+* ``"window"`` — a mined failure's window: from the ego's first stop behind a stuck
   actor of kind K for as long as that actor stays the hazard, the class of K's policy. Why: on
   our reward a state behind a stuck car earns δ ≥ 0 and ξ·V = 0, so the paper's rule calls it a
   failure only once the 60-s standstill term fires (``labels_report`` gives the numbers).
-
-* ``"hazard"`` — every state where a stuck actor of kind K is the hazard ahead (within the
-  label range, which grows with speed), moving or not: the window opened before the ego stops,
-  so that the policy takes over while the IL agent is still approaching, rather than after it
-  has driven into the car.
+* ``"hazard"`` (default) — every state where a stuck actor of kind K is the hazard ahead
+  (within the label range, which grows with speed), moving or not: the policy takes over while
+  the IL agent is still approaching, not after it has driven into the car (docs/defix.md
+  measures both).
 
 One job's samples go to one compressed ``.npz`` (rasters are sparse 0/255 planes: ~100× smaller
 than raw), written atomically, so an interrupted collection resumes by skipping finished jobs.
@@ -140,7 +139,7 @@ class StateSampler:
 
 
 def label_states(
-    samples: Mapping[str, np.ndarray], class_of_kind: Mapping[str, int], rule: str = "window"
+    samples: Mapping[str, np.ndarray], class_of_kind: Mapping[str, int], rule: str = "hazard"
 ) -> np.ndarray:
     """Class of every sample of one drive (0 = IL), in sample order; see the module docs.
 
@@ -281,7 +280,7 @@ def library_minis(library: Path) -> list[Path]:
 
 
 def load_labelled(
-    files: Sequence[Path], class_of_kind: Mapping[str, int], rule: str = "window"
+    files: Sequence[Path], class_of_kind: Mapping[str, int], rule: str = "hazard"
 ) -> dict[str, np.ndarray]:
     """Every file's samples and labels, concatenated, with the route id of each sample."""
     parts: dict[str, list[np.ndarray]] = {
