@@ -41,7 +41,7 @@ def test_the_shipped_defix_agent_hands_the_stuck_car_to_its_policy(tmp_path: Pat
     from defix_sumo.pipeline.episode import EgoStart, EpisodeConfig, StepRecord, run_route
     from defix_sumo.pipeline.evaluate import network_for
     from defix_sumo.resources import resolve_network
-    from defix_sumo.sim.mini_scenario import mini_spec, seeded_start
+    from defix_sumo.sim.mini_scenario import mini_spec
     from defix_sumo.sim.scenario_file import load_scenario
 
     agent = build_agent(AgentSpec("defix", None, (("library", str(MODEL_DIR)),)))
@@ -62,7 +62,7 @@ def test_the_shipped_defix_agent_hands_the_stuck_car_to_its_policy(tmp_path: Pat
         0,
         EpisodeConfig(camera_every_n=0),
         observers=(watch,),
-        start=EgoStart(seeded_start(spec, 0), spec.start_speed_mps),
+        start=EgoStart.for_mini(spec, 0),
         mini=spec,
     )
     assert result.steps > 0

@@ -57,8 +57,8 @@ def cmd_train_classifier(argv: list[str]) -> int:
     from defix_sumo.agents.registry import AgentSpec
     from defix_sumo.config import load_yaml
     from defix_sumo.pipeline.classifier_data import (
-        MINI_EVERY_N,
         collect_classifier_data,
+        collect_library_mini_data,
         labels_report,
         library_minis,
         load_labelled,
@@ -96,17 +96,16 @@ def cmd_train_classifier(argv: list[str]) -> int:
         finally:
             bar.close()
         if split == "train" and not args.no_minis:
-            minis = library_minis(args.library)
-            bar = _progress(len(minis) * len(args.mini_seeds), "classifier data (minis)")
+            n_minis = len(library_minis(args.library))
+            bar = _progress(n_minis * len(args.mini_seeds), "classifier data (minis)")
             try:
-                npz += collect_classifier_data(
-                    minis,
+                npz += collect_library_mini_data(
+                    args.library,
                     args.mini_seeds,
                     agent,
                     args.data / "minis",
                     net_file=net,
                     workers=args.workers,
-                    every_n=MINI_EVERY_N,
                     on_result=_tick(bar),
                 )
             finally:

@@ -39,7 +39,7 @@ from defix_sumo.metrics.leaderboard import BLOCKED_SPEED_MPS as STANDSTILL_MPS
 from defix_sumo.pipeline.episode import EgoStart, EpisodeConfig, StepRecord, run_route
 from defix_sumo.pipeline.evaluate import job_key, network_for
 from defix_sumo.pipeline.workers import run_jobs
-from defix_sumo.sim.mini_scenario import mini_spec, seeded_start
+from defix_sumo.sim.mini_scenario import mini_spec
 from defix_sumo.sim.scenario_file import load_scenario
 
 logger = logging.getLogger(__name__)
@@ -190,7 +190,7 @@ def run_classifier_data_job(job: ClassifierDataJob) -> dict[str, Any]:
     # a mini-scenario plays as one (its seeded start, limit and end rules), as in evaluate:
     # the states around a failure without the whole route before and after it
     spec = mini_spec(scenario)
-    start = EgoStart(seeded_start(spec, job.seed), spec.start_speed_mps) if spec else None
+    start = EgoStart.for_mini(spec, job.seed)
     result = run_route(
         network,
         scenario,
@@ -277,6 +277,31 @@ def library_minis(library: Path) -> list[Path]:
                 )
             seen.setdefault(str(path.resolve()), path)
     return list(seen.values())
+
+
+def collect_library_mini_data(
+    library: Path,
+    seeds: Sequence[int],
+    agent: AgentSpec,
+    out_dir: Path,
+    *,
+    net_file: Path,
+    episode: EpisodeConfig | None = None,
+    workers: int = 1,
+    on_result: Callable[[int, dict[str, Any]], None] | None = None,
+) -> list[Path]:
+    """:func:`collect_classifier_data` on :func:`library_minis`, sampled every ``MINI_EVERY_N``."""
+    return collect_classifier_data(
+        library_minis(library),
+        seeds,
+        agent,
+        out_dir,
+        net_file=net_file,
+        episode=episode,
+        workers=workers,
+        every_n=MINI_EVERY_N,
+        on_result=on_result,
+    )
 
 
 def load_labelled(

@@ -40,7 +40,7 @@ from defix_sumo.metrics.leaderboard import (
 from defix_sumo.sim.contact import resolve_move
 from defix_sumo.sim.director import ScenarioDirector
 from defix_sumo.sim.infractions import InfractionMonitor
-from defix_sumo.sim.mini_scenario import MiniSpec, mini_outcome
+from defix_sumo.sim.mini_scenario import MiniSpec, mini_outcome, seeded_start
 from defix_sumo.sim.network import NetworkMap
 from defix_sumo.sim.reward import reward_terms, total_reward
 from defix_sumo.sim.scenario_file import Scenario
@@ -219,6 +219,13 @@ class EgoStart:
     """Arc length along the route at which the ego's centre starts [m]."""
     speed_mps: float = 0.0
     """Initial speed [m/s]."""
+
+    @classmethod
+    def for_mini(cls, spec: MiniSpec | None, seed: int) -> EgoStart | None:
+        """A mini-scenario's seeded start (``None`` for an ordinary route: its depart)."""
+        if spec is None:
+            return None
+        return cls(seeded_start(spec, seed), spec.start_speed_mps)
 
 
 @dataclass(slots=True)

@@ -19,7 +19,7 @@ from defix_sumo.io_utils import atomic_write_json, read_json
 from defix_sumo.metrics.aggregate import count_infractions, summarize
 from defix_sumo.pipeline.episode import EgoStart, EpisodeConfig, run_route
 from defix_sumo.pipeline.workers import run_jobs
-from defix_sumo.sim.mini_scenario import mini_spec, seeded_start
+from defix_sumo.sim.mini_scenario import mini_spec
 from defix_sumo.sim.network import NetworkMap
 from defix_sumo.sim.scenario_file import STUCK_KINDS, Scenario, load_scenario
 
@@ -85,7 +85,7 @@ def run_eval_job(job: EvalJob) -> dict[str, Any]:
     # a mini-scenario starts before its failure spot (a seeded draw from its range) and ends
     # by its own rules; an ordinary route file runs as authored
     spec = mini_spec(scenario)
-    start = EgoStart(seeded_start(spec, job.seed), spec.start_speed_mps) if spec else None
+    start = EgoStart.for_mini(spec, job.seed)
     result = run_route(
         network,
         scenario,

@@ -161,9 +161,8 @@ def run_loop(
 ) -> dict[str, Any]:
     """Run (or resume) the loop; returns ``{"iterations": [...], "stopped": why}``."""
     from defix_sumo.pipeline.classifier_data import (
-        MINI_EVERY_N,
         collect_classifier_data,
-        library_minis,
+        collect_library_mini_data,
         load_labelled,
     )
     from defix_sumo.pipeline.library import PolicyEntry, PolicyLibrary
@@ -255,15 +254,14 @@ def run_loop(
                     workers=cfg.workers,
                 )
                 if split == "train" and cfg.classifier_minis:
-                    npz += collect_classifier_data(
-                        library_minis(lib_dir),
+                    npz += collect_library_mini_data(
+                        lib_dir,
                         cfg.classifier_mini_seeds,
                         AgentSpec("il", il),
                         run_dir / "classifier_data" / "minis",
                         net_file=resolve_network(None),
                         episode=replace(cfg.episode, camera_every_n=0),
                         workers=cfg.workers,
-                        every_n=MINI_EVERY_N,
                     )
                 data[split] = load_labelled(npz, class_of_kind, ccfg.label_rule)
             train_classifier(
