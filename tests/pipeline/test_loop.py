@@ -29,6 +29,24 @@ def test_pick_rule_takes_the_most_frequent_uncovered_fixable_kind() -> None:
     assert pick_failure(groups, set(fixable), fixable)["kind"] is None
 
 
+def test_pick_rule_skips_kinds_the_labels_cannot_name_and_breaks_ties_by_config_order() -> None:
+    groups = [
+        {"scenario_kind": "jaywalker", "count": 5},
+        {"scenario_kind": "static_obstacle", "count": 4},
+        {"scenario_kind": "red_light_runner", "count": 4},
+    ]
+    fixable = ["stuck_vehicle", "red_light_runner", "static_obstacle", "jaywalker"]
+    assert pick_failure(groups, set(), fixable)["kind"] == "jaywalker"
+    assert pick_failure(groups[1:], set(), fixable)["kind"] == "red_light_runner"  # tie
+    labelled = {"stuck_vehicle", "static_obstacle"}
+    pick = pick_failure(groups, set(), fixable, labelled)
+    assert pick["kind"] == "static_obstacle"
+    assert pick["unlabelled"] == {"jaywalker": 5, "red_light_runner": 4}
+    none = pick_failure(groups, {"static_obstacle"}, fixable, labelled)
+    assert none["kind"] is None
+    assert "unlabelled: jaywalker, red_light_runner" in none["why"]
+
+
 def test_tiny_loop_killed_then_resumed_then_reported(tmp_path: Path) -> None:
     run = tmp_path / "run"
     cmd = [sys.executable, "-m", "defix_sumo", "loop", "--config", "tiny.yaml", "--run", str(run)]

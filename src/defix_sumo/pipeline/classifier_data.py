@@ -40,7 +40,7 @@ from defix_sumo.pipeline.episode import EgoStart, EpisodeConfig, StepRecord, run
 from defix_sumo.pipeline.evaluate import job_key, network_for
 from defix_sumo.pipeline.workers import run_jobs
 from defix_sumo.sim.mini_scenario import mini_spec
-from defix_sumo.sim.scenario_file import load_scenario
+from defix_sumo.sim.scenario_file import STUCK_KINDS, load_scenario
 
 logger = logging.getLogger(__name__)
 
@@ -57,6 +57,12 @@ stuck car (and a mini-scenario starts it 8–15 m behind), which the window labe
 call a failure's state. Moving, the range grows with speed as the autopilot's does."""
 
 LABEL_HAZARD_RULES = AutopilotConfig(vehicle_min_range_m=LABEL_VEHICLE_RANGE_M)
+
+LABELLED_KINDS = STUCK_KINDS
+"""Scenario kinds whose states the label rules can name: every rule keys on the hazard role,
+which the sampler records for stuck actors only (a red-light runner crosses the ego's path and
+is never the vehicle hazard ahead; a jaywalker is a pedestrian hazard). The loop fixes no other
+kind (``loop.pick_failure``)."""
 
 
 @dataclass(frozen=True, slots=True)

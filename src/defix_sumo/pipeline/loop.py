@@ -16,8 +16,13 @@ and ``RUN/lib/`` accumulates the policies (one per fixed kind). The current agen
 iteration 0 is the IL agent; of iteration K + 1, iteration K's DeFIX agent.
 
 Pick rule: among the failure groups of the current agent on the training routes whose scenario
-kind is one RL can fix (``fixable_kinds``) and no library policy covers yet, the kind with the
-most failure occurrences; the loop stops when there is none, or after ``iterations``.
+kind is one RL can fix (``fixable_kinds``), whose states the classifier's labels can name
+(``classifier_data.LABELLED_KINDS``) and that no library policy covers yet, the kind with the
+most failure occurrences (ties: the first in ``fixable_kinds``); the loop stops when there is
+none, or after ``iterations``. Why the label condition: a policy whose states no label names gets
+an empty class, the classifier never hands it the wheel, and the iteration would "fix" a kind
+without changing the agent (red-light runners and jaywalkers until their labels exist;
+``pick.json`` lists them as ``unlabelled``).
 
 Resumable at every point (``kill -9`` included): every step is skipped when its output says it
 finished (``scores.json``, ``metrics.json``, ``pick.json``), and the steps it calls resume on
@@ -30,7 +35,7 @@ from __future__ import annotations
 import logging
 import time
 from collections import Counter
-from collections.abc import Callable
+from collections.abc import Callable, Collection
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
@@ -134,22 +139,37 @@ def _evaluate(
 
 
 def pick_failure(
-    groups: list[dict[str, Any]], covered: set[str], fixable: list[str]
+    groups: list[dict[str, Any]],
+    covered: set[str],
+    fixable: list[str],
+    labelled: Collection[str] | None = None,
 ) -> dict[str, Any]:
-    """The pick rule (module docs) on ``failures.json`` groups: ``{"kind": K or None, ...}``."""
+    """The pick rule (module docs) on ``failures.json`` groups: ``{"kind": K or None, ...}``.
+
+    Args:
+        groups: the failure groups (``scenario_kind``, ``count``).
+        covered: scenario kinds the library has a policy for.
+        fixable: kinds RL may fix, in tie-break order.
+        labelled: kinds the classifier's labels can name (None = every fixable kind).
+    """
     counts: Counter[str] = Counter()
+    unlabelled: Counter[str] = Counter()
     for g in groups:
         kind = str(g.get("scenario_kind", ""))
         if kind in fixable and kind not in covered:
-            counts[kind] += int(g.get("count", 1))
+            target = counts if labelled is None or kind in labelled else unlabelled
+            target[kind] += int(g.get("count", 1))
+    info: dict[str, Any] = {"covered": sorted(covered), "unlabelled": dict(unlabelled)}
     if not counts:
-        return {
-            "kind": None,
-            "why": "no failure of a fixable kind the library does not cover",
-            "covered": sorted(covered),
-        }
-    kind, n = counts.most_common(1)[0]
-    return {"kind": kind, "occurrences": n, "candidates": dict(counts), "covered": sorted(covered)}
+        why = "no failure of a fixable kind that the library does not cover"
+        if labelled is not None:
+            why += " and the classifier's labels can name"
+        if unlabelled:
+            why += f" (unlabelled: {', '.join(sorted(unlabelled))})"
+        return {"kind": None, "why": why, **info}
+    top = max(counts.values())
+    kind = next(k for k in fixable if counts.get(k) == top)
+    return {"kind": kind, "occurrences": top, "candidates": dict(counts), **info}
 
 
 def run_loop(
@@ -161,6 +181,7 @@ def run_loop(
 ) -> dict[str, Any]:
     """Run (or resume) the loop; returns ``{"iterations": [...], "stopped": why}``."""
     from defix_sumo.pipeline.classifier_data import (
+        LABELLED_KINDS,
         collect_classifier_data,
         collect_library_mini_data,
         load_labelled,
@@ -211,7 +232,7 @@ def run_loop(
         if not isinstance(pick, dict):
             covered = {e.scenario_kind for e in library.entries()}
             groups = [g.to_json() for g in result.groups]
-            pick = pick_failure(groups, covered, cfg.fixable_kinds)
+            pick = pick_failure(groups, covered, cfg.fixable_kinds, LABELLED_KINDS)
             atomic_write_json(it / "pick.json", pick)
         kind = pick.get("kind")
         if not kind:
