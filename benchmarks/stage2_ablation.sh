@@ -1,23 +1,31 @@
 #!/usr/bin/env bash
-# n-step return and dueling head, measured (issue 11): one stuck-vehicle policy per variant, the
-# same budget as configs/rl.yaml, greedy success on the held-out `short` stuck-vehicle minis;
-# and the scripted `overtaker` oracle on the same held-out minis (the ceiling of a scripted fix).
-# Needs the mined mini-scenarios of benchmarks/stage2_targets.sh OUT.
+# n-step return, dueling head and the trainable grid encoder, measured (issue 11): one
+# stuck-vehicle policy per variant, the same budget as configs/rl.yaml, greedy success on the
+# held-out `short` stuck-vehicle minis; and the scripted `overtaker` oracle on the same held-out
+# minis (the ceiling of a scripted fix). Needs the mined mini-scenarios of
+# benchmarks/stage2_targets.sh OUT.
 #
-#   bash benchmarks/stage2_ablation.sh OUT
+#   bash benchmarks/stage2_ablation.sh OUT                       # overtaker + n1 + dueling
+#   SKIP_ORACLE=1 ABLATIONS="cnn32" SEED=1 bash benchmarks/stage2_ablation.sh OUT
 set -euo pipefail
 OUT=${1:?usage: stage2_ablation.sh OUT}
 W=${WORKERS:-2}
 SEEDS20=$(python -c "print(','.join(map(str, range(20))))")
 run() { echo "+ $*" >&2; python -m defix_sumo "$@"; }
 for set in short long; do
+  [ "${SKIP_ORACLE:-0}" = 1 ] && break
   run evaluate --agent overtaker --routes $OUT/mined/$set/stuck_vehicle --seeds $SEEDS20 --workers $W \
     --no-log --out $OUT/heldout/stuck_vehicle/overtaker/$set
 done
 [ "${SKIP_ABLATION:-0}" = 1 ] && exit 0
 mkdir -p $OUT/ablation
-for variant in "n1:n_steps: 1" "dueling:dueling: true"; do
+SEED=${SEED:-0}
+ABLATIONS=${ABLATIONS:-n1 dueling}
+for variant in "n1:n_steps: 1" "dueling:dueling: true" \
+  "cnn32:{vehicle_grid: 32, grid_encoder: 64, buffer_size: 40000}"; do
   name=${variant%%:*}
+  case " $ABLATIONS " in *" $name "*) ;; *) continue ;; esac
+  [ "$SEED" = 0 ] || name=${name}_s$SEED
   cfg=$OUT/ablation/$name.yaml
   python - "$cfg" "${variant#*:}" <<'PY'
 import sys, yaml
@@ -26,7 +34,7 @@ base = yaml.safe_load(Path("src/defix_sumo/configs/rl.yaml").read_text())
 base.update(yaml.safe_load(sys.argv[2]))
 Path(sys.argv[1]).write_text(yaml.safe_dump(base))
 PY
-  run train-rl --scenarios $OUT/mined/train/stuck_vehicle --out $OUT/ablation_lib/$name --seed 0 \
+  run train-rl --scenarios $OUT/mined/train/stuck_vehicle --out $OUT/ablation_lib/$name --seed $SEED \
     --workers $W --config $cfg
   run evaluate --agent rl --library $OUT/ablation_lib --policy $name \
     --routes $OUT/mined/short/stuck_vehicle --seeds $SEEDS20 --workers $W --no-log \

@@ -136,3 +136,27 @@ def test_vehicle_grid_appends_the_pooled_vehicles_channel(il_ckpt: Path, tmp_pat
     agent = RLAgent(path)  # rebuilt from the checkpoint's kwargs, grid included
     assert agent.model.features.vehicle_grid == 4
     assert agent.q_values(_obs(np.random.default_rng(0))).shape == (4,)
+
+
+def test_grid_encoder_reads_the_pooled_plane_and_learns_with_the_head(
+    il_ckpt: Path, tmp_path: Path
+) -> None:
+    policy = policy_from_il(il_ckpt, hidden=(8,), dueling=False, vehicle_grid=8, grid_encoder=16)
+    head = policy.head
+    assert head.encoder is not None and head.body[0].in_features == 704 + 16
+    feats = torch.zeros(5, 704 + 64)
+    feats[0, 704] = 1.0  # one occupied cell changes the Q-values through the CNN
+    q = head(feats)
+    assert q.shape == (5, 4) and not torch.allclose(q[0], q[1])
+    assert head(feats.reshape(1, 5, -1)).shape == (1, 5, 4)  # any leading batch shape
+    trainable = {n for n, p in policy.named_parameters() if p.requires_grad}
+    assert any(n.startswith("head.encoder.") for n in trainable)
+    assert not any(n.startswith("features.") for n in trainable)
+    path = save_checkpoint(tmp_path / "p.pt", policy, KIND, policy.init_kwargs)
+    agent = RLAgent(path)
+    assert agent.model.head.encoder is not None
+    assert agent.q_values(_obs(np.random.default_rng(0))).shape == (4,)
+    with pytest.raises(ValueError, match="multiple of 4"):
+        QHead(704 + 36, (8,), 4, False, grid_encoder=16)
+    with pytest.raises(ValueError, match="needs vehicle_grid"):
+        policy_from_il(il_ckpt, hidden=(8,), dueling=False, grid_encoder=16)

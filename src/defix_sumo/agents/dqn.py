@@ -12,6 +12,7 @@ lane right), held for ``decision_period`` simulation steps.
 
 from __future__ import annotations
 
+import math
 import os
 from collections.abc import Sequence
 from pathlib import Path
@@ -31,14 +32,49 @@ FEATURES = 704
 """Width of the frozen IL feature (512 + 64 + 128)."""
 
 
+class GridEncoder(nn.Module):
+    """A small trainable CNN over the pooled ``vehicles`` plane (the state's grid part).
+
+    The frozen brake features were trained to brake, not to find a gap in oncoming traffic;
+    fed to an MLP as a flat vector the pooled plane loses its 2-D layout. Two stride-2
+    convolutions keep it (a car in the opposite lane 30 m ahead is a blob in one column), and
+    they learn with the Q-head: the one trainable encoder of a policy.
+
+    Args:
+        grid: side of the pooled plane [cells]; a multiple of 4.
+        out_features: width of the code handed to the MLP.
+    """
+
+    def __init__(self, grid: int, out_features: int = 64) -> None:
+        super().__init__()
+        if grid < 4 or grid % 4:
+            raise ValueError(f"the grid encoder needs vehicle_grid a multiple of 4, got {grid}")
+        self.grid = int(grid)
+        self.net = nn.Sequential(
+            nn.Conv2d(1, 16, 3, stride=2, padding=1),
+            nn.ReLU(),
+            nn.Conv2d(16, 32, 3, stride=2, padding=1),
+            nn.ReLU(),
+            nn.Flatten(),
+            nn.Linear(32 * (grid // 4) ** 2, int(out_features)),
+            nn.ReLU(),
+        )
+
+    def forward(self, cells: torch.Tensor) -> torch.Tensor:
+        """``[B, grid²]`` pooled cells → ``[B, out_features]``."""
+        return self.net(cells.reshape(-1, 1, self.grid, self.grid))
+
+
 class QHead(nn.Module):
     """Q-values from features: an MLP, or a dueling head (value + advantage streams).
 
     Args:
-        in_features: feature width (704).
+        in_features: feature width (704, plus ``vehicle_grid²`` pooled cells).
         hidden: widths of the hidden layers (the paper's 64-64; the issue's probe 128-64).
         n_actions: number of discrete actions.
         dueling: split the last layer into V(s) and A(s, a) − mean A (Wang et al. 2016).
+        grid_encoder: > 0: the cells after the first 704 features go through a
+            :class:`GridEncoder` with this output width before the MLP (0: straight in).
     """
 
     def __init__(
@@ -47,10 +83,20 @@ class QHead(nn.Module):
         hidden: Sequence[int] = (128, 64),
         n_actions: int = N_ACTIONS,
         dueling: bool = False,
+        grid_encoder: int = 0,
     ) -> None:
         super().__init__()
         layers: list[nn.Module] = []
         width = in_features
+        self.encoder: GridEncoder | None = None
+        if grid_encoder:
+            grid = round(math.sqrt(in_features - FEATURES))
+            if grid * grid != in_features - FEATURES:
+                raise ValueError(
+                    f"grid_encoder needs {FEATURES} features + a square grid, got {in_features}"
+                )
+            self.encoder = GridEncoder(grid, grid_encoder)
+            width = FEATURES + int(grid_encoder)
         for h in hidden:
             layers += [nn.Linear(width, int(h)), nn.ReLU()]
             width = int(h)
@@ -64,6 +110,11 @@ class QHead(nn.Module):
 
     def forward(self, features: torch.Tensor) -> torch.Tensor:
         """Q-values ``[..., n_actions]``."""
+        if self.encoder is not None:
+            lead = features.shape[:-1]
+            flat = features.reshape(-1, features.shape[-1])
+            code = self.encoder(flat[:, FEATURES:])
+            features = torch.cat([flat[:, :FEATURES], code], dim=1).reshape(*lead, -1)
         h = self.body(features)
         if self.dueling:
             adv = self.advantage(h)
@@ -129,6 +180,7 @@ class DQNPolicyNet(nn.Module):
         dueling: dueling Q-head.
         n_actions: number of actions.
         vehicle_grid: also feed the pooled ``vehicles`` channel (:class:`FrozenFeatures`).
+        grid_encoder: read that grid with a trainable :class:`GridEncoder` of this width.
     """
 
     def __init__(
@@ -138,17 +190,21 @@ class DQNPolicyNet(nn.Module):
         dueling: bool = False,
         n_actions: int = N_ACTIONS,
         vehicle_grid: int = 0,
+        grid_encoder: int = 0,
     ) -> None:
         super().__init__()
+        if grid_encoder and not vehicle_grid:
+            raise ValueError("grid_encoder needs vehicle_grid > 0 (a grid to encode)")
         self.il_kwargs = dict(il_kwargs)
         self.features = FrozenFeatures(BrakeNet(**self.il_kwargs), vehicle_grid)
-        self.head = QHead(self.features.dim, hidden, n_actions, dueling)
+        self.head = QHead(self.features.dim, hidden, n_actions, dueling, grid_encoder)
         self.init_kwargs = {
             "il_kwargs": self.il_kwargs,
             "hidden": [int(h) for h in hidden],
             "dueling": bool(dueling),
             "n_actions": int(n_actions),
             "vehicle_grid": int(vehicle_grid),
+            "grid_encoder": int(grid_encoder),
         }
 
     def forward(
@@ -163,6 +219,7 @@ def policy_from_il(
     hidden: Sequence[int],
     dueling: bool,
     vehicle_grid: int = 0,
+    grid_encoder: int = 0,
 ) -> DQNPolicyNet:
     """A fresh policy net whose frozen features are the given IL checkpoint's."""
     from defix_sumo.agents.checkpoint import load_model
@@ -170,7 +227,13 @@ def policy_from_il(
 
     il, _ = load_model(il_checkpoint, IL_KIND)
     assert isinstance(il, BrakeNet)
-    policy = DQNPolicyNet(il.init_kwargs, hidden=hidden, dueling=dueling, vehicle_grid=vehicle_grid)
+    policy = DQNPolicyNet(
+        il.init_kwargs,
+        hidden=hidden,
+        dueling=dueling,
+        vehicle_grid=vehicle_grid,
+        grid_encoder=grid_encoder,
+    )
     policy.features.net.load_state_dict(il.state_dict())
     policy.features.net.eval()
     return policy

@@ -69,6 +69,9 @@ class TrainRLConfig:
     vehicle_grid: int = 0
     """> 0: the state also holds the raster's ``vehicles`` channel pooled to N×N (the documented
     alternative to the frozen features alone; ``agents/dqn.FrozenFeatures``)."""
+    grid_encoder: int = 0
+    """> 0: a small trainable CNN (``agents/dqn.GridEncoder``) reads that grid and hands this
+    many features to the MLP (``vehicle_grid`` a multiple of 4); 0: the cells go in flat."""
     hidden: list[int] = field(default_factory=lambda: [128, 64])
     target_update_every: int = 500
     """Gradient steps between hard target-network copies."""
@@ -244,7 +247,9 @@ def train_rl(
     scenarios = [Path(s) for s in scenarios]
     dump_yaml(cfg, out_dir / "config.yaml")
 
-    policy_net = policy_from_il(il_checkpoint, cfg.hidden, cfg.dueling, cfg.vehicle_grid)
+    policy_net = policy_from_il(
+        il_checkpoint, cfg.hidden, cfg.dueling, cfg.vehicle_grid, cfg.grid_encoder
+    )
     il_state = {
         "kwargs": policy_net.il_kwargs,
         "state_dict": policy_net.features.net.state_dict(),
