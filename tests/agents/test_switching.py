@@ -39,6 +39,19 @@ def test_after_the_hold_another_policy_can_take_over() -> None:
     assert s.active == IL_CLASS and s.switches == 0
 
 
+def test_a_steady_run_of_votes_for_another_policy_takes_over_during_the_hold() -> None:
+    """The full loop's short_16: two early votes for the wrong policy, then a steady run for the
+    right one, which must get the wheel before the hold is over."""
+    s = PolicySwitch(3, SwitchConfig(votes_to_switch=2, hold_steps=100, votes_to_return=5))
+    assert _run(s, [2, 2]) == [IL_CLASS, 2]
+    assert _run(s, [1, 1, 1, 1]) == [2, 2, 1, 1]  # votes_to_swap = 3
+    assert s.switches == 2
+    # alternating votes for the two policies swap nothing, and IL votes in the hold do nothing
+    assert set(_run(s, [2, 1] * 10 + [0] * 20)) == {1}
+    never = PolicySwitch(3, SwitchConfig(votes_to_switch=2, hold_steps=100, votes_to_swap=50))
+    assert set(_run(never, [2, 2] + [1] * 40)) == {IL_CLASS, 2}
+
+
 def test_bad_votes_and_configs_are_refused() -> None:
     with pytest.raises(ValueError, match="vote 3"):
         PolicySwitch(3).update(3)

@@ -7,9 +7,17 @@ lane, the RL policy holds "lane left" for 20 decisions to pass a car). The paper
 makes those rules explicit and testable:
 
 * IL → policy k after ``votes_to_switch`` consecutive votes for k;
-* policy k keeps control for at least ``hold_steps`` steps, whatever the votes;
-* after that, back to IL after ``votes_to_return`` consecutive IL votes, or over to another
-  policy j after ``votes_to_switch`` consecutive votes for j (its hold starts afresh).
+* policy k keeps control from IL for at least ``hold_steps`` steps, whatever the IL votes;
+* policy k hands over to another policy j after ``votes_to_swap`` consecutive votes for j,
+  during the hold too (j's hold starts afresh);
+* after the hold, back to IL after ``votes_to_return`` consecutive IL votes.
+
+Why RL → RL during the hold: the hold keeps control from flickering back to IL mid-manoeuvre,
+but the classifier's first votes for an actor seen from afar can name the wrong failure kind.
+In iteration 1 of the full loop (``runs/full``, route ``short_16``) a stuck car 20 m ahead drew
+two votes for the static-obstacle policy before a steady run of stuck-vehicle votes; the hold
+locked the static policy onto the car, it drove into it, and the agent's `short` DS fell from
+55.0 to 43.9 between iterations (stuck-vehicle failures 5 → 61 of 96 runs).
 """
 
 from __future__ import annotations
@@ -30,9 +38,12 @@ class SwitchConfig:
     """Steps an RL policy keeps control once given it (the paper's 100)."""
     votes_to_return: int = 5
     """Consecutive IL votes, after the hold, that hand control back to IL [steps]."""
+    votes_to_swap: int = 3
+    """Consecutive votes for another RL policy that take control from the acting one, hold or
+    not [steps]."""
 
     def __post_init__(self) -> None:
-        for name in ("votes_to_switch", "hold_steps", "votes_to_return"):
+        for name in ("votes_to_switch", "hold_steps", "votes_to_return", "votes_to_swap"):
             if getattr(self, name) < 1:
                 raise ValueError(f"SwitchConfig.{name} must be >= 1, got {getattr(self, name)}")
 
@@ -66,6 +77,9 @@ class PolicySwitch:
             self._streak_class, self._streak = vote, 1
         if self.active != IL_CLASS:
             self._held += 1
+            if vote not in (IL_CLASS, self.active) and self._streak >= c.votes_to_swap:
+                self._give(vote)
+                return self.active
             if self._held < c.hold_steps:
                 return self.active
         if vote != IL_CLASS and vote != self.active and self._streak >= c.votes_to_switch:
