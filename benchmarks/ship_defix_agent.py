@@ -90,9 +90,12 @@ def loop_card(run: Path, iteration: int, out: Path, commit: str | None = None) -
 
     cfg = yaml.safe_load((run / "config.yaml").read_text())
     it = run / f"iter_{iteration}"
-    commit = commit or subprocess.run(
-        ["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True, check=False
-    ).stdout.strip()
+    commit = (
+        commit
+        or subprocess.run(
+            ["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True, check=False
+        ).stdout.strip()
+    )
     policies = {}
     for entry in PolicyLibrary(out).entries():
         m = json.loads((out / entry.name / "metrics.json").read_text())

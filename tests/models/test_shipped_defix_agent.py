@@ -29,7 +29,7 @@ def test_the_shipped_library_lists_its_policies_and_their_minis() -> None:
     from defix_sumo.pipeline.library import PolicyLibrary
 
     entries = {e.name: e for e in PolicyLibrary(MODEL_DIR).entries()}
-    assert {"stuck_vehicle", "static_obstacle"} <= set(entries)
+    assert {"stuck_vehicle", "static_obstacle"} <= {e.scenario_kind for e in entries.values()}
     minis = library_minis(MODEL_DIR)  # every training mini ships beside the policies
     assert len(minis) == sum(len(e.scenarios) for e in entries.values())
 

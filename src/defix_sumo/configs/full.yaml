@@ -1,5 +1,7 @@
 # The paper's scale: full route sets, 3 evaluation seeds, up to 3 iterations (one failure kind
-# fixed per iteration), every baseline row of Table II. Hours on 2 cores (docs/defix.md).
+# fixed per iteration), every baseline row of Table II. About 1.6 h on 2 cores: iterations 0-2
+# 66 min, baselines 29 min (docs/defix.md, "Status"; it stopped after 2 iterations, no labelled
+# failure kind left).
 iterations: 3
 il_checkpoint: models/il_d2/best.pt
 train_routes: train

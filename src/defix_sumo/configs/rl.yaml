@@ -14,6 +14,7 @@ n_steps: 5                  # n-step return (paper: 5)
 double_dqn: true
 dueling: false
 vehicle_grid: 16            # the vehicles channel pooled to 16x16 beside the frozen features (docs/results.md: 76.7 vs 68.7 % held out); 0 = frozen features alone
+grid_encoder: 0             # > 0: a trainable CNN of this width reads the grid (needs vehicle_grid % 4 == 0; docs/results.md: 32 + 64 gives 80.4 vs 76.7 % held out, not yet the default)
 hidden: [128, 64]
 target_update_every: 500    # gradient steps between hard target copies
 eps_init: 1.0

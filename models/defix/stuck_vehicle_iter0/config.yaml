@@ -11,6 +11,7 @@ gamma: 0.99
 n_steps: 5
 double_dqn: true
 dueling: false
+vehicle_grid: 16
 hidden:
 - 128
 - 64

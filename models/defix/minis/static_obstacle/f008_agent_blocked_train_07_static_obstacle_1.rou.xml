@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- mini-scenario mined by defix_sumo.pipeline.mine from runs/t11/eval/train_il/logs/train_07_s0.mcap (t=210.9 s): collision_static at static_obstacle_0; edit freely (docs/scenarios.md) -->
+<!-- mini-scenario mined by defix_sumo.pipeline.mine from /work/main/runs/full/iter_1/eval_train/logs/train_07_s0.mcap (t=468.8 s): agent_blocked at static_obstacle_1; edit freely (docs/scenarios.md) -->
 <routes>
     <vType id="ego_car" vClass="passenger" length="4.6" width="1.9" sigma="0" />
     <vType id="adversary_car" vClass="passenger" length="4.6" width="1.9" sigma="0" />
@@ -10,23 +10,23 @@
         <route edges="c2r1_c3r1 c3r1_c3r0 c3r0_c2r0 c2r0_c2r1 c2r1_c1r1 c1r1_c1r0 c1r0_c0r0 c0r0_c0r1" />
         <param key="defix.role" value="ego" />
         <param key="defix.description" value="1327 m, 2 scenarios: static_obstacle, static_obstacle" />
-        <param key="defix.route_id" value="mini_f044_collision_static_train_07_static_obstacle_0" />
-        <param key="defix.mini.failure" value="collision_static" />
-        <param key="defix.mini.spot_progress_m" value="772.64" />
-        <param key="defix.mini.pass_progress_m" value="791.94" />
+        <param key="defix.route_id" value="mini_f008_agent_blocked_train_07_static_obstacle_1" />
+        <param key="defix.mini.failure" value="agent_blocked" />
+        <param key="defix.mini.spot_progress_m" value="1234.37" />
+        <param key="defix.mini.pass_progress_m" value="1253.67" />
         <param key="defix.mini.scenario_kind" value="static_obstacle" />
-        <param key="defix.mini.actor" value="static_obstacle_0" />
-        <param key="defix.mini.start_min_m" value="8" />
-        <param key="defix.mini.start_max_m" value="15" />
+        <param key="defix.mini.actor" value="static_obstacle_1" />
+        <param key="defix.mini.start_min_m" value="3" />
+        <param key="defix.mini.start_max_m" value="10" />
         <param key="defix.mini.start_speed_mps" value="0" />
         <param key="defix.mini.max_steps" value="250" />
         <param key="defix.mini.back_on_route_m" value="1" />
         <param key="defix.mini.forbid" value="" />
-        <param key="defix.mini.spot_x" value="251.8" />
-        <param key="defix.mini.spot_y" value="171.75" />
-        <param key="defix.mini.source_log" value="runs/t11/eval/train_il/logs/train_07_s0.mcap" />
-        <param key="defix.mini.source_time_s" value="210.9" />
-        <param key="defix.mini.group" value="f044_collision_static_train_07_static_obstacle_0" />
+        <param key="defix.mini.spot_x" value="1.81" />
+        <param key="defix.mini.spot_y" value="51.2" />
+        <param key="defix.mini.source_log" value="/work/main/runs/full/iter_1/eval_train/logs/train_07_s0.mcap" />
+        <param key="defix.mini.source_time_s" value="468.8" />
+        <param key="defix.mini.group" value="f008_agent_blocked_train_07_static_obstacle_1" />
     </vehicle>
     <vehicle id="static_obstacle_0" type="obstacle_box" depart="0" departPos="95.0" departLane="1">
         <route edges="c2r1_c1r1" />
