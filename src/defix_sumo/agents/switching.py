@@ -16,7 +16,7 @@ Why RL → RL during the hold: the hold keeps control from flickering back to IL
 but the classifier's first votes for an actor seen from afar can name the wrong failure kind.
 In iteration 1 of the full loop (``runs/full``, route ``short_16``) a stuck car 20 m ahead drew
 two votes for the static-obstacle policy before a steady run of stuck-vehicle votes; the hold
-locked the static policy onto the car, it drove into it, and the agent's `short` DS fell from
+locked the static policy onto the car, it drove into it, and the agent's ``short`` DS fell from
 55.0 to 43.9 between iterations (stuck-vehicle failures 5 → 61 of 96 runs).
 """
 
@@ -82,7 +82,7 @@ class PolicySwitch:
                 return self.active
             if self._held < c.hold_steps:
                 return self.active
-        if vote != IL_CLASS and vote != self.active and self._streak >= c.votes_to_switch:
+        if self.active == IL_CLASS and vote != IL_CLASS and self._streak >= c.votes_to_switch:
             self._give(vote)
         elif vote == IL_CLASS and self.active != IL_CLASS and self._streak >= c.votes_to_return:
             self._give(IL_CLASS)
