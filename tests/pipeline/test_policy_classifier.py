@@ -181,6 +181,10 @@ def test_train_classifier_then_evaluate_defix_from_the_cli(tmp_path: Path) -> No
     # policy's training mini the policy's: both classes are in the data
     assert all(n > 0 for n in metrics["train_counts"])
     assert len(list((tmp_path / "data" / "minis").glob("*.npz"))) == 1
+    # the policy drove its own training mini too, and those states behind the stuck car are its
+    (drive,) = (tmp_path / "data" / "policies" / "stuck").glob("*.npz")
+    with np.load(drive) as z:
+        assert "stuck_vehicle" in set(z["hazard_role"].tolist())
     assert (lib_dir / "classifier" / "confusion.png").stat().st_size > 0
     out = tmp_path / "eval"
     assert (

@@ -20,7 +20,8 @@ def _tick(bar: Any) -> Callable[[int, Any], None]:
 
 
 def cmd_train_classifier(argv: list[str]) -> int:
-    """Collect labelled drives of the IL agent and train the policy classifier on them."""
+    """Collect labelled drives (the IL agent's, and each library policy's through its own training
+    minis) and train the policy classifier on them."""
     p = argparse.ArgumentParser(
         prog="defix_sumo train-classifier", description=cmd_train_classifier.__doc__
     )
@@ -51,6 +52,12 @@ def cmd_train_classifier(argv: list[str]) -> int:
         "--no-minis", action="store_true", help="train on the route drives only (no DATA/minis)"
     )
     p.add_argument(
+        "--no-policy-drives",
+        action="store_true",
+        help="leave out each library policy's own drives through its training minis "
+        "(DATA/policies, --mini-seeds)",
+    )
+    p.add_argument(
         "--checkpoint", default=None, help="IL agent that drives (default: models/il_d2/best.pt)"
     )
     args = p.parse_args(argv)
@@ -59,9 +66,11 @@ def cmd_train_classifier(argv: list[str]) -> int:
     from defix_sumo.pipeline.classifier_data import (
         collect_classifier_data,
         collect_library_mini_data,
+        collect_policy_mini_data,
         labels_report,
         library_minis,
         load_labelled,
+        policy_drive_count,
     )
     from defix_sumo.pipeline.train_classifier import (
         TrainClassifierConfig,
@@ -104,6 +113,20 @@ def cmd_train_classifier(argv: list[str]) -> int:
                     args.mini_seeds,
                     agent,
                     args.data / "minis",
+                    net_file=net,
+                    workers=args.workers,
+                    on_result=_tick(bar),
+                )
+            finally:
+                bar.close()
+        if split == "train" and not args.no_policy_drives:
+            n_drives = policy_drive_count(args.library)
+            bar = _progress(n_drives * len(args.mini_seeds), "classifier data (policy drives)")
+            try:
+                npz += collect_policy_mini_data(
+                    args.library,
+                    args.mini_seeds,
+                    args.data / "policies",
                     net_file=net,
                     workers=args.workers,
                     on_result=_tick(bar),

@@ -272,17 +272,71 @@ def library_minis(library: Path) -> list[Path]:
 
     seen: dict[str, Path] = {}
     for entry in PolicyLibrary(library).entries():
-        for s in entry.scenarios:
-            path = Path(s)
-            if not path.is_absolute() and not path.is_file():
-                path = Path(library) / s  # a shipped library names its minis from its folder
-            if not path.is_file():
-                raise FileNotFoundError(
-                    f"{library / 'manifest.json'}: policy {entry.name!r} lists the "
-                    f"mini-scenario {s}, which does not exist"
-                )
+        for path in _entry_minis(library, entry):
             seen.setdefault(str(path.resolve()), path)
     return list(seen.values())
+
+
+def _entry_minis(library: Path, entry: Any) -> list[Path]:
+    """One library policy's training minis, resolved as :func:`library_minis` does."""
+    paths = []
+    for s in entry.scenarios:
+        path = Path(s)
+        if not path.is_absolute() and not path.is_file():
+            path = Path(library) / s  # a shipped library names its minis from its folder
+        if not path.is_file():
+            raise FileNotFoundError(
+                f"{library / 'manifest.json'}: policy {entry.name!r} lists the "
+                f"mini-scenario {s}, which does not exist"
+            )
+        paths.append(path)
+    return paths
+
+
+def policy_drive_count(library: Path) -> int:
+    """How many minis :func:`collect_policy_mini_data` drives per seed (progress bars)."""
+    from defix_sumo.pipeline.library import PolicyLibrary
+
+    return sum(len(e.scenarios) for e in PolicyLibrary(library).entries())
+
+
+def collect_policy_mini_data(
+    library: Path,
+    seeds: Sequence[int],
+    out_dir: Path,
+    *,
+    net_file: Path,
+    episode: EpisodeConfig | None = None,
+    workers: int = 1,
+    on_result: Callable[[int, dict[str, Any]], None] | None = None,
+) -> list[Path]:
+    """Every library policy driving its own training minis, sampled as the IL drives are.
+
+    The paper collects the classifier's data "while evaluating the policies". The IL agent's
+    drives alone miss the states a policy itself brings about: the IL agent drives into most
+    stuck cars, a policy stops a few metres behind one and waits for a gap. In the full loop's
+    iteration 1 (``runs/full``, route ``short_30``) the classifier had seen that view only
+    behind boxes and voted for the static-obstacle policy for a minute behind a stuck car,
+    which neither policy then passed (docs/defix.md, "Policy drives"). Labels are the same rule
+    as every drive's (the hazard ahead, from ground truth).
+    """
+    from defix_sumo.pipeline.library import PolicyLibrary
+
+    files: list[Path] = []
+    for entry in PolicyLibrary(library).entries():
+        agent = AgentSpec("rl", None, (("library", str(library)), ("policy", entry.name)))
+        files += collect_classifier_data(
+            _entry_minis(library, entry),
+            seeds,
+            agent,
+            out_dir / entry.name,
+            net_file=net_file,
+            episode=episode,
+            workers=workers,
+            every_n=MINI_EVERY_N,
+            on_result=on_result,
+        )
+    return files
 
 
 def collect_library_mini_data(

@@ -82,6 +82,10 @@ class LoopConfig:
     """Also drive the IL agent through every library policy's training minis for the classifier's
     training data (``classifier_data.library_minis``); without them it sees a few stuck cars."""
     classifier_mini_seeds: list[int] = field(default_factory=lambda: [0, 1])
+    classifier_policy_drives: bool = True
+    """Also sample every library policy driving its own training minis (the paper's "data
+    collected while evaluating the policies"; ``classifier_data.collect_policy_mini_data``):
+    without them the classifier never sees a policy waiting behind its actor."""
     baselines: list[str] = field(
         default_factory=lambda: ["autopilot", "cruise", "sumo", "overtaker", "il", "rl"]
     )
@@ -184,6 +188,7 @@ def run_loop(
         LABELLED_KINDS,
         collect_classifier_data,
         collect_library_mini_data,
+        collect_policy_mini_data,
         load_labelled,
     )
     from defix_sumo.pipeline.library import PolicyEntry, PolicyLibrary
@@ -280,6 +285,15 @@ def run_loop(
                         cfg.classifier_mini_seeds,
                         AgentSpec("il", il),
                         run_dir / "classifier_data" / "minis",
+                        net_file=resolve_network(None),
+                        episode=replace(cfg.episode, camera_every_n=0),
+                        workers=cfg.workers,
+                    )
+                if split == "train" and cfg.classifier_policy_drives:
+                    npz += collect_policy_mini_data(
+                        lib_dir,
+                        cfg.classifier_mini_seeds,
+                        run_dir / "classifier_data" / "policies",
                         net_file=resolve_network(None),
                         episode=replace(cfg.episode, camera_every_n=0),
                         workers=cfg.workers,
