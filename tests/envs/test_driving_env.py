@@ -187,3 +187,33 @@ def test_passing_over_the_sidewalk_ends_the_episode_off_the_road() -> None:
     assert term and not trunc and not info["is_success"]
     assert info["termination"] == "off_road" and info["reward_terms"]["off_road"] == -1500.0
     env.close()
+
+
+def test_approach_starts_are_moving_and_farther_back_than_the_minis_own() -> None:
+    from dataclasses import replace
+
+    from defix_sumo.sim.mini_scenario import mini_spec
+    from defix_sumo.sim.network import NetworkMap
+    from defix_sumo.sim.scenario_file import load_scenario
+
+    spec = mini_spec(load_scenario(MINI, NetworkMap(ROOT / "networks" / "town05.net.xml")))
+    assert spec is not None
+    env = gym.make(
+        "defix_sumo/MiniScenario-v0", scenarios=str(MINI), config=replace(QUIET, approach_share=1.0)
+    )
+    try:
+        for seed in (0, 1):
+            _, info = env.reset(seed=seed)
+            back = spec.spot_progress_m - info["start_m"]
+            assert 15.0 <= back <= 25.0
+            assert env.unwrapped._episode.privileged_inputs.state.ego.speed > 5.0
+    finally:
+        env.close()
+    lo, hi = spec.start_range_m()
+    env = gym.make("defix_sumo/MiniScenario-v0", scenarios=str(MINI), config=QUIET)
+    try:
+        _, info = env.reset(seed=0)
+        assert lo <= info["start_m"] <= hi  # share 0: the mini's own start, at rest
+        assert env.unwrapped._episode.privileged_inputs.state.ego.speed < 0.5
+    finally:
+        env.close()

@@ -29,3 +29,4 @@ workers: 1
 traffic_vehicles: null      # null = the episode default
 traffic_pedestrians: null
 torch_threads: 1
+approach_share: 0.0          # share of training resets started on the approach at 7 m/s, 15-25 m before the spot (0 = the minis own starts at rest)

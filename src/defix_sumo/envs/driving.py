@@ -82,6 +82,17 @@ class EnvConfig:
     """Reward added on the decision that reaches success [reward units] (term ``success``).
     Without it nothing but the small off-route term tells passing-and-rejoining from passing
     and staying a lane over, and a DQN learned the latter (docs/stage2.md)."""
+    approach_share: float = 0.0
+    """Share of mini-scenario resets that start on the approach instead of at rest: between
+    ``approach_start_m`` before the failure spot, at ``approach_speed_mps``. Why: the DeFIX
+    agent hands a stuck car to its policy while the ego still approaches it (the classifier's
+    ``hazard`` labels), but the mined minis start the ego at rest 3-10 m before the spot; a
+    policy that never saw the approach brakes through it and stops too close to pass
+    (docs/stage2.md). 0 keeps the minis' own starts (and the RNG stream of earlier runs)."""
+    approach_start_m: tuple[float, float] = (15.0, 25.0)
+    """Range of approach starts before the failure spot [m]."""
+    approach_speed_mps: float = 7.0
+    """Speed of an approach start [m/s] (the controllers' cruise speed)."""
 
 
 def observation_space(raster_shape: tuple[int, int, int]) -> spaces.Dict:
@@ -284,9 +295,15 @@ class DrivingEnv(gym.Env[dict[str, Any], int]):
     def _draw_start(self, spec: MiniSpec | None, pinned: float | None) -> EgoStart | None:
         if spec is None:
             return None if pinned is None else EgoStart(float(pinned))
+        if pinned is not None:
+            return EgoStart(float(pinned), spec.start_speed_mps)
+        c = self.config
+        if c.approach_share > 0.0 and float(self.np_random.uniform()) < c.approach_share:
+            near, far = c.approach_start_m
+            back = float(self.np_random.uniform(near, far))
+            return EgoStart(max(0.0, spec.spot_progress_m - back), c.approach_speed_mps)
         lo, hi = spec.start_range_m()
-        s = float(pinned) if pinned is not None else float(self.np_random.uniform(lo, hi))
-        return EgoStart(s, spec.start_speed_mps)
+        return EgoStart(float(self.np_random.uniform(lo, hi)), spec.start_speed_mps)
 
 
 class MiniScenarioEnv(DrivingEnv):

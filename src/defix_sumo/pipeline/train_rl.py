@@ -93,6 +93,9 @@ class TrainRLConfig:
     """Background vehicles [count] (``None`` = the episode default)."""
     traffic_pedestrians: int | None = None
     torch_threads: int = 1
+    approach_share: float = 0.0
+    """Share of training resets that start on the approach, moving (``envs.driving.EnvConfig``);
+    the greedy evaluations keep the minis' own starts."""
 
     @classmethod
     def default(cls) -> TrainRLConfig:
@@ -102,7 +105,7 @@ class TrainRLConfig:
         return load_yaml(cls, Path(__file__).resolve().parents[1] / "configs" / "rl.yaml")
 
 
-def _env_config(cfg: TrainRLConfig) -> Any:
+def _env_config(cfg: TrainRLConfig, *, training: bool = False) -> Any:
     from defix_sumo.envs.driving import EnvConfig
     from defix_sumo.pipeline.episode import EpisodeConfig
 
@@ -111,7 +114,8 @@ def _env_config(cfg: TrainRLConfig) -> Any:
         episode.traffic.vehicles = cfg.traffic_vehicles
     if cfg.traffic_pedestrians is not None:
         episode.traffic.pedestrians = cfg.traffic_pedestrians
-    return EnvConfig(decision_period=cfg.decision_period, episode=episode)
+    share = cfg.approach_share if training else 0.0
+    return EnvConfig(decision_period=cfg.decision_period, episode=episode, approach_share=share)
 
 
 class FrozenILFeatures(Transform):
@@ -166,7 +170,9 @@ class _EnvFactory:
         net = BrakeNet(**self.il_state["kwargs"])
         net.load_state_dict(self.il_state["state_dict"])
         env = GymWrapper(
-            MiniScenarioEnv([Path(p) for p in self.scenarios], config=_env_config(self.cfg))
+            MiniScenarioEnv(
+                [Path(p) for p in self.scenarios], config=_env_config(self.cfg, training=True)
+            )
         )
         return TransformedEnv(
             env,
