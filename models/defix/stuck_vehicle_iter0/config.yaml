@@ -12,6 +12,7 @@ n_steps: 5
 double_dqn: true
 dueling: false
 vehicle_grid: 16
+grid_encoder: 0
 hidden:
 - 128
 - 64

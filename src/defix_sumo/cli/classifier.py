@@ -20,8 +20,7 @@ def _tick(bar: Any) -> Callable[[int, Any], None]:
 
 
 def cmd_train_classifier(argv: list[str]) -> int:
-    """Collect labelled drives (the IL agent's, and each library policy's through its own training
-    minis) and train the policy classifier on them."""
+    """Collect labelled drives (IL's, each policy's on its own minis); train the classifier."""
     p = argparse.ArgumentParser(
         prog="defix_sumo train-classifier", description=cmd_train_classifier.__doc__
     )

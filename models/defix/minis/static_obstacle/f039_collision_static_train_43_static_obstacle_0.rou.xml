@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- mini-scenario mined by defix_sumo.pipeline.mine from /work/main/runs/full/iter_1/eval_train/logs/train_38_s0.mcap (t=77.05 s): collision_static at static_obstacle_0; edit freely (docs/scenarios.md) -->
+<!-- mini-scenario mined by defix_sumo.pipeline.mine from /work/main/runs/full2/iter_1/eval_train/logs/train_43_s0.mcap (t=10.95 s): collision_static at static_obstacle_0; edit freely (docs/scenarios.md) -->
 <routes>
     <vType id="ego_car" vClass="passenger" length="4.6" width="1.9" sigma="0" />
     <vType id="adversary_car" vClass="passenger" length="4.6" width="1.9" sigma="0" />
@@ -7,13 +7,13 @@
     <vType id="obstacle_box" vClass="passenger" length="2.0" width="1.5" sigma="0" />
     <vType id="jaywalker_ped" vClass="pedestrian" jmIgnoreFoeProb="1" jmIgnoreFoeSpeed="50" />
     <vehicle id="ego" type="ego_car" depart="0" departPos="10.0" departLane="1">
-        <route edges="c1r3_c1r2 c1r2_c0r2 c0r2_c0r3 c0r3_c1r3" />
+        <route edges="c3r3_c2r3 c2r3_c2r2" />
         <param key="defix.role" value="ego" />
-        <param key="defix.description" value="640 m, 1 scenarios: static_obstacle" />
-        <param key="defix.route_id" value="mini_f040_collision_static_train_38_static_obstacle_0" />
+        <param key="defix.description" value="319 m, 2 scenarios: static_obstacle, stuck_vehicle" />
+        <param key="defix.route_id" value="mini_f039_collision_static_train_43_static_obstacle_0" />
         <param key="defix.mini.failure" value="collision_static" />
-        <param key="defix.mini.spot_progress_m" value="523.34" />
-        <param key="defix.mini.pass_progress_m" value="542.64" />
+        <param key="defix.mini.spot_progress_m" value="75.7" />
+        <param key="defix.mini.pass_progress_m" value="95" />
         <param key="defix.mini.scenario_kind" value="static_obstacle" />
         <param key="defix.mini.actor" value="static_obstacle_0" />
         <param key="defix.mini.start_min_m" value="8" />
@@ -22,16 +22,20 @@
         <param key="defix.mini.max_steps" value="250" />
         <param key="defix.mini.back_on_route_m" value="1" />
         <param key="defix.mini.forbid" value="" />
-        <param key="defix.mini.spot_x" value="38.19" />
-        <param key="defix.mini.spot_y" value="518.39" />
-        <param key="defix.mini.source_log" value="/work/main/runs/full/iter_1/eval_train/logs/train_38_s0.mcap" />
-        <param key="defix.mini.source_time_s" value="77.05" />
-        <param key="defix.mini.group" value="f040_collision_static_train_38_static_obstacle_0" />
+        <param key="defix.mini.spot_x" value="446.8" />
+        <param key="defix.mini.spot_y" value="521.75" />
+        <param key="defix.mini.source_log" value="/work/main/runs/full2/iter_1/eval_train/logs/train_43_s0.mcap" />
+        <param key="defix.mini.source_time_s" value="10.95" />
+        <param key="defix.mini.group" value="f039_collision_static_train_43_static_obstacle_0" />
     </vehicle>
-    <vehicle id="static_obstacle_0" type="obstacle_box" depart="0" departPos="35.0" departLane="1">
-        <route edges="c0r3_c1r3" />
+    <vehicle id="static_obstacle_0" type="obstacle_box" depart="0" departPos="80.0" departLane="1">
+        <route edges="c3r3_c2r3" />
         <param key="defix.kind" value="static_obstacle" />
         <param key="defix.length_m" value="2.0" />
         <param key="defix.width_m" value="1.5" />
+    </vehicle>
+    <vehicle id="stuck_vehicle_1" type="adversary_car" depart="0" departPos="140.0" departLane="1">
+        <route edges="c3r3_c2r3" />
+        <param key="defix.kind" value="stuck_vehicle" />
     </vehicle>
 </routes>

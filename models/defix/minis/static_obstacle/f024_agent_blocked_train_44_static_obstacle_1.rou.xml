@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- mini-scenario mined by defix_sumo.pipeline.mine from /work/main/runs/full/iter_1/eval_train/logs/train_44_s0.mcap (t=60.1 s): collision_static at static_obstacle_1; edit freely (docs/scenarios.md) -->
+<!-- mini-scenario mined by defix_sumo.pipeline.mine from /work/main/runs/full2/iter_1/eval_train/logs/train_44_s0.mcap (t=240.1 s): agent_blocked at static_obstacle_1; edit freely (docs/scenarios.md) -->
 <routes>
     <vType id="ego_car" vClass="passenger" length="4.6" width="1.9" sigma="0" />
     <vType id="adversary_car" vClass="passenger" length="4.6" width="1.9" sigma="0" />
@@ -10,23 +10,23 @@
         <route edges="c2r1_c2r0 c2r0_c3r0 c3r0_c3r1 c3r1_c3r2" />
         <param key="defix.role" value="ego" />
         <param key="defix.description" value="667 m, 4 scenarios: jaywalker, static_obstacle, stuck_vehicle, leading_brake" />
-        <param key="defix.route_id" value="mini_f043_collision_static_train_44_static_obstacle_1" />
-        <param key="defix.mini.failure" value="collision_static" />
-        <param key="defix.mini.spot_progress_m" value="410.53" />
+        <param key="defix.route_id" value="mini_f024_agent_blocked_train_44_static_obstacle_1" />
+        <param key="defix.mini.failure" value="agent_blocked" />
+        <param key="defix.mini.spot_progress_m" value="410.54" />
         <param key="defix.mini.pass_progress_m" value="429.84" />
         <param key="defix.mini.scenario_kind" value="static_obstacle" />
         <param key="defix.mini.actor" value="static_obstacle_1" />
-        <param key="defix.mini.start_min_m" value="8" />
-        <param key="defix.mini.start_max_m" value="15" />
+        <param key="defix.mini.start_min_m" value="3" />
+        <param key="defix.mini.start_max_m" value="10" />
         <param key="defix.mini.start_speed_mps" value="0" />
         <param key="defix.mini.max_steps" value="250" />
         <param key="defix.mini.back_on_route_m" value="1" />
         <param key="defix.mini.forbid" value="" />
         <param key="defix.mini.spot_x" value="531.76" />
-        <param key="defix.mini.spot_y" value="68.19" />
-        <param key="defix.mini.source_log" value="/work/main/runs/full/iter_1/eval_train/logs/train_44_s0.mcap" />
-        <param key="defix.mini.source_time_s" value="60.1" />
-        <param key="defix.mini.group" value="f043_collision_static_train_44_static_obstacle_1" />
+        <param key="defix.mini.spot_y" value="68.2" />
+        <param key="defix.mini.source_log" value="/work/main/runs/full2/iter_1/eval_train/logs/train_44_s0.mcap" />
+        <param key="defix.mini.source_time_s" value="240.1" />
+        <param key="defix.mini.group" value="f024_agent_blocked_train_44_static_obstacle_1" />
     </vehicle>
     <person id="jaywalker_0" type="jaywalker_ped" depart="0" departPos="2.0">
         <walk edges="c2r0_c3r0 c3r0_c2r0" arrivalPos="163.0" />

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- mini-scenario mined by defix_sumo.pipeline.mine from /work/main/runs/full/iter_1/eval_train/logs/train_19_s0.mcap (t=8.8 s): collision_static at static_obstacle_0; edit freely (docs/scenarios.md) -->
+<!-- mini-scenario mined by defix_sumo.pipeline.mine from /work/main/runs/full2/iter_1/eval_train/logs/train_19_s0.mcap (t=28.3 s): collision_static at static_obstacle_1; edit freely (docs/scenarios.md) -->
 <routes>
     <vType id="ego_car" vClass="passenger" length="4.6" width="1.9" sigma="0" />
     <vType id="adversary_car" vClass="passenger" length="4.6" width="1.9" sigma="0" />
@@ -10,23 +10,23 @@
         <route edges="c1r2_c0r2 c0r2_c0r3 c0r3_c1r3" />
         <param key="defix.role" value="ego" />
         <param key="defix.description" value="480 m, 4 scenarios: static_obstacle, static_obstacle, static_obstacle, stuck_vehicle" />
-        <param key="defix.route_id" value="mini_f039_collision_static_train_19_static_obstacle_0" />
+        <param key="defix.route_id" value="mini_f035_collision_static_train_19_static_obstacle_1" />
         <param key="defix.mini.failure" value="collision_static" />
-        <param key="defix.mini.spot_progress_m" value="60.7" />
-        <param key="defix.mini.pass_progress_m" value="80" />
+        <param key="defix.mini.spot_progress_m" value="187.8" />
+        <param key="defix.mini.pass_progress_m" value="206.37" />
         <param key="defix.mini.scenario_kind" value="static_obstacle" />
-        <param key="defix.mini.actor" value="static_obstacle_0" />
+        <param key="defix.mini.actor" value="static_obstacle_1" />
         <param key="defix.mini.start_min_m" value="8" />
         <param key="defix.mini.start_max_m" value="15" />
         <param key="defix.mini.start_speed_mps" value="0" />
         <param key="defix.mini.max_steps" value="250" />
         <param key="defix.mini.back_on_route_m" value="1" />
         <param key="defix.mini.forbid" value="" />
-        <param key="defix.mini.spot_x" value="107.8" />
-        <param key="defix.mini.spot_y" value="355.25" />
-        <param key="defix.mini.source_log" value="/work/main/runs/full/iter_1/eval_train/logs/train_19_s0.mcap" />
-        <param key="defix.mini.source_time_s" value="8.8" />
-        <param key="defix.mini.group" value="f039_collision_static_train_19_static_obstacle_0" />
+        <param key="defix.mini.spot_x" value="0.12" />
+        <param key="defix.mini.spot_y" value="378.51" />
+        <param key="defix.mini.source_log" value="/work/main/runs/full2/iter_1/eval_train/logs/train_19_s0.mcap" />
+        <param key="defix.mini.source_time_s" value="28.3" />
+        <param key="defix.mini.group" value="f035_collision_static_train_19_static_obstacle_1" />
     </vehicle>
     <vehicle id="static_obstacle_0" type="obstacle_box" depart="0" departPos="65.0" departLane="1">
         <route edges="c1r2_c0r2" />

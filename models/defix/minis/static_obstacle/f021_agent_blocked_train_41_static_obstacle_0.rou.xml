@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- mini-scenario mined by defix_sumo.pipeline.mine from /work/main/runs/full/iter_1/eval_train/logs/train_41_s0.mcap (t=188.8 s): agent_blocked at static_obstacle_0; edit freely (docs/scenarios.md) -->
+<!-- mini-scenario mined by defix_sumo.pipeline.mine from /work/main/runs/full2/iter_1/eval_train/logs/train_41_s0.mcap (t=189.1 s): agent_blocked at static_obstacle_0; edit freely (docs/scenarios.md) -->
 <routes>
     <vType id="ego_car" vClass="passenger" length="4.6" width="1.9" sigma="0" />
     <vType id="adversary_car" vClass="passenger" length="4.6" width="1.9" sigma="0" />
@@ -10,9 +10,9 @@
         <route edges="c4r3_c4r4 c4r4_c3r4 c3r4_mid_c3_c" />
         <param key="defix.role" value="ego" />
         <param key="defix.description" value="416 m, 4 scenarios: static_obstacle, stuck_vehicle, leading_brake, oncoming_left_turn" />
-        <param key="defix.route_id" value="mini_f022_agent_blocked_train_41_static_obstacle_0" />
+        <param key="defix.route_id" value="mini_f021_agent_blocked_train_41_static_obstacle_0" />
         <param key="defix.mini.failure" value="agent_blocked" />
-        <param key="defix.mini.spot_progress_m" value="60.7" />
+        <param key="defix.mini.spot_progress_m" value="60.62" />
         <param key="defix.mini.pass_progress_m" value="80" />
         <param key="defix.mini.scenario_kind" value="static_obstacle" />
         <param key="defix.mini.actor" value="static_obstacle_0" />
@@ -22,11 +22,11 @@
         <param key="defix.mini.max_steps" value="250" />
         <param key="defix.mini.back_on_route_m" value="1" />
         <param key="defix.mini.forbid" value="" />
-        <param key="defix.mini.spot_x" value="701.75" />
-        <param key="defix.mini.spot_y" value="587.7" />
-        <param key="defix.mini.source_log" value="/work/main/runs/full/iter_1/eval_train/logs/train_41_s0.mcap" />
-        <param key="defix.mini.source_time_s" value="188.8" />
-        <param key="defix.mini.group" value="f022_agent_blocked_train_41_static_obstacle_0" />
+        <param key="defix.mini.spot_x" value="701.9" />
+        <param key="defix.mini.spot_y" value="587.62" />
+        <param key="defix.mini.source_log" value="/work/main/runs/full2/iter_1/eval_train/logs/train_41_s0.mcap" />
+        <param key="defix.mini.source_time_s" value="189.1" />
+        <param key="defix.mini.group" value="f021_agent_blocked_train_41_static_obstacle_0" />
     </vehicle>
     <vehicle id="static_obstacle_0" type="obstacle_box" depart="0" departPos="65.0" departLane="2">
         <route edges="c4r3_c4r4" />

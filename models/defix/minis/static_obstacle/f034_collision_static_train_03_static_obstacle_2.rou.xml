@@ -1,0 +1,45 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- mini-scenario mined by defix_sumo.pipeline.mine from /work/main/runs/full2/iter_1/eval_train/logs/train_03_s0.mcap (t=28.7 s): collision_static at static_obstacle_2; edit freely (docs/scenarios.md) -->
+<routes>
+    <vType id="ego_car" vClass="passenger" length="4.6" width="1.9" sigma="0" />
+    <vType id="adversary_car" vClass="passenger" length="4.6" width="1.9" sigma="0" />
+    <vType id="runner_car" vClass="passenger" length="4.6" width="1.9" sigma="0" jmDriveAfterRedTime="1000" jmDriveRedSpeed="13.89" />
+    <vType id="obstacle_box" vClass="passenger" length="2.0" width="1.5" sigma="0" />
+    <vType id="jaywalker_ped" vClass="pedestrian" jmIgnoreFoeProb="1" jmIgnoreFoeSpeed="50" />
+    <vehicle id="ego" type="ego_car" depart="0" departPos="10.0" departLane="1">
+        <route edges="c4r3_c4r2 c4r2_c3r2 c3r2_c3r3" />
+        <param key="defix.role" value="ego" />
+        <param key="defix.description" value="461 m, 3 scenarios: leading_brake, stuck_vehicle, static_obstacle" />
+        <param key="defix.route_id" value="mini_f034_collision_static_train_03_static_obstacle_2" />
+        <param key="defix.mini.failure" value="collision_static" />
+        <param key="defix.mini.spot_progress_m" value="177.28" />
+        <param key="defix.mini.pass_progress_m" value="196.61" />
+        <param key="defix.mini.scenario_kind" value="static_obstacle" />
+        <param key="defix.mini.actor" value="static_obstacle_2" />
+        <param key="defix.mini.start_min_m" value="8" />
+        <param key="defix.mini.start_max_m" value="15" />
+        <param key="defix.mini.start_speed_mps" value="0" />
+        <param key="defix.mini.max_steps" value="250" />
+        <param key="defix.mini.back_on_route_m" value="1" />
+        <param key="defix.mini.forbid" value="" />
+        <param key="defix.mini.spot_x" value="672.81" />
+        <param key="defix.mini.spot_y" value="355.66" />
+        <param key="defix.mini.source_log" value="/work/main/runs/full2/iter_1/eval_train/logs/train_03_s0.mcap" />
+        <param key="defix.mini.source_time_s" value="28.7" />
+        <param key="defix.mini.group" value="f034_collision_static_train_03_static_obstacle_2" />
+    </vehicle>
+    <vehicle id="leading_brake_0" type="adversary_car" depart="0" departPos="80.0" departLane="1">
+        <route edges="c4r3_c4r2 c4r2_c3r2 c3r2_c3r3" />
+        <param key="defix.kind" value="leading_brake" />
+    </vehicle>
+    <vehicle id="stuck_vehicle_1" type="adversary_car" depart="0" departPos="125.0" departLane="1">
+        <route edges="c4r3_c4r2" />
+        <param key="defix.kind" value="stuck_vehicle" />
+    </vehicle>
+    <vehicle id="static_obstacle_2" type="obstacle_box" depart="0" departPos="20.0" departLane="1">
+        <route edges="c4r2_c3r2" />
+        <param key="defix.kind" value="static_obstacle" />
+        <param key="defix.length_m" value="2.0" />
+        <param key="defix.width_m" value="1.5" />
+    </vehicle>
+</routes>

@@ -1,0 +1,43 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- mini-scenario mined by defix_sumo.pipeline.mine from /work/main/runs/full2/iter_1/eval_train/logs/train_32_s0.mcap (t=65.1 s): collision_static at static_obstacle_0; edit freely (docs/scenarios.md) -->
+<routes>
+    <vType id="ego_car" vClass="passenger" length="4.6" width="1.9" sigma="0" />
+    <vType id="adversary_car" vClass="passenger" length="4.6" width="1.9" sigma="0" />
+    <vType id="runner_car" vClass="passenger" length="4.6" width="1.9" sigma="0" jmDriveAfterRedTime="1000" jmDriveRedSpeed="13.89" />
+    <vType id="obstacle_box" vClass="passenger" length="2.0" width="1.5" sigma="0" />
+    <vType id="jaywalker_ped" vClass="pedestrian" jmIgnoreFoeProb="1" jmIgnoreFoeSpeed="50" />
+    <vehicle id="ego" type="ego_car" depart="0" departPos="10.0" departLane="2">
+        <route edges="c4r2_c5r2 c5r2_c5r3 c5r3_mid_r3_d mid_r3_d_c4r3 c4r3_c3r3" />
+        <param key="defix.role" value="ego" />
+        <param key="defix.description" value="666 m, 2 scenarios: static_obstacle, red_light_runner" />
+        <param key="defix.route_id" value="mini_f036_collision_static_train_32_static_obstacle_0" />
+        <param key="defix.mini.failure" value="collision_static" />
+        <param key="defix.mini.spot_progress_m" value="445.4" />
+        <param key="defix.mini.pass_progress_m" value="464.83" />
+        <param key="defix.mini.scenario_kind" value="static_obstacle" />
+        <param key="defix.mini.actor" value="static_obstacle_0" />
+        <param key="defix.mini.start_min_m" value="8" />
+        <param key="defix.mini.start_max_m" value="15" />
+        <param key="defix.mini.start_speed_mps" value="0" />
+        <param key="defix.mini.max_steps" value="250" />
+        <param key="defix.mini.back_on_route_m" value="1" />
+        <param key="defix.mini.forbid" value="" />
+        <param key="defix.mini.spot_x" value="772.4" />
+        <param key="defix.mini.spot_y" value="521.36" />
+        <param key="defix.mini.source_log" value="/work/main/runs/full2/iter_1/eval_train/logs/train_32_s0.mcap" />
+        <param key="defix.mini.source_time_s" value="65.1" />
+        <param key="defix.mini.group" value="f036_collision_static_train_32_static_obstacle_0" />
+    </vehicle>
+    <vehicle id="static_obstacle_0" type="obstacle_box" depart="0" departPos="20.0" departLane="1">
+        <route edges="mid_r3_d_c4r3" />
+        <param key="defix.kind" value="static_obstacle" />
+        <param key="defix.length_m" value="2.0" />
+        <param key="defix.width_m" value="1.5" />
+    </vehicle>
+    <vehicle id="red_light_runner_1" type="runner_car" depart="0" departPos="106.0" departLane="1">
+        <route edges="c4r4_c4r3 c4r3_c4r2" />
+        <param key="defix.kind" value="red_light_runner" />
+        <param key="defix.junction" value="c4r3" />
+        <param key="defix.speed_mps" value="12" />
+    </vehicle>
+</routes>
