@@ -101,3 +101,44 @@ def test_ray_backend_gives_the_process_backend_summary(tmp_path: Path) -> None:
         # the Ray workers wrote the per-route results and logs into the same output directory
         assert (tmp_path / "ray" / "routes" / f"{entry['route_id']}_s0.json").is_file()
         assert (tmp_path / "ray" / entry["log"]).stat().st_size > 0
+
+
+def test_the_loop_drives_routes_and_classifier_data_on_ray(tmp_path: Path) -> None:
+    """``loop --backend ray``: its evaluations and classifier drives run as Ray tasks and give
+    what the process backend gives."""
+    import numpy as np
+
+    from defix_sumo.agents.registry import AgentSpec
+    from defix_sumo.cli.loop import cmd_loop
+    from defix_sumo.pipeline.classifier_data import collect_classifier_data
+    from defix_sumo.pipeline.episode import EpisodeConfig
+    from defix_sumo.pipeline.loop import LoopConfig
+    from defix_sumo.pipeline.loop import _evaluate as loop_evaluate
+    from defix_sumo.resources import project_root, resolve_network
+
+    mini = project_root() / "routes" / "mini"
+    summaries = {}
+    for backend in ("process", "ray"):
+        cfg = LoopConfig(workers=2, backend=backend, episode=EpisodeConfig(camera_every_n=0))
+        summaries[backend] = loop_evaluate(
+            cfg, AgentSpec("autopilot"), str(mini), [0], 2, tmp_path / backend, record=False
+        )
+    assert without_wall(summaries["ray"]) == without_wall(summaries["process"])
+    stuck = [mini / "stuck_arterial.rou.xml"]
+    drives = {}
+    for backend in ("process", "ray"):
+        (npz,) = collect_classifier_data(
+            stuck,
+            [0],
+            AgentSpec("autopilot"),
+            tmp_path / f"data_{backend}",
+            net_file=resolve_network(None),
+            workers=2,
+            backend=backend,
+        )
+        with np.load(npz) as z:
+            drives[backend] = (z["speed"].copy(), z["hazard_role"].copy())
+    assert np.array_equal(drives["ray"][0], drives["process"][0])
+    assert drives["ray"][1].tolist() == drives["process"][1].tolist()
+    with pytest.raises(SystemExit):  # argparse refuses a backend it does not know
+        cmd_loop(["--config", "tiny.yaml", "--run", str(tmp_path / "r"), "--backend", "nope"])

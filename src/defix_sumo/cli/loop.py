@@ -8,11 +8,20 @@ from pathlib import Path
 
 def cmd_loop(argv: list[str]) -> int:
     """Run the DeFIX loop: evaluate, mine, fix with RL, retrain the classifier, evaluate."""
+    from defix_sumo.pipeline.workers import BACKENDS
+
     p = argparse.ArgumentParser(prog="defix_sumo loop", description=cmd_loop.__doc__)
     p.add_argument("--config", required=True, help="loop YAML (configs/tiny|quick|full.yaml)")
     p.add_argument("--run", required=True, type=Path, help="run directory (resumed when it exists)")
     p.add_argument("--iterations", type=int, default=None, help="override the config's")
     p.add_argument("--workers", type=int, default=None, help="parallel SUMO processes")
+    p.add_argument(
+        "--backend",
+        choices=sorted(BACKENDS),
+        default=None,
+        help="where route drives run (default: the config's, process); RL trains locally",
+    )
+    p.add_argument("--address", default=None, help="Ray cluster address (with --backend ray)")
     args = p.parse_args(argv)
     from dataclasses import replace
 
@@ -29,6 +38,10 @@ def cmd_loop(argv: list[str]) -> int:
     cfg = LoopConfig.load(path)
     if args.workers is not None:
         cfg = replace(cfg, workers=args.workers)
+    if args.backend is not None:
+        cfg = replace(cfg, backend=args.backend)
+    if args.address is not None:
+        cfg = replace(cfg, ray_address=args.address)
     out = run_loop(cfg, args.run, iterations=args.iterations, say=lambda m: print(f"[loop] {m}"))
     print(f"[loop] stopped: {out['stopped']}")
     if not out["iterations"]:

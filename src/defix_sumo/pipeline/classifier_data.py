@@ -233,8 +233,13 @@ def collect_classifier_data(
     workers: int = 1,
     every_n: int = 10,
     on_result: Callable[[int, dict[str, Any]], None] | None = None,
+    backend: str = "process",
+    address: str | None = None,
 ) -> list[Path]:
-    """Drive every route × seed not yet in ``out_dir``; return all of its ``.npz`` files."""
+    """Drive every route × seed not yet in ``out_dir``; return all of its ``.npz`` files.
+
+    ``backend``/``address``: where the drives run (``pipeline.workers.run_jobs``).
+    """
     out_dir.mkdir(parents=True, exist_ok=True)
     episode = episode or EpisodeConfig(camera_every_n=0)
     network = network_for(str(net_file))
@@ -252,7 +257,14 @@ def collect_classifier_data(
                 )
     if len(jobs) < len(files):
         logger.info("resuming: %d of %d drives already sampled", len(files) - len(jobs), len(files))
-    run_jobs(run_classifier_data_job, jobs, workers=workers, on_result=on_result)
+    run_jobs(
+        run_classifier_data_job,
+        jobs,
+        workers=workers,
+        backend=backend,
+        address=address,
+        on_result=on_result,
+    )
     return files
 
 
@@ -309,6 +321,8 @@ def collect_policy_mini_data(
     episode: EpisodeConfig | None = None,
     workers: int = 1,
     on_result: Callable[[int, dict[str, Any]], None] | None = None,
+    backend: str = "process",
+    address: str | None = None,
 ) -> list[Path]:
     """Every library policy driving its own training minis, sampled as the IL drives are.
 
@@ -317,7 +331,7 @@ def collect_policy_mini_data(
     stuck cars, a policy stops a few metres behind one and waits for a gap. In the full loop's
     iteration 1 (``runs/full``, route ``short_30``) the classifier had seen that view only
     behind boxes and voted for the static-obstacle policy for a minute behind a stuck car,
-    which neither policy then passed (docs/defix.md, "Policy drives"). Labels are the same rule
+    which neither policy then passed (docs/defix.md, "Data"). Labels are the same rule
     as every drive's (the hazard ahead, from ground truth).
     """
     from defix_sumo.pipeline.library import PolicyLibrary
@@ -335,6 +349,8 @@ def collect_policy_mini_data(
             workers=workers,
             every_n=MINI_EVERY_N,
             on_result=on_result,
+            backend=backend,
+            address=address,
         )
     return files
 
@@ -349,6 +365,8 @@ def collect_library_mini_data(
     episode: EpisodeConfig | None = None,
     workers: int = 1,
     on_result: Callable[[int, dict[str, Any]], None] | None = None,
+    backend: str = "process",
+    address: str | None = None,
 ) -> list[Path]:
     """:func:`collect_classifier_data` on :func:`library_minis`, sampled every ``MINI_EVERY_N``."""
     return collect_classifier_data(
@@ -361,6 +379,8 @@ def collect_library_mini_data(
         workers=workers,
         every_n=MINI_EVERY_N,
         on_result=on_result,
+        backend=backend,
+        address=address,
     )
 
 

@@ -92,6 +92,11 @@ class LoopConfig:
     """Rows of the report besides DeFIX, evaluated once on the evaluation sets (``rl`` = the
     first library policy driving alone)."""
     workers: int = 2
+    backend: str = "process"
+    """Where the route and mini drives run (``pipeline.workers.BACKENDS``: ``process`` or
+    ``ray``); RL training always runs here, in TorchRL's own collector processes."""
+    ray_address: str | None = None
+    """The Ray cluster with ``backend: ray`` (``None``: a local Ray instance)."""
     episode: EpisodeConfig = field(default_factory=EpisodeConfig)
 
     @classmethod
@@ -138,6 +143,8 @@ def _evaluate(
             workers=cfg.workers,
             episode=cfg.episode,
             record=record,
+            backend=cfg.backend,
+            ray_address=cfg.ray_address,
         )
     )
 
@@ -278,6 +285,8 @@ def run_loop(
                     net_file=resolve_network(None),
                     episode=replace(cfg.episode, camera_every_n=0),
                     workers=cfg.workers,
+                    backend=cfg.backend,
+                    address=cfg.ray_address,
                 )
                 if split == "train" and cfg.classifier_minis:
                     npz += collect_library_mini_data(
@@ -288,6 +297,8 @@ def run_loop(
                         net_file=resolve_network(None),
                         episode=replace(cfg.episode, camera_every_n=0),
                         workers=cfg.workers,
+                        backend=cfg.backend,
+                        address=cfg.ray_address,
                     )
                 if split == "train" and cfg.classifier_policy_drives:
                     npz += collect_policy_mini_data(
@@ -297,6 +308,8 @@ def run_loop(
                         net_file=resolve_network(None),
                         episode=replace(cfg.episode, camera_every_n=0),
                         workers=cfg.workers,
+                        backend=cfg.backend,
+                        address=cfg.ray_address,
                     )
                 data[split] = load_labelled(npz, class_of_kind, ccfg.label_rule)
             train_classifier(
