@@ -84,11 +84,12 @@ class EnvConfig:
     and staying a lane over, and a DQN learned the latter (docs/stage2.md)."""
     approach_share: float = 0.0
     """Share of mini-scenario resets that start on the approach instead of at rest: between
-    ``approach_start_m`` before the failure spot, at ``approach_speed_mps``. Why: the DeFIX
-    agent hands a stuck car to its policy while the ego still approaches it (the classifier's
-    ``hazard`` labels), but the mined minis start the ego at rest 3-10 m before the spot; a
-    policy that never saw the approach brakes through it and stops too close to pass
-    (docs/stage2.md). 0 keeps the minis' own starts (and the RNG stream of earlier runs)."""
+    ``approach_start_m`` before the failure spot, at ``approach_speed_mps``. The question it
+    answers: the DeFIX agent hands a stuck car to its policy while the ego still approaches it
+    (the classifier's ``hazard`` labels), but the mined minis start the ego at rest 3-10 m
+    before the spot. Measured: no gain — a policy trained at rest passes as many approach
+    starts (docs/stage2.md). 0 keeps the minis' own starts (and the RNG stream of earlier
+    runs)."""
     approach_start_m: tuple[float, float] = (15.0, 25.0)
     """Range of approach starts before the failure spot [m]."""
     approach_speed_mps: float = 7.0

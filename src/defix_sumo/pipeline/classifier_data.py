@@ -29,7 +29,7 @@ import logging
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -41,6 +41,9 @@ from defix_sumo.pipeline.evaluate import job_key, network_for
 from defix_sumo.pipeline.workers import run_jobs
 from defix_sumo.sim.mini_scenario import mini_spec
 from defix_sumo.sim.scenario_file import STUCK_KINDS, load_scenario
+
+if TYPE_CHECKING:
+    from defix_sumo.pipeline.library import PolicyEntry
 
 logger = logging.getLogger(__name__)
 
@@ -289,7 +292,7 @@ def library_minis(library: Path) -> list[Path]:
     return list(seen.values())
 
 
-def _entry_minis(library: Path, entry: Any) -> list[Path]:
+def _entry_minis(library: Path, entry: PolicyEntry) -> list[Path]:
     """One library policy's training minis, resolved as :func:`library_minis` does."""
     paths = []
     for s in entry.scenarios:
