@@ -271,6 +271,8 @@ def run_loop(
         if read_json(clf_dir / "metrics.json") is None:
             names, class_of_kind = library_classes(lib_dir)
             ccfg = replace(TrainClassifierConfig.default(), **cfg.classifier)
+            # every drive for the classifier: the loop's network and episode, no camera
+            net, drive_episode = resolve_network(None), replace(cfg.episode, camera_every_n=0)
             data = {}
             for split, routes in (
                 ("train", cfg.classifier_routes),
@@ -282,8 +284,8 @@ def run_loop(
                     cfg.classifier_seeds,
                     AgentSpec("il", il),
                     run_dir / "classifier_data" / split,
-                    net_file=resolve_network(None),
-                    episode=replace(cfg.episode, camera_every_n=0),
+                    net_file=net,
+                    episode=drive_episode,
                     workers=cfg.workers,
                     backend=cfg.backend,
                     address=cfg.ray_address,
@@ -294,8 +296,8 @@ def run_loop(
                         cfg.classifier_mini_seeds,
                         AgentSpec("il", il),
                         run_dir / "classifier_data" / "minis",
-                        net_file=resolve_network(None),
-                        episode=replace(cfg.episode, camera_every_n=0),
+                        net_file=net,
+                        episode=drive_episode,
                         workers=cfg.workers,
                         backend=cfg.backend,
                         address=cfg.ray_address,
@@ -305,8 +307,8 @@ def run_loop(
                         lib_dir,
                         cfg.classifier_mini_seeds,
                         run_dir / "classifier_data" / "policies",
-                        net_file=resolve_network(None),
-                        episode=replace(cfg.episode, camera_every_n=0),
+                        net_file=net,
+                        episode=drive_episode,
                         workers=cfg.workers,
                         backend=cfg.backend,
                         address=cfg.ray_address,
