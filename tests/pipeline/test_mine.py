@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import math
 import sys
 from pathlib import Path
 
@@ -14,7 +15,7 @@ import sim_kit as kit  # noqa: E402
 from defix_sumo.agents.autopilot import Autopilot  # noqa: E402
 from defix_sumo.agents.baselines import CruiseAgent  # noqa: E402
 from defix_sumo.pipeline.episode import EgoStart, run_route  # noqa: E402
-from defix_sumo.pipeline.mine import mine  # noqa: E402
+from defix_sumo.pipeline.mine import mine, standstill_standoff_m  # noqa: E402
 from defix_sumo.sim.mini_scenario import MiniSpec, mini_spec, seeded_start  # noqa: E402
 from defix_sumo.sim.network import NetworkMap  # noqa: E402
 from defix_sumo.sim.scenario_file import load_scenario  # noqa: E402
@@ -75,7 +76,11 @@ def test_the_mini_scenario_reproduces_the_failure_and_an_overtake_fixes_it(
     scenario = load_scenario(tmp_path / "mined" / group.mini_scenario, town)
     spec = mini_spec(scenario)
     assert spec is not None and spec.failure == "agent_blocked" and spec.actor == "stuck"
-    assert spec.max_steps == 250 and (spec.start_min_m, spec.start_max_m) == (3.0, 10.0)
+    # the autopilot stood ~4.7 m behind the car: the range moves back by what lacks of 5 m
+    standoff = round(standstill_standoff_m(group.occurrences[0]), 2)
+    assert 0.0 < standoff < 1.0
+    assert spec.max_steps == 250
+    assert (spec.start_min_m, spec.start_max_m) == (3.0 + standoff, 10.0 + standoff)
     cfg = kit.quiet_config()
     for seed in (0, 1, 2):
         start = EgoStart(seeded_start(spec, seed), spec.start_speed_mps)
@@ -165,3 +170,34 @@ def test_a_far_start_gets_the_time_to_reach_success() -> None:
     # a red-light runner's mini starts 65 m before the spot at 7 m/s: 80 m is 11.4 s of the
     # paper's 12.5 s; the limit leaves 1.5x that
     assert episode_limit(65.0, 15.0) == 343
+
+
+def test_a_blocked_ego_standing_against_the_car_starts_far_enough_back_to_pass() -> None:
+    from defix_sumo.pipeline.mine import (
+        CONTACT_STANDOFF_M,
+        FailureGroup,
+        Occurrence,
+        mini_spec_for,
+    )
+
+    def blocked(distance_m: float) -> Occurrence:
+        return Occurrence(
+            type="agent_blocked", log="x.mcap", time_s=10.0, route_id="r", route_file="r.xml",
+            net_file="n.xml", route_set="short", agent="il", seed=0, x=0.0, y=0.0,
+            progress_m=100.0, actor="stuck_vehicle_0", scenario_kind="stuck_vehicle",
+            actor_distance_m=distance_m, actor_length_m=4.6, ego_length_m=4.6,
+        )
+
+    # the IL agent creeps into the car (centres 4.6 m apart: bumpers touching): the range moves
+    # back by the whole standoff, so the nearest start leaves a 3 + 5 m gap, not 3 m
+    assert standstill_standoff_m(blocked(4.6)) == pytest.approx(CONTACT_STANDOFF_M)
+    assert standstill_standoff_m(blocked(4.6 + 2.0)) == pytest.approx(CONTACT_STANDOFF_M - 2.0)
+    assert standstill_standoff_m(blocked(4.6 + 6.0)) == 0.0  # stood back far enough already
+    unknown = blocked(4.6)
+    unknown.actor_distance_m = math.nan
+    assert standstill_standoff_m(unknown) == 0.0
+    group = FailureGroup("f000", "agent_blocked", "stuck_vehicle", "stuck_vehicle_0")
+    group.occurrences.append(blocked(4.6 + 1.0))
+    spec = mini_spec_for(group)
+    assert (spec.start_min_m, spec.start_max_m) == (7.0, 14.0)
+    assert spec.pass_progress_m == pytest.approx(100.0 + 5.6 + 2.3 + 15.0)

@@ -14,8 +14,10 @@ Each group becomes one mini-scenario (``sim/mini_scenario.py``): the original sc
 what counts as fixing it. ``OUT/failures.json`` ranks the groups (most frequent first).
 
 Starting points, as in the paper: for a failure at standstill (blocked behind, or driven into, a
-stuck car or an obstacle) the ego starts a random 3-10 m before the spot at rest (before where it
-would stand: ``CONTACT_STANDOFF_M`` more when the spot is a collision's contact); for a failure
+stuck car or an obstacle) the ego starts a random 3-10 m at rest before where a braking agent
+stands, ``CONTACT_STANDOFF_M`` of bumper gap behind the actor (farther back than the spot by what
+the ego's gap there lacks of it: a collision's contact, or the IL agent standing against a stuck
+car, moves the range back 5 m; with no reverse action a pass needs that room); for a failure
 a triggered actor causes (a red-light runner, a jaywalker, a braking leader, an oncoming car) it
 starts far enough before the spot for the actor's trigger to fire as it did, at cruise speed.
 """
@@ -88,6 +90,7 @@ class Occurrence:
     actor_distance_m: float = math.nan
     """Ego centre → actor centre at the failure [m]."""
     actor_length_m: float = math.nan
+    ego_length_m: float = math.nan
     trigger_m: float = math.nan
 
 
@@ -207,6 +210,7 @@ def read_failures(log_path: Path) -> tuple[list[Occurrence], list[str]]:
         if state:
             occ.actor_distance_m = math.hypot(_num(state.get("x")) - ex, _num(state.get("y")) - ey)
             occ.actor_length_m = _num(state.get("length"))
+            occ.ego_length_m = _num(ego.get("length"))
         described = details.get("scenario_actor")
         if isinstance(described, dict):
             occ.trigger_m = _num((described.get("params") or {}).get("trigger_m"))
@@ -257,10 +261,30 @@ STEP_S = 0.05
 STANDSTILL_START_M = (3.0, 10.0)
 """Start range before a failure at standstill [m] (the paper's)."""
 CONTACT_STANDOFF_M = 5.0
-"""How far short of a collision's contact spot a braking agent stands [m] (the autopilot stops
-4-6 m behind a stuck car). Starting 3-10 m before the contact itself put the ego's bumper 3 m
-from the car in 1 start of 7, closer than the 4 m a full-lock lane change needs to clear it
-(swept on the bundled mini-scenario: 4.1 m gap passes, 3.1 m collides)."""
+"""The bumper gap behind a stuck actor a standstill mini-scenario's start range is measured from
+[m] (the autopilot stops 4-6 m behind a stuck car). The action set has no reverse, and a
+full-lock lane change needs a 4 m gap to clear a car ahead (swept on the bundled
+mini-scenario: 4.1 m passes, 3.1 m collides; on the `short` stuck-car minis a scripted lane-left
+pass started 3.4 m before a contact spot collided in 24 of 24 episodes, from 4.2 m it passed).
+The IL agent creeps into a stuck car and stands in contact, so "3-10 m before where it stood"
+would put 1 start in 6 where no action can pass: the range is moved back by what the gap at the
+spot lacks of this."""
+
+
+def standstill_standoff_m(occ: Occurrence) -> float:
+    """How much farther back than the spot a standstill start range begins [m].
+
+    ``CONTACT_STANDOFF_M`` minus the bumper gap the ego had to the actor at the failure (0 when
+    it stood that far back already); a collision's spot is a contact (gap 0). Unknown
+    geometry: the full standoff for a collision, none for a blocked ego.
+    """
+    lengths = (occ.actor_distance_m, occ.actor_length_m, occ.ego_length_m)
+    if not all(math.isfinite(v) for v in lengths):
+        return CONTACT_STANDOFF_M if occ.type.startswith("collision") else 0.0
+    gap = occ.actor_distance_m - 0.5 * (occ.actor_length_m + occ.ego_length_m)
+    if occ.type.startswith("collision"):
+        gap = 0.0
+    return min(CONTACT_STANDOFF_M, max(0.0, CONTACT_STANDOFF_M - gap))
 
 
 def mini_spec_for(group: FailureGroup) -> MiniSpec:
@@ -279,12 +303,11 @@ def mini_spec_for(group: FailureGroup) -> MiniSpec:
         start_speed = TRIGGERED_START_SPEED_MPS
         passed = spot + PASS_MARGIN_M
     else:
-        start_min, start_max, start_speed = STANDSTILL_START_M[0], STANDSTILL_START_M[1], 0.0
-        if group.type.startswith("collision"):
-            # the spot of a collision is the contact, not where an agent stands behind the
-            # actor: start 3-10 m before the standing spot, ~5 m short of the contact
-            start_min += CONTACT_STANDOFF_M
-            start_max += CONTACT_STANDOFF_M
+        # 3-10 m before where a braking agent stands behind the actor, not before a contact
+        standoff = round(standstill_standoff_m(occ), 2)
+        start_min = STANDSTILL_START_M[0] + standoff
+        start_max = STANDSTILL_START_M[1] + standoff
+        start_speed = 0.0
         ahead = occ.actor_distance_m if math.isfinite(occ.actor_distance_m) else 0.0
         half = 0.5 * occ.actor_length_m if math.isfinite(occ.actor_length_m) else 0.0
         passed = spot + ahead + half + PASS_MARGIN_M
