@@ -7,6 +7,7 @@
 #
 #   bash benchmarks/stage2_ablation.sh OUT                       # overtaker + n1 + dueling
 #   SKIP_ORACLE=1 ABLATIONS="cnn32" SEED=1 bash benchmarks/stage2_ablation.sh OUT
+#   SKIP_ORACLE=1 ABLATIONS="cnn32_sel60" SEED=2 bash benchmarks/stage2_ablation.sh OUT  # 60 eval episodes
 set -euo pipefail
 OUT=${1:?usage: stage2_ablation.sh OUT}
 W=${WORKERS:-2}
@@ -22,7 +23,8 @@ mkdir -p $OUT/ablation
 SEED=${SEED:-0}
 ABLATIONS=${ABLATIONS:-n1 dueling}
 for variant in "n1:n_steps: 1" "dueling:dueling: true" \
-  "cnn32:{vehicle_grid: 32, grid_encoder: 64, buffer_size: 40000}"; do
+  "cnn32:{vehicle_grid: 32, grid_encoder: 64, buffer_size: 40000}" \
+  "cnn32_sel60:{vehicle_grid: 32, grid_encoder: 64, buffer_size: 40000, eval_episodes: 60}"; do
   name=${variant%%:*}
   case " $ABLATIONS " in *" $name "*) ;; *) continue ;; esac
   [ "$SEED" = 0 ] || name=${name}_s$SEED
@@ -36,7 +38,9 @@ Path(sys.argv[1]).write_text(yaml.safe_dump(base))
 PY
   run train-rl --scenarios $OUT/mined/train/stuck_vehicle --out $OUT/ablation_lib/$name --seed $SEED \
     --workers $W --config $cfg
-  run evaluate --agent rl --library $OUT/ablation_lib --policy $name \
-    --routes $OUT/mined/short/stuck_vehicle --seeds $SEEDS20 --workers $W --no-log \
-    --out $OUT/heldout/stuck_vehicle/ablation_$name/short
+  for set in short long; do
+    run evaluate --agent rl --library $OUT/ablation_lib --policy $name \
+      --routes $OUT/mined/$set/stuck_vehicle --seeds $SEEDS20 --workers $W --no-log \
+      --out $OUT/heldout/stuck_vehicle/ablation_$name/$set
+  done
 done

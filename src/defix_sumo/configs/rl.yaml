@@ -4,7 +4,7 @@ frames: 30000               # decisions collected
 decision_period: 5          # [steps] an action is held (4 Hz at 20 Hz)
 frames_per_batch: 64
 init_random_frames: 1000     # frames before the first gradient step
-buffer_size: 200000         # [frames]; ~5.6 kB a frame (704 + 704 float32): 200k ~ 1.1 GB
+buffer_size: 40000          # [frames]; holds every frame of a 30k run (~12 kB a frame with the 32x32 grid and its next state)
 batch_size: 64
 updates_per_batch: 16
 lr: 0.0005
@@ -13,8 +13,8 @@ gamma: 0.99
 n_steps: 5                  # n-step return (paper: 5)
 double_dqn: true
 dueling: false
-vehicle_grid: 16            # the vehicles channel pooled to 16x16 beside the frozen features (docs/results.md: 76.7 vs 68.7 % held out); 0 = frozen features alone
-grid_encoder: 0             # > 0: a trainable CNN of this width reads the grid (needs vehicle_grid % 4 == 0; docs/results.md: 32 + 64 gives 80.4 vs 76.7 % held out, not yet the default)
+vehicle_grid: 32            # the vehicles channel pooled to 32x32 beside the frozen features (docs/results.md); 0 = frozen features alone
+grid_encoder: 64            # a trainable CNN of this width reads the grid (needs vehicle_grid % 4 == 0; 0 = the cells go in flat; docs/results.md: 80.4 vs 76.7 % held out for 16x16 flat)
 hidden: [128, 64]
 target_update_every: 500    # gradient steps between hard target copies
 eps_init: 1.0
@@ -22,7 +22,7 @@ eps_end: 0.05
 eps_anneal_frames: 15000
 explore_hold_max: 20        # [decisions] an exploratory action is held 1..20 decisions (ez-greedy)
 eval_every_frames: 5000
-eval_episodes: 20
+eval_episodes: 60           # greedy episodes per checkpoint evaluation: with 20 the best checkpoint was picked by noise (3 seeds held out: 76.4 vs 85.1 %, docs/results.md)
 eval_seed: 10000            # evaluation seeds 10000.. are never used in training
 seed: 0
 workers: 1
