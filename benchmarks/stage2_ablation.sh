@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# n-step return, dueling head and the trainable grid encoder, measured (issue 11): one
+# n-step return, dueling head, the grid encoder and checkpoint selection, measured (issue 11): one
 # stuck-vehicle policy per variant, the same budget as configs/rl.yaml, greedy success on the
 # held-out `short` stuck-vehicle minis; and the scripted `overtaker` oracle on the same held-out
 # minis (the ceiling of a scripted fix). Needs the mined mini-scenarios of
@@ -7,7 +7,7 @@
 #
 #   bash benchmarks/stage2_ablation.sh OUT                       # overtaker + n1 + dueling
 #   SKIP_ORACLE=1 ABLATIONS="cnn32" SEED=1 bash benchmarks/stage2_ablation.sh OUT
-#   SKIP_ORACLE=1 ABLATIONS="cnn32_sel60" SEED=2 bash benchmarks/stage2_ablation.sh OUT  # 60 eval episodes
+#   SKIP_ORACLE=1 ABLATIONS="rl_yaml" SEED=2 bash benchmarks/stage2_ablation.sh OUT  # rl.yaml as shipped
 set -euo pipefail
 OUT=${1:?usage: stage2_ablation.sh OUT}
 W=${WORKERS:-2}
@@ -22,9 +22,13 @@ done
 mkdir -p $OUT/ablation
 SEED=${SEED:-0}
 ABLATIONS=${ABLATIONS:-n1 dueling}
-for variant in "n1:n_steps: 1" "dueling:dueling: true" \
-  "cnn32:{vehicle_grid: 32, grid_encoder: 64, buffer_size: 40000}" \
-  "cnn32_sel60:{vehicle_grid: 32, grid_encoder: 64, buffer_size: 40000, eval_episodes: 60}"; do
+# every variant spells out what it changes from the configs/rl.yaml it was measured against:
+# n1 and dueling against the sixth session's (the flat 16x16 grid, 20 evaluation episodes),
+# cnn32 against the seventh's (the grid encoder, 20 evaluation episodes); configs/rl.yaml
+# itself is now cnn32 with 60 evaluation episodes (docs/results.md)
+G16="vehicle_grid: 16, grid_encoder: 0, eval_episodes: 20, buffer_size: 200000"
+for variant in "n1:{n_steps: 1, $G16}" "dueling:{dueling: true, $G16}" "g16:{$G16}" \
+  "cnn32:{eval_episodes: 20}" "rl_yaml:{}"; do
   name=${variant%%:*}
   case " $ABLATIONS " in *" $name "*) ;; *) continue ;; esac
   [ "$SEED" = 0 ] || name=${name}_s$SEED

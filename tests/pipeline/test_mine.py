@@ -182,10 +182,23 @@ def test_a_blocked_ego_standing_against_the_car_starts_far_enough_back_to_pass()
 
     def blocked(distance_m: float) -> Occurrence:
         return Occurrence(
-            type="agent_blocked", log="x.mcap", time_s=10.0, route_id="r", route_file="r.xml",
-            net_file="n.xml", route_set="short", agent="il", seed=0, x=0.0, y=0.0,
-            progress_m=100.0, actor="stuck_vehicle_0", scenario_kind="stuck_vehicle",
-            actor_distance_m=distance_m, actor_length_m=4.6, ego_length_m=4.6,
+            type="agent_blocked",
+            log="x.mcap",
+            time_s=10.0,
+            route_id="r",
+            route_file="r.xml",
+            net_file="n.xml",
+            route_set="short",
+            agent="il",
+            seed=0,
+            x=0.0,
+            y=0.0,
+            progress_m=100.0,
+            actor="stuck_vehicle_0",
+            scenario_kind="stuck_vehicle",
+            actor_distance_m=distance_m,
+            actor_length_m=4.6,
+            ego_length_m=4.6,
         )
 
     # the IL agent creeps into the car (centres 4.6 m apart: bumpers touching): the range moves
