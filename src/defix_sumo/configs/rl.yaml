@@ -4,7 +4,7 @@ frames: 30000               # decisions collected
 decision_period: 5          # [steps] an action is held (4 Hz at 20 Hz)
 frames_per_batch: 64
 init_random_frames: 1000     # frames before the first gradient step
-buffer_size: 40000          # [frames]; holds every frame of a 30k run (~12 kB a frame with the 32x32 grid and its next state)
+buffer_size: 40000          # [frames]; every frame of a 30k run; 13.9 kB a frame with the 32x32 grid and next state: 0.56 GB (benchmarks/bench_rl_buffer.py)
 batch_size: 64
 updates_per_batch: 16
 lr: 0.0005

@@ -267,8 +267,8 @@ full-lock lane change needs a 4 m gap to clear a car ahead (swept on the bundled
 mini-scenario: 4.1 m passes, 3.1 m collides; on the `short` stuck-car minis a scripted lane-left
 pass started 3.4 m before a contact spot collided in 24 of 24 episodes, from 4.2 m it passed).
 The IL agent creeps into a stuck car and stands in contact, so "3-10 m before where it stood"
-would put 1 start in 6 where no action can pass: the range is moved back by what the gap at the
-spot lacks of this."""
+put 1 held-out start in 5 where no action could pass: the range is moved back by what the gap
+at the spot lacks of this."""
 
 
 def standstill_standoff_m(occ: Occurrence) -> float:
@@ -278,12 +278,12 @@ def standstill_standoff_m(occ: Occurrence) -> float:
     it stood that far back already); a collision's spot is a contact (gap 0). Unknown
     geometry: the full standoff for a collision, none for a blocked ego.
     """
+    if occ.type.startswith("collision"):
+        return CONTACT_STANDOFF_M
     lengths = (occ.actor_distance_m, occ.actor_length_m, occ.ego_length_m)
     if not all(math.isfinite(v) for v in lengths):
-        return CONTACT_STANDOFF_M if occ.type.startswith("collision") else 0.0
+        return 0.0
     gap = occ.actor_distance_m - 0.5 * (occ.actor_length_m + occ.ego_length_m)
-    if occ.type.startswith("collision"):
-        gap = 0.0
     return min(CONTACT_STANDOFF_M, max(0.0, CONTACT_STANDOFF_M - gap))
 
 
