@@ -34,9 +34,9 @@ PASS_ZONE_M = 10.0
 
 
 def _ego_frame(ego, x: float, y: float) -> tuple[float, float]:  # noqa: ANN001
-    dx, dy = x - ego.x, y - ego.y
-    c, s = math.cos(ego.yaw), math.sin(ego.yaw)
-    return c * dx + s * dy, -s * dx + c * dy
+    from defix_sumo.control.planner import point_to_ego_frame
+
+    return point_to_ego_frame(x, y, ego.x, ego.y, ego.yaw)
 
 
 def _left_lane_safe(ego, stuck_ahead_m: float, stuck_id: str, pass_s: float) -> bool:  # noqa: ANN001
