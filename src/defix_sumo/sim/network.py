@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import logging
 import math
+from bisect import bisect_right
 from dataclasses import dataclass
 from functools import cached_property
 from pathlib import Path
@@ -57,6 +58,54 @@ class RouteGeometry:
         return float(self.s[-1])
 
 
+@dataclass(frozen=True, slots=True)
+class LaneLine:
+    """One lane's centre line, for point lookups in plain floats (the world asks every step)."""
+
+    lane_id: str
+    points: tuple[tuple[float, float], ...]
+    """Vertices of the centre line, in the lane's direction [m]."""
+    s: tuple[float, ...]
+    """Arc length of each vertex [m]."""
+    width_m: float
+
+    @property
+    def length_m(self) -> float:
+        """Length of the centre line [m]."""
+        return self.s[-1]
+
+    def project(self, x: float, y: float) -> tuple[float, float, float]:
+        """Nearest point of the centre line to (x, y).
+
+        Returns:
+            Its arc length [m], the distance from (x, y) to it [m] and the lane's heading there
+            (CCW from +x) [rad].
+        """
+        best_d2, best_s, best_yaw = math.inf, 0.0, 0.0
+        pts = self.points
+        for i in range(len(pts) - 1):
+            ax, ay = pts[i]
+            vx, vy = pts[i + 1][0] - ax, pts[i + 1][1] - ay
+            seg2 = vx * vx + vy * vy
+            t = 0.0 if seg2 <= 0.0 else min(1.0, max(0.0, ((x - ax) * vx + (y - ay) * vy) / seg2))
+            dx, dy = x - ax - t * vx, y - ay - t * vy
+            d2 = dx * dx + dy * dy
+            if d2 < best_d2:
+                best_d2 = d2
+                best_s = self.s[i] + t * (self.s[i + 1] - self.s[i])
+                best_yaw = math.atan2(vy, vx)
+        return best_s, math.sqrt(best_d2), best_yaw
+
+    def point_at(self, s_m: float) -> tuple[float, float, float]:
+        """Point and heading [rad] of the centre line at arc length ``s_m`` (clamped to it)."""
+        s_m = min(max(s_m, 0.0), self.length_m)
+        i = min(max(bisect_right(self.s, s_m) - 1, 0), len(self.points) - 2)
+        (ax, ay), (bx, by) = self.points[i], self.points[i + 1]
+        span = self.s[i + 1] - self.s[i]
+        t = 0.0 if span <= 0.0 else (s_m - self.s[i]) / span
+        return ax + t * (bx - ax), ay + t * (by - ay), math.atan2(by - ay, bx - ax)
+
+
 class NetworkMap:
     """A loaded SUMO network."""
 
@@ -70,6 +119,7 @@ class NetworkMap:
             )
         except Exception as exc:  # sumolib raises bare SAX/Value errors
             raise NetworkError(f"{self.path}: not a readable SUMO network ({exc})") from exc
+        self._lane_lines: dict[str, LaneLine] = {}
 
     @property
     def sumolib_net(self) -> sumolib.net.Net:
@@ -119,6 +169,19 @@ class NetworkMap:
     def lane_shape(self, lane_id: str) -> np.ndarray:
         """(N, 2) centre line of a lane [m]."""
         return np.asarray(self._net.getLane(lane_id).getShape(), dtype=np.float64)
+
+    def lane_line(self, lane_id: str) -> LaneLine:
+        """A lane's centre line and width, built once per lane and kept."""
+        line = self._lane_lines.get(lane_id)
+        if line is None:
+            lane = self._net.getLane(lane_id)
+            pts = tuple((float(x), float(y)) for x, y in lane.getShape())
+            s = [0.0]
+            for (ax, ay), (bx, by) in zip(pts, pts[1:], strict=False):
+                s.append(s[-1] + math.hypot(bx - ax, by - ay))
+            line = LaneLine(lane_id, pts, tuple(s), float(lane.getWidth()))
+            self._lane_lines[lane_id] = line
+        return line
 
     @cached_property
     def driving_edges(self) -> tuple[str, ...]:

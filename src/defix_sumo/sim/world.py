@@ -8,6 +8,14 @@ lands on another edge; nothing here depends on that route (route progress, stop 
 lights come from our own :class:`~defix_sumo.sim.network.RouteGeometry`), and the route is
 repaired when the ego is back on one of its edges.
 
+SUMO's lane model has no wrong-way cars: a vehicle on a lane faces the lane's direction, its
+position is its front bumper and its body lies behind it. An ego whose front is over an
+opposite-direction lane is therefore placed *as SUMO can understand it* (``place_ego``): front
+bumper at the ego's rear, facing the lane, speed 0 — a standing car covering the ego's real
+footprint. Placed by its own front and speed, SUMO's drivers saw its body 4.6 m further up
+their lane and took a car coming at them at 7 m/s for a leader driving away at 7 m/s: they
+braked late and hit it head-on, or stopped ~7 m short of it.
+
 libsumo runs one simulation per process: use processes for parallel work.
 """
 
@@ -82,6 +90,10 @@ class WorldConfig:
     """How often SUMO's background drivers revise their decisions [s]. 0.2 s is a short human
     reaction time; deciding every 0.05 s step instead costs twice the simulation time (measured
     in docs/benchmarks.md) for no difference an agent can see."""
+    wrong_way_as_standing: bool = True
+    """Show SUMO an ego over an opposite-direction lane as a car standing on that lane over its
+    real footprint (module docstring); False places it by its front bumper and speed as on any
+    lane (SUMO then misreads it, as before 2026-12-16)."""
     extra_sumo_args: list[str] = field(default_factory=list)
 
 
@@ -316,6 +328,9 @@ class World:
         self._check_current()
         fx = x + 0.5 * self.ego_length_m * math.cos(yaw)
         fy = y + 0.5 * self.ego_length_m * math.sin(yaw)
+        self._ego_pose = (x, y, yaw, speed)
+        if self.config.wrong_way_as_standing and self._place_against_lane(fx, fy, yaw):
+            return
         # the current lane as a hint spares SUMO a search of the network around the ego
         lane = self._ego_lane
         edge, index = "", -1
@@ -334,7 +349,37 @@ class World:
             matchThreshold=self.config.ego_match_radius_m,
         )
         libsumo.vehicle.setSpeed(EGO_ID, max(0.0, speed))
-        self._ego_pose = (x, y, yaw, speed)
+
+    def _place_against_lane(self, fx: float, fy: float, yaw: float) -> bool:
+        """Place the ego as a standing car over a lane that runs against it; False if it isn't.
+
+        The lane is the one SUMO mapped the ego onto last step; the ego is against it when its
+        front ``(fx, fy)`` is over that lane and its heading ``yaw`` more than 90° off the
+        lane's. Once the front leaves that lane (more than half its width from the centre line,
+        or past its start), the plain placement lets SUMO map it onto the lane it is over now.
+        """
+        lane = self._ego_lane
+        if not lane or lane.startswith(":"):
+            return False  # junction lanes cross each other: no single direction to oppose
+        line = self.network.lane_line(lane)
+        s_front, off_m, lane_yaw = line.project(fx, fy)
+        if math.cos(lane_yaw - yaw) >= 0.0 or off_m > 0.5 * line.width_m:
+            return False
+        # SUMO's front of a car facing the lane is the ego's rear: one ego length up the lane
+        px, py, pyaw = line.point_at(s_front + self.ego_length_m)
+        edge, _, index = lane.rpartition("_")
+        libsumo.vehicle.moveToXY(
+            EGO_ID,
+            edge,
+            int(index),
+            px,
+            py,
+            yaw_to_sumo_angle(pyaw),
+            keepRoute=2,
+            matchThreshold=self.config.ego_match_radius_m,
+        )
+        libsumo.vehicle.setSpeed(EGO_ID, 0.0)
+        return True
 
     def _check_current(self) -> None:
         if self._replaced:
