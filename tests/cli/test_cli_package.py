@@ -66,3 +66,23 @@ def test_registry_lists_every_verb_in_help_order(capsys: pytest.CaptureFixture[s
 def test_unknown_verb_exits_2(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["no-such-verb"]) == 2
     assert "expected one of evaluate, build-town" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize(
+    ("text", "seeds"),
+    [("0,1,2", (0, 1, 2)), ("0..4", (0, 1, 2, 3, 4)), ("0..2,10", (0, 1, 2, 10)), ("7", (7,))],
+)
+def test_seeds_take_lists_and_inclusive_ranges(text: str, seeds: tuple[int, ...]) -> None:
+    from defix_sumo.cli.common import _seeds
+
+    assert _seeds(text) == seeds
+
+
+@pytest.mark.parametrize("text", ["0..", "a,b", "5..2", "0...3"])
+def test_a_bad_seed_list_is_a_usage_error_naming_it(
+    text: str, capsys: pytest.CaptureFixture[str]
+) -> None:
+    with pytest.raises(SystemExit) as exc:
+        main(["evaluate", "--out", "unused", "--seeds", text])
+    assert exc.value.code == 2
+    assert f"got {text!r}" in capsys.readouterr().err

@@ -59,6 +59,22 @@ def test_ego_is_placed_exactly_and_mapped_onto_the_lane_it_covers(
         assert libsumo.vehicle.getLanePosition("stuck") == pytest.approx(100.0, abs=0.05)
 
 
+def test_lane_line_projects_onto_a_lane_and_walks_along_it(town: NetworkMap) -> None:
+    """The opposite lane of the test street runs west at y = 171.75 from x = 342.5."""
+    line = town.lane_line(f"{kit.STREET_OPPOSITE}_1")
+    assert line.width_m == pytest.approx(3.5)
+    assert town.lane_line(f"{kit.STREET_OPPOSITE}_1") is line  # built once
+    s, off, yaw = line.project(300.0, 168.25)  # a point on the ego's lane, 3.5 m to the side
+    assert s == pytest.approx(342.5 - 300.0, abs=1e-6)
+    assert off == pytest.approx(3.5, abs=1e-6)
+    assert math.cos(yaw) == pytest.approx(-1.0)
+    x, y, yaw_at = line.point_at(s + 4.6)
+    assert (x, y) == pytest.approx((300.0 - 4.6, 171.75), abs=1e-6)
+    assert yaw_at == pytest.approx(yaw)
+    assert line.point_at(-5.0)[:2] == pytest.approx(line.points[0])  # clamped to the lane
+    assert line.point_at(1e6)[:2] == pytest.approx(line.points[-1])
+
+
 def test_world_reports_a_junction_stop_line_and_its_signal(
     town: NetworkMap, scenario_file: object
 ) -> None:

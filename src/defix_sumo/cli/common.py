@@ -18,13 +18,27 @@ from typing import Any
 
 
 def _seeds(text: str) -> tuple[int, ...]:
-    """Parse ``--seeds 0,1,2``; an argparse type, so a bad value is a usage error, not a crash."""
+    """Parse ``--seeds 0,1,2`` or ``--seeds 0..19`` (inclusive), or both (``0..4,10``).
+
+    An argparse type, so a bad value is a usage error, not a crash.
+    """
+    seeds: list[int] = []
     try:
-        return tuple(int(s) for s in text.split(",") if s.strip())
+        for part in (s.strip() for s in text.split(",")):
+            if not part:
+                continue
+            first, dots, last = part.partition("..")
+            if not dots:
+                seeds.append(int(part))
+            elif int(last) < int(first):
+                raise ValueError(part)
+            else:
+                seeds.extend(range(int(first), int(last) + 1))
     except ValueError as exc:
         raise argparse.ArgumentTypeError(
-            f"--seeds: comma-separated integers, got {text!r}"
+            f"--seeds: comma-separated integers or inclusive ranges A..B, got {text!r}"
         ) from exc
+    return tuple(seeds)
 
 
 def _add_run_args(p: argparse.ArgumentParser) -> None:
@@ -37,7 +51,7 @@ def _add_run_args(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument("--net", default=None, help="SUMO network (default: the bundled town)")
     p.add_argument("--limit", type=int, default=None, help="use only the first N routes")
-    p.add_argument("--seeds", type=_seeds, default=(0,), help="comma-separated seeds, e.g. 0,1,2")
+    p.add_argument("--seeds", type=_seeds, default=(0,), help="seeds, e.g. 0,1,2 or 0..19")
     p.add_argument("--workers", type=int, default=1, help="parallel SUMO processes")
     p.add_argument("--backend", choices=tuple(BACKENDS), default="process")
     p.add_argument("--address", default=None, help="Ray cluster address (with --backend ray)")

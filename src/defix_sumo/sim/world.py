@@ -10,11 +10,11 @@ repaired when the ego is back on one of its edges.
 
 SUMO's lane model has no wrong-way cars: a vehicle on a lane faces the lane's direction, its
 position is its front bumper and its body lies behind it. An ego whose front is over an
-opposite-direction lane is therefore placed *as SUMO can understand it* (``place_ego``): front
-bumper at the ego's rear, facing the lane, speed 0 — a standing car covering the ego's real
-footprint. Placed by its own front and speed, SUMO's drivers saw its body 4.6 m further up
-their lane and took a car coming at them at 7 m/s for a leader driving away at 7 m/s: they
-braked late and hit it head-on, or stopped ~7 m short of it.
+opposite-direction lane is therefore placed *as SUMO can understand it* (``place_ego``): a car
+facing the lane, its tail at the ego's front and its front one ego length up the lane, speed 0
+— a standing car over the ego's footprint. Placed by its own front bumper and speed, SUMO's
+drivers saw its body 4.6 m further up their lane and took a car coming at them at 7 m/s for a
+leader driving away at 7 m/s; once it stood, they stopped ~7 m short of it (2.2 m now).
 
 libsumo runs one simulation per process: use processes for parallel work.
 """
