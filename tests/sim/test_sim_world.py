@@ -73,6 +73,7 @@ def test_lane_line_projects_onto_a_lane_and_walks_along_it(town: NetworkMap) -> 
     assert yaw_at == pytest.approx(yaw)
     assert line.point_at(-5.0)[:2] == pytest.approx(line.points[0])  # clamped to the lane
     assert line.point_at(1e6)[:2] == pytest.approx(line.points[-1])
+    assert line.point_at(1e6)[2] == pytest.approx(yaw)  # the heading at the very end too
 
 
 def test_world_reports_a_junction_stop_line_and_its_signal(

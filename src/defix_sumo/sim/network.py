@@ -9,13 +9,13 @@ from __future__ import annotations
 
 import logging
 import math
-from bisect import bisect_right
 from dataclasses import dataclass
 from functools import cached_property
 from pathlib import Path
 
 import numpy as np
 import sumolib
+from sumolib import geomhelper
 
 logger = logging.getLogger(__name__)
 
@@ -60,19 +60,17 @@ class RouteGeometry:
 
 @dataclass(frozen=True, slots=True)
 class LaneLine:
-    """One lane's centre line, for point lookups in plain floats (the world asks every step)."""
+    """One lane's centre line and width, for the world's per-step point lookups.
+
+    The geometry is sumolib's (``sumolib.geomhelper``, plain floats: ~2 µs a lookup).
+    """
 
     lane_id: str
     points: tuple[tuple[float, float], ...]
     """Vertices of the centre line, in the lane's direction [m]."""
-    s: tuple[float, ...]
-    """Arc length of each vertex [m]."""
+    length_m: float
+    """Length of the centre line [m]."""
     width_m: float
-
-    @property
-    def length_m(self) -> float:
-        """Length of the centre line [m]."""
-        return self.s[-1]
 
     def project(self, x: float, y: float) -> tuple[float, float, float]:
         """Nearest point of the centre line to (x, y).
@@ -81,29 +79,21 @@ class LaneLine:
             Its arc length [m], the distance from (x, y) to it [m] and the lane's heading there
             (CCW from +x) [rad].
         """
-        best_d2, best_s, best_yaw = math.inf, 0.0, 0.0
-        pts = self.points
-        for i in range(len(pts) - 1):
-            ax, ay = pts[i]
-            vx, vy = pts[i + 1][0] - ax, pts[i + 1][1] - ay
-            seg2 = vx * vx + vy * vy
-            t = 0.0 if seg2 <= 0.0 else min(1.0, max(0.0, ((x - ax) * vx + (y - ay) * vy) / seg2))
-            dx, dy = x - ax - t * vx, y - ay - t * vy
-            d2 = dx * dx + dy * dy
-            if d2 < best_d2:
-                best_d2 = d2
-                best_s = self.s[i] + t * (self.s[i + 1] - self.s[i])
-                best_yaw = math.atan2(vy, vx)
-        return best_s, math.sqrt(best_d2), best_yaw
+        s_m, dist_m = geomhelper.polygonOffsetAndDistanceToPoint((x, y), self.points)
+        return s_m, dist_m, self._heading_at(s_m)
 
     def point_at(self, s_m: float) -> tuple[float, float, float]:
         """Point and heading [rad] of the centre line at arc length ``s_m`` (clamped to it)."""
-        s_m = min(max(s_m, 0.0), self.length_m)
-        i = min(max(bisect_right(self.s, s_m) - 1, 0), len(self.points) - 2)
-        (ax, ay), (bx, by) = self.points[i], self.points[i + 1]
-        span = self.s[i + 1] - self.s[i]
-        t = 0.0 if span <= 0.0 else (s_m - self.s[i]) / span
-        return ax + t * (bx - ax), ay + t * (by - ay), math.atan2(by - ay, bx - ax)
+        s_m = min(max(s_m, 0.0), self.length_m)  # sumolib extrapolates before the start
+        x, y = geomhelper.positionAtShapeOffset(self.points, s_m)
+        return x, y, self._heading_at(s_m)
+
+    def _heading_at(self, s_m: float) -> float:
+        yaw = geomhelper.rotationAtShapeOffset(self.points, s_m)
+        if yaw is None:  # sumolib finds no segment at (or past) the very end: the last one's
+            (ax, ay), (bx, by) = self.points[-2], self.points[-1]
+            yaw = math.atan2(by - ay, bx - ax)
+        return float(yaw)
 
 
 class NetworkMap:
@@ -176,10 +166,8 @@ class NetworkMap:
         if line is None:
             lane = self._net.getLane(lane_id)
             pts = tuple((float(x), float(y)) for x, y in lane.getShape())
-            s = [0.0]
-            for (ax, ay), (bx, by) in zip(pts, pts[1:], strict=False):
-                s.append(s[-1] + math.hypot(bx - ax, by - ay))
-            line = LaneLine(lane_id, pts, tuple(s), float(lane.getWidth()))
+            length = float(geomhelper.polyLength(pts))
+            line = LaneLine(lane_id, pts, length, float(lane.getWidth()))
             self._lane_lines[lane_id] = line
         return line
 
