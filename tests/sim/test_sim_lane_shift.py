@@ -33,6 +33,14 @@ def _sumo_front(record: object) -> dict[str, object]:
     }
 
 
+def _oncoming_xml() -> str:
+    """A SUMO car entering the opposite lane of the test street at full speed 3 s in."""
+    return (
+        '    <vehicle id="oncoming" type="adversary_car" depart="3" departPos="0" '
+        f'departSpeed="max" departLane="1"><route edges="{kit.STREET_OPPOSITE}"/></vehicle>\n'
+    )
+
+
 def _pass_stuck_car(
     town: NetworkMap, directory: object, edge: str, *extra: str
 ) -> tuple[kit.Run, object]:
@@ -74,8 +82,8 @@ def _assert_passed(town: NetworkMap, run: kit.Run, agent: kit.ShiftPastStuck) ->
     assert min(beside) > 0.5 * (1.9 + 1.9), f"closest lateral offset {min(beside):.2f} m"
     assert 2.5 < sum(beside) / len(beside) < 4.5
     # SUMO holds the ego exactly where the loop placed it (no snapping, no jitter); over the
-    # opposite lane as a standing car on its centre line, front at the ego's rear, from the step
-    # after SUMO first mapped it there
+    # opposite lane as a standing car on its centre line, its tail at the ego's front, from the
+    # step after SUMO first mapped it there
     opposite = [r.state.ego.lane_id.startswith(kit.STREET_OPPOSITE) for r in run.records]
     opposite_line = town.lane_shape(f"{kit.STREET_OPPOSITE}_1")
     against_lane = [a and b for a, b in zip(opposite, [False, *opposite[:-1]], strict=True)]
@@ -136,10 +144,7 @@ def test_oncoming_car_and_ego_in_its_lane_is_caught_as_a_collision(
     """A SUMO car meeting the ego head-on in its own lane brakes, too late: our box check
     catches the contact (SUMO's lane model would not: World runs it without collision checks).
     """
-    oncoming = (
-        '    <vehicle id="oncoming" type="adversary_car" depart="3" departPos="0" '
-        f'departSpeed="max" departLane="1"><route edges="{kit.STREET_OPPOSITE}"/></vehicle>\n'
-    )
+    oncoming = _oncoming_xml()
     run, _ = _pass_stuck_car(town, tmp_path, kit.STREET, oncoming)
     hits = [i for i in run.result.infractions if i["type"] == "collision_vehicle"]
     assert [h["other"] for h in hits] == ["oncoming"]
@@ -171,10 +176,7 @@ def test_oncoming_driver_stops_short_of_the_egos_real_front(
     drivers: the oncoming one stops about its minGap (2.5 m) short of the ego's front. Placed by
     its front bumper as on any lane (``wrong_way_as_standing=False``), SUMO put its body 4.6 m
     further up that lane and the oncoming car stood ~7 m short."""
-    oncoming = (
-        '    <vehicle id="oncoming" type="adversary_car" depart="3" departPos="0" '
-        f'departSpeed="max" departLane="1"><route edges="{kit.STREET_OPPOSITE}"/></vehicle>\n'
-    )
+    oncoming = _oncoming_xml()
     path = kit.write_scenario(
         tmp_path,  # type: ignore[arg-type]
         "stand_in_opposite_lane",
