@@ -93,6 +93,51 @@ def test_the_mini_scenario_reproduces_the_failure_and_an_overtake_fixes_it(
         assert not any(i["type"].startswith("collision") for i in fixed.infractions)
 
 
+def test_a_collision_and_the_blocked_end_behind_it_share_one_mini_scenario(
+    logs: Path, tmp_path: Path
+) -> None:
+    # cruise drives into the stuck car and stands against it until the blocked clock ends the
+    # route: two groups, one situation, so one file (each seeded episode of two would be equal)
+    result = mine([logs / "cruise"], tmp_path / "mined")
+    blocked = next(g for g in result.groups if g.type == "agent_blocked")
+    collision = next(g for g in result.groups if g.type == "collision_vehicle")
+    assert blocked.mini_scenario == collision.mini_scenario != ""
+    first, second = sorted((blocked, collision), key=result.groups.index)
+    assert (first.shares_mini_with, second.shares_mini_with) == ("", first.group)
+    assert [p.name for p in (tmp_path / "mined").glob("*.rou.xml")] == [first.mini_scenario]
+    report = json.loads((tmp_path / "mined" / "failures.json").read_text())
+    shared = {e["group"]: e["shares_mini_with"] for e in report["groups"]}
+    assert shared == {first.group: "", second.group: first.group}
+    # the autopilot stood 4.7 m back, the start range is measured from 5 m of bumper gap: its
+    # blocked ends rebuild the same drive too
+    both = mine([logs / "cruise", logs / "autopilot"], tmp_path / "both")
+    assert len(both.groups) == 2 and len({g.mini_scenario for g in both.groups}) == 1
+
+
+def test_only_the_same_drive_is_one_situation(tmp_path: Path) -> None:
+    from dataclasses import replace
+
+    from defix_sumo.pipeline.mine import same_situation
+
+    route, other_route = tmp_path / "a.rou.xml", tmp_path / "b.rou.xml"
+    spec = MiniSpec("agent_blocked", 100.0, 124.6, "stuck_vehicle", "stuck", 3.3, 10.3)
+    # a collision at the contact 4.7 m on, measured back from 5 m of bumper gap
+    twin = replace(
+        spec,
+        failure="collision_vehicle",
+        spot_progress_m=104.7,
+        start_min_m=8.0,
+        start_max_m=15.0,
+        source_time_s=12.0,
+    )
+    assert same_situation(spec, twin, route, route)
+    assert not same_situation(spec, twin, route, other_route)
+    assert not same_situation(spec, replace(twin, actor="stuck2"), route, route)
+    assert not same_situation(spec, replace(twin, spot_progress_m=106.0), route, route)
+    assert not same_situation(spec, replace(twin, max_steps=300), route, route)
+    assert not same_situation(replace(spec, actor=""), replace(twin, actor=""), route, route)
+
+
 def test_written_read_written_is_unchanged(logs: Path, tmp_path: Path) -> None:
     first = mine([logs / "autopilot", logs / "cruise"], tmp_path / "a")
     mine([logs / "autopilot", logs / "cruise"], tmp_path / "b")

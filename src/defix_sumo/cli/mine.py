@@ -36,6 +36,7 @@ def cmd_mine(argv: list[str]) -> int:
     print(
         f"{len(result.groups)} failure groups from {result.logs_read} logs; "
         f"wrote {result.out_dir / 'failures.json'} and "
-        f"{sum(1 for g in result.groups if g.mini_scenario)} mini-scenarios beside it"
+        f"{len({g.mini_scenario for g in result.groups if g.mini_scenario})} mini-scenarios "
+        "beside it"
     )
     return 0

@@ -253,7 +253,10 @@ def run_loop(
             break
         say(f"iteration {k}: fix {kind} ({pick['occurrences']} occurrences)")
         minis = mine([it / "eval_train"], it / "minis", scenario_kinds=[kind])
-        files = [it / "minis" / g.mini_scenario for g in minis.groups if g.mini_scenario]
+        # groups that share a situation share a file: train on each drive once
+        files = list(
+            dict.fromkeys(it / "minis" / g.mini_scenario for g in minis.groups if g.mini_scenario)
+        )
         name = f"{kind}_iter{k}"
         rl_cfg = replace(TrainRLConfig.default(), **cfg.rl, workers=cfg.workers)
         summary = train_rl(

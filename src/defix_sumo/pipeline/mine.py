@@ -11,7 +11,9 @@ deviation, route timeout), and groups the same failure across seeds and agents:
 
 Each group becomes one mini-scenario (``sim/mini_scenario.py``): the original scenario file with
 ``defix.mini.*`` params on the ego saying where the failure happened, where an episode starts and
-what counts as fixing it. ``OUT/failures.json`` ranks the groups (most frequent first).
+what counts as fixing it; two groups that rebuild the same drive (:func:`same_situation`: a
+collision with a stuck car and the blocked end standing against it) share one file.
+``OUT/failures.json`` ranks the groups (most frequent first).
 
 Starting points, as in the paper: for a failure at standstill (blocked behind, or driven into, a
 stuck car or an obstacle) the ego starts a random 3-10 m at rest before where a braking agent
@@ -104,6 +106,10 @@ class FailureGroup:
     actor: str
     occurrences: list[Occurrence] = field(default_factory=list)
     mini_scenario: str = ""
+    shares_mini_with: str = ""
+    """The group whose mini-scenario this one re-uses (``""``: its own file). Set when both
+    rebuild the same situation: the IL agent drives into a stuck car and then stands against it
+    until the blocked clock ends the route, one drive with two failures of the same actor."""
 
     def to_json(self) -> dict[str, Any]:
         """The ``failures.json`` entry."""
@@ -129,6 +135,7 @@ class FailureGroup:
                 for o in occ
             ],
             "mini_scenario": self.mini_scenario,
+            "shares_mini_with": self.shares_mini_with,
         }
 
 
@@ -386,6 +393,42 @@ def write_mini_scenario(route_file: Path, spec: MiniSpec, out: Path, route_id: s
     return out
 
 
+SAME_SITUATION_M = 1.0
+"""Two groups' mini-scenarios whose start ranges and success lines lie this close along the
+same route, behind the same actor, are one situation and share a file [m]."""
+
+
+def same_situation(a: MiniSpec, b: MiniSpec, route_a: Path, route_b: Path) -> bool:
+    """Whether two mini-scenarios re-create the same drive (only their metadata differ).
+
+    The same route file, scenario actor and kind, start speed, rules and step limit, and
+    absolute start windows and success lines within :data:`SAME_SITUATION_M`. Without it a
+    stuck car the IL agent drove into and then stood against was mined as two files whose every
+    seeded episode is identical: 13 of the 17 stuck cars of the held-out ``short`` set counted
+    twice in a success rate, and 14 of the 22 training cars were drawn twice as often.
+    """
+    if not a.actor or (route_a.resolve(), a.actor, a.scenario_kind) != (
+        route_b.resolve(),
+        b.actor,
+        b.scenario_kind,
+    ):
+        return False
+    rules = ("start_speed_mps", "forbid", "max_steps", "back_on_route_m")
+    if any(getattr(a, r) != getattr(b, r) for r in rules):
+        return False
+    lines_a = (
+        a.spot_progress_m - a.start_max_m,
+        a.spot_progress_m - a.start_min_m,
+        a.pass_progress_m,
+    )
+    lines_b = (
+        b.spot_progress_m - b.start_max_m,
+        b.spot_progress_m - b.start_min_m,
+        b.pass_progress_m,
+    )
+    return all(abs(x - y) <= SAME_SITUATION_M for x, y in zip(lines_a, lines_b, strict=True))
+
+
 def _logs(runs: Iterable[Path]) -> list[Path]:
     from defix_sumo.resources import ResourceError
 
@@ -440,6 +483,7 @@ def mine(
     kinds = None if scenario_kinds is None else sorted(set(scenario_kinds))
     if kinds is not None:
         groups = [g for g in groups if g.scenario_kind in kinds]
+    written: list[tuple[FailureGroup, MiniSpec, Path]] = []
     for g in groups:
         occ = g.occurrences[0]
         route_file = find_route_file(Path(occ.route_file))
@@ -447,9 +491,15 @@ def mine(
             skipped.append(f"{g.group}: no mini-scenario (route file {occ.route_file} not found)")
             continue
         spec = mini_spec_for(g)
+        twin = next((w for w, ws, wr in written if same_situation(ws, spec, wr, route_file)), None)
+        if twin is not None:
+            # the same drive as a more frequent group's file: one mini-scenario, two groups
+            g.mini_scenario, g.shares_mini_with = twin.mini_scenario, twin.group
+            continue
         target = out_dir / f"{g.group}.rou.xml"
         write_mini_scenario(route_file, spec, target, route_id=f"mini_{g.group}")
         g.mini_scenario = target.name
+        written.append((g, spec, route_file))
     atomic_write_json(
         out_dir / "failures.json",
         {
