@@ -105,6 +105,48 @@ def test_train_rl_smoke_fills_the_library_and_the_policy_drives(
     capsys.readouterr()
 
 
+def test_the_prioritized_buffer_samples_large_td_errors_more_often() -> None:
+    from dataclasses import replace
+
+    from tensordict import TensorDict
+
+    from defix_sumo.pipeline.train_rl import TrainRLConfig, make_replay_buffer
+
+    cfg = replace(TrainRLConfig(), buffer_size=64, batch_size=32, prioritized_replay=True)
+    buffer = make_replay_buffer(cfg)
+    buffer.extend(TensorDict({"x": torch.arange(64.0)}, batch_size=[64]))
+    sample = buffer.sample()
+    # new transitions share the top priority: uniform draws, equal weights for DQNLoss
+    assert torch.equal(sample["priority_weight"], torch.ones(32))
+    assert torch.equal(sample["x"], sample["index"].float())
+    # one transition with a large TD error, the others small
+    big = sample["x"][0]
+    sample.set("td_error", torch.where(sample["x"] == big, 100.0, 1e-4))
+    buffer.update(sample)
+    draws = [buffer.sample() for _ in range(20)]
+    hits = sum(int((d["x"] == big).sum()) for d in draws)
+    # p ∝ |δ|^0.6: 10^0.6 ≈ 4 against 1 for each of the ~37 never-sampled transitions
+    # (still at the top priority) and ~0.07 for the small ones: ~9 % of 640 draws, uniform 1.6 %
+    assert hits > 35
+    # the often-drawn transition is down-weighted, a rare one is not
+    d = draws[0]
+    assert float(d["priority_weight"][d["x"] == big].max()) < float(d["priority_weight"].max())
+    # the uniform buffer hands out no weights
+    uniform = make_replay_buffer(replace(cfg, prioritized_replay=False))
+    uniform.extend(TensorDict({"x": torch.arange(64.0)}, batch_size=[64]))
+    assert "priority_weight" not in uniform.sample().keys()
+
+
+def test_train_rl_runs_with_the_prioritized_buffer(il_ckpt: Path, tmp_path: Path) -> None:
+    lib = tmp_path / "lib"
+    cfg = _config(tmp_path, prioritized_replay=True)
+    argv = ["train-rl", "--scenarios", str(MINI), "--out", str(lib / "per")]
+    assert main([*argv, "--config", str(cfg), "--il-checkpoint", str(il_ckpt)]) == 0
+    saved = yaml.safe_load((lib / "per" / "config.yaml").read_text())
+    assert saved["prioritized_replay"] is True
+    assert json.loads((lib / "per" / "metrics.json").read_text())["frames"] >= 96
+
+
 def test_kill_9_mid_training_then_the_same_command_resumes(il_ckpt: Path, tmp_path: Path) -> None:
     import os
     import signal

@@ -96,6 +96,14 @@ class TrainRLConfig:
     approach_share: float = 0.0
     """Share of training resets that start on the approach, moving (``envs.driving.EnvConfig``);
     the greedy evaluations keep the minis' own starts."""
+    prioritized_replay: bool = False
+    """Sample transitions by TD error (``pipeline/prioritized_replay.py``; ``DQNLoss`` weights
+    each by its importance weight). The question it answers: the starts that need a
+    wait for an oncoming car are ~1 in 10 of the resets, and the policies pass half of them."""
+    priority_alpha: float = 0.6
+    """How strongly the TD error shapes sampling (0 = uniform; Schaul et al.'s 0.6)."""
+    priority_beta: float = 0.4
+    """Importance-weight exponent (1 = full correction; Schaul et al.'s 0.4)."""
 
     @classmethod
     def default(cls) -> TrainRLConfig:
@@ -223,6 +231,27 @@ def evaluate_greedy(
     }
 
 
+def make_replay_buffer(cfg: TrainRLConfig) -> Any:
+    """The replay buffer: TorchRL's uniform one, or sampled by TD error (``prioritized_replay``).
+
+    The prioritized one (:class:`~defix_sumo.pipeline.prioritized_replay.PrioritizedReplay`, over
+    the same TorchRL storage) hands each sample a ``priority_weight`` that ``DQNLoss`` applies to
+    its TD loss, and takes the loss's ``td_error`` back through ``update``.
+    """
+    from torchrl.data import LazyTensorStorage, TensorDictReplayBuffer
+
+    from defix_sumo.pipeline.prioritized_replay import PrioritizedReplay
+
+    buffer = TensorDictReplayBuffer(
+        storage=LazyTensorStorage(cfg.buffer_size), batch_size=cfg.batch_size
+    )
+    if not cfg.prioritized_replay:
+        return buffer
+    return PrioritizedReplay(
+        buffer, cfg.buffer_size, cfg.batch_size, cfg.priority_alpha, cfg.priority_beta, cfg.seed
+    )
+
+
 def train_rl(
     scenarios: Sequence[Path],
     il_checkpoint: Path,
@@ -235,7 +264,6 @@ def train_rl(
     """Train (or resume) one DQN policy; returns the metrics of its best checkpoint."""
     from tensordict.nn import TensorDictSequential
     from torchrl.collectors import MultiSyncCollector
-    from torchrl.data import LazyTensorStorage, TensorDictReplayBuffer
     from torchrl.data.postprocs import MultiStep
     from torchrl.modules import QValueActor
     from torchrl.objectives import DQNLoss, HardUpdate
@@ -316,9 +344,7 @@ def train_rl(
         weight_sync_schemes={"policy": SharedMemWeightSyncScheme(atomic=True)},
         **collector_kwargs,
     )
-    buffer = TensorDictReplayBuffer(
-        storage=LazyTensorStorage(cfg.buffer_size), batch_size=cfg.batch_size
-    )
+    buffer = make_replay_buffer(cfg)
     csv = CSVLogger(exp_name="dqn", log_dir=str(out_dir / "logs"))
     t0 = time.perf_counter()
     bar = _progress(cfg.frames, frames, progress)
@@ -340,6 +366,8 @@ def train_rl(
                     value.backward()
                     torch.nn.utils.clip_grad_norm_(loss.parameters(), 10.0)
                     optim.step()
+                    if cfg.prioritized_replay:
+                        buffer.update(sample)  # the loss wrote each sample's "td_error"
                     target.step()
                     updates += 1
                     losses.append(float(value.detach()))
