@@ -30,6 +30,6 @@ traffic_vehicles: null      # null = the episode default
 traffic_pedestrians: null
 torch_threads: 1
 approach_share: 0.0          # share of training resets started on the approach at 7 m/s, 15-25 m before the spot (0 = the minis own starts at rest)
-prioritized_replay: false   # sample by TD error (TorchRL's prioritized buffer); measured in docs/results.md
+prioritized_replay: false   # sample by TD error (pipeline/prioritized_replay.py); 3 seeds: 82.7 / 76.9 % held out, the same as uniform (docs/results.md)
 priority_alpha: 0.6
 priority_beta: 0.4

@@ -5,8 +5,8 @@ the package's C++ sum tree, and the ``_torchrl`` extension of torchrl 0.15 does 
 the torch 2.13 CPU build this project pins (``undefined symbol …autograd13_wrap_outputs…``:
 "SumSegmentTreeFp32 is not available"). This keeps TorchRL's storage and writer (a
 ``TensorDictReplayBuffer``) and draws the indices itself: one numpy draw over the stored
-priorities per batch, O(N) — about a millisecond at the 40k frames of ``configs/rl.yaml``,
-against ~10 ms for the gradient step it feeds.
+priorities per batch, O(N) — 0.6 ms at the 40k frames of ``configs/rl.yaml`` (measured); a
+30k-frame run with it took 331–374 s, the uniform buffer's 328–352 s.
 
 Samples carry ``priority_weight``, the importance weight TorchRL's ``DQNLoss`` applies to each
 transition's TD loss, and the loss writes ``td_error`` (the squared TD error) back into the

@@ -99,7 +99,9 @@ class TrainRLConfig:
     prioritized_replay: bool = False
     """Sample transitions by TD error (``pipeline/prioritized_replay.py``; ``DQNLoss`` weights
     each by its importance weight). The question it answers: the starts that need a
-    wait for an oncoming car are ~1 in 10 of the resets, and the policies pass half of them."""
+    wait for an oncoming car are ~1 in 10 of the resets, and the policies pass half of them.
+    Measured over 3 seeds: more waits passed, as many plain passes lost, the same mean
+    (docs/results.md); off by default."""
     priority_alpha: float = 0.6
     """How strongly the TD error shapes sampling (0 = uniform; Schaul et al.'s 0.6)."""
     priority_beta: float = 0.4
