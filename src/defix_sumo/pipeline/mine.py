@@ -416,17 +416,15 @@ def same_situation(a: MiniSpec, b: MiniSpec, route_a: Path, route_b: Path) -> bo
     rules = ("start_speed_mps", "forbid", "max_steps", "back_on_route_m")
     if any(getattr(a, r) != getattr(b, r) for r in rules):
         return False
-    lines_a = (
-        a.spot_progress_m - a.start_max_m,
-        a.spot_progress_m - a.start_min_m,
-        a.pass_progress_m,
-    )
-    lines_b = (
-        b.spot_progress_m - b.start_max_m,
-        b.spot_progress_m - b.start_min_m,
-        b.pass_progress_m,
-    )
-    return all(abs(x - y) <= SAME_SITUATION_M for x, y in zip(lines_a, lines_b, strict=True))
+
+    def lines(m: MiniSpec) -> tuple[float, float, float]:  # along the route [m]
+        return (
+            m.spot_progress_m - m.start_max_m,
+            m.spot_progress_m - m.start_min_m,
+            m.pass_progress_m,
+        )
+
+    return all(abs(x - y) <= SAME_SITUATION_M for x, y in zip(lines(a), lines(b), strict=True))
 
 
 def _logs(runs: Iterable[Path]) -> list[Path]:
