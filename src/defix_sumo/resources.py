@@ -11,7 +11,18 @@ import os
 from pathlib import Path
 
 DEFAULT_NETWORK = "town05"
-ROUTE_SETS = ("train", "short", "long", "mini")
+ROUTE_SETS = ("train", "short", "long", "mini", "val", "train-fit")
+
+VALIDATION_EVERY_N = 6
+"""Every 6th route of ``train`` (``train_05``, ``train_11``, ..., ``train_47``: 8 of 48) is a
+*validation* route: the set ``val``. ``train-fit`` is the other 40.
+
+Why a fixed split: choices (the DAgger round to ship, a threshold, a checkpoint) must be made on
+routes the model never learned from and that are never reported; ``short`` and ``long`` are only
+ever scored. Stage 1 collects its data on ``train-fit`` and ranks its rounds on ``val``."""
+
+_SPLITS = {"val": True, "train-fit": False}
+"""Derived set → whether it holds the validation routes of ``train``."""
 
 
 class ResourceError(FileNotFoundError):
@@ -52,6 +63,11 @@ def resolve_network(name_or_path: str | None) -> Path:
 def resolve_routes(name_or_path: str) -> tuple[str, list[Path]]:
     """(route-set name, scenario files) from a bundled set name, a directory or one file."""
     path = Path(name_or_path)
+    if name_or_path in _SPLITS and not path.exists():
+        _, train = resolve_routes("train")
+        want = _SPLITS[name_or_path]
+        picked = [f for i, f in enumerate(train) if (i % VALIDATION_EVERY_N == 5) == want]
+        return name_or_path, picked
     if name_or_path in ROUTE_SETS and not path.exists():
         path = project_root() / "routes" / name_or_path
     if path.is_dir():

@@ -159,3 +159,21 @@ def test_compiled_graph_is_reused_per_checkpoint_and_rebuilt_when_the_file_chang
     inp = _inputs(np.random.default_rng(5))
     want = _expected_proba(other, inp)
     assert fresh.brake_probability(inp) == pytest.approx(want, abs=1e-5)
+
+
+@pytest.mark.parametrize("runtime", RUNTIMES)
+def test_every_runtime_applies_the_speed_window(tmp_path: Path, runtime: str) -> None:
+    torch.manual_seed(1)
+    net = BrakeNet(10, 16, widths=(8, 16), speed_chunk=10, speed_window=1).eval()
+    path = tmp_path / "window.pt"
+    save_checkpoint(path, net, KIND, net.init_kwargs, raster_channels=DEFAULT_RASTER_CHANNELS)
+    agent = ILAgent(path, runtime=runtime)
+    rng = np.random.default_rng(3)
+    batch = [_inputs(rng) for _ in range(3)]
+    want = [_expected_proba(net, inp) for inp in batch]
+    np.testing.assert_allclose(agent.brake_probabilities(batch), want, atol=1e-5)
+    # only the newest speed matters to it
+    older_changed = dataclasses.replace(
+        batch[0], speed_history=np.r_[np.zeros(119, np.float32), batch[0].speed_history[-1:]]
+    )
+    assert agent.brake_probability(older_changed) == pytest.approx(want[0], abs=1e-5)

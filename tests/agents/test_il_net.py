@@ -86,3 +86,35 @@ def test_learns_vehicle_ahead_rule() -> None:
     net.eval()
     acc = float(((net(raster, target, speed) >= 0) == (brake >= 0.5)).float().mean())
     assert acc > 0.9
+
+
+def test_a_speed_window_of_one_sees_only_the_current_speed() -> None:
+    torch.manual_seed(0)
+    net = BrakeNet(10, 16, widths=(8, 16), speed_chunk=10, speed_window=1).eval()
+    raster = torch.rand(2, 10, 16, 16)
+    target = torch.randn(2, 2)
+    slowing = torch.linspace(8.0, 3.0, 120).repeat(2, 1)
+    steady = torch.full((2, 120), 3.0)
+    with torch.no_grad():
+        torch.testing.assert_close(net(raster, target, slowing), net(raster, target, steady))
+        faster = steady.clone()
+        faster[:, -1] = 6.0
+        assert not torch.allclose(net(raster, target, steady), net(raster, target, faster))
+    full = BrakeNet(10, 16, widths=(8, 16), speed_chunk=10).eval()
+    with torch.no_grad():
+        assert not torch.allclose(full(raster, target, slowing), full(raster, target, steady))
+    with pytest.raises(ValueError, match="speed_window"):
+        BrakeNet(10, 16, speed_window=0)
+
+
+def test_speed_dropout_drops_the_speed_branch_in_training_only() -> None:
+    torch.manual_seed(0)
+    net = BrakeNet(10, 16, widths=(8, 16), speed_chunk=10, speed_dropout=0.5)
+    raster, target, speed = torch.rand(64, 10, 16, 16), torch.randn(64, 2), torch.rand(64, 120)
+    net.train()
+    speed_part = net.features(raster, target, speed)[:, -128:]
+    dropped = (speed_part.abs().sum(dim=1) == 0).float().mean().item()
+    assert 0.25 < dropped < 0.75
+    net.eval()
+    speed_part = net.features(raster, target, speed)[:, -128:]
+    assert (speed_part.abs().sum(dim=1) > 0).all()

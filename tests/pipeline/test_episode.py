@@ -135,3 +135,23 @@ def test_a_looping_route_is_not_completed_at_step_0(town: NetworkMap) -> None:
     assert episode.privileged_inputs.state.route_progress_m < 10.0
     episode.close()
     assert episode.result().rc < 1.0
+
+
+@pytest.mark.parametrize("route", ["short_03", "short_04"])
+def test_brake_agreement_scores_the_agents_brakes_against_the_autopilots_rules(
+    town: NetworkMap, route: str
+) -> None:
+    from defix_sumo.agents.baselines import CruiseAgent
+
+    scenario = load_scenario(SHORT / f"{route}.rou.xml", town)
+    config = EpisodeConfig(max_steps=900)
+    expert = run_route(town, scenario, Autopilot(), 0, config).brake_agreement
+    cruise = run_route(town, scenario, CruiseAgent(), 0, config).brake_agreement
+    assert expert is not None and cruise is not None
+    # the autopilot brakes by the very rules the metric applies: full agreement
+    assert expert["expert_brakes"] > 0
+    assert expert["expert_brakes"] == expert["agent_brakes"] == expert["both_brake"]
+    # the never-braking peer meets hazards while moving and brakes for none
+    assert cruise["expert_brakes"] > 0 and cruise["agent_brakes"] == 0
+    assert all(braked == 0 for _fired, braked in cruise["by_kind"].values())
+    assert 0 < cruise["moving_steps"] <= 900

@@ -140,3 +140,19 @@ def test_standstill_frames_where_the_expert_drives_off_are_not_thinned() -> None
 def test_dagger_mode_ignores_starts() -> None:
     buf = SampleBuffer(0, 0, "dagger", None)
     assert _drive(buf, [0.0] * 30, [False] * 30) == 0 and buf.samples == []
+
+
+def test_braking_at_speed_is_sampled_densely_when_asked() -> None:
+    def drive(buf: SampleBuffer) -> list[int]:
+        for step in range(40):
+            # cruising, then the expert brakes from step 13 while still moving, then stands
+            speed = 6.0 if step < 25 else 0.0
+            buf(_record(step, speed=speed, brake=step >= 13))
+        return [int(s["step"]) for s in buf.samples]
+
+    assert drive(SampleBuffer(0, 0, "expert", None)) == [0, 10, 20, 30]
+    dense = SampleBuffer(0, 0, "expert", None, moving_brake_every_n=2)
+    assert drive(dense) == [0, 10, 13, 15, 17, 19, 20, 22, 24, 30]
+    assert dense.moving_brake_samples == 6 and dense.start_samples == 0
+    with pytest.raises(ValueError, match="moving_brake_every_n"):
+        SampleBuffer(0, 0, "expert", None, moving_brake_every_n=-1)

@@ -133,3 +133,50 @@ def test_expert_frame_metrics_use_the_d0_frames_of_the_checkpoints_val_routes(
     with torch.no_grad():
         pred = (torch.sigmoid(net(raster, target, speed)) >= 0.5).numpy()
     assert got is not None and got["accuracy"] == np.mean(pred == (brake.numpy() >= 0.5))
+
+
+def test_stage1_refuses_to_select_on_a_reported_set() -> None:
+    import pytest
+
+    from defix_sumo.config import ConfigError
+
+    Stage1Config().validate()
+    with pytest.raises(ConfigError, match="validation_routes = 'short'"):
+        Stage1Config(validation_routes="short").validate()
+    with pytest.raises(ConfigError, match="train_routes = 'long'"):
+        Stage1Config(train_routes="long").validate()
+    with pytest.raises(ConfigError, match="eval_rounds"):
+        Stage1Config(eval_rounds="best").validate()
+
+
+def test_the_round_to_ship_is_the_one_that_drives_best_on_the_validation_routes(
+    tmp_path: Path,
+) -> None:
+    from defix_sumo.agents.registry import AgentSpec
+    from defix_sumo.pipeline.episode import EpisodeConfig
+    from defix_sumo.pipeline.stage1 import select_round
+    from defix_sumo.resources import project_root, resolve_network
+
+    route = project_root() / "routes" / "train" / "train_23.rou.xml"
+    cfg = Stage1Config(
+        validation_routes=str(route),
+        validation_seeds=(0,),
+        workers=1,
+        episode=EpisodeConfig(max_steps=1500),
+    )
+    rounds = [
+        ("never brakes", AgentSpec("cruise"), "-"),
+        ("brakes by the rules", AgentSpec("autopilot"), "-"),
+    ]
+    selection = select_round(tmp_path, resolve_network(None), rounds, cfg, lambda _m: None)
+    by_name = {r["agent"]: r for r in selection["rounds"]}
+    assert by_name["brakes by the rules"]["mean"]["ds"] > by_name["never brakes"]["mean"]["ds"]
+    assert selection["selected"] == "brakes by the rules"
+    assert by_name["never brakes"]["brake"]["recall"] == 0.0
+    written = json.loads((tmp_path / "selection.json").read_text())
+    assert written["selected"] == selection["selected"]
+    text = render_markdown(
+        {"rows": [], "selection": selection, "config": to_dict(cfg), "timings": {}, "command": "c"},
+        tmp_path,
+    )
+    assert "| brakes by the rules **(selected)** |" in text

@@ -67,6 +67,17 @@ class BrakeNet(nn.Module):
             one feature. Larger values (dividing ``speed_len``) shorten the recurrence; the
             training configs use 10 (12 steps of 10 speeds, a quarter of the LSTM's latency:
             0.29 vs 1.08 ms at batch 1).
+        speed_window: how many of the newest speeds the net may use (``None`` = all
+            ``speed_len``, the paper). Older entries are replaced by the oldest speed inside the
+            window, so the LSTM keeps the paper's input length; ``1`` feeds the current speed
+            only. Why: the expert's brake rules depend on the current speed alone, while a
+            history that shows the ego *slowing down* is a near-perfect proxy for "the expert is
+            braking" in the data: a net that reads it learns "keep braking once slowing" and
+            never starts braking at speed (the inertia problem of behaviour cloning; Codevilla
+            et al., ICCV 2019).
+        speed_dropout: in training, the whole speed branch (its 128 features) of a sample is
+            zeroed with this probability (inverted dropout), so the head must also decide
+            from the image and target alone (CILRS's remedy for the same problem).
     """
 
     def __init__(
@@ -77,6 +88,8 @@ class BrakeNet(nn.Module):
         widths: tuple[int, ...] | list[int] = (16, 32, 64, 128, 128),
         pool_grid: int = 2,
         speed_chunk: int = 1,
+        speed_window: int | None = None,
+        speed_dropout: float = 0.0,
     ) -> None:
         super().__init__()
         self.in_channels = int(in_channels)
@@ -93,6 +106,12 @@ class BrakeNet(nn.Module):
             raise ValueError("widths must name at least one conv layer")
         if self.speed_chunk < 1 or self.speed_len % self.speed_chunk:
             raise ValueError(f"speed_chunk {speed_chunk} must divide speed_len {speed_len}")
+        self.speed_window = None if speed_window is None else int(speed_window)
+        if self.speed_window is not None and not 1 <= self.speed_window <= self.speed_len:
+            raise ValueError(f"speed_window must be in [1, {self.speed_len}]: {speed_window}")
+        self.speed_dropout = float(speed_dropout)
+        if not 0.0 <= self.speed_dropout < 1.0:
+            raise ValueError(f"speed_dropout must be in [0, 1): {speed_dropout}")
 
         # The stem's 4×4 kernel (> 3) also keeps PyTorch on its oneDNN convolution at batch 1,
         # which is ~3× faster on CPU than the fallback it picks for small 3×3 convs.
@@ -129,6 +148,8 @@ class BrakeNet(nn.Module):
             "widths": list(self.widths),
             "pool_grid": self.pool_grid,
             "speed_chunk": self.speed_chunk,
+            "speed_window": self.speed_window,
+            "speed_dropout": self.speed_dropout,
         }
 
     def features(
@@ -153,11 +174,20 @@ class BrakeNet(nn.Module):
             raise ValueError(
                 f"speed_hist must be [B, {self.speed_len}], got {tuple(speed_hist.shape)}"
             )
-        seq = (speed_hist.float() / SPEED_SCALE_MPS).reshape(
-            speed_hist.shape[0], self.speed_len // self.speed_chunk, self.speed_chunk
-        )
+        speeds = speed_hist.float() / SPEED_SCALE_MPS
+        window = self.speed_window
+        if window is not None and window < self.speed_len:
+            recent = speeds[:, self.speed_len - window :]
+            older = recent[:, :1].expand(-1, self.speed_len - window)
+            speeds = torch.cat([older, recent], dim=1)
+        seq = speeds.reshape(speeds.shape[0], self.speed_len // self.speed_chunk, self.speed_chunk)
         _, (h_n, _) = self.speed_lstm(seq)
-        return torch.cat([img, tgt, h_n[-1]], dim=1)
+        speed_features = h_n[-1]
+        if self.training and self.speed_dropout > 0.0:
+            keep = torch.rand(speed_features.shape[0], 1, device=speed_features.device)
+            keep = (keep >= self.speed_dropout).to(speed_features.dtype)
+            speed_features = speed_features * keep / (1.0 - self.speed_dropout)
+        return torch.cat([img, tgt, speed_features], dim=1)
 
     def forward(
         self, raster: torch.Tensor, target: torch.Tensor, speed_hist: torch.Tensor

@@ -47,7 +47,9 @@ def _add_run_args(p: argparse.ArgumentParser) -> None:
     from defix_sumo.pipeline.workers import BACKENDS
 
     p.add_argument(
-        "--routes", default="short", help="route set (train/short/long), a directory or a .rou.xml"
+        "--routes",
+        default="short",
+        help="route set (train, train-fit, val, short, long), a directory or a .rou.xml",
     )
     p.add_argument("--net", default=None, help="SUMO network (default: the bundled town)")
     p.add_argument("--limit", type=int, default=None, help="use only the first N routes")

@@ -14,6 +14,18 @@ from typing import Any
 from defix_sumo.cli.common import _add_run_args, _episode_config, _progress, _route_files
 
 
+def format_brake_agreement(brakes: dict[str, Any]) -> str:
+    """``recall R precision P (red_light R, vehicle R, ...)``, ``-`` where nothing was counted."""
+
+    def pct(v: float | None) -> str:
+        return "-" if v is None else f"{v:.2f}"
+
+    kinds = ", ".join(f"{k} {pct(v)}" for k, v in brakes["recall_by_kind"].items())
+    return f"recall {pct(brakes['recall'])} precision {pct(brakes['precision'])}" + (
+        f" (recall by hazard: {kinds})" if kinds else ""
+    )
+
+
 def format_table(summary: dict[str, Any]) -> str:
     """A plain-text score table: one row per route × seed, then mean ± std."""
     rows = [
@@ -34,6 +46,11 @@ def format_table(summary: dict[str, Any]) -> str:
         f"RC {m['rc']:.2f} ± {s['rc']:.2f}   IS {m['is']:.3f} ± {s['is']:.3f}   "
         f"DS {m['ds']:.2f} ± {s['ds']:.2f}"
     )
+    brakes = summary.get("brake_agreement")
+    if brakes:
+        rows.append(
+            "brake vs the autopilot's rules, while moving: " + format_brake_agreement(brakes)
+        )
     mini = summary.get("mini_success")
     if mini:
         rows.append(

@@ -47,8 +47,16 @@ def cmd_collect(argv: list[str]) -> int:
         help="keep one in N 'brake' frames where the ego has stood still for the whole speed "
         "history (default 20; 1 keeps all)",
     )
+    p.add_argument(
+        "--moving-brake-every",
+        type=int,
+        default=0,
+        metavar="N",
+        help="while the expert brakes at more than 1 m/s, add a sample every N steps "
+        "(default 0: the 10-step grid only; 2 oversamples the onsets of braking)",
+    )
     _add_run_args(p)
-    p.set_defaults(routes="train")
+    p.set_defaults(routes="train-fit")  # train less val: val stays unseen
     args = p.parse_args(argv)
     from dataclasses import replace
 
@@ -76,6 +84,7 @@ def cmd_collect(argv: list[str]) -> int:
         episode=episode,
         max_samples=args.samples,
         standstill_keep_one_in=args.standstill_keep or STANDSTILL_KEEP_ONE_IN,
+        moving_brake_every_n=args.moving_brake_every,
         backend=args.backend,
         ray_address=args.address,
     )
@@ -86,7 +95,8 @@ def cmd_collect(argv: list[str]) -> int:
         bar.close()
     print(
         f"part {args.part}: {stats['part_count']} samples ({stats['samples_added']} new, "
-        f"{stats['start_samples']} of them drive-offs after a stop) in {args.out}"
+        f"{stats['start_samples']} of them drive-offs after a stop, "
+        f"{stats['moving_brake_samples']} brakes at speed off the 10-step grid) in {args.out}"
     )
     return 0
 
@@ -118,7 +128,7 @@ def cmd_dagger(argv: list[str]) -> int:
     p.add_argument("--train-config", dest="train_config", default=None, help="train-il YAML")
     p.add_argument("--epochs", type=int, default=None)
     _add_run_args(p)
-    p.set_defaults(routes="train")
+    p.set_defaults(routes="train-fit")  # train less val: val stays unseen
     args = p.parse_args(argv)
     from defix_sumo.pipeline.dagger import DaggerRequest, dagger
     from defix_sumo.resources import resolve_network

@@ -1,14 +1,19 @@
-# Stage 1 at the scale that fits one 2-core session (the run behind docs/results.md):
-# the full 20k D0 (the train routes driven seed-major with seeds 0, 1, 2 until 20k samples are
-# stored: standstill "brake" frames are thinned one in 20, drive-offs after a stop are sampled
-# every 2nd step; pipeline/collect.py), 8 epochs (configs/il_reduced.yaml), 2,000 DAgger
-# samples a round (the paper's ~2k), and the first 8 short and 2 long routes x 3 seeds for
-# evaluation.
+# Stage 1 at a scale that fits a short run on 2 cores: the full 20k D0 on `train-fit` (seeds
+# 0, 1, 2, seed-major; standstill "brake" frames thinned one in 20, drive-offs after a stop
+# sampled every 2nd step; pipeline/collect.py), 2,000 DAgger samples a round (seed 0), every
+# round scored on `val` x seed 0, the selected round and the baselines on the first 8 short and
+# 2 long routes x 3 seeds. Train with configs/il_reduced.yaml (8 epochs).
 d0_samples: 20000
+train_routes: train-fit
+validation_routes: val
+validation_seeds: [0]
 collect_seeds: [0, 1, 2]
+moving_brake_every_n: 0
 dagger_rounds: 2
 dagger_samples: 2000
+dagger_seeds: [0]
 epochs: null
+eval_rounds: selected
 eval_seeds: [0, 1, 2]
 eval_sets: [short, long]
 eval_limit: 8

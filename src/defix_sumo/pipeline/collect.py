@@ -18,6 +18,7 @@ import numpy as np
 from defix_sumo.agents.base import Agent, Decision, PrivilegedInputs
 from defix_sumo.agents.registry import AgentSpec, build_agent
 from defix_sumo.config import to_dict
+from defix_sumo.metrics.brake_agreement import MOVING_SPEED_MPS
 from defix_sumo.pipeline.episode import EpisodeConfig, StepRecord, run_route
 from defix_sumo.pipeline.evaluate import network_for
 from defix_sumo.pipeline.workers import run_jobs
@@ -60,6 +61,14 @@ data the "stopped, road clear → go" case beside "stopped, car ahead → wait".
 START_WINDOW_STEPS = 20
 """At most this many steps of a start are sampled [steps] (a slow creep is not a start)."""
 
+MOVING_BRAKE_SAMPLE_EVERY_N_STEPS = 2
+"""With ``moving_brake_every_n`` on (:class:`SampleBuffer`), the suggested stride [steps].
+
+Why: the expert brakes hard, so a stop from 7 m/s lasts 1–2 s and the 10-step grid catches 2–4
+frames of it: in a 20k D0 only 458 samples (2.3 %) are "brake" while moving faster than 1 m/s,
+106 of them before the ego slows at all, against 3,800 "stopped, brake" frames. Those few frames
+are the ones an IL agent must get right to start braking at speed."""
+
 
 @dataclass(frozen=True, slots=True)
 class CollectJob:
@@ -76,6 +85,7 @@ class CollectJob:
     watches, and a step where they disagree is a sample (the expert acts there)."""
     max_samples: int | None = None
     standstill_keep_one_in: int = STANDSTILL_KEEP_ONE_IN
+    moving_brake_every_n: int = 0
 
 
 class DaggerAgent:
@@ -134,9 +144,13 @@ class SampleBuffer:
         mode: str,
         max_samples: int | None,
         standstill_keep_one_in: int = STANDSTILL_KEEP_ONE_IN,
+        moving_brake_every_n: int = 0,
     ) -> None:
         if standstill_keep_one_in < 1:
             raise ValueError(f"standstill_keep_one_in must be >= 1, got {standstill_keep_one_in}")
+        if moving_brake_every_n < 0:
+            raise ValueError(f"moving_brake_every_n must be >= 0, got {moving_brake_every_n}")
+        self.moving_brake_every_n = moving_brake_every_n
         self.route_index = route_index
         self.seed = seed
         self.mode = mode
@@ -147,6 +161,8 @@ class SampleBuffer:
         """Standstill "brake" frames that would have been sampled (kept or not) [count]."""
         self.start_samples = 0
         """Samples added off the 10-step grid during starts [count]."""
+        self.moving_brake_samples = 0
+        """Samples added off the 10-step grid while the expert brakes at speed [count]."""
         self._step = 0
         self._last_sample_step = -SAMPLE_EVERY_N_STEPS
         self._stopped = True
@@ -160,7 +176,7 @@ class SampleBuffer:
         self._step += 1
         if self.max_samples is not None and len(self.samples) >= self.max_samples:
             return
-        starting = False
+        starting = braking = False
         if self.mode == "dagger":
             if not rec.extras.get("dagger_disagree"):
                 return
@@ -169,14 +185,19 @@ class SampleBuffer:
             brake = bool(rec.extras.get("expert_brake"))
         else:
             brake = bool(rec.decision.brake)
-            starting = self._track_start(step, float(rec.state.ego.speed), brake)
+            speed = float(rec.state.ego.speed)
+            starting = self._track_start(step, speed, brake)
+            braking = self.moving_brake_every_n > 0 and brake and speed > MOVING_SPEED_MPS
             if step % SAMPLE_EVERY_N_STEPS != 0:
-                if not starting or step - self._last_sample_step < START_SAMPLE_EVERY_N_STEPS:
+                since = step - self._last_sample_step
+                starting = starting and since >= START_SAMPLE_EVERY_N_STEPS
+                braking = braking and since >= self.moving_brake_every_n
+                if not (starting or braking):
                     return
             else:
-                starting = False
+                starting = braking = False
         raster = rec.sensors.raster
-        if raster is None and starting and rec.render_raster is not None:
+        if raster is None and (starting or braking) and rec.render_raster is not None:
             raster = rec.render_raster()
         if raster is None:
             return
@@ -186,6 +207,7 @@ class SampleBuffer:
                 return
         self._last_sample_step = step
         self.start_samples += int(starting)
+        self.moving_brake_samples += int(braking and not starting)
         ego = rec.state.ego
         self.samples.append(
             {
@@ -237,7 +259,12 @@ def run_collect_job(job: CollectJob) -> dict[str, Any]:
 
         agent = DaggerAgent(agent, Autopilot())
     buffer = SampleBuffer(
-        job.route_index, job.seed, job.mode, job.max_samples, job.standstill_keep_one_in
+        job.route_index,
+        job.seed,
+        job.mode,
+        job.max_samples,
+        job.standstill_keep_one_in,
+        job.moving_brake_every_n,
     )
     episode = job.episode
     if job.mode != "dagger" and episode.observer_raster_every_n == 0:
@@ -269,6 +296,9 @@ class CollectRequest:
     """Budget of samples for the whole part; jobs stop adding once it is reached."""
     standstill_keep_one_in: int = STANDSTILL_KEEP_ONE_IN
     """Keep one in N standstill frames (1 = all); see :data:`STANDSTILL_KEEP_ONE_IN`."""
+    moving_brake_every_n: int = 0
+    """While the expert brakes at speed, add a sample every N steps (0 = the 10-step grid only);
+    see :data:`MOVING_BRAKE_SAMPLE_EVERY_N_STEPS`."""
     backend: str = "process"
     ray_address: str | None = None
 
@@ -295,6 +325,7 @@ def collect(
                 "seeds": list(req.seeds),
                 "sample_every_n_steps": SAMPLE_EVERY_N_STEPS,
                 "standstill_keep_one_in": req.standstill_keep_one_in,
+                "moving_brake_every_n": req.moving_brake_every_n,
                 "start_sample_every_n_steps": START_SAMPLE_EVERY_N_STEPS,
                 "start_speed_mps": START_SPEED_MPS,
                 "start_window_steps": START_WINDOW_STEPS,
@@ -318,6 +349,7 @@ def collect(
             episode=req.episode,
             mode=req.mode,
             standstill_keep_one_in=req.standstill_keep_one_in,
+            moving_brake_every_n=req.moving_brake_every_n,
         )
         # seed-major: a sample budget that fills before the last seed still covers every route
         # (route-major filled a 20k D0 after 34 of the 48 train routes)
@@ -332,6 +364,7 @@ def collect(
         "skipped_jobs": len(done),
         "samples_added": 0,
         "start_samples": 0,
+        "moving_brake_samples": 0,
         "results": [],
     }
 
@@ -357,9 +390,11 @@ def collect(
             writer.add(sample)
         writer.mark_done(out["key"])
         stats["samples_added"] += len(samples)
-        stats["start_samples"] += sum(
-            1 for s in samples if int(s["step"]) % SAMPLE_EVERY_N_STEPS != 0
-        )
+        off_grid = [s for s in samples if int(s["step"]) % SAMPLE_EVERY_N_STEPS != 0]
+        # off the grid, a sample is a drive-off (brake released) or a brake at speed
+        braking = sum(1 for s in off_grid if int(s["brake"]))
+        stats["start_samples"] += len(off_grid) - braking
+        stats["moving_brake_samples"] += braking
         stats["results"].append(out["result"])
         if on_result is not None:
             on_result(i, out)

@@ -31,6 +31,7 @@ from defix_sumo.agents.base import (
 from defix_sumo.control.low_level import ControlConfig, LowLevelController
 from defix_sumo.control.planner import RoutePlanner, point_to_ego_frame
 from defix_sumo.control.vehicle_model import KinematicBicycle
+from defix_sumo.metrics.brake_agreement import BrakeTally
 from defix_sumo.metrics.leaderboard import (
     deduplicate_collisions,
     driving_score,
@@ -144,6 +145,9 @@ class RouteResult:
     """Scenario actors SUMO refused to insert, and similar non-fatal problems."""
     success: bool | None = None
     """Mini-scenarios only: whether the episode ended in ``success`` (``None`` on a route)."""
+    brake_agreement: dict[str, Any] | None = None
+    """The agent's brake decisions against the autopilot's rules on the same states, while
+    moving (:mod:`defix_sumo.metrics.brake_agreement`); ``None`` when SUMO drove the ego."""
 
     def to_json(self) -> dict[str, Any]:
         """The summary.json entry (``is`` is a Python keyword, hence ``is_`` here)."""
@@ -336,6 +340,7 @@ class Episode:
         self._rc = 0.0
         self._events: list[dict[str, Any]] = []
         self._raw_events: list[Infraction] = []
+        self._brakes = BrakeTally()
         self._monitor: InfractionMonitor | None = None
         self._director: ScenarioDirector | None = None
         world = self._world = World(self.network, self.scenario, self.seed, cfg.world)
@@ -457,6 +462,7 @@ class Episode:
             failed=self._failed,
             warnings=list(self._director.warnings) if self._director is not None else [],
             success=(self.termination == "success") if self.mini is not None else None,
+            brake_agreement=None if self.sumo_drives_ego else self._brakes.to_json(),
         )
         self.done = True
         if self._recorder is not None:
@@ -553,6 +559,7 @@ class Episode:
                     record.render_raster = _StepRaster(self, self.steps)
                 for observer in self.observers:
                     observer(record)
+            self._brakes.add(self._hazard, decision.brake, state.ego.speed)
             self._last_control = control
             self._last_brake = decision.brake
             if self.sumo_drives_ego:

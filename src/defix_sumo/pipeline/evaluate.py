@@ -17,6 +17,7 @@ from defix_sumo.agents.registry import AgentSpec, build_agent
 from defix_sumo.config import ConfigError, to_dict
 from defix_sumo.io_utils import atomic_write_json, read_json
 from defix_sumo.metrics.aggregate import count_infractions, summarize
+from defix_sumo.metrics.brake_agreement import pooled_brake_agreement
 from defix_sumo.pipeline.episode import EgoStart, EpisodeConfig, run_route
 from defix_sumo.pipeline.workers import run_jobs
 from defix_sumo.sim.mini_scenario import mini_spec
@@ -223,6 +224,7 @@ def build_summary(
         },
         "infraction_counts": counts,
         "failed_routes": [job_key(e["route_id"], e["seed"]) for e in entries if e.get("failed")],
+        "brake_agreement": pooled_brake_agreement(entries),
         **mini_success(entries),
     }
 

@@ -7,6 +7,7 @@ whole stage resumes after an interruption; the last step renders the table to ma
 
 from __future__ import annotations
 
+import json
 import logging
 import os
 import platform
@@ -17,7 +18,7 @@ from pathlib import Path
 from typing import Any
 
 from defix_sumo.agents.registry import AgentSpec
-from defix_sumo.config import to_dict
+from defix_sumo.config import ConfigError, to_dict
 from defix_sumo.io_utils import atomic_write_bytes, read_json
 from defix_sumo.pipeline.collect import COLLECT_DEGRADATION, CollectRequest, collect
 from defix_sumo.pipeline.dagger import DaggerRequest, dagger
@@ -39,11 +40,26 @@ class Stage1Config:
 
     d0_samples: int = 20000
     """Samples of D0 [count] (the paper: ~22k)."""
+    train_routes: str = "train-fit"
+    """Routes D0 and the DAgger rounds are driven on (``train`` less its validation routes)."""
+    validation_routes: str = "val"
+    """Routes every IL round is scored on in closed loop to choose the one to ship; never a
+    set the table reports (``short``, ``long``)."""
+    validation_seeds: tuple[int, ...] = (0, 1, 2)
+    """Seeds of the validation drives."""
     collect_seeds: tuple[int, ...] = (0,)
     """Seeds the autopilot drives the train routes with while collecting D0."""
+    moving_brake_every_n: int = 0
+    """D0 also samples every N steps while the expert brakes at speed (0 = off;
+    :data:`~defix_sumo.pipeline.collect.MOVING_BRAKE_SAMPLE_EVERY_N_STEPS`)."""
     dagger_rounds: int = 2
     dagger_samples: int | None = 4000
     """Samples budget per DAgger round [count] (the paper: ~2k per round)."""
+    dagger_seeds: tuple[int, ...] = (0,)
+    """Seeds the IL agent drives the train routes with in each DAgger round: more seeds, more
+    of the learner's own states per round."""
+    eval_rounds: str = "all"
+    """Which IL rounds the report sets score: ``all`` or ``selected`` (the validation pick)."""
     epochs: int | None = None
     """Override of the train-il config's epochs (None = the config's)."""
     eval_seeds: tuple[int, ...] = (0, 1, 2)
@@ -54,6 +70,24 @@ class Stage1Config:
     """Per-set override of ``eval_limit``, e.g. ``{long: 3}``."""
     workers: int = 2
     episode: EpisodeConfig = field(default_factory=EpisodeConfig)
+
+    def validate(self) -> None:
+        """Refuse a selection on a reported set, and unknown options (before any work)."""
+        for key in ("train_routes", "validation_routes"):
+            value = getattr(self, key)
+            if value in REPORTED_SETS or value in self.eval_sets:
+                raise ConfigError(
+                    f"Stage1Config.{key} = {value!r}: {', '.join(REPORTED_SETS)} and the "
+                    "evaluation sets are only ever scored, never trained on or selected on"
+                )
+        if self.eval_rounds not in ("all", "selected"):
+            raise ConfigError(
+                f"Stage1Config.eval_rounds must be all or selected: {self.eval_rounds!r}"
+            )
+
+
+REPORTED_SETS = ("short", "long")
+"""The route sets results are reported on: no choice may be made on them."""
 
 
 def run_stage1(
@@ -68,8 +102,9 @@ def run_stage1(
     from defix_sumo.pipeline.train_il import TrainILConfig, train_il
 
     say = progress or (lambda msg: logger.info("%s", msg))
+    cfg.validate()
     net = resolve_network(None)
-    _, train_routes = resolve_routes("train")
+    _, train_routes = resolve_routes(cfg.train_routes)
     data = out / "data"
     tcfg = train_config if train_config is not None else TrainILConfig.default()
     if cfg.epochs is not None:
@@ -92,6 +127,7 @@ def run_stage1(
             workers=cfg.workers,
             episode=replace(cfg.episode, degradation=COLLECT_DEGRADATION),
             max_samples=cfg.d0_samples,
+            moving_brake_every_n=cfg.moving_brake_every_n,
         )
     )
     timings["collect_d0_s"] = time.perf_counter() - t
@@ -113,7 +149,7 @@ def run_stage1(
             route_files=train_routes,
             out_dir=out / "dagger",
             rounds=cfg.dagger_rounds,
-            seeds=(0,),
+            seeds=cfg.dagger_seeds,
             workers=cfg.workers,
             train_config=replace(tcfg, parts=None),
             episode=replace(cfg.episode, degradation=COLLECT_DEGRADATION),
@@ -122,22 +158,29 @@ def run_stage1(
     )
     timings["dagger_s"] = time.perf_counter() - t
 
+    rounds: list[tuple[str, AgentSpec, str]] = [
+        ("IL (D0)", AgentSpec("il", str(il_d0 / "best.pt")), _dataset_label(data, ["d0"]))
+    ]
+    for r in dagger_summary["rounds"]:
+        parts = [f"d{k}" for k in range(r["round"] + 1)]
+        rounds.append(
+            (f"IL (D{r['round']})", AgentSpec("il", r["checkpoint"]), _dataset_label(data, parts))
+        )
+    t = time.perf_counter()
+    selection = select_round(out, net, rounds, cfg, say)
+    timings["validation_s"] = time.perf_counter() - t
+    if cfg.eval_rounds == "selected":
+        rounds = [r for r in rounds if r[0] == selection["selected"]]
     agents: list[tuple[str, AgentSpec, str]] = [
         ("Autopilot", AgentSpec("autopilot"), "N/A"),
         *((label, AgentSpec(kind), "N/A") for label, kind in BASELINES),
+        *rounds,
     ]
-    agents.append(
-        ("IL (D0)", AgentSpec("il", str(il_d0 / "best.pt")), _dataset_label(data, ["d0"]))
-    )
-    for r in dagger_summary["rounds"]:
-        parts = [f"d{k}" for k in range(r["round"] + 1)]
-        agents.append(
-            (f"IL (D{r['round']})", AgentSpec("il", r["checkpoint"]), _dataset_label(data, parts))
-        )
     from defix_sumo.data.dataset_store import DatasetStore
 
     table: dict[str, Any] = {
         "rows": [],
+        "selection": selection,
         "config": to_dict(cfg),
         "timings": timings,
         "command": command or f"python -m defix_sumo stage1 --out {out}",
@@ -182,11 +225,78 @@ def run_stage1(
                     "blocked_without_scenario_cause": _blocked_without_scenario_cause(summary),
                     "val": val,
                     "expert_val": expert_val,
+                    "brake": _brake_rates(summary),
+                    "per_km": summary.get("infractions_per_km", {}),
                 }
             )
     if report is not None:
         atomic_write_bytes(report, render_markdown(table, out).encode())
     return table
+
+
+def select_round(
+    out: Path,
+    net: Path,
+    rounds: list[tuple[str, AgentSpec, str]],
+    cfg: Stage1Config,
+    say: Callable[[str], None],
+) -> dict[str, Any]:
+    """Score every IL round in closed loop on the validation routes and pick the best by DS.
+
+    Open-loop brake F1 does not rank driving agents (docs/results.md), so the round to ship is
+    the one that *drives* best, on routes no round trained on and no table reports: mean DS over
+    the validation routes × seeds, an earlier round on a tie. Writes ``OUT/selection.json``.
+    """
+    _, files = resolve_routes(cfg.validation_routes)
+    scored: list[dict[str, Any]] = []
+    for label, spec, dataset in rounds:
+        slug = label.lower().replace(" ", "_").replace("(", "").replace(")", "")
+        say(f"validate {label} on {cfg.validation_routes} ({len(files)} routes x "
+            f"{len(cfg.validation_seeds)} seeds)")  # fmt: skip
+        summary = evaluate(
+            EvalRequest(
+                agent=spec,
+                net_file=net,
+                route_set=cfg.validation_routes,
+                route_files=files,
+                out_dir=out / "validation" / slug,
+                seeds=cfg.validation_seeds,
+                workers=cfg.workers,
+                episode=cfg.episode,
+                record=False,
+            )
+        )
+        scored.append(
+            {
+                "agent": label,
+                "checkpoint": spec.checkpoint,
+                "dataset": dataset,
+                "mean": summary["mean"],
+                "std_over_seeds": _std_over_seeds(summary),
+                "runs": len(summary["routes"]),
+                "brake": _brake_rates(summary),
+            }
+        )
+    best = max(range(len(scored)), key=lambda i: (scored[i]["mean"]["ds"], -i))
+    selection = {
+        "validation_routes": cfg.validation_routes,
+        "route_files": [p.name for p in files],
+        "seeds": list(cfg.validation_seeds),
+        "rounds": scored,
+        "selected": scored[best]["agent"],
+        "selected_checkpoint": scored[best]["checkpoint"],
+        "rule": "highest mean DS over the validation routes x seeds (earlier round on a tie)",
+    }
+    atomic_write_bytes(out / "selection.json", json.dumps(selection, indent=1).encode())
+    return selection
+
+
+def _brake_rates(summary: dict[str, Any]) -> dict[str, Any] | None:
+    """Recall / precision while moving against the autopilot's rules (None: not measured)."""
+    brakes = summary.get("brake_agreement")
+    if not brakes:
+        return None
+    return {k: brakes[k] for k in ("recall", "precision", "recall_by_kind")}
 
 
 def _blocked_without_scenario_cause(summary: dict[str, Any]) -> int:
@@ -268,6 +378,46 @@ def _std_over_seeds(summary: dict[str, Any]) -> dict[str, float]:
     return {k: float(np.std([m[k] for m in per_seed])) for k in ("rc", "is", "ds")}
 
 
+def _brake_cell(brake: dict[str, Any] | None) -> str:
+    """``R / P`` of the closed-loop brake agreement, ``—`` where not measured."""
+    if not brake:
+        return "—"
+    return " / ".join(
+        "—" if brake[k] is None else f"{brake[k]:.2f}" for k in ("recall", "precision")
+    )
+
+
+def _per_km_cell(row: dict[str, Any], kind: str) -> str:
+    """Infractions of one type per km driven (``—`` for rows written without the rates)."""
+    per_km = row.get("per_km")
+    return "—" if per_km is None else f"{per_km.get(kind, 0.0):.2f}"
+
+
+def _selection_lines(selection: dict[str, Any]) -> list[str]:
+    """The validation table that chose the round to ship."""
+    lines = [
+        f"## Validation: the round to ship (`{selection['validation_routes']}`, "
+        f"{len(selection['route_files'])} routes × seeds {selection['seeds']})",
+        "",
+        "| round | trained on | RC | IS | DS | brake R / P (moving) | recall by hazard |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for r in selection["rounds"]:
+        m, s = r["mean"], r["std_over_seeds"]
+        brake = r.get("brake") or {}
+        kinds = ", ".join(
+            f"{k} {v:.2f}" for k, v in (brake.get("recall_by_kind") or {}).items() if v is not None
+        )
+        mark = " **(selected)**" if r["agent"] == selection["selected"] else ""
+        lines.append(
+            f"| {r['agent']}{mark} | {r['dataset']} | {m['rc']:.2f} ± {s['rc']:.2f} "
+            f"| {m['is']:.3f} ± {s['is']:.3f} | {m['ds']:.2f} ± {s['ds']:.2f} "
+            f"| {_brake_cell(r.get('brake'))} | {kinds or '—'} |"
+        )
+    lines += ["", f"Rule: {selection['rule']}.", ""]
+    return lines
+
+
 def render_markdown(table: dict[str, Any], out: Path) -> str:
     """The paper's Table I layout: RC / IS / DS, mean ± std over seeds, per route set."""
     lines = [
@@ -280,16 +430,20 @@ def render_markdown(table: dict[str, Any], out: Path) -> str:
         "validation brake F1 (precision / recall) is the checkpoint's best epoch on the held-out",
         "train routes, at the 0.5 threshold; from D1 on that set includes the round's DAgger",
         "frames (what the previous agent got wrong), so the last column also gives the F1 on the",
-        "expert's own (D0) frames of the same held-out routes.",
+        "expert's own (D0) frames of the same held-out routes. `brake R / P` is measured while",
+        "the agent drives: on every step at more than 1 m/s, the autopilot's brake rules are",
+        "evaluated on the agent's state and compared with its decision (recall = share of the",
+        "rules' brakes the agent also made, precision = share of its brakes the rules made).",
         "",
     ]
     for route_set in dict.fromkeys(r["route_set"] for r in table["rows"]):
         lines += [
             f"## {route_set}",
             "",
-            "| agent | trained on | RC | IS | DS | runs | blocked | val brake F1 (P / R) "
+            "| agent | trained on | RC | IS | DS | runs | blocked | brake R / P (moving) "
+            "| red light /km | vehicle coll. /km | val brake F1 (P / R) "
             "| F1 on expert val frames |",
-            "|---|---|---|---|---|---|---|---|---|",
+            "|---|---|---|---|---|---|---|---|---|---|---|---|",
         ]
         for r in (r for r in table["rows"] if r["route_set"] == route_set):
             m, s = r["mean"], r["std_over_seeds"]
@@ -302,10 +456,14 @@ def render_markdown(table: dict[str, Any], out: Path) -> str:
             lines.append(
                 f"| {r['agent']} | {r['dataset']} | {m['rc']:.2f} ± {s['rc']:.2f} "
                 f"| {m['is']:.3f} ± {s['is']:.3f} "
-                f"| {m['ds']:.2f} ± {s['ds']:.2f} | {r['runs']} | {r['blocked']}{stray} | {val} "
-                f"| {expert} |"
+                f"| {m['ds']:.2f} ± {s['ds']:.2f} | {r['runs']} | {r['blocked']}{stray} "
+                f"| {_brake_cell(r.get('brake'))} | {_per_km_cell(r, 'red_light')} "
+                f"| {_per_km_cell(r, 'collision_vehicle')} | {val} | {expert} |"
             )
         lines.append("")
+    selection = table.get("selection")
+    if selection:
+        lines += _selection_lines(selection)
     cfg = table["config"]
     lines += [
         "## How this was produced",
@@ -314,8 +472,10 @@ def render_markdown(table: dict[str, Any], out: Path) -> str:
         "- dataset parts: " + ", ".join(f"{k} {v}" for k, v in table.get("parts", {}).items()),
         f"- machine: {platform.platform()}, {platform.processor() or 'cpu'}, "
         f"{os.cpu_count()} cores, no GPU",
-        f"- D0: {cfg['d0_samples']} samples, collect seeds {cfg['collect_seeds']}; DAgger: "
-        f"{cfg['dagger_rounds']} rounds, ≤ {cfg['dagger_samples']} samples each; evaluation seeds "
+        f"- D0: {cfg['d0_samples']} samples on `{cfg.get('train_routes', 'train')}`, collect "
+        f"seeds {cfg['collect_seeds']}; DAgger: {cfg['dagger_rounds']} rounds, ≤ "
+        f"{cfg['dagger_samples']} samples each, seeds {cfg.get('dagger_seeds', [0])}; "
+        "evaluation seeds "
         f"{cfg['eval_seeds']}, route limit {cfg['eval_limit']} {cfg['eval_limit_per_set'] or ''}",
         f"- background traffic: {cfg['episode']['traffic']['vehicles']} vehicles, "
         f"{cfg['episode']['traffic']['pedestrians']} pedestrians; cruise speed "

@@ -70,6 +70,11 @@ class TrainILConfig:
     speed_chunk: int = _f("model", 10)
     """Speeds per LSTM step: 12 steps of 10 speeds (1 = 120 steps of one speed, the literal
     reading of the paper, at 3x the LSTM's CPU time)."""
+    speed_window: int | None = _f("model", None)
+    """Newest speeds the net may use (None = the whole history; 1 = the current speed only;
+    :class:`~defix_sumo.agents.il_net.BrakeNet`)."""
+    speed_dropout: float = _f("model", 0.0)
+    """Probability of zeroing a sample's speed features in training (CILRS-style)."""
 
     optimizer: str = _f("optim", "adam")
     """``adam`` (default: SGD at the paper's settings barely moves in a CPU budget) or ``sgd``."""
@@ -93,6 +98,11 @@ class TrainILConfig:
     """Upper bound of the automatic pos_weight."""
     grad_clip: float | None = _f("optim", 10.0)
     """Max gradient norm (None = off)."""
+    moving_brake_weight: float = _f("optim", 1.0)
+    """Loss weight of the "brake" samples taken while the ego moves (current speed above
+    :data:`~defix_sumo.metrics.brake_agreement.MOVING_SPEED_MPS`), on top of ``pos_weight``.
+    They are the onsets of braking, rare in the data (the expert slows within a second or two)
+    and exactly what an agent misses when it brakes only once already slow."""
 
     seed: int = _f("run", 0)
     """Seed of model init, split and shuffling."""
@@ -292,6 +302,8 @@ def _train(data_root: Path, out: Path, cfg: TrainILConfig, device: torch.device)
         "widths": list(cfg.widths),
         "pool_grid": cfg.pool_grid,
         "speed_chunk": cfg.speed_chunk,
+        "speed_window": cfg.speed_window,
+        "speed_dropout": cfg.speed_dropout,
     }
     resolved = cfg.to_dict()
     run_info = {
@@ -331,7 +343,7 @@ def _train(data_root: Path, out: Path, cfg: TrainILConfig, device: torch.device)
     scheduler = torch.optim.lr_scheduler.MultiStepLR(
         optimizer, milestones=list(cfg.lr_milestones), gamma=cfg.lr_gamma
     )
-    loss_fn = nn.BCEWithLogitsLoss(pos_weight=torch.tensor(pos_weight, device=device))
+    loss_fn = _weighted_bce(pos_weight, cfg.moving_brake_weight, device)
     history: list[dict[str, Any]] = []
     best: dict[str, Any] = {}
     start_epoch = 0
@@ -382,7 +394,7 @@ def _train(data_root: Path, out: Path, cfg: TrainILConfig, device: torch.device)
                 break
             raster, target, speed, brake = (t.to(device) for t in (raster, target, speed, brake))
             logits = model(raster, target, speed)
-            loss = loss_fn(logits, brake)
+            loss = loss_fn(logits, brake, speed)
             optimizer.zero_grad(set_to_none=True)
             loss.backward()
             if cfg.grad_clip:
@@ -440,6 +452,24 @@ def _train(data_root: Path, out: Path, cfg: TrainILConfig, device: torch.device)
         result["best/epoch"] = best["epoch"]
         result.update({f"best/{k}": v for k, v in best["metrics"].items() if k != "epoch"})
     return result
+
+
+def _weighted_bce(pos_weight: float, moving_brake_weight: float, device: torch.device) -> Any:
+    """BCE with ``pos_weight`` on brake samples and ``moving_brake_weight`` on those at speed."""
+    from defix_sumo.metrics.brake_agreement import MOVING_SPEED_MPS
+
+    pw = torch.tensor(pos_weight, device=device)
+
+    def loss(logits: torch.Tensor, brake: torch.Tensor, speed: torch.Tensor) -> torch.Tensor:
+        if moving_brake_weight == 1.0:
+            return nn.functional.binary_cross_entropy_with_logits(logits, brake, pos_weight=pw)
+        moving = (speed[:, -1] > MOVING_SPEED_MPS) & (brake >= 0.5)
+        weight = 1.0 + (moving_brake_weight - 1.0) * moving.to(logits.dtype)
+        return nn.functional.binary_cross_entropy_with_logits(
+            logits, brake, weight=weight, pos_weight=pw
+        )
+
+    return loss
 
 
 def _write_metrics(out: Path, history: list, best: dict, val_routes: list[str]) -> None:
