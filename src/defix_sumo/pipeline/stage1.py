@@ -98,7 +98,7 @@ def run_stage1(
     progress: Callable[[str], None] | None = None,
     command: str = "",
 ) -> dict[str, Any]:
-    """Run (or resume) Stage 1 and return the table's data."""
+    """Run (or resume) Stage 1 and return the table's data (also written to ``OUT/table.json``)."""
     from defix_sumo.pipeline.train_il import TrainILConfig, train_il
 
     say = progress or (lambda msg: logger.info("%s", msg))
@@ -229,6 +229,7 @@ def run_stage1(
                     "per_km": summary.get("infractions_per_km", {}),
                 }
             )
+    atomic_write_bytes(out / "table.json", json.dumps(table, indent=1).encode())
     if report is not None:
         atomic_write_bytes(report, render_markdown(table, out).encode())
     return table
