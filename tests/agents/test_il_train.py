@@ -103,3 +103,16 @@ def test_packaged_default_config_round_trips() -> None:
     assert TrainILConfig.from_dict(cfg.to_dict()) == cfg
     assert load_yaml(TrainILConfig, default_config_path()) == cfg
     assert TrainILConfig() == cfg  # dataclass defaults match the packaged YAML
+
+
+def test_speed_dropout_masks_survive_a_resume(data_root: Path, tmp_path: Path) -> None:
+    # regression: the dropout masks come from torch's global generator, which a resume must
+    # restore (last.pt keeps its state), or the resumed epochs draw other masks
+    cfg = _cfg()
+    cfg["model"] = {**cfg["model"], "speed_dropout": 0.5}
+    a = train_il(data_root, tmp_path / "a", cfg)
+    train_il(data_root, tmp_path / "b", {**cfg, "optim": {**cfg["optim"], "epochs": 1}})
+    b = train_il(data_root, tmp_path / "b", cfg)
+    assert [r["train/loss"] for r in b["history"]] == pytest.approx(
+        [r["train/loss"] for r in a["history"]], rel=1e-5
+    )

@@ -14,7 +14,8 @@ pool_grid: 2             # final feature map pooled to pool_grid x pool_grid
 speed_chunk: 10          # speeds per LSTM step: 12 steps of 10 speeds (1 = 120 steps of 1 speed,
                          # 3x the LSTM's CPU time; benchmarks/bench_world.py agent mode)
 speed_window: null       # newest speeds the net may use: null = all 120 (paper), 1 = current only
-speed_dropout: 0.0       # probability of zeroing a sample's speed features in training (CILRS)
+speed_dropout: 0.5       # probability of zeroing a sample's speed features in training (CILRS);
+                         # with moving_brake_weight 4: val DS 51.0 vs 47.4 without (docs/results.md)
 
 # --- optim
 optimizer: adam          # adam | sgd (paper)
@@ -30,7 +31,7 @@ pos_weight: 2.0          # BCE weight of brake=1: null (none), auto (neg/pos, ca
                          # 2.0 is where the D0 threshold sweep peaked (F1 0.91; docs/results.md)
 pos_weight_cap: 10.0
 grad_clip: 10.0          # max grad norm (null = off)
-moving_brake_weight: 1.0 # extra loss weight of "brake" samples taken at more than 1 m/s
+moving_brake_weight: 4.0 # loss weight of "brake" samples taken at more than 1 m/s (the onsets)
 
 # --- run
 seed: 0

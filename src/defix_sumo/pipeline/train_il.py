@@ -16,7 +16,8 @@ Metric keys: ``train/loss`` (mean BCE over the epoch, with ``pos_weight``), ``tr
 Validation runs under ``torch.no_grad()`` with ``model.eval()`` and never touches the optimizer
 (the authors' code stepped the optimizer on validation batches). Splits are by route.
 Determinism: the model init uses ``seed``; epoch ``e`` shuffles with a generator seeded by
-``seed + e``, so a resumed run draws the same batches as an uninterrupted one.
+``seed + e``, and ``last.pt`` keeps the state of torch's global generator (it draws the speed
+dropout masks), so a resumed run draws the same batches and masks as an uninterrupted one.
 """
 
 from __future__ import annotations
@@ -73,7 +74,7 @@ class TrainILConfig:
     speed_window: int | None = _f("model", None)
     """Newest speeds the net may use (None = the whole history; 1 = the current speed only;
     :class:`~defix_sumo.agents.il_net.BrakeNet`)."""
-    speed_dropout: float = _f("model", 0.0)
+    speed_dropout: float = _f("model", 0.5)
     """Probability of zeroing a sample's speed features in training (CILRS-style)."""
 
     optimizer: str = _f("optim", "adam")
@@ -98,7 +99,7 @@ class TrainILConfig:
     """Upper bound of the automatic pos_weight."""
     grad_clip: float | None = _f("optim", 10.0)
     """Max gradient norm (None = off)."""
-    moving_brake_weight: float = _f("optim", 1.0)
+    moving_brake_weight: float = _f("optim", 4.0)
     """Loss weight of the "brake" samples taken while the ego moves (current speed above
     :data:`~defix_sumo.metrics.brake_agreement.MOVING_SPEED_MPS`), on top of ``pos_weight``.
     They are the onsets of braking, rare in the data (the expert slows within a second or two)
@@ -357,6 +358,8 @@ def _train(data_root: Path, out: Path, cfg: TrainILConfig, device: torch.device)
         history = list(state["history"])
         best = dict(state["best"])
         start_epoch = int(state["epoch"]) + 1
+        if "torch_rng_state" in state:
+            torch.set_rng_state(state["torch_rng_state"])
         logger.info("resuming from %s at epoch %d", last_path, start_epoch)
 
     val_loader = DataLoader(
@@ -440,6 +443,7 @@ def _train(data_root: Path, out: Path, cfg: TrainILConfig, device: torch.device)
                 "scheduler": scheduler.state_dict(),
                 "history": history,
                 "best": best,
+                "torch_rng_state": torch.get_rng_state(),
             },
         )
         _write_metrics(out, history, best, val_routes)
