@@ -180,3 +180,26 @@ def test_the_round_to_ship_is_the_one_that_drives_best_on_the_validation_routes(
         tmp_path,
     )
     assert "| brakes by the rules **(selected)** |" in text
+
+
+def test_a_round_whose_best_epoch_is_not_its_last_is_also_validated_at_its_last(
+    tmp_path: Path,
+) -> None:
+    from defix_sumo.agents.registry import AgentSpec
+    from defix_sumo.pipeline.stage1 import _slug, _with_last_epochs
+
+    def round_dir(name: str, best_epoch: int) -> AgentSpec:
+        folder = tmp_path / name
+        folder.mkdir()
+        history = [{"epoch": e} for e in range(8)]
+        (folder / "metrics.json").write_text(
+            json.dumps({"best_epoch": best_epoch, "history": history})
+        )
+        (folder / "last.pt").write_bytes(b"")
+        return AgentSpec("il", str(folder / "best.pt"))
+
+    rounds = [("IL (D0)", round_dir("d0", 7), "a"), ("IL (D1)", round_dir("d1", 0), "b")]
+    got = _with_last_epochs(rounds)
+    assert [label for label, _, _ in got] == ["IL (D0)", "IL (D1)", "IL (D1, epoch 8)"]
+    assert got[2][1].checkpoint == str(tmp_path / "d1" / "last.pt") and got[2][2] == "b"
+    assert _slug("IL (D1, epoch 8)") == "il_d1_epoch_8" and _slug("IL (D0)") == "il_d0"

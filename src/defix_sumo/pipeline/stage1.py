@@ -11,6 +11,7 @@ import json
 import logging
 import os
 import platform
+import re
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field, replace
@@ -60,6 +61,11 @@ class Stage1Config:
     of the learner's own states per round."""
     eval_rounds: str = "all"
     """Which IL rounds the report sets score: ``all`` or ``selected`` (the validation pick)."""
+    validate_last_epoch: bool = True
+    """Also drive each round's final epoch (``last.pt``) on the validation routes when the
+    best open-loop epoch (``best.pt``) is another one. Why: the epoch with the best validation
+    F1 on frames is no guide to driving (a D1 picked its first epoch, F1 0.752); the closed-loop
+    pick chooses between the two."""
     epochs: int | None = None
     """Override of the train-il config's epochs (None = the config's)."""
     eval_seeds: tuple[int, ...] = (0, 1, 2)
@@ -166,6 +172,8 @@ def run_stage1(
         rounds.append(
             (f"IL (D{r['round']})", AgentSpec("il", r["checkpoint"]), _dataset_label(data, parts))
         )
+    if cfg.validate_last_epoch:
+        rounds = _with_last_epochs(rounds)
     t = time.perf_counter()
     selection = select_round(out, net, rounds, cfg, say)
     timings["validation_s"] = time.perf_counter() - t
@@ -192,7 +200,7 @@ def run_stage1(
         if limit is not None:
             files = files[:limit]
         for label, spec, dataset in agents:
-            slug = label.lower().replace(" ", "_").replace("(", "").replace(")", "")
+            slug = _slug(label)
             val = _val_metrics(spec.checkpoint)
             expert_val = _expert_val_metrics(spec.checkpoint, data)
             t = time.perf_counter()
@@ -251,7 +259,7 @@ def select_round(
     _, files = resolve_routes(cfg.validation_routes)
     scored: list[dict[str, Any]] = []
     for label, spec, dataset in rounds:
-        slug = label.lower().replace(" ", "_").replace("(", "").replace(")", "")
+        slug = _slug(label)
         say(f"validate {label} on {cfg.validation_routes} ({len(files)} routes x "
             f"{len(cfg.validation_seeds)} seeds)")  # fmt: skip
         summary = evaluate(
@@ -290,6 +298,28 @@ def select_round(
     }
     atomic_write_bytes(out / "selection.json", json.dumps(selection, indent=1).encode())
     return selection
+
+
+def _slug(label: str) -> str:
+    """A row's folder name: ``IL (D1, epoch 8)`` → ``il_d1_epoch_8``."""
+    return re.sub(r"[^a-z0-9]+", "_", label.lower()).strip("_")
+
+
+def _with_last_epochs(
+    rounds: list[tuple[str, AgentSpec, str]],
+) -> list[tuple[str, AgentSpec, str]]:
+    """Each round, followed by its final epoch when that is not the epoch ``best.pt`` holds."""
+    out: list[tuple[str, AgentSpec, str]] = []
+    for label, spec, dataset in rounds:
+        out.append((label, spec, dataset))
+        folder = Path(str(spec.checkpoint)).parent
+        record = read_json(folder / "metrics.json")
+        history = record.get("history", []) if isinstance(record, dict) else []
+        last = folder / "last.pt"
+        if history and record.get("best_epoch") != history[-1]["epoch"] and last.is_file():
+            epochs = len(history)
+            out.append((f"{label[:-1]}, epoch {epochs})", AgentSpec("il", str(last)), dataset))
+    return out
 
 
 def _brake_rates(summary: dict[str, Any]) -> dict[str, Any] | None:
