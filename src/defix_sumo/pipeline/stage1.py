@@ -61,6 +61,9 @@ class Stage1Config:
     of the learner's own states per round."""
     eval_rounds: str = "all"
     """Which IL rounds the report sets score: ``all`` or ``selected`` (the validation pick)."""
+    peers: tuple[str, ...] = ("cruise", "sumo")
+    """Untrained peer rows beside the autopilot (:data:`BASELINES` kinds) that the report
+    sets score."""
     validate_last_epoch: bool = True
     """Also drive each round's final epoch (``last.pt``) on the validation routes when the
     best open-loop epoch (``best.pt``) is another one. Why: the epoch with the best validation
@@ -86,6 +89,9 @@ class Stage1Config:
                     f"Stage1Config.{key} = {value!r}: {', '.join(REPORTED_SETS)} and the "
                     "evaluation sets are only ever scored, never trained on or selected on"
                 )
+        unknown = set(self.peers) - {kind for _label, kind in BASELINES}
+        if unknown:
+            raise ConfigError(f"Stage1Config.peers: unknown {sorted(unknown)}")
         if self.eval_rounds not in ("all", "selected"):
             raise ConfigError(
                 f"Stage1Config.eval_rounds must be all or selected: {self.eval_rounds!r}"
@@ -181,7 +187,7 @@ def run_stage1(
         rounds = [r for r in rounds if r[0] == selection["selected"]]
     agents: list[tuple[str, AgentSpec, str]] = [
         ("Autopilot", AgentSpec("autopilot"), "N/A"),
-        *((label, AgentSpec(kind), "N/A") for label, kind in BASELINES),
+        *((label, AgentSpec(kind), "N/A") for label, kind in BASELINES if kind in cfg.peers),
         *rounds,
     ]
     from defix_sumo.data.dataset_store import DatasetStore
