@@ -1,11 +1,11 @@
 """The steppable Episode: the one per-step loop, driven from outside.
 
-The pinned numbers are the autopilot's results on two `short` routes, seed 0, produced by the
-monolithic ``run_route`` loop before it became :class:`Episode` (commit 84215d8, `evaluate
---agent autopilot --routes short --limit 8 --seeds 0`): the refactor must not change a step.
-Since then one number moved on purpose: RC counts the route from the ego's start, not from the
-start of its first edge (short_03: 65.882 → 65.087, the 7.7 m before the depart position; every
-step and infraction the same).
+The pinned numbers are the autopilot's results on two `short` routes, seed 0: a regression pin
+of the world (``evaluate --agent autopilot --routes short --limit 8 --seeds 0``). They move only
+when the world does on purpose; the last move: background traffic flowing when the ego starts
+(vehicles inserted at their lane's safe speed, a 20 s warm-up before the ego; short_03 blocked
+at 263.8 s instead of 214.0 s, short_04 completed in 53.0 s instead of 52.9 s). CHANGELOG.md
+keeps the list of moves.
 """
 
 from __future__ import annotations
@@ -30,14 +30,14 @@ SHORT = ROOT / "routes" / "short"
 PINNED = {
     # route: (steps, rc, is, termination, sim_time_s, [(infraction, time_s, x, y)])
     "short_03": (
-        4279,
+        5275,
         65.087,
         1.0,
         "agent_blocked",
-        214.0,
-        [("agent_blocked", 214.0, 650.015, 355.325)],
+        263.8,
+        [("agent_blocked", 263.8, 650.073, 355.319)],
     ),  # noqa: E501
-    "short_04": (1057, 100.0, 1.0, "completed", 52.9, []),
+    "short_04": (1059, 100.0, 1.0, "completed", 53.0, []),
 }
 
 

@@ -108,6 +108,29 @@ def make_state(i: int, n_actors: int = 3) -> PrivilegedState:
     )
 
 
+def surroundings_message(st: PrivilegedState) -> dict[str, object]:
+    """A ``/surroundings`` snapshot as :func:`defix_sumo.sim.surroundings.capture` writes it."""
+    from defix_sumo.sim.surroundings import (
+        SignalSnapshot,
+        Surroundings,
+        VehicleSnapshot,
+        WalkerSnapshot,
+    )
+
+    return Surroundings(
+        time_s=st.time_s,
+        ego_x=st.ego.x,
+        ego_y=st.ego.y,
+        ego_progress_m=st.route_progress_m,
+        vehicles=(
+            VehicleSnapshot("v1", "DEFAULT_VEHTYPE", "e1_0", 12.5, 8.0, ("e1", "e2"), 10, 2, 0),
+        ),
+        walkers=(WalkerSnapshot("p1", "DEFAULT_PEDTYPE", "w1", 3.0, 1.2, ("w1",), 9.0, 5, 5, 1.5),),
+        signals=(SignalSnapshot("j1", "0", 2, 11.5, "GgrR"),),
+        skipped=("walker p2: inside junction area :j1_w0 (walkers enter on sidewalks)",),
+    ).to_json()
+
+
 def write_episode(path: Path, n_steps: int = 20, **kwargs: object) -> list[PrivilegedState]:
     states = [make_state(i) for i in range(n_steps)]
     with EpisodeRecorder(path, **kwargs) as rec:
@@ -121,6 +144,8 @@ def write_episode(path: Path, n_steps: int = 20, **kwargs: object) -> list[Privi
             )
             if st.step % 5 == 0:
                 rec.camera(st.time_s, tiny_png())
+            if st.step % 10 == 0:
+                rec.surroundings(surroundings_message(st))
             if st.step == 10:
                 rec.infraction(
                     Infraction("collision_vehicle", st.time_s, st.ego.x, st.ego.y, other="a1"),

@@ -65,7 +65,7 @@ def test_kill_9_mid_evaluate_then_resume(tmp_path: Path) -> None:
     assert first.exists(), "the first route never finished"
     partial = out / "logs" / "short_01_s0.mcap"
     while proc.poll() is None and time.monotonic() < deadline:  # until route 2 has logged chunks
-        if partial.exists() and partial.stat().st_size > 8192:
+        if partial.exists() and partial.stat().st_size > 65536:
             break
         time.sleep(0.005)
     os.kill(proc.pid, signal.SIGKILL)

@@ -46,6 +46,15 @@ from defix_sumo.sim.network import NetworkMap
 from defix_sumo.sim.reward import reward_terms, total_reward
 from defix_sumo.sim.scenario_file import Scenario
 from defix_sumo.sim.state import ActorState, Infraction, PrivilegedState
+from defix_sumo.sim.surroundings import (
+    SNAPSHOT_EVERY_N_STEPS,
+    SNAPSHOT_PREFIX,
+    SNAPSHOT_RADIUS_M,
+    Rebuild,
+    capture,
+    rebuild,
+    vehicles_route_xml,
+)
 from defix_sumo.sim.traffic import BackgroundTraffic, TrafficConfig
 from defix_sumo.sim.world import World, WorldConfig
 
@@ -215,6 +224,11 @@ def _draw_raster(
     return raster
 
 
+ROOM_RADIUS_M = 60.0
+"""When SUMO will not insert the ego (a car turning onto its lane could not stop for it), the
+background within this distance of the depart position is moved elsewhere [m]."""
+
+
 @dataclass(frozen=True, slots=True)
 class EgoStart:
     """Where an episode puts the ego instead of its scenario's depart position."""
@@ -341,6 +355,9 @@ class Episode:
         self._events: list[dict[str, Any]] = []
         self._raw_events: list[Infraction] = []
         self._brakes = BrakeTally()
+        self._rebuild: Rebuild | None = None
+        self._snapshot_ids: set[str] = set()
+        self._warnings: list[str] = list(self.scenario.warnings)
         self._monitor: InfractionMonitor | None = None
         self._director: ScenarioDirector | None = None
         world = self._world = World(self.network, self.scenario, self.seed, cfg.world)
@@ -360,14 +377,21 @@ class Episode:
             self.log_path.parent.mkdir(parents=True, exist_ok=True)
             self._recorder = EpisodeRecorder(self.log_path)
         try:
-            world.start()
             self._traffic = BackgroundTraffic(
                 self.network, cfg.traffic, self.seed, avoid_edges=self.scenario.ego.edges[:1]
             )
             self._director = ScenarioDirector(world)
-            self._director.update(0.0, 0.0)  # stuck vehicles etc. exist before traffic
-            self._traffic.populate()
             self._planner = RoutePlanner(world.route.xy)
+            ego_time_s = self._traffic.warmup_end_s(cfg.world.step_length_s)
+            around = self.scenario.surroundings if self.mini is not None else None
+            world.start(
+                before_ego=self._before_ego,
+                make_room=self._make_room,
+                ego_time_s=ego_time_s,
+                extra_xml=vehicles_route_xml(around, ego_time_s, self.network)
+                if around is not None
+                else (),
+            )
             self._controller = LowLevelController(cfg.control)
             self._model = KinematicBicycle()
             self._monitor = InfractionMonitor(
@@ -407,14 +431,48 @@ class Episode:
             self._fail(exc)
         return self._observation
 
+    def _before_ego(self) -> None:
+        """Standing actors, then the town warmed up, and the ego's start cleared (SUMO is up)."""
+        assert self._director is not None and self._world is not None
+        self._director.update(0.0, 0.0)  # stuck vehicles etc. exist before traffic
+        self._traffic.populate()
+        self._traffic.warm_up()
+        keep = set(self._world.roles)
+        starts = [self._depart_progress_m()]
+        if self.start is not None:
+            starts.append(self.start.progress_m)
+        for s_m in starts:
+            x, y = (float(v) for v in self._planner.point_at(s_m))
+            self._traffic.clear_start(x, y, self._planner.heading_at(s_m), keep)
+        around = self.scenario.surroundings
+        if self.mini is not None and around is not None:
+            # the failure's own surroundings replace the warmed-up traffic near the spot
+            self._traffic.clear_disc(around.ego_x, around.ego_y, SNAPSHOT_RADIUS_M, keep)
+            self._rebuild = rebuild(around, self.network)
+            ids = [v.id for v in around.vehicles] + [w.id for w in around.walkers]
+            self._snapshot_ids = {SNAPSHOT_PREFIX + i for i in ids}
+
+    def _make_room(self) -> None:
+        """Clear a wide disc around the depart position when SUMO refused to insert the ego."""
+        assert self._world is not None
+        x, y = (float(v) for v in self._planner.point_at(self._depart_progress_m()))
+        self._traffic.clear_disc(x, y, ROOM_RADIUS_M, set(self._world.roles))
+
+    def _depart_progress_m(self) -> float:
+        return max(0.0, self.scenario.ego.depart_pos_m - 0.5 * self.scenario.ego.length_m)
+
     def _place_at_start(self, start: EgoStart) -> None:
         """Move the freshly inserted ego to ``start`` (one SUMO step maps it onto its lane)."""
         assert self._world is not None
+        if self._rebuild is not None:
+            self._warnings.extend(self._rebuild.finish())
         planner = self._planner
         x, y = (float(v) for v in planner.point_at(start.progress_m))
         yaw = planner.heading_at(start.progress_m)
         self._world.place_ego(x, y, yaw, start.speed_mps)
         self._world.step()
+        if self._rebuild is not None:
+            self._rebuild.release()
         self._traffic.top_up()
         planner.reset(start.progress_m)
         self._pose = (x, y, yaw, float(start.speed_mps))
@@ -460,7 +518,10 @@ class Episode:
             wall_s=round(time.perf_counter() - self._t_wall, 3),
             outside_lanes_pct=round(outside_pct, 3),
             failed=self._failed,
-            warnings=list(self._director.warnings) if self._director is not None else [],
+            warnings=[
+                *self._warnings,
+                *(self._director.warnings if self._director is not None else []),
+            ],
             success=(self.termination == "success") if self.mini is not None else None,
             brake_agreement=None if self.sumo_drives_ego else self._brakes.to_json(),
         )
@@ -713,6 +774,15 @@ class Episode:
             target_ego=target_ego,
             speed_history=np.fromiter(self._speeds, dtype=np.float32, count=SPEED_HISTORY_LEN),
         )
+        if self._recorder is not None and steps % SNAPSHOT_EVERY_N_STEPS == 0:
+            self._recorder.surroundings(
+                capture(
+                    state.time_s,
+                    (x, y),
+                    progress,
+                    self._traffic.ids() | self._snapshot_ids,
+                ).to_json()
+            )
         self._state, self._sensed, self._raster = state, sensed, raster
         self._mon, self._hazard, self._observation = mon, hazard, observation
         self._privileged = PrivilegedInputs(state, observation, hazard)

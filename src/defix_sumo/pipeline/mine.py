@@ -32,11 +32,22 @@ import xml.etree.ElementTree as ET
 from collections.abc import Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from defix_sumo.io_utils import atomic_write_bytes, atomic_write_json
 from defix_sumo.sim.mini_scenario import DEFAULT_MAX_STEPS, MINI_PREFIX, MiniSpec
 from defix_sumo.sim.scenario_file import STUCK_KINDS
+from defix_sumo.sim.surroundings import Surroundings
+from defix_sumo.sim.surroundings_file import (
+    META_PREFIX,
+    SIGNAL_PARAM_PREFIX,
+    SURROUNDING_ROLE,
+    fit_to_network,
+    to_elements,
+)
+
+if TYPE_CHECKING:
+    from defix_sumo.sim.network import NetworkMap
 
 logger = logging.getLogger(__name__)
 
@@ -349,11 +360,19 @@ def episode_limit(start_max_m: float, past_spot_m: float) -> int:
     return max(DEFAULT_MAX_STEPS, math.ceil(LIMIT_SLACK * needed_s / STEP_S))
 
 
-def write_mini_scenario(route_file: Path, spec: MiniSpec, out: Path, route_id: str) -> Path:
+def write_mini_scenario(
+    route_file: Path,
+    spec: MiniSpec,
+    out: Path,
+    route_id: str,
+    surroundings: Surroundings | None = None,
+) -> Path:
     """The original scenario file with the mini-scenario params on its ego, written to ``out``.
 
-    Existing ``defix.mini.*`` params are replaced; the rest of the file (actors, traffic,
-    vTypes) is kept, so the failure's situation is the original one.
+    Existing ``defix.mini.*`` params and surroundings are replaced; the rest of the file
+    (actors, traffic, vTypes) is kept, so the failure's situation is the original one; with
+    ``surroundings``, the actors and signals around the ego when the mini starts are added
+    (:mod:`defix_sumo.sim.surroundings_file`).
     """
     from defix_sumo.sim.scenario_file import ScenarioError
 
@@ -381,6 +400,13 @@ def write_mini_scenario(route_file: Path, spec: MiniSpec, out: Path, route_id: s
     ET.SubElement(ego, "param", {"key": "defix.route_id", "value": route_id})
     for key, value in spec.to_params().items():
         ET.SubElement(ego, "param", {"key": key, "value": value})
+    for el in list(root):
+        key = el.get("key", "") if el.tag == "param" else ""
+        role = next((p.get("value") for p in el.iter("param") if p.get("key") == "defix.role"), "")
+        if key.startswith((META_PREFIX, SIGNAL_PARAM_PREFIX)) or role == SURROUNDING_ROLE:
+            root.remove(el)
+    if surroundings is not None:
+        root.extend(to_elements(surroundings))
     ET.indent(tree, space="    ")
     body = ET.tostring(root, encoding="unicode")
     header = (
@@ -425,6 +451,73 @@ def same_situation(a: MiniSpec, b: MiniSpec, route_a: Path, route_b: Path) -> bo
         )
 
     return all(abs(x - y) <= SAME_SITUATION_M for x, y in zip(lines(a), lines(b), strict=True))
+
+
+def start_snapshot(log_path: Path, spec: MiniSpec, failure_time_s: float) -> Surroundings | None:
+    """The logged surroundings at the moment the mini starts (``None``: the log has none).
+
+    The moment is the last snapshot, no later than the failure, at which the logged ego was
+    still behind the middle of the mini's start range: where the mini puts its ego, give or take
+    half the range and one snapshot interval.
+    """
+    from defix_sumo.record.reader import LogReadError, read_log
+
+    try:
+        log = read_log(log_path, topics=("/surroundings",))
+    except LogReadError:
+        return None
+    snapshots = [m for _, m in log.topic("/surroundings")]
+    if not snapshots:
+        return None
+    lo, hi = spec.start_range_m()
+    target = 0.5 * (lo + hi)
+    chosen = snapshots[0]
+    for msg in snapshots:
+        if float(msg["time_s"]) > failure_time_s + 1e-6:
+            break
+        if float(msg["ego_progress_m"]) <= target:
+            chosen = msg
+    try:
+        return Surroundings.from_json(chosen)
+    except (KeyError, TypeError, ValueError) as exc:
+        logger.warning("%s: a /surroundings message is malformed (%s)", log_path, exc)
+        return None
+
+
+def find_network(recorded: Path) -> Path | None:
+    """The network a log names, or its namesake in this checkout's ``networks/``."""
+    from defix_sumo.resources import project_root
+
+    if recorded.is_file():
+        return recorded
+    bundled = project_root() / "networks" / recorded.name
+    return bundled if recorded.name and bundled.is_file() else None
+
+
+def _network_for(occ: Occurrence, cache: dict[str, NetworkMap | None]) -> NetworkMap | None:
+    """The loaded network of an occurrence's log (one load per file)."""
+    from defix_sumo.sim.network import NetworkError, NetworkMap
+
+    if occ.net_file not in cache:
+        path = find_network(Path(occ.net_file))
+        try:
+            cache[occ.net_file] = NetworkMap(path) if path is not None else None
+        except NetworkError as exc:
+            logger.warning("%s", exc)
+            cache[occ.net_file] = None
+    return cache[occ.net_file]
+
+
+def _check_mini(path: Path, network: NetworkMap | None) -> str:
+    """Why a written mini cannot run (``""``: it can), read as every consumer reads it."""
+    from defix_sumo.sim.mini_scenario import mini_spec
+    from defix_sumo.sim.scenario_file import ScenarioError, load_scenario
+
+    try:
+        mini_spec(load_scenario(path, network))
+    except ScenarioError as exc:
+        return f"{path.name}: no mini-scenario ({exc})"
+    return ""
 
 
 def _logs(runs: Iterable[Path]) -> list[Path]:
@@ -482,6 +575,7 @@ def mine(
     if kinds is not None:
         groups = [g for g in groups if g.scenario_kind in kinds]
     written: list[tuple[FailureGroup, MiniSpec, Path]] = []
+    networks: dict[str, NetworkMap | None] = {}
     for g in groups:
         occ = g.occurrences[0]
         route_file = find_route_file(Path(occ.route_file))
@@ -495,7 +589,22 @@ def mine(
             g.mini_scenario, g.shares_mini_with = twin.mini_scenario, twin.group
             continue
         target = out_dir / f"{g.group}.rou.xml"
-        write_mini_scenario(route_file, spec, target, route_id=f"mini_{g.group}")
+        around = start_snapshot(Path(occ.log), spec, occ.time_s)
+        if around is None:
+            skipped.append(f"{g.group}: its log has no /surroundings; the mini draws fresh traffic")
+        network = _network_for(occ, networks)
+        if around is not None and network is not None:
+            around, misfits = fit_to_network(around, network, f"{target.name}")
+            skipped.extend(misfits)
+            skipped.extend(f"{target.name}: {why}" for why in around.skipped)
+        write_mini_scenario(route_file, spec, target, f"mini_{g.group}", around)
+        problem = _check_mini(target, network)
+        if problem:
+            # never a crash later in train-rl or loop: the group is named here, without a mini
+            logger.error("%s", problem)
+            skipped.append(problem)
+            target.unlink(missing_ok=True)
+            continue
         g.mini_scenario = target.name
         written.append((g, spec, route_file))
     atomic_write_json(

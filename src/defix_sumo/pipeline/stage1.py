@@ -30,9 +30,10 @@ from defix_sumo.resources import resolve_network, resolve_routes
 logger = logging.getLogger(__name__)
 
 
-BASELINES = (("Cruise", "cruise"), ("SUMO", "sumo"))
+BASELINES = (("Cruise", "cruise"), ("SUMO", "sumo"), ("Overtaker", "overtaker"))
 """Untrained peer rows beside the autopilot (label, agent kind): the autopilot's controllers
-that never brake, and SUMO's own driver models (agents/baselines.py)."""
+that never brake, SUMO's own driver models (agents/baselines.py), and the privileged
+autopilot that also passes stuck actors (agents/overtaker.py)."""
 
 
 @dataclass(slots=True)
@@ -320,7 +321,9 @@ def _with_last_epochs(
         out.append((label, spec, dataset))
         folder = Path(str(spec.checkpoint)).parent
         record = read_json(folder / "metrics.json")
-        history = record.get("history", []) if isinstance(record, dict) else []
+        if not isinstance(record, dict):
+            continue
+        history = record.get("history", [])
         last = folder / "last.pt"
         if history and record.get("best_epoch") != history[-1]["epoch"] and last.is_file():
             epochs = len(history)

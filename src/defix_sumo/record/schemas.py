@@ -224,6 +224,71 @@ ROUTE_RESULT_SCHEMA: dict[str, Any] = {
     "additionalProperties": True,
 }
 
+_POSE = {"x": _NUMBER, "y": _NUMBER, "yaw": _NUMBER}
+SURROUNDINGS_SCHEMA: dict[str, Any] = {
+    "title": "defix.Surroundings",
+    "description": (
+        "Every background vehicle and walker near the ego as SUMO held it, and every signal's "
+        "phase: what a mini-scenario mined here re-inserts (defix_sumo.sim.surroundings)."
+    ),
+    "type": "object",
+    "properties": {
+        "time_s": _NUMBER,
+        "ego_x": _NUMBER,
+        "ego_y": _NUMBER,
+        "ego_progress_m": {**_NUMBER, "description": "Ego's arc length along its route [m]"},
+        "vehicles": {
+            "type": "array",
+            "items": {
+                "type": "object",
+                "properties": {
+                    "id": _STRING,
+                    "type": {**_STRING, "description": "SUMO vType"},
+                    "lane": {**_STRING, "description": "SUMO lane id (':...' in a junction)"},
+                    "lane_pos_m": {**_NUMBER, "description": "Front bumper along the lane [m]"},
+                    "speed_mps": _NUMBER,
+                    "route": {"type": "array", "items": _STRING},
+                    **_POSE,
+                },
+                "required": ["id", "type", "lane", "lane_pos_m", "speed_mps", "route"],
+            },
+        },
+        "walkers": {
+            "type": "array",
+            "items": {
+                "type": "object",
+                "properties": {
+                    "id": _STRING,
+                    "type": _STRING,
+                    "edge": _STRING,
+                    "pos_m": _NUMBER,
+                    "speed_mps": _NUMBER,
+                    "walk": {"type": "array", "items": _STRING},
+                    "arrival_pos_m": _NUMBER,
+                    **_POSE,
+                },
+                "required": ["id", "type", "edge", "pos_m", "speed_mps", "walk"],
+            },
+        },
+        "signals": {
+            "type": "array",
+            "items": {
+                "type": "object",
+                "properties": {
+                    "id": _STRING,
+                    "program": _STRING,
+                    "phase": _INT,
+                    "remaining_s": {**_NUMBER, "description": "Time to the next switch [s]"},
+                    "state": {**_STRING, "description": "Red/yellow/green string"},
+                },
+                "required": ["id", "program", "phase", "remaining_s", "state"],
+            },
+        },
+        "skipped": {"type": "array", "items": _STRING},
+    },
+    "required": ["time_s", "ego_x", "ego_y", "ego_progress_m", "vehicles", "walkers", "signals"],
+}
+
 DEFIX_SCHEMAS: dict[str, dict[str, Any]] = {
     s["title"]: s
     for s in (
@@ -233,6 +298,7 @@ DEFIX_SCHEMAS: dict[str, dict[str, Any]] = {
         ROUTE_INFO_SCHEMA,
         POLICY_SCHEMA,
         ROUTE_RESULT_SCHEMA,
+        SURROUNDINGS_SCHEMA,
     )
 }
 """Our own schemas by name."""

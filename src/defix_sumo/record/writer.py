@@ -65,6 +65,7 @@ TOPICS: dict[str, str] = {
     "/infractions": "defix.Infraction",
     "/log": "foxglove.Log",
     "/result": "defix.RouteResult",
+    "/surroundings": "defix.Surroundings",
 }
 """Every channel the recorder writes, with its schema name."""
 
@@ -451,6 +452,10 @@ class EpisodeRecorder:
         else:
             deletions = ""
         return '{"deletions":[%s],"entities":[%s]}' % (deletions, ",".join(parts))
+
+    def surroundings(self, message: dict[str, Any]) -> None:
+        """Write one ``/surroundings`` snapshot (defix.Surroundings; ``time_s`` stamps it)."""
+        self._write_obj("/surroundings", time_to_ns(float(message["time_s"])), message)
 
     def camera(self, time_s: float, png_bytes: bytes) -> None:
         """Write one BEV frame to ``/camera/bev`` (foxglove.CompressedImage, PNG, base64)."""

@@ -136,6 +136,24 @@ class MiniSpec:
             )
         if spec.max_steps < 1:
             raise ScenarioError(path, where, f"{MINI_PREFIX}max_steps >= 1, got {spec.max_steps}")
+        if spec.start_speed_mps < 0.0:
+            raise ScenarioError(
+                path, where, f"{MINI_PREFIX}start_speed_mps >= 0, got {spec.start_speed_mps}"
+            )
+        if spec.back_on_route_m <= 0.0:
+            raise ScenarioError(
+                path, where, f"{MINI_PREFIX}back_on_route_m > 0, got {spec.back_on_route_m}"
+            )
+        from defix_sumo.sim.state import INFRACTION_TYPES
+
+        unknown = [t for t in (spec.failure, *spec.forbid) if t not in INFRACTION_TYPES]
+        if unknown:
+            raise ScenarioError(
+                path,
+                where,
+                f"{MINI_PREFIX}failure and {MINI_PREFIX}forbid naming infraction types "
+                f"({', '.join(sorted(INFRACTION_TYPES))}), got {unknown[0]!r}",
+            )
         if spec.pass_progress_m <= spec.spot_progress_m - spec.start_min_m:
             raise ScenarioError(
                 path,
@@ -143,6 +161,46 @@ class MiniSpec:
                 f"{MINI_PREFIX}pass_progress_m ahead of the start, got {spec.pass_progress_m}",
             )
         return spec
+
+
+def check_against_route(spec: MiniSpec, scenario: Scenario, route_length_m: float) -> None:
+    """Check a mini's params against its own file and route; :class:`ScenarioError` if off.
+
+    The spot and the success line must lie on the route (a spot past the route's end started
+    the ego off the road, ending the episode at step 0 as ``off_road``), and the scenario
+    actor a mini names must be one of the file's actors, of the kind it says.
+    """
+    where = '<vehicle id="ego"> (defix.mini.* params)'
+    if not 0.0 <= spec.spot_progress_m <= route_length_m:
+        raise ScenarioError(
+            scenario.path,
+            where,
+            f"{MINI_PREFIX}spot_progress_m on the route [0, {route_length_m:.1f}] m, got "
+            f"{spec.spot_progress_m}",
+        )
+    if spec.pass_progress_m > route_length_m:
+        raise ScenarioError(
+            scenario.path,
+            where,
+            f"{MINI_PREFIX}pass_progress_m on the route (<= {route_length_m:.1f} m), got "
+            f"{spec.pass_progress_m}",
+        )
+    if spec.actor:
+        actor = next((a for a in scenario.actors if a.actor_id == spec.actor), None)
+        if actor is None:
+            raise ScenarioError(
+                scenario.path,
+                where,
+                f"{MINI_PREFIX}actor naming a scenario actor of the file, {spec.actor!r} is not "
+                f"one (actors: {', '.join(a.actor_id for a in scenario.actors) or 'none'})",
+            )
+        if spec.scenario_kind not in ("background", actor.kind):
+            raise ScenarioError(
+                scenario.path,
+                where,
+                f"{MINI_PREFIX}scenario_kind {actor.kind!r} (the kind of {spec.actor!r}), "
+                f"got {spec.scenario_kind!r}",
+            )
 
 
 def seeded_start(spec: MiniSpec, seed: int) -> float:

@@ -304,6 +304,29 @@ class NetworkMap:
                 return str(conn.getTLSID()), int(conn.getTLLinkIndex())
         return None
 
+    def lane_into(self, junction_lane: str, from_edge: str) -> int | None:
+        """Index of the lane of ``from_edge`` whose connection runs through ``junction_lane``.
+
+        A junction lane (``:J_4_0``) is the via lane of one connection, or a later piece of
+        one (an internal junction splits a turn in two); ``None`` when ``from_edge`` has none.
+        """
+        if not self._net.hasEdge(from_edge):
+            return None
+        for lane in self._net.getEdge(from_edge).getLanes():
+            for conn in lane.getOutgoing():
+                via = conn.getViaLaneID()
+                for _ in range(3):  # a turn is at most a few internal pieces
+                    if not via:
+                        break
+                    if via == junction_lane:
+                        return int(lane.getIndex())
+                    nexts = [
+                        c.getViaLaneID() or c.getToLane().getID()
+                        for c in self._net.getLane(via).getOutgoing()
+                    ]
+                    via = next((n for n in nexts if n.startswith(":")), "")
+        return None
+
     def route_length(self, edges: tuple[str, ...]) -> float:
         """Sum of edge lengths [m] (cheap; the polyline length is in :meth:`route_geometry`)."""
         return float(sum(self._net.getEdge(e).getLength() for e in edges))

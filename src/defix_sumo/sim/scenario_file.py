@@ -7,14 +7,22 @@ line) and what was expected. The format is documented in ``docs/scenarios.md``.
 
 from __future__ import annotations
 
+import logging
 import math
 import xml.parsers.expat
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from defix_sumo.sim import surroundings_file
+from defix_sumo.sim.surroundings_file import SURROUNDING_ROLE
+
 if TYPE_CHECKING:
     from defix_sumo.sim.network import NetworkMap
+    from defix_sumo.sim.surroundings import Surroundings
+
+
+logger = logging.getLogger(__name__)
 
 
 class ScenarioError(ValueError):
@@ -219,6 +227,11 @@ class Scenario:
     ego_params: dict[str, str] = field(default_factory=dict)
     """The ego's ``<param>`` key → value (``defix.role``, ``defix.route_id``, and the
     ``defix.mini.*`` params of a mini-scenario, :mod:`defix_sumo.sim.mini_scenario`)."""
+    surroundings: Surroundings | None = None
+    """A mini-scenario's re-inserted actors and signals (``None``: fresh traffic only),
+    :mod:`defix_sumo.sim.surroundings_file`."""
+    warnings: tuple[str, ...] = ()
+    """What reading the file dropped (surrounding actors that no longer fit the network)."""
 
 
 def _float_attr(path: Path, node: XmlNode, name: str, default: float) -> float:
@@ -397,6 +410,8 @@ def load_scenario(path: Path | str, network: NetworkMap | None = None) -> Scenar
     actors: list[ActorSpec] = []
     seen_ids: set[str] = set()
     typed_nodes: list[XmlNode] = []
+    surrounding_nodes: list[XmlNode] = []
+    top_params: dict[str, str] = {}
     for node in root.children:
         if node.tag == "vType":
             vtypes[node.attrib.get("id", "")] = dict(node.attrib)
@@ -413,7 +428,8 @@ def load_scenario(path: Path | str, network: NetworkMap | None = None) -> Scenar
             traffic_xml.append(node.to_xml())
             continue
         if node.tag not in ("vehicle", "person", "flow", "trip", "personFlow"):
-            if node.tag in ("param",):
+            if node.tag == "param":
+                top_params[node.attrib.get("key", "")] = node.attrib.get("value", "")
                 continue
             raise ScenarioError(
                 path,
@@ -427,6 +443,10 @@ def load_scenario(path: Path | str, network: NetworkMap | None = None) -> Scenar
         params = node.params()
         if params.get("defix.role") == "ego":
             ego_nodes.append(node)
+        elif params.get("defix.role") == SURROUNDING_ROLE:
+            surrounding_nodes.append(node)
+            typed_nodes.append(node)
+            continue
         elif "defix.kind" in params:
             actors.append(_parse_actor(path, node, params["defix.kind"], named_routes))
         else:
@@ -476,9 +496,22 @@ def load_scenario(path: Path | str, network: NetworkMap | None = None) -> Scenar
         vtype_xml=tuple(vtype_xml),
         traffic_xml=tuple(traffic_xml),
         ego_params=dict(ego_params),
+        surroundings=surroundings_file.from_nodes(path, surrounding_nodes, top_params),
     )
     if network is not None:
         validate_against_network(scenario, network, ego_node)
+        if any(k.startswith("defix.mini.") for k in ego_params):
+            from defix_sumo.sim.mini_scenario import MiniSpec, check_against_route
+
+            spec = MiniSpec.from_params(path, ego_params)
+            check_against_route(spec, scenario, network.route_length(scenario.ego.edges))
+        if scenario.surroundings is not None:
+            kept, warnings = surroundings_file.fit_to_network(
+                scenario.surroundings, network, str(path)
+            )
+            for message in warnings:
+                logger.warning("%s", message)
+            scenario = replace(scenario, surroundings=kept, warnings=tuple(warnings))
     return scenario
 
 

@@ -25,6 +25,7 @@ import logging
 import math
 import os
 import tempfile
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -97,6 +98,36 @@ class WorldConfig:
     extra_sumo_args: list[str] = field(default_factory=list)
 
 
+_TIMED_ATTRIBUTES = ("depart", "begin", "end")
+"""Attributes of route-file elements that are SUMO times (vehicles, persons, trips, flows)."""
+
+
+def shift_departures(element_xml: str, offset_s: float) -> str:
+    """``element_xml`` with each numeric depart/begin/end time ``offset_s`` later.
+
+    The scenario's own plain traffic is written for a clock that starts with the ego; SUMO's
+    starts ``offset_s`` earlier (the warm-up). Non-numeric times (``triggered``, ``now``) and
+    elements without times (``<route>``) are left as they are.
+    """
+    if offset_s == 0.0:
+        return element_xml
+    import xml.etree.ElementTree as ET
+
+    root = ET.fromstring(element_xml)
+    changed = False
+    for key in _TIMED_ATTRIBUTES:
+        raw = root.get(key)
+        if raw is None:
+            continue
+        try:
+            value = float(raw)
+        except ValueError:
+            continue
+        root.set(key, f"{value + offset_s:.3f}")
+        changed = True
+    return "    " + ET.tostring(root, encoding="unicode") if changed else element_xml
+
+
 class World:
     """One SUMO simulation of one scenario.
 
@@ -148,17 +179,36 @@ class World:
         self._tls_lanes: dict[str, list[tuple[int, str]]] = {}
         self._sig_lane_ids: tuple[str, ...] = ()
         self._sig_lane_ends = np.zeros((0, 2))
+        self._ego_time_s = 0.0
 
     # ------------------------------------------------------------------ lifecycle
-    def _write_route_file(self) -> Path:
+    def _write_route_file(self, extra_xml: tuple[str, ...] = ()) -> Path:
         assert self._tmpdir is not None
         path = Path(self._tmpdir.name) / "scenario_traffic.rou.xml"
-        body = "\n".join((*self.scenario.vtype_xml, *self.scenario.traffic_xml))
+        traffic = [shift_departures(x, self._ego_time_s) for x in self.scenario.traffic_xml]
+        body = "\n".join((*self.scenario.vtype_xml, *traffic, *extra_xml))
         path.write_text(f'<?xml version="1.0" encoding="UTF-8"?>\n<routes>\n{body}\n</routes>\n')
         return path
 
-    def start(self) -> PrivilegedState:
-        """Start SUMO, insert the ego at its depart position and return the first state."""
+    def start(
+        self,
+        before_ego: Callable[[], None] | None = None,
+        make_room: Callable[[], None] | None = None,
+        ego_time_s: float = 0.0,
+        extra_xml: tuple[str, ...] = (),
+    ) -> PrivilegedState:
+        """Start SUMO, insert the ego at its depart position and return the first state.
+
+        ``before_ego`` runs once SUMO is up and before the ego exists: where the episode puts
+        the scenario's standing actors and lets the background traffic warm up. ``make_room``
+        runs if SUMO did not insert the ego on the first step (a car approaching its depart
+        lane could not have stopped for it): it clears the way, and SUMO tries once more.
+        ``ego_time_s`` is SUMO's time once ``before_ego`` is done (the warm-up's length): the
+        scenario file's own traffic departs that much later than its file says, and
+        :attr:`time_s` counts from it, so the file's times and every log stay relative to the
+        ego's start. ``extra_xml``: more route-file elements, in SUMO's own time (a mini's
+        re-inserted vehicles).
+        """
         if self._running:
             self.close()
         current = World._active
@@ -173,7 +223,8 @@ class World:
         World._active = self
         self._replaced = False
         self._tmpdir = tempfile.TemporaryDirectory(prefix="defix_sumo_")
-        route_file = self._write_route_file()
+        self._ego_time_s = float(ego_time_s)
+        route_file = self._write_route_file(extra_xml)
         cmd = [
             "sumo",
             "-n",
@@ -212,6 +263,14 @@ class World:
         self._step = 0
         self._repaired_on = ""
         self._sumo_drives_ego = False
+        if before_ego is not None:
+            before_ego()
+        now = float(libsumo.simulation.getTime())
+        if abs(now - self._ego_time_s) > 1e-6:
+            raise SimulationError(
+                f"{self.scenario.path}: the warm-up ended at SUMO time {now:.2f} s, not at the "
+                f"{self._ego_time_s:.2f} s the scenario's traffic was shifted by"
+            )
         ego = self.scenario.ego
         libsumo.route.add("__ego_route", list(ego.edges))
         vtype = ego.vtype if ego.vtype in self.scenario.vtypes else "DEFAULT_VEHTYPE"
@@ -228,6 +287,9 @@ class World:
             libsumo.vehicle.setLength(EGO_ID, self.ego_length_m)
             libsumo.vehicle.setWidth(EGO_ID, self.ego_width_m)
         libsumo.simulationStep()
+        if EGO_ID not in libsumo.vehicle.getIDList() and make_room is not None:
+            make_room()
+            libsumo.simulationStep()
         if EGO_ID not in libsumo.vehicle.getIDList():
             raise SimulationError(
                 f"{self.scenario.path}: the ego could not be inserted at its depart position"
@@ -282,8 +344,8 @@ class World:
     # ------------------------------------------------------------------ stepping
     @property
     def time_s(self) -> float:
-        """Simulation time [s]."""
-        return float(libsumo.simulation.getTime())
+        """Episode time [s]: SUMO's clock less the warm-up, 0 when the ego is inserted."""
+        return float(libsumo.simulation.getTime()) - self._ego_time_s
 
     @property
     def step_index(self) -> int:
