@@ -173,16 +173,8 @@ class BackgroundTraffic:
                 and math.cos(heading - yaw) > 0.0
             )
             if in_lane or math.hypot(along, across) <= self.config.clear_radius_m:
-                libsumo.vehicle.remove(vid)
                 removed.append(vid)
-        self._away = (x, y, self.config.clear_behind_m**2)
-        try:
-            for vid in removed:
-                if vid in self._alive_veh:
-                    self._alive_veh.discard(vid)
-                    self._new_vehicle()
-        finally:
-            self._away = None
+        self._remove_and_replace(removed, [], x, y, self.config.clear_behind_m)
         return removed
 
     def ids(self) -> set[str]:
@@ -210,18 +202,26 @@ class BackgroundTraffic:
             and p not in keep
             and _dist2(libsumo.person.getPosition(p), x, y) <= r2
         ]
-        for vid in gone_veh:
+        self._remove_and_replace(gone_veh, gone_ped, x, y, radius_m)
+
+    def _remove_and_replace(
+        self, vehicles: list[str], walkers: list[str], x: float, y: float, radius_m: float
+    ) -> None:
+        """Remove these actors from SUMO; each background one gets a new one outside the disc."""
+        for vid in vehicles:
             libsumo.vehicle.remove(vid)
-            self._alive_veh.discard(vid)
-        for pid in gone_ped:
+        for pid in walkers:
             libsumo.person.remove(pid)
-            self._alive_ped.discard(pid)
-        self._away = (x, y, r2)
+        self._away = (x, y, radius_m * radius_m)
         try:
-            for _ in gone_veh:
-                self._new_vehicle()
-            for _ in gone_ped:
-                self._new_pedestrian()
+            for vid in vehicles:
+                if vid in self._alive_veh:
+                    self._alive_veh.discard(vid)
+                    self._new_vehicle()
+            for pid in walkers:
+                if pid in self._alive_ped:
+                    self._alive_ped.discard(pid)
+                    self._new_pedestrian()
         finally:
             self._away = None
 
