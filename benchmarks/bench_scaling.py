@@ -13,7 +13,8 @@ Usage:
       [--limits 4,8,16] [--workers 1,2] [--max-steps 400] [--pin CORE] [--profile]
       [--skip-world] [--skip-evaluate]
 
-Writes benchmarks/results/scaling.json, scaling.png and (with --profile) profile_control.txt.
+Writes benchmarks/results/scaling.json, scaling.png (copied to docs/figures/ for the docs site) and
+(with --profile) profile_control.txt.
 Run on a quiet machine; ``--pin 0`` keeps the world sweep (this process) on one core.
 """
 
@@ -27,6 +28,7 @@ import os
 import platform
 import pstats
 import resource
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -339,6 +341,8 @@ def main() -> None:
         f"{doc['load_at_end'][0]}, {doc['started']}"
     )
     plot(world, evaluate, args.out.with_suffix(".png"), note)
+    figure = Path(__file__).resolve().parents[1] / "docs" / "figures" / "scaling.png"
+    shutil.copyfile(args.out.with_suffix(".png"), figure)  # what docs/benchmarks.md shows
     print("\n" + table(world, evaluate))
     print(f"\nwrote {args.out} and {args.out.with_suffix('.png')}  (load {doc['load_at_end']})")
 

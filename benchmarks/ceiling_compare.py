@@ -32,8 +32,13 @@ def start_class(entry: dict) -> str:
     return "at once" if entry["wait"] == 0 else "wait"
 
 
-def compare(ceiling: dict, eval_dir: Path) -> dict[str, tuple[int, int]]:
-    """(successes, episodes) per start class for one evaluation directory."""
+def compare(
+    ceiling: dict, eval_dir: Path, misses: dict[str, collections.Counter] | None = None
+) -> dict[str, tuple[int, int]]:
+    """(successes, episodes) per start class for one evaluation directory.
+
+    ``misses``, when given, gathers each class's failed episodes by how they ended.
+    """
     by_start = {
         (e["scenario"].removesuffix(".rou.xml"), e["seed"]): e for e in ceiling["starts_detail"]
     }
@@ -46,6 +51,10 @@ def compare(ceiling: dict, eval_dir: Path) -> dict[str, tuple[int, int]]:
         c = counts[start_class(entry)]
         c[0] += bool(result.get("success"))
         c[1] += 1
+        if misses is not None and not result.get("success"):
+            misses.setdefault(start_class(entry), collections.Counter())[
+                result.get("termination") or "?"
+            ] += 1
     return {k: (counts[k][0], counts[k][1]) for k in CLASSES}
 
 
@@ -62,12 +71,17 @@ def main() -> None:
         + "".join(f"{starts[k]:>14d}" for k in CLASSES)
         + f"{sum(starts.values()):>14d}"
     )
+    misses: dict[str, collections.Counter] = {}
     for eval_dir in args.evals:
-        row = compare(ceiling, eval_dir)
+        row = compare(ceiling, eval_dir, misses)
         won = sum(s for s, _ in row.values())
         n = sum(m for _, m in row.values())
         cells = "".join(f"{f'{s}/{m}':>14s}" for s, m in row.values())
         print(f"{str(eval_dir)[-28:]:28s}{cells}{f'{won}/{n} {100 * won / max(n, 1):.1f}%':>14s}")
+    print("misses by how they ended (all evaluations):")
+    for cls in CLASSES:
+        if misses.get(cls):
+            print(f"  {cls:8s} " + ", ".join(f"{k} {v}" for k, v in misses[cls].most_common()))
 
 
 if __name__ == "__main__":

@@ -1,24 +1,33 @@
-"""Which stuck-car starts can be passed at all, by any wait-then-pass? A hindsight ceiling.
+"""Which mined starts can be solved at all, by a plan chosen in hindsight? A ceiling per kind.
 
 ``benchmarks/gap_oracle.py`` decides when to pull out from what it sees (privileged, but a rule).
 This script decides in hindsight: for each start (the episode ``evaluate`` drives for a
 mini-scenario file and a seed: the same start, SUMO seed and traffic) it replays the start with
-"brake for k decisions, then lane left until the stuck car (and any car queued ahead of it in
-the ego's lane) is 7 m behind, then keep lane" for k = 0, 1, 2, … ``--max-wait`` decisions
-(4 Hz, the RL policy's decision period), then the same after first closing up to 5 m of bumper
-gap (a shorter stretch against the traffic), each also with an early cut-in (back to the lane
-once the ego's centre is past the car's), and stops at the first plan that succeeds. SUMO is
-deterministic for a seed, so the background traffic is the same in every replay until the
-ego's actions make it differ. A start no k passes is one that this family of plans cannot
-pass within the mini's step limit: the oncoming traffic leaves no gap that is long enough and
-early enough, or the pass itself hits something. A learned policy can do other things (pull
-out and wait half-way), so this is a ceiling of plans of this shape, not of every policy; it
-says how much of a success target the minis' traffic leaves on the table.
+a family of simple plans, each with a wait of k = 0, 1, 2, … ``--max-wait`` decisions (4 Hz, the
+RL policy's decision period), and stops at the first plan that succeeds. SUMO is deterministic
+for a seed, so the background traffic is the same in every replay until the ego's actions make
+it differ. The plans follow the mini's scenario kind:
+
+- a car or obstacle in the lane (``stuck_vehicle``, ``static_obstacle``): "brake for k
+  decisions, then lane left until the actor (and any car queued ahead of it in the ego's lane)
+  is 7 m behind, then keep lane", then the same after first closing up to 5 m of bumper gap (a
+  shorter stretch against the traffic), each also with an early cut-in (back to the lane once
+  the ego's centre is past the actor's);
+- an actor that crosses the ego's path (``red_light_runner``, ``jaywalker``,
+  ``oncoming_left_turn``, a background car): "brake for k decisions, then keep lane", then the
+  same after first keeping the lane for 1 s and for 2 s (the wait taken closer to the conflict).
+
+A start no plan passes is one that these families cannot pass within the mini's step limit: the
+traffic leaves no gap long enough and early enough, or the pass itself hits something. A learned
+policy can do other things (pull out and wait half-way, brake twice), so this is a ceiling of
+plans of these shapes, not of every policy; it says how much of a success target the minis'
+traffic leaves on the table.
 
     python benchmarks/pass_ceiling.py SCEN_DIR [--seeds 20] [--max-wait 24] [--workers 2]
 
-Prints passable starts per mini-scenario and in all; writes benchmarks/results/pass_ceiling.json
-(per start: the smallest passing k, or the terminations of k = 0 and of the longest wait).
+Prints solvable starts per mini-scenario and in all; writes benchmarks/results/pass_ceiling.json
+(per start: the smallest solving k and its family, or the terminations of k = 0 and of the
+longest wait).
 """
 
 from __future__ import annotations
@@ -116,6 +125,35 @@ class WaitThenPass:
         return action_decision(self._action, self.name)
 
 
+class WaitThenGo:
+    """Privileged plan for a crossing actor: keep lane ``lead`` decisions, brake ``wait``, keep.
+
+    Decides every ``decision_period`` simulation steps as the RL policy does; "keep lane" is
+    the RL action that drives the route at the speed limit and never brakes by itself, so the
+    plan's braking is all the hindsight there is.
+    """
+
+    name = "wait_then_go"
+    privileged = True
+
+    def __init__(self, actor: str, wait: int, lead: int = 0, decision_period: int = 5) -> None:
+        self.actor, self.wait, self.lead, self.period = actor, wait, lead, decision_period
+        self.reset()
+
+    def reset(self) -> None:
+        self._step, self._decisions, self._action = 0, 0, 2
+
+    def decide(self, inputs):  # noqa: ANN001, ANN201
+        from defix_sumo.envs.driving import action_decision
+
+        if self._step % self.period == 0:
+            k = self._decisions
+            self._action = 0 if self.lead <= k < self.lead + self.wait else 2
+            self._decisions += 1
+        self._step += 1
+        return action_decision(self._action, self.name)
+
+
 APPROACH_GAP_M = 5.0
 """The second family of plans closes up to this bumper gap before it waits [m] (the mined
 starts are 8-15 m of gap behind the car; a full-lock lane change needs ~4 m to clear it)."""
@@ -126,7 +164,25 @@ FAMILIES: tuple[tuple[str, float | None, float], ...] = (
     ("wait_cut_in", None, CLEAR_BEHIND_M[1]),
     ("approach_cut_in", APPROACH_GAP_M, CLEAR_BEHIND_M[1]),
 )
-"""Plan families in the order tried: (name, approach gap [m] or None, clear-behind [m])."""
+"""Pass-plan families in the order tried: (name, approach gap [m] or None, clear-behind [m])."""
+
+CROSSING_LEADS: tuple[tuple[str, int], ...] = (("wait", 0), ("lead_1s", 4), ("lead_2s", 8))
+"""Wait-plan families for crossing actors, in the order tried: (name, decisions kept first)."""
+
+BLOCKING_KINDS = ("stuck_vehicle", "static_obstacle")
+"""Scenario kinds whose actor stands in the ego's lane: solved by a pass, not by a wait."""
+
+
+def _plans(spec, max_wait: int):  # noqa: ANN001, ANN202
+    """(family, wait, plan) in the order tried for a mini's scenario kind."""
+    if spec.scenario_kind in BLOCKING_KINDS:
+        for family, gap, clear in FAMILIES:
+            for wait in range(max_wait + 1):
+                yield family, wait, WaitThenPass(spec.actor, wait, gap, clear)
+    else:
+        for family, lead in CROSSING_LEADS:
+            for wait in range(max_wait + 1):
+                yield family, wait, WaitThenGo(spec.actor, wait, lead)
 
 
 def _start(task: tuple[str, int, int]) -> dict:
@@ -143,28 +199,24 @@ def _start(task: tuple[str, int, int]) -> dict:
     spec = mini_spec(scenario)
     assert spec is not None, f"{path}: not a mini-scenario"
     first = end = ""
-    for family, gap, clear in FAMILIES:
-        for wait in range(max_wait + 1):
-            result = run_route(
-                network,
-                scenario,
-                WaitThenPass(spec.actor, wait, gap, clear),
-                seed,
-                EpisodeConfig(),
-                start=EgoStart.for_mini(spec, seed),
-                mini=spec,
-            )
-            end = result.termination
-            first = first or end
-            if result.success:
-                return {
-                    "scenario": Path(path).name,
-                    "seed": seed,
-                    "wait": wait,
-                    "family": family,
-                    "k0": first,
-                }
-    return {"scenario": Path(path).name, "seed": seed, "wait": None, "k0": first, "last": end}
+    replays = 0
+    found = {"scenario": Path(path).name, "kind": spec.scenario_kind, "seed": seed}
+    for family, wait, plan in _plans(spec, max_wait):
+        result = run_route(
+            network,
+            scenario,
+            plan,
+            seed,
+            EpisodeConfig(),
+            start=EgoStart.for_mini(spec, seed),
+            mini=spec,
+        )
+        replays += 1
+        end = result.termination
+        first = first or end
+        if result.success:
+            return {**found, "wait": wait, "family": family, "k0": first, "replays": replays}
+    return {**found, "wait": None, "k0": first, "last": end, "replays": replays}
 
 
 def run(scen_dir: Path, seeds: int, max_wait: int, workers: int) -> dict:

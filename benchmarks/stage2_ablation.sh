@@ -15,7 +15,7 @@ SEEDS20=$(python -c "print(','.join(map(str, range(20))))")
 run() { echo "+ $*" >&2; python -m defix_sumo "$@"; }
 for set in short long; do
   [ "${SKIP_ORACLE:-0}" = 1 ] && break
-  run evaluate --agent overtaker --routes $OUT/mined/$set/stuck_vehicle --seeds $SEEDS20 --workers $W \
+  run evaluate --agent overtaker --routes $OUT/minis/$set/stuck_vehicle --seeds $SEEDS20 --workers $W \
     --no-log --out $OUT/heldout/stuck_vehicle/overtaker/$set
 done
 [ "${SKIP_ABLATION:-0}" = 1 ] && exit 0
@@ -40,11 +40,11 @@ base = yaml.safe_load(Path("src/defix_sumo/configs/rl.yaml").read_text())
 base.update(yaml.safe_load(sys.argv[2]))
 Path(sys.argv[1]).write_text(yaml.safe_dump(base))
 PY
-  run train-rl --scenarios $OUT/mined/train/stuck_vehicle --out $OUT/ablation_lib/$name --seed $SEED \
+  run train-rl --scenarios $OUT/minis/train/stuck_vehicle --out $OUT/ablation_lib/$name --seed $SEED \
     --workers $W --config $cfg
   for set in short long; do
     run evaluate --agent rl --library $OUT/ablation_lib --policy $name \
-      --routes $OUT/mined/$set/stuck_vehicle --seeds $SEEDS20 --workers $W --no-log \
+      --routes $OUT/minis/$set/stuck_vehicle --seeds $SEEDS20 --workers $W --no-log \
       --out $OUT/heldout/stuck_vehicle/ablation_$name/$set
   done
 done

@@ -1,54 +1,44 @@
 #!/usr/bin/env bash
-# Stage 2 targets (issue 11): mine the IL agent's failures, train one DQN per failure kind on the
-# `train` routes' mini-scenarios, evaluate greedily on the mini-scenarios mined from `short` and
-# `long` (never trained on), beside the IL agent and the autopilot, and drive whole routes with
-# the RL policy alone. Every step is a verb of `python -m defix_sumo`; each resumes when rerun.
+# Stage 2 per kind: mine the IL agent's failures, train one DQN per failure kind and training
+# seed on the `train` routes' mini-scenarios, evaluate each greedily on the minis mined from
+# `short` and `long` (never trained on), and replay every held-out start with hindsight plans
+# for the ceiling (benchmarks/pass_ceiling.py). Every step is a verb of `python -m defix_sumo`
+# or a benchmark script; each resumes when rerun (finished outputs are kept).
 #
-#   bash benchmarks/stage2_targets.sh OUT [EVAL_SHORT EVAL_LONG]
+#   bash benchmarks/stage2_targets.sh OUT EVAL_TRAIN EVAL_SHORT EVAL_LONG
 #
-# EVAL_SHORT / EVAL_LONG: existing evaluations of models/il_d2 on short / long (seeds 0-2) to
-# mine; by default they are run here (about 25 min on 2 cores). Summary:
-#   python benchmarks/stage2_table.py OUT
+# EVAL_*: `evaluate` runs of the IL agent ($IL, default models/il/best.pt) with logs, on
+# `train` (seed 0) and on `short` / `long` (seeds 0-2, the Table I runs). Table:
+#   python benchmarks/kind_table.py OUT/ceiling OUT/eval
 set -euo pipefail
-OUT=${1:?usage: stage2_targets.sh OUT [EVAL_SHORT EVAL_LONG]}
-IL=models/il_d2/best.pt
+OUT=${1:?usage: stage2_targets.sh OUT EVAL_TRAIN EVAL_SHORT EVAL_LONG}
+declare -A EVALS=([train]=${2:?EVAL_TRAIN} [short]=${3:?EVAL_SHORT} [long]=${4:?EVAL_LONG})
+IL=${IL:-models/il/best.pt}
 W=${WORKERS:-2}
-SEEDS20=$(python -c "print(','.join(map(str, range(20))))")
+KINDS=${KINDS:-stuck_vehicle static_obstacle red_light_runner jaywalker}
 RL_SEEDS=${RL_SEEDS:-0 1 2}
+MINI_SEEDS=${MINI_SEEDS:-0..9}   # evaluated starts per held-out mini
 run() { echo "+ $*" >&2; python -m defix_sumo "$@"; }
 
-run evaluate --agent il --checkpoint $IL --routes train --seeds 0 --workers $W --out $OUT/eval/train_il
-EVAL_SHORT=${2:-$OUT/eval/short_il}
-EVAL_LONG=${3:-$OUT/eval/long_il}
-[ -n "${2:-}" ] || run evaluate --agent il --checkpoint $IL --routes short --seeds 0,1,2 --workers $W --out $EVAL_SHORT
-[ -n "${3:-}" ] || run evaluate --agent il --checkpoint $IL --routes long --seeds 0,1,2 --workers $W --out $EVAL_LONG
-
-for kind in stuck_vehicle static_obstacle red_light_runner; do
-  run mine --runs $OUT/eval/train_il --out $OUT/mined/train/$kind --scenario-kind $kind
-  run mine --runs $EVAL_SHORT --out $OUT/mined/short/$kind --scenario-kind $kind
-  run mine --runs $EVAL_LONG --out $OUT/mined/long/$kind --scenario-kind $kind
+for kind in $KINDS; do
+  for set in train short long; do
+    [ -d $OUT/minis/$set/$kind ] || run mine --runs ${EVALS[$set]} --out $OUT/minis/$set/$kind --scenario-kind $kind
+  done
 done
 
-heldout() {  # heldout NAME AGENT_ARGS... : greedy success on the held-out minis, 20 seeds each
-  local name=$1; shift
+for kind in $KINDS; do
+  for s in $RL_SEEDS; do
+    run train-rl --scenarios $OUT/minis/train/$kind --out $OUT/lib/${kind}_s$s --seed $s --il-checkpoint $IL
+    for set in short long; do
+      [ -f $OUT/eval/$set/${kind}_s$s/summary.json ] || run evaluate --agent rl --library $OUT/lib \
+        --policy ${kind}_s$s --routes $OUT/minis/$set/$kind --seeds $MINI_SEEDS --workers $W --no-log \
+        --out $OUT/eval/$set/${kind}_s$s
+    done
+  done
   for set in short long; do
-    run evaluate "$@" --routes $OUT/mined/$set/$kind --seeds $SEEDS20 --workers $W --no-log \
-      --out $OUT/heldout/$kind/$name/$set
+    n=$(python -c "import sys; a, b = sys.argv[1].split('..'); print(int(b) - int(a) + 1)" $MINI_SEEDS)
+    [ -f $OUT/ceiling/${set}_$kind.json ] || python benchmarks/pass_ceiling.py $OUT/minis/$set/$kind \
+      --seeds $n --max-wait 24 --workers $W --out $OUT/ceiling/${set}_$kind.json
   done
-}
-
-for kind in stuck_vehicle static_obstacle red_light_runner; do
-  seeds=$RL_SEEDS
-  [ $kind = stuck_vehicle ] || seeds=0
-  for s in $seeds; do
-    run train-rl --scenarios $OUT/mined/train/$kind --out $OUT/lib/${kind}_s$s --seed $s --workers $W
-    heldout rl_s$s --agent rl --library $OUT/lib --policy ${kind}_s$s
-  done
-  heldout il --agent il --checkpoint $IL
-  heldout autopilot --agent autopilot
 done
-
-# the paper's "RL agent alone" row: the first stuck-vehicle policy drives whole routes
-run evaluate --agent rl --library $OUT/lib --policy stuck_vehicle_s0 --routes short --seeds 0,1,2 \
-  --workers $W --no-log --out $OUT/rl_alone/short
-python benchmarks/stage2_table.py $OUT
+python benchmarks/kind_table.py $OUT/ceiling $OUT/eval --kinds $KINDS --seeds $RL_SEEDS

@@ -67,3 +67,34 @@ def test_the_shipped_defix_agent_hands_the_stuck_car_to_its_policy(tmp_path: Pat
     )
     assert result.steps > 0
     assert any(p.startswith("rl:stuck_vehicle") for p in acting), set(acting)
+
+
+def test_a_braking_policy_hands_back_and_a_passing_one_only_for_so_long() -> None:
+    """Past the switch's hold, IL votes take the wheel back from a policy whose last action was
+    a brake; a policy changing lanes keeps it, but not for more than MAX_MANOEUVRE_STEPS."""
+    from defix_sumo.agents.base import Decision
+    from defix_sumo.agents.defix_agent import MAX_MANOEUVRE_STEPS
+    from defix_sumo.agents.registry import AgentSpec, build_agent
+
+    agent = build_agent(AgentSpec("defix", None, (("library", str(MODEL_DIR)),)))
+    agent.vote = lambda obs: 0  # the classifier votes IL from now on
+    agent.il.decide = lambda obs: Decision(brake=False, lane_shift=0, policy="il")
+    policy = agent.policies[0]
+
+    def steps_until_il(last_action: int) -> int:
+        agent.reset()
+        agent.switch.update(1)
+        agent.switch.update(1)
+        agent.active = agent.switch.update(1)  # the policy took over ...
+        agent.switch._held = agent.switch.config.hold_steps  # ... and its hold is over
+        policy.decide = lambda obs: Decision(brake=last_action == 0, lane_shift=0, policy="rl")
+        policy._action = last_action
+        for n in range(1, 1000):
+            if agent.decide(None).policy == "il":
+                return n
+        return -1
+
+    votes_to_return = agent.switch.config.votes_to_return
+    assert steps_until_il(0) == votes_to_return  # braking: no manoeuvre to finish
+    assert steps_until_il(2) == votes_to_return  # settled in its lane
+    assert steps_until_il(1) == MAX_MANOEUVRE_STEPS + votes_to_return  # lane left, held at most

@@ -12,6 +12,8 @@ import sys
 import time
 from pathlib import Path
 
+import pytest
+
 from defix_sumo.cli import main
 from defix_sumo.pipeline.loop import pick_failure
 
@@ -47,6 +49,42 @@ def test_pick_rule_skips_kinds_the_labels_cannot_name_and_breaks_ties_by_config_
     assert "unlabelled: jaywalker, red_light_runner" in none["why"]
 
 
+@pytest.mark.parametrize(
+    ("key", "value"),
+    [("classifier_held_out", "short"), ("train_routes", "long"), ("classifier_routes", "short")],
+)
+def test_a_loop_config_that_selects_on_a_reported_set_is_refused(
+    key: str, value: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    import yaml
+
+    from defix_sumo.config import ConfigError
+    from defix_sumo.pipeline.loop import LoopConfig
+
+    with pytest.raises(ConfigError, match=f"{key} = '{value}'"):
+        LoopConfig(**{key: value}).validate()
+    config = tmp_path / "bad.yaml"
+    config.write_text(yaml.safe_dump({"iterations": 1, key: value}))
+    assert main(["loop", "--config", str(config), "--run", str(tmp_path / "run")]) == 2
+    err = capsys.readouterr().err
+    assert str(config) in err and key in err
+    assert not (tmp_path / "run").exists()  # refused before any work
+    LoopConfig().validate()  # the defaults select on train-fit and val
+
+
+def test_a_loop_config_names_its_network_and_a_missing_one_is_refused() -> None:
+    from defix_sumo.config import ConfigError
+    from defix_sumo.pipeline.loop import LoopConfig, _network
+    from defix_sumo.resources import project_root, resolve_network
+
+    town = LoopConfig(net_file="networks/town05.net.xml")
+    town.validate()  # relative to the project root
+    assert _network(town) == project_root() / "networks" / "town05.net.xml"
+    assert _network(LoopConfig()) == resolve_network(None)
+    with pytest.raises(ConfigError, match="net_file = 'nowhere.net.xml'"):
+        LoopConfig(net_file="nowhere.net.xml").validate()
+
+
 def test_tiny_loop_killed_then_resumed_then_reported(tmp_path: Path) -> None:
     run = tmp_path / "run"
     cmd = [sys.executable, "-m", "defix_sumo", "loop", "--config", "tiny.yaml", "--run", str(run)]
@@ -79,3 +117,11 @@ def test_tiny_loop_killed_then_resumed_then_reported(tmp_path: Path) -> None:
     report = (run / "report.md").read_text()
     assert "| Autopilot (privileged) |" in report and "| RL agent alone |" in report
     assert (run / "infractions.png").stat().st_size > 0
+    # where the time went: every step of the iteration, the resumed one's seconds included
+    timings = json.loads((run / "iter_0" / "timings.json").read_text())
+    steps = ("evaluate_train", "mine", "train_rl", "classifier_data", "train_classifier")
+    assert set(steps) | {"evaluate_short"} <= set(timings), timings
+    assert all(v >= 0 for v in timings.values()) and timings["train_rl"] > 0
+    assert scores["timings_s"] == timings
+    assert "## Wall time per step [min]" in report and "| train_rl |" in report
+    assert json.loads((run / "timings.json").read_text())  # the baselines' evaluations

@@ -161,7 +161,7 @@ def test_train_classifier_then_evaluate_defix_from_the_cli(tmp_path: Path) -> No
                 "--data",
                 str(tmp_path / "data"),
                 "--routes",
-                "short",
+                "val",
                 "--limit",
                 "1",
                 "--mini-seeds",

@@ -249,3 +249,65 @@ def test_a_short_training_run_learns_to_pass_the_stuck_car(tmp_path: Path) -> No
     metrics = json.loads((out / "metrics.json").read_text())
     assert random_successes == 0
     assert metrics["best_eval_success_rate"] >= 0.5, metrics
+
+
+def test_background_evaluations_select_what_in_process_ones_would(
+    il_ckpt: Path, tmp_path: Path
+) -> None:
+    """The checkpoint evaluations run beside the collector, on weight snapshots: same training
+    rows, same evaluation results, same best checkpoint as when the trainer runs them itself
+    (and a second run of the same seed is the same run: train-rl is deterministic). None
+    before ``eval_from_frames``."""
+    from defix_sumo.agents.checkpoint import load_checkpoint
+    from defix_sumo.agents.dqn import KIND
+
+    runs = []
+    for name, background in (("bg", True), ("fg", False), ("bg_again", True)):
+        (tmp_path / name).mkdir()
+        cfg = _config(
+            tmp_path / name,
+            frames=96,
+            eval_every_frames=32,
+            eval_from_frames=64,
+            eval_episodes=1,
+            eval_in_background=background,
+        )
+        out = tmp_path / name / "lib" / "stuck"
+        argv = ["train-rl", "--scenarios", str(MINI), "--out", str(out), "--config", str(cfg)]
+        assert main([*argv, "--il-checkpoint", str(il_ckpt)]) == 0
+        history = [
+            {k: v for k, v in row.items() if not k.startswith("time/")}
+            for row in json.loads((out / "history.json").read_text())
+        ]
+        runs.append((history, load_checkpoint(out / "best.pt", KIND)))
+    (h_bg, best_bg), *others = runs
+    assert [h["frames"] for h in h_bg if "eval/return" in h] == [64, 96]
+    for history, best in others:
+        assert history == h_bg
+        assert best.metrics["frames"] == best_bg.metrics["frames"]
+        for key, value in best.state_dict.items():
+            assert torch.equal(best_bg.state_dict[key], value), key
+
+
+def test_an_evaluation_cut_off_by_a_kill_is_kept_and_gives_the_same_result_on_resume(
+    il_ckpt: Path,
+) -> None:
+    """A background evaluation still running when the trainer stops is handed back by
+    ``pending()`` (what ``last.pt`` keeps); evaluated again, it scores what it would have."""
+    from dataclasses import replace
+
+    from defix_sumo.agents.dqn import policy_from_il
+    from defix_sumo.pipeline.background_eval import CheckpointEvaluator
+    from defix_sumo.pipeline.train_rl import TrainRLConfig, evaluate_greedy
+
+    cfg = replace(TrainRLConfig(), eval_episodes=1, traffic_vehicles=0, traffic_pedestrians=0)
+    policy = policy_from_il(il_ckpt, cfg.hidden, False, 0, 0)
+    cut = CheckpointEvaluator([MINI], cfg, background=True)
+    cut.submit(96, policy, {"frames": 96})
+    cut.close()  # the trainer was killed
+    (kept,) = cut.pending()
+    assert kept.frames == 96 and not cut.finished()
+    again = CheckpointEvaluator([MINI], cfg, background=False)
+    again.resubmit(kept, policy.init_kwargs)
+    ((_, metrics),) = again.finished()
+    assert metrics == evaluate_greedy(policy, [MINI], cfg, [cfg.eval_seed])

@@ -6,10 +6,14 @@ documented hysteresis, and that policy decides. Sensors only: the agent is ``pri
 False`` and every part of it reads a :class:`~defix_sumo.agents.base.SensorObservation`.
 
 Handing back: an RL policy keeps control for the switch's hold, and after it only while the
-classifier votes for it *or* the policy is still shifting lanes — the classifier never saw
+classifier votes for it *or* the policy is still changing lanes — the classifier never saw
 states in the middle of an overtake (its data are the IL agent's drives), so handing control to
-IL there would steer back into the car being passed. "Settled" is the RL policy's own last
-action being *keep lane*.
+IL there would steer back into the car being passed. "Changing lanes" is the RL policy's own
+last action being *lane left* or *lane right*, for at most ``MAX_MANOEUVRE_STEPS`` steps in a
+row. Braking is not a manoeuvre: a policy that brakes behind a stuck car hands back as soon as
+the classifier votes for IL (it used to keep the wheel whenever its last action was anything but
+*keep lane*, and in 5 of 14 logged routes a stuck-car policy braked behind its car for the rest
+of the route).
 """
 
 from __future__ import annotations
@@ -23,8 +27,11 @@ import torch
 from defix_sumo.agents.base import Decision, SensorObservation
 from defix_sumo.agents.switching import IL_CLASS, PolicySwitch, SwitchConfig
 
-KEEP_LANE = 2
-"""The RL action index of *keep lane* (``envs.driving.ACTION_NAMES``)."""
+LANE_CHANGES = (1, 3)
+"""The RL action indices of *lane left* and *lane right* (``envs.driving.ACTION_NAMES``)."""
+MAX_MANOEUVRE_STEPS = 200
+"""Longest run of steps a lane-changing policy keeps the wheel against IL votes [steps]
+(10 s at 20 Hz; a pass of a stuck car takes 5–8 s of lane left)."""
 
 
 class DefixAgent:
@@ -74,6 +81,7 @@ class DefixAgent:
         self.switch = PolicySwitch(len(self.class_names), switch)
         self.last_vote = IL_CLASS
         self.active = IL_CLASS
+        self._manoeuvre_steps = 0
 
     def reset(self) -> None:
         """A new route: IL in control."""
@@ -83,6 +91,7 @@ class DefixAgent:
         self.switch.reset()
         self.last_vote = IL_CLASS
         self.active = IL_CLASS
+        self._manoeuvre_steps = 0
 
     def vote(self, obs: SensorObservation) -> int:
         """The classifier's class for this observation."""
@@ -92,10 +101,12 @@ class DefixAgent:
     def decide(self, inputs: SensorObservation) -> Decision:
         """Vote, switch, and let the acting policy decide."""
         vote = self.vote(inputs)
-        if self.active != IL_CLASS:
-            rl = self.policies[self.active - 1]
-            if rl.last_action != KEEP_LANE and vote == IL_CLASS:
-                vote = self.active  # mid-manoeuvre: the policy keeps the wheel
+        changing = (
+            self.active != IL_CLASS and self.policies[self.active - 1].last_action in LANE_CHANGES
+        )
+        self._manoeuvre_steps = self._manoeuvre_steps + 1 if changing else 0
+        if changing and vote == IL_CLASS and self._manoeuvre_steps <= MAX_MANOEUVRE_STEPS:
+            vote = self.active  # mid-manoeuvre: the policy keeps the wheel
         active = self.switch.update(vote)
         if active != self.active and active != IL_CLASS:
             self.policies[active - 1].reset()  # decides afresh on its first step

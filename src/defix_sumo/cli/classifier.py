@@ -36,8 +36,12 @@ def cmd_train_classifier(argv: list[str]) -> int:
     )
     p.add_argument("--config", default=None, help="YAML (default: configs/classifier.yaml)")
     p.add_argument("--policies", nargs="*", default=None, help="library policies to switch to")
-    p.add_argument("--routes", default="train", help="routes of the training drives")
-    p.add_argument("--held-out-routes", default="short", help="routes of the held-out drives")
+    p.add_argument("--routes", default="train-fit", help="routes of the training drives")
+    p.add_argument(
+        "--held-out-routes",
+        default="val",
+        help="routes of the held-out drives, which pick the checkpoint (never short or long)",
+    )
     p.add_argument("--limit", type=int, default=None, help="first N routes of each set")
     p.add_argument("--seeds", type=_seeds, default=(0,), help="comma-separated seeds")
     p.add_argument("--workers", type=int, default=1, help="parallel SUMO processes")
@@ -60,6 +64,14 @@ def cmd_train_classifier(argv: list[str]) -> int:
         "--checkpoint", default=None, help="IL agent that drives (default: models/il_d2/best.pt)"
     )
     args = p.parse_args(argv)
+    from defix_sumo.pipeline.stage1 import REPORTED_SETS
+
+    for flag, value in (("--routes", args.routes), ("--held-out-routes", args.held_out_routes)):
+        if value in REPORTED_SETS:
+            p.error(
+                f"{flag} {value}: {', '.join(REPORTED_SETS)} are only ever scored, never trained "
+                "on or selected on (use train-fit and val)"
+            )
     from defix_sumo.agents.registry import AgentSpec
     from defix_sumo.config import load_yaml
     from defix_sumo.pipeline.classifier_data import (

@@ -18,6 +18,7 @@ def cmd_train_rl(argv: list[str]) -> int:
     p.add_argument("--frames", type=int, default=None, help="decisions to collect")
     p.add_argument("--workers", type=int, default=None, help="collector processes")
     p.add_argument("--seed", type=int, default=None)
+    p.add_argument("--net", default=None, help="the minis' SUMO network (default: the town)")
     p.add_argument(
         "--il-checkpoint",
         default=None,
@@ -36,6 +37,10 @@ def cmd_train_rl(argv: list[str]) -> int:
     cfg = TrainRLConfig.default() if args.config is None else load_yaml(TrainRLConfig, args.config)
     overrides = {k: getattr(args, k) for k in ("frames", "workers", "seed")}
     cfg = replace(cfg, **{k: v for k, v in overrides.items() if v is not None})
+    if args.net is not None:
+        from defix_sumo.resources import resolve_network
+
+        cfg = replace(cfg, net_file=str(resolve_network(args.net)))
     _, files = resolve_routes(args.scenarios)
     specs = [mini_spec(load_scenario(f)) for f in files]
     plain = [str(f) for f, s in zip(files, specs, strict=True) if s is None]

@@ -4,14 +4,14 @@
 # failure kind left).
 iterations: 3
 il_checkpoint: models/il_d2/best.pt
-train_routes: train
+train_routes: train-fit  # train less its validation routes
 train_seeds: [0]
 eval_sets: [short, long]
 eval_seeds: [0, 1, 2]
 rl: {}                     # configs/rl.yaml as shipped
 classifier: {}             # configs/classifier.yaml as shipped
-classifier_routes: train
-classifier_held_out: short
+classifier_routes: train-fit
+classifier_held_out: val  # picks the classifier checkpoint: never an evaluation set
 classifier_seeds: [0]
 baselines: [autopilot, cruise, sumo, overtaker, il, rl]
 workers: 2

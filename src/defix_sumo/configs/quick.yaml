@@ -3,7 +3,7 @@
 # `train` routes; DeFIX and the baselines are scored on the first 8 `short` and 2 `long` routes.
 iterations: 1
 il_checkpoint: models/il_d2/best.pt
-train_routes: train
+train_routes: train-fit  # train less its validation routes
 train_limit: 12
 train_seeds: [0]
 eval_sets: [short, long]
@@ -13,8 +13,8 @@ eval_limit_per_set: {long: 2}
 rl: {frames: 16000, eps_anneal_frames: 8000, eval_every_frames: 8000, eval_episodes: 10}
 classifier: {epochs: 4}
 classifier_mini_seeds: [0, 1, 2]
-classifier_routes: train
-classifier_held_out: short
+classifier_routes: train-fit
+classifier_held_out: val  # picks the classifier checkpoint: never an evaluation set
 classifier_limit: 8
 baselines: [autopilot, il, rl]
 workers: 2

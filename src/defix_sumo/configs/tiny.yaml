@@ -2,7 +2,7 @@
 # first `train` route (a stuck car the IL agent waits behind), one short route to evaluate on.
 iterations: 1
 il_checkpoint: models/il_d2/best.pt
-train_routes: train
+train_routes: train-fit  # train less its validation routes
 train_limit: 1
 train_seeds: [0]
 eval_sets: [short]
@@ -10,8 +10,8 @@ eval_seeds: [0]
 eval_limit: 1
 rl: {frames: 256, frames_per_batch: 64, init_random_frames: 64, updates_per_batch: 2, eval_every_frames: 256, eval_episodes: 1, eps_anneal_frames: 128}
 classifier: {epochs: 1}
-classifier_routes: train
-classifier_held_out: short
+classifier_routes: train-fit
+classifier_held_out: val  # picks the classifier checkpoint: never an evaluation set
 classifier_limit: 1
 baselines: [autopilot, rl]
 workers: 1

@@ -9,10 +9,12 @@ Each iteration K writes ``RUN/iter_K/``:
 ``minis/``                the mini-scenarios of that kind (``mine --scenario-kind``)
 ``classifier/``           the policy classifier, retrained from scratch on the library
 ``eval_SET/``             the DeFIX agent of this iteration on each evaluation set
+``timings.json``          wall seconds per step (``pipeline/step_timer.py``)
 ``scores.json``           its RC / IS / DS per set (the iteration is finished)
 ========================  ==========================================================
 
-and ``RUN/lib/`` accumulates the policies (one per fixed kind). The current agent of
+and ``RUN/lib/`` accumulates the policies (one per fixed kind); ``RUN/timings.json`` holds the
+baselines' evaluation times. The current agent of
 iteration 0 is the IL agent; of iteration K + 1, iteration K's DeFIX agent.
 
 Pick rule: among the failure groups of the current agent on the training routes whose scenario
@@ -41,9 +43,10 @@ from pathlib import Path
 from typing import Any
 
 from defix_sumo.agents.registry import AgentSpec
-from defix_sumo.config import dump_yaml, load_yaml, to_dict
+from defix_sumo.config import ConfigError, dump_yaml, load_yaml, to_dict
 from defix_sumo.io_utils import atomic_write_json, read_json
 from defix_sumo.pipeline.episode import EpisodeConfig
+from defix_sumo.pipeline.step_timer import StepTimer
 
 logger = logging.getLogger(__name__)
 
@@ -59,7 +62,12 @@ class LoopConfig:
     iterations: int = 2
     il_checkpoint: str = "models/il_d2/best.pt"
     """The IL agent DeFIX starts from (relative paths: to the project root)."""
-    train_routes: str = "train"
+    net_file: str | None = None
+    """The SUMO network every drive runs on (``None`` = the bundled town). With your own
+    network, name your route directories in ``train_routes``, ``classifier_routes``,
+    ``classifier_held_out`` and ``eval_sets`` (docs/defix.md, "Your own network")."""
+    train_routes: str = "train-fit"
+    """Where the current agent's failures are mined (``train`` less its validation routes)."""
     train_seeds: list[int] = field(default_factory=lambda: [0])
     train_limit: int | None = None
     """Use only the first N training routes (None = all)."""
@@ -74,8 +82,10 @@ class LoopConfig:
     """Overrides of ``configs/rl.yaml`` (e.g. ``frames``)."""
     classifier: dict[str, Any] = field(default_factory=dict)
     """Overrides of ``configs/classifier.yaml``."""
-    classifier_routes: str = "train"
-    classifier_held_out: str = "short"
+    classifier_routes: str = "train-fit"
+    classifier_held_out: str = "val"
+    """The classifier's held-out drives, which pick its checkpoint: the validation routes, never
+    an evaluation set (``validate``)."""
     classifier_limit: int | None = None
     classifier_seeds: list[int] = field(default_factory=lambda: [0])
     classifier_minis: bool = True
@@ -101,8 +111,30 @@ class LoopConfig:
 
     @classmethod
     def load(cls, path: Path | str) -> LoopConfig:
-        """A config file (the YAML of this dataclass)."""
-        return load_yaml(cls, path)
+        """A config file (the YAML of this dataclass), validated."""
+        cfg = load_yaml(cls, path)
+        cfg.validate(str(path))
+        return cfg
+
+    def validate(self, source: str = "LoopConfig") -> None:
+        """Refuse training or selecting on a set results are reported on (before any work).
+
+        ``train_routes`` (mining), ``classifier_routes`` (its training drives) and
+        ``classifier_held_out`` (its checkpoint choice) must not be ``short``, ``long`` or one
+        of ``eval_sets``: those sets are only ever scored.
+        """
+        from defix_sumo.pipeline.stage1 import REPORTED_SETS
+
+        if self.net_file is not None and not _project_path(self.net_file).is_file():
+            raise ConfigError(f"{source}: net_file = {self.net_file!r}: no such network file")
+        for key in ("train_routes", "classifier_routes", "classifier_held_out"):
+            value = getattr(self, key)
+            if value in REPORTED_SETS or value in self.eval_sets:
+                raise ConfigError(
+                    f"{source}: {key} = {value!r}: {', '.join(REPORTED_SETS)} and the "
+                    "evaluation sets are only ever scored, never trained on or selected on "
+                    "(use train-fit and val)"
+                )
 
 
 def _project_path(p: str) -> Path:
@@ -110,6 +142,12 @@ def _project_path(p: str) -> Path:
 
     path = Path(p)
     return path if path.is_absolute() else project_root() / path
+
+
+def _network(cfg: LoopConfig) -> Path:
+    from defix_sumo.resources import resolve_network
+
+    return resolve_network(str(_project_path(cfg.net_file)) if cfg.net_file else None)
 
 
 def _routes(name: str, limit: int | None) -> tuple[str, list[Path]]:
@@ -129,13 +167,12 @@ def _evaluate(
     record: bool,
 ) -> dict[str, Any]:
     from defix_sumo.pipeline.evaluate import EvalRequest, evaluate
-    from defix_sumo.resources import resolve_network
 
     set_name, files = _routes(routes, limit)
     return evaluate(
         EvalRequest(
             agent=agent,
-            net_file=resolve_network(None),
+            net_file=_network(cfg),
             route_set=set_name,
             route_files=files,
             out_dir=out,
@@ -191,13 +228,7 @@ def run_loop(
     say: Callable[[str], None] | None = None,
 ) -> dict[str, Any]:
     """Run (or resume) the loop; returns ``{"iterations": [...], "stopped": why}``."""
-    from defix_sumo.pipeline.classifier_data import (
-        LABELLED_KINDS,
-        collect_classifier_data,
-        collect_library_mini_data,
-        collect_policy_mini_data,
-        load_labelled,
-    )
+    from defix_sumo.pipeline.classifier_data import LABELLED_KINDS
     from defix_sumo.pipeline.library import PolicyEntry, PolicyLibrary
     from defix_sumo.pipeline.mine import mine
     from defix_sumo.pipeline.train_classifier import (
@@ -206,9 +237,9 @@ def run_loop(
         train_classifier,
     )
     from defix_sumo.pipeline.train_rl import TrainRLConfig, train_rl
-    from defix_sumo.resources import resolve_network
 
     say = say or (lambda msg: logger.info("%s", msg))
+    cfg.validate()
     run_dir.mkdir(parents=True, exist_ok=True)
     dump_yaml(cfg, run_dir / "config.yaml")
     il = str(_project_path(cfg.il_checkpoint))
@@ -228,18 +259,21 @@ def run_loop(
             agent = _defix_spec(il, lib_dir, it)
             continue
         t0 = time.perf_counter()
+        timer = StepTimer(it / "timings.json", say)
         say(f"iteration {k}: evaluate {agent.kind} on {cfg.train_routes}")
-        _evaluate(
-            cfg,
-            agent,
-            cfg.train_routes,
-            cfg.train_seeds,
-            cfg.train_limit,
-            it / "eval_train",
-            record=True,
-        )
+        with timer.step("evaluate_train"):
+            _evaluate(
+                cfg,
+                agent,
+                cfg.train_routes,
+                cfg.train_seeds,
+                cfg.train_limit,
+                it / "eval_train",
+                record=True,
+            )
         say(f"iteration {k}: mine")
-        result = mine([it / "eval_train"], it / "mined")
+        with timer.step("mine"):
+            result = mine([it / "eval_train"], it / "mined")
         pick = read_json(it / "pick.json")
         if not isinstance(pick, dict):
             covered = {e.scenario_kind for e in library.entries()}
@@ -252,20 +286,27 @@ def run_loop(
             say(stopped)
             break
         say(f"iteration {k}: fix {kind} ({pick['occurrences']} occurrences)")
-        minis = mine([it / "eval_train"], it / "minis", scenario_kinds=[kind])
+        with timer.step("mine"):
+            minis = mine([it / "eval_train"], it / "minis", scenario_kinds=[kind])
         # groups that share a situation share a file: train on each drive once
         files = list(
             dict.fromkeys(it / "minis" / g.mini_scenario for g in minis.groups if g.mini_scenario)
         )
         name = f"{kind}_iter{k}"
-        rl_cfg = replace(TrainRLConfig.default(), **cfg.rl, workers=cfg.workers)
-        summary = train_rl(
-            files,
-            Path(il),
-            lib_dir / name,
-            rl_cfg,
-            meta={"failure_kind": minis.groups[0].type, "scenario_kind": kind},
+        rl_cfg = replace(
+            TrainRLConfig.default(),
+            **cfg.rl,
+            workers=cfg.workers,
+            net_file=str(_network(cfg)) if cfg.net_file else None,
         )
+        with timer.step("train_rl"):
+            summary = train_rl(
+                files,
+                Path(il),
+                lib_dir / name,
+                rl_cfg,
+                meta={"failure_kind": minis.groups[0].type, "scenario_kind": kind},
+            )
         library.add(
             PolicyEntry.from_training(name, minis.groups[0].type, kind, list(files), summary)
         )
@@ -274,71 +315,33 @@ def run_loop(
         if read_json(clf_dir / "metrics.json") is None:
             names, class_of_kind = library_classes(lib_dir)
             ccfg = replace(TrainClassifierConfig.default(), **cfg.classifier)
-            # every drive for the classifier: the loop's network and episode, no camera
-            net, drive_episode = resolve_network(None), replace(cfg.episode, camera_every_n=0)
-            data = {}
-            for split, routes in (
-                ("train", cfg.classifier_routes),
-                ("held_out", cfg.classifier_held_out),
-            ):
-                _, rfiles = _routes(routes, cfg.classifier_limit)
-                npz = collect_classifier_data(
-                    rfiles,
-                    cfg.classifier_seeds,
-                    AgentSpec("il", il),
-                    run_dir / "classifier_data" / split,
-                    net_file=net,
-                    episode=drive_episode,
-                    workers=cfg.workers,
-                    backend=cfg.backend,
-                    address=cfg.ray_address,
+            with timer.step("classifier_data"):
+                data = _classifier_data(cfg, run_dir, il, lib_dir, class_of_kind, ccfg.label_rule)
+            with timer.step("train_classifier"):
+                train_classifier(
+                    data["train"], data["held_out"], names, clf_dir, ccfg, meta={"iteration": k}
                 )
-                if split == "train" and cfg.classifier_minis:
-                    npz += collect_library_mini_data(
-                        lib_dir,
-                        cfg.classifier_mini_seeds,
-                        AgentSpec("il", il),
-                        run_dir / "classifier_data" / "minis",
-                        net_file=net,
-                        episode=drive_episode,
-                        workers=cfg.workers,
-                        backend=cfg.backend,
-                        address=cfg.ray_address,
-                    )
-                if split == "train" and cfg.classifier_policy_drives:
-                    npz += collect_policy_mini_data(
-                        lib_dir,
-                        cfg.classifier_mini_seeds,
-                        run_dir / "classifier_data" / "policies",
-                        net_file=net,
-                        episode=drive_episode,
-                        workers=cfg.workers,
-                        backend=cfg.backend,
-                        address=cfg.ray_address,
-                    )
-                data[split] = load_labelled(npz, class_of_kind, ccfg.label_rule)
-            train_classifier(
-                data["train"], data["held_out"], names, clf_dir, ccfg, meta={"iteration": k}
-            )
         agent = _defix_spec(il, lib_dir, it)
         scores: dict[str, Any] = {"iteration": k, "fixed": kind, "policy": name, "sets": {}}
         for set_name in cfg.eval_sets:
             say(f"iteration {k}: evaluate DeFIX on {set_name}")
-            s = _evaluate(
-                cfg,
-                agent,
-                set_name,
-                cfg.eval_seeds,
-                _eval_limit(cfg, set_name),
-                it / f"eval_{set_name}",
-                record=False,
-            )
+            with timer.step(f"evaluate_{set_name}"):
+                s = _evaluate(
+                    cfg,
+                    agent,
+                    set_name,
+                    cfg.eval_seeds,
+                    _eval_limit(cfg, set_name),
+                    it / f"eval_{set_name}",
+                    record=False,
+                )
             scores["sets"][set_name] = {
                 "mean": s["mean"],
                 "std": s["std"],
                 "per_seed_mean": s["per_seed_mean"],
             }
         scores["wall_s"] = time.perf_counter() - t0
+        scores["timings_s"] = dict(timer.seconds)
         atomic_write_json(it / "scores.json", scores)
         done.append(scores)
     if library.entries():
@@ -346,6 +349,64 @@ def run_loop(
     out = {"iterations": done, "stopped": stopped, "config": to_dict(cfg)}
     atomic_write_json(run_dir / "loop.json", out)
     return out
+
+
+def _classifier_data(
+    cfg: LoopConfig,
+    run_dir: Path,
+    il: str,
+    lib_dir: Path,
+    class_of_kind: dict[str, int],
+    label_rule: str,
+) -> dict[str, Any]:
+    """The classifier's labelled train and held-out samples.
+
+    The IL agent on the routes and on every library policy's minis, and each policy on its own
+    minis (each drive resumes on its own).
+    """
+    from defix_sumo.pipeline.classifier_data import (
+        collect_classifier_data,
+        collect_library_mini_data,
+        collect_policy_mini_data,
+        load_labelled,
+    )
+
+    # every drive for the classifier: the loop's network and episode, no camera
+    net, drive_episode = _network(cfg), replace(cfg.episode, camera_every_n=0)
+    where: dict[str, Any] = {
+        "net_file": net,
+        "episode": drive_episode,
+        "workers": cfg.workers,
+        "backend": cfg.backend,
+        "address": cfg.ray_address,
+    }
+    data = {}
+    for split, routes in (("train", cfg.classifier_routes), ("held_out", cfg.classifier_held_out)):
+        _, rfiles = _routes(routes, cfg.classifier_limit)
+        npz = collect_classifier_data(
+            rfiles,
+            cfg.classifier_seeds,
+            AgentSpec("il", il),
+            run_dir / "classifier_data" / split,
+            **where,
+        )
+        if split == "train" and cfg.classifier_minis:
+            npz += collect_library_mini_data(
+                lib_dir,
+                cfg.classifier_mini_seeds,
+                AgentSpec("il", il),
+                run_dir / "classifier_data" / "minis",
+                **where,
+            )
+        if split == "train" and cfg.classifier_policy_drives:
+            npz += collect_policy_mini_data(
+                lib_dir,
+                cfg.classifier_mini_seeds,
+                run_dir / "classifier_data" / "policies",
+                **where,
+            )
+        data[split] = load_labelled(npz, class_of_kind, label_rule)
+    return data
 
 
 def _eval_limit(cfg: LoopConfig, set_name: str) -> int | None:
@@ -367,6 +428,7 @@ def _baselines(
     from defix_sumo.pipeline.library import PolicyLibrary
 
     first = PolicyLibrary(lib_dir).entries()[0].name
+    timer = StepTimer(run_dir / "timings.json", say)
     specs = {
         "il": AgentSpec("il", il),
         "rl": AgentSpec("rl", None, (("library", str(lib_dir)), ("policy", first))),
@@ -378,6 +440,13 @@ def _baselines(
             if read_json(out / "summary.json") is not None:
                 continue
             say(f"baseline {name} on {set_name}")
-            _evaluate(
-                cfg, spec, set_name, cfg.eval_seeds, _eval_limit(cfg, set_name), out, record=False
-            )
+            with timer.step(f"baseline_{name}_{set_name}"):
+                _evaluate(
+                    cfg,
+                    spec,
+                    set_name,
+                    cfg.eval_seeds,
+                    _eval_limit(cfg, set_name),
+                    out,
+                    record=False,
+                )

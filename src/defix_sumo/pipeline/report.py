@@ -87,9 +87,40 @@ def render_report(run: Path) -> str:
     png = run / "infractions.png"
     plot_infractions(rows, png)
     lines += [f"![infractions per km by kind]({png.name})", ""]
+    lines += _timings(run)
     text = "\n".join(lines)
     (run / "report.md").write_text(text)
     return text
+
+
+def _timings(run: Path) -> list[str]:
+    """Where the run's wall time went: minutes per step and iteration (``timings.json``)."""
+    columns: list[tuple[str, dict[str, float]]] = []
+    for it in sorted(run.glob("iter_*"), key=lambda p: int(p.name.split("_")[1])):
+        found = read_json(it / "timings.json")
+        if isinstance(found, dict):
+            columns.append((it.name, {k: float(v) for k, v in found.items()}))
+    baselines = read_json(run / "timings.json")
+    if not columns and not isinstance(baselines, dict):
+        return []
+    steps = list(dict.fromkeys(k for _, c in columns for k in c))
+    lines = ["## Wall time per step [min]", ""]
+    if columns:
+        lines += [
+            "| step | " + " | ".join(name for name, _ in columns) + " |",
+            "|---|" + "---|" * len(columns),
+        ]
+        for step in [*steps, "total"]:
+            cells = [
+                f"{(sum(c.values()) if step == 'total' else c.get(step, 0.0)) / 60:.1f}"
+                for _, c in columns
+            ]
+            lines.append(f"| {step} | " + " | ".join(cells) + " |")
+        lines.append("")
+    if isinstance(baselines, dict):
+        spent = sum(float(v) for v in baselines.values()) / 60
+        lines += [f"Baselines' evaluations: {spent:.1f} min in all.", ""]
+    return lines
 
 
 def plot_infractions(rows: list[tuple[str, dict[str, dict[str, Any]]]], path: Path) -> None:

@@ -9,13 +9,17 @@ frozen IL features once per step (the replay buffer stores 704 floats a frame, n
 loop below is the usual one: collect → extend → sample → loss → step → target update → log.
 
 Every ``eval_every_frames`` the greedy policy is evaluated on held-out seeds of the training
-scenarios; the best checkpoint is kept with its metadata. ``last.pt`` (weights, optimizer,
-exploration, counters) is written atomically after every batch, so a killed run resumes from it
-(its replay buffer restarts empty: refilled within a few batches).
+scenarios, on a snapshot of the weights in a second process while collection goes on
+(``pipeline/background_eval.py``); the best checkpoint is kept with its metadata. ``last.pt``
+(weights, optimizer, exploration, counters, evaluations still running) is written atomically
+after every batch, so a killed run resumes from it (its replay buffer restarts empty: refilled
+within a few batches). One ``seed`` fixes the run: the collector workers' env RNGs, torch and
+numpy (two runs of a config on one host give the same weights).
 """
 
 from __future__ import annotations
 
+import copy
 import logging
 import time
 from collections.abc import Callable, Sequence
@@ -31,6 +35,7 @@ from torchrl.envs.transforms import Transform
 from defix_sumo.agents.dqn import KIND, DQNPolicyNet, FrozenFeatures, policy_from_il
 from defix_sumo.config import dump_yaml, to_dict
 from defix_sumo.io_utils import atomic_write_json, read_json
+from defix_sumo.pipeline.background_eval import CheckpointEvaluator, PendingEval
 
 logger = logging.getLogger(__name__)
 
@@ -84,11 +89,19 @@ class TrainRLConfig:
     action is held 1..N decisions; 1 = plain ε-greedy, which never passed a stuck car)."""
     eval_every_frames: int = 5000
     eval_episodes: int = 20
+    eval_from_frames: int = 0
+    """No checkpoint evaluation before this many frames [frames] (the last frame is always
+    evaluated)."""
+    eval_in_background: bool = True
+    """Run the checkpoint evaluations in a second process while collection goes on
+    (``pipeline/background_eval.py``); the same results, ~40 % less wall time on 2 cores."""
     eval_seed: int = 10000
     """Evaluation episodes use seeds eval_seed, eval_seed+1, ... (never used in training)."""
     seed: int = 0
     workers: int = 1
     """Collector processes (libsumo runs one simulation per process)."""
+    net_file: str | None = None
+    """The SUMO network the minis run on (``None`` = the bundled town)."""
     traffic_vehicles: int | None = None
     """Background vehicles [count] (``None`` = the episode default)."""
     traffic_pedestrians: int | None = None
@@ -177,11 +190,17 @@ class _EnvFactory:
         from defix_sumo.envs.driving import MiniScenarioEnv
 
         torch.set_num_threads(self.cfg.torch_threads)
+        # the collector probes the exploring policy once when it is built, before its seeds
+        # are set, and that call can start an exploratory hold that outlives the seeding
+        torch.manual_seed(self.cfg.seed)
+        np.random.seed(self.cfg.seed)
         net = BrakeNet(**self.il_state["kwargs"])
         net.load_state_dict(self.il_state["state_dict"])
         env = GymWrapper(
             MiniScenarioEnv(
-                [Path(p) for p in self.scenarios], config=_env_config(self.cfg, training=True)
+                [Path(p) for p in self.scenarios],
+                net=self.cfg.net_file,
+                config=_env_config(self.cfg, training=True),
             )
         )
         return TransformedEnv(
@@ -201,12 +220,28 @@ def evaluate_greedy(
 ) -> dict[str, float]:
     """Greedy success rate of ``policy`` on the scenarios, one episode per seed.
 
-    Runs in this process (the Q-head argmax on the env's own observations), not through the
-    collector: evaluation must not explore and must not touch the replay buffer.
+    Runs in the calling process (the Q-head argmax on the env's own observations), not through
+    the collector: evaluation must not explore and must not touch the replay buffer. The global
+    torch and numpy RNG states are restored afterwards, so whether a trainer evaluates in its own
+    process or in another one does not change what it samples next.
     """
+    numpy_state = np.random.get_state()
+    with torch.random.fork_rng(devices=[]):
+        try:
+            return _evaluate_greedy(policy, scenarios, cfg, seeds)
+        finally:
+            np.random.set_state(numpy_state)
+
+
+def _evaluate_greedy(
+    policy: DQNPolicyNet,
+    scenarios: Sequence[Path],
+    cfg: TrainRLConfig,
+    seeds: Sequence[int],
+) -> dict[str, float]:
     from defix_sumo.envs.driving import MiniScenarioEnv
 
-    env = MiniScenarioEnv(list(scenarios), config=_env_config(cfg))
+    env = MiniScenarioEnv(list(scenarios), net=cfg.net_file, config=_env_config(cfg))
     successes, returns, lengths = [], [], []
     try:
         for seed in seeds:
@@ -311,6 +346,7 @@ def train_rl(
 
     frames, updates, best_success, wall_before = 0, 0, -1.0, 0.0
     history: list[dict[str, Any]] = []
+    pending_evals: list[PendingEval] = []
     last = out_dir / "last.pt"
     if last.is_file():
         state = load_checkpoint(last, KIND)
@@ -323,6 +359,7 @@ def train_rl(
         best_success = float(extra["best_success"])
         wall_before = float(extra["wall_s"])
         history = list(extra.get("history", []))
+        pending_evals = [PendingEval(**p) for p in extra.get("pending_evals", [])]
         logger.info("resuming %s at %d frames", out_dir, frames)
     remaining = cfg.frames - frames
     if remaining <= 0:
@@ -346,11 +383,24 @@ def train_rl(
         weight_sync_schemes={"policy": SharedMemWeightSyncScheme(atomic=True)},
         **collector_kwargs,
     )
+    # one seed fixes the run: each worker's env RNG (starts, SUMO seeds), torch (exploration)
+    # and numpy; then a reset, so the first episode is drawn from the seeded RNG too. A resumed
+    # run reseeds with its frame count (it does not retrace the killed run's collection).
+    collector.set_seed(cfg.seed + frames)
+    collector.reset()
     buffer = make_replay_buffer(cfg)
     csv = CSVLogger(exp_name="dqn", log_dir=str(out_dir / "logs"))
+    evaluator = CheckpointEvaluator(scenarios, cfg, background=cfg.eval_in_background)
+    for pending in pending_evals:  # an interrupted run's evaluations, by the same weights
+        kept = next((h for h in history if h["frames"] == pending.frames), pending.row)
+        evaluator.resubmit(
+            PendingEval(pending.frames, kept, pending.state_dict), policy_net.init_kwargs
+        )
     t0 = time.perf_counter()
     bar = _progress(cfg.frames, frames, progress)
     next_eval = (frames // cfg.eval_every_frames + 1) * cfg.eval_every_frames
+    while next_eval < cfg.eval_from_frames:
+        next_eval += cfg.eval_every_frames
     train_meta = {**(meta or {}), "scenarios": [str(s) for s in scenarios]}
     try:
         for batch in collector:
@@ -387,24 +437,19 @@ def train_rl(
                 "time/fps": frames / max(wall, 1e-9),
             }
             if frames >= next_eval or frames >= cfg.frames:
-                seeds = range(cfg.eval_seed, cfg.eval_seed + cfg.eval_episodes)
-                metrics = evaluate_greedy(policy_net, scenarios, cfg, list(seeds))
-                row.update({f"eval/{k}": v for k, v in metrics.items()})
+                evaluator.submit(frames, policy_net, row)
                 next_eval += cfg.eval_every_frames
-                if metrics["success_rate"] > best_success:
-                    best_success = metrics["success_rate"]
-                    save_checkpoint(
-                        out_dir / "best.pt",
-                        policy_net,
-                        KIND,
-                        policy_net.init_kwargs,
-                        config={**to_dict(cfg)},
-                        metrics={**row, **train_meta},
-                    )
-            for key, value in row.items():
-                if key != "frames" and np.isfinite(value):
-                    csv.log_scalar(key, value, step=frames)
+            _log_row(csv, row)
             history.append(row)
+            best_success = _keep_best(  # the last batch waits for every evaluation
+                evaluator.finished(wait=frames >= cfg.frames),
+                best_success,
+                policy_net,
+                out_dir / "best.pt",
+                config=to_dict(cfg),
+                meta=train_meta,
+                csv=csv,
+            )
             save_checkpoint(
                 last,
                 policy_net,
@@ -420,6 +465,10 @@ def train_rl(
                     "best_success": best_success,
                     "wall_s": wall,
                     "history": history,
+                    "pending_evals": [
+                        {"frames": p.frames, "row": p.row, "state_dict": p.state_dict}
+                        for p in evaluator.pending()
+                    ],
                 },
             )
             if bar is not None:
@@ -427,6 +476,7 @@ def train_rl(
                 bar.set_postfix(eps=f"{float(greedy.eps):.2f}", best=f"{best_success:.2f}")
     finally:
         collector.shutdown()
+        evaluator.close()
         if bar is not None:
             bar.close()
     atomic_write_json(out_dir / "history.json", history)
@@ -442,6 +492,49 @@ def train_rl(
     }
     atomic_write_json(out_dir / "metrics.json", summary)
     return summary
+
+
+def _log_row(csv: Any, row: dict[str, Any], prefix: str = "") -> None:
+    for key, value in row.items():
+        if key != "frames" and key.startswith(prefix) and np.isfinite(value):
+            csv.log_scalar(key, value, step=row["frames"])
+
+
+def _keep_best(
+    finished: list[tuple[PendingEval, dict[str, float]]],
+    best_success: float,
+    policy_net: DQNPolicyNet,
+    path: Path,
+    *,
+    config: dict[str, Any],
+    meta: dict[str, Any],
+    csv: Any,
+) -> float:
+    """Write each finished evaluation into its training row; keep the best snapshot as ``path``.
+
+    Evaluations arrive oldest first, so "best" is the first checkpoint with the highest
+    success rate, as when they ran in the trainer's process.
+    """
+    from defix_sumo.agents.checkpoint import save_checkpoint
+
+    for pending, metrics in finished:
+        pending.row.update({f"eval/{k}": v for k, v in metrics.items()})
+        _log_row(csv, pending.row, prefix="eval/")
+        if metrics["success_rate"] > best_success:
+            best_success = metrics["success_rate"]
+            # a copy, not a new net: building one would draw initial weights from the
+            # trainer's RNG, and when a result arrives would then change what it samples next
+            snapshot = copy.deepcopy(policy_net)
+            snapshot.load_state_dict(pending.state_dict)
+            save_checkpoint(
+                path,
+                snapshot,
+                KIND,
+                snapshot.init_kwargs,
+                config=config,
+                metrics={**pending.row, **meta},
+            )
+    return best_success
 
 
 def _final_metrics(out_dir: Path) -> dict[str, Any]:
