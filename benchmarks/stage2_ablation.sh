@@ -23,7 +23,7 @@ mkdir -p $OUT/ablation
 SEED=${SEED:-0}
 ABLATIONS=${ABLATIONS:-n1 dueling}
 # every variant spells out what it changes from the configs/rl.yaml it was measured against:
-# n1 and dueling against the sixth session's (the flat 16x16 grid, 20 evaluation episodes),
+# n1 and dueling against the earlier config (the flat 16x16 grid, 20 evaluation episodes),
 # cnn32 against the seventh's (the grid encoder, 20 evaluation episodes); configs/rl.yaml
 # itself is now cnn32 with 60 evaluation episodes (docs/results.md)
 G16="vehicle_grid: 16, grid_encoder: 0, eval_episodes: 20, buffer_size: 200000"

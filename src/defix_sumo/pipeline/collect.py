@@ -55,7 +55,7 @@ grid).
 Why: after a stop the autopilot drives off within a step or two, so the 10-step grid almost
 never sees it: in a 20k D0 only the 101 route starts were standstill frames labelled "drive",
 against 2,826 frames "stopped for a second, brake" (96 %). A net trained on that keeps braking
-once stopped with nothing ahead (the IL D2 agent of the second landing stood at empty corners
+once stopped with nothing ahead (an early IL D2 agent stood at empty corners
 until the 180 s blocked timer, 14 of 24 short runs). Sampling the drive-off densely gives the
 data the "stopped, road clear → go" case beside "stopped, car ahead → wait"."""
 START_WINDOW_STEPS = 20
