@@ -19,6 +19,23 @@ class ConfigError(ValueError):
     """A config file has an unknown key or a value of the wrong type."""
 
 
+REPORTED_SETS = ("short", "long")
+"""The route sets results are reported on: no choice may be made on them."""
+
+
+def refuse_reported_set(where: str, key: str, value: str, eval_sets: tuple[str, ...] = ()) -> None:
+    """Refuse a route set results are reported on where a config trains or selects.
+
+    Raises :class:`ConfigError` if ``value`` (the route set ``key`` names) is ``short``,
+    ``long`` or one of ``eval_sets``.
+    """
+    if value in REPORTED_SETS or value in eval_sets:
+        raise ConfigError(
+            f"{where}: {key} = {value!r}: {', '.join(REPORTED_SETS)} and the evaluation sets "
+            "are only ever scored, never trained on or selected on (use train-fit and val)"
+        )
+
+
 def from_dict(cls: type[T], data: dict[str, Any] | None, where: str = "config") -> T:
     """Build dataclass ``cls`` from a (nested) mapping; unknown keys raise :class:`ConfigError`."""
     data = dict(data or {})

@@ -64,14 +64,13 @@ def cmd_train_classifier(argv: list[str]) -> int:
         "--checkpoint", default=None, help="IL agent that drives (default: models/il_d2/best.pt)"
     )
     args = p.parse_args(argv)
-    from defix_sumo.pipeline.stage1 import REPORTED_SETS
+    from defix_sumo.config import ConfigError, refuse_reported_set
 
-    for flag, value in (("--routes", args.routes), ("--held-out-routes", args.held_out_routes)):
-        if value in REPORTED_SETS:
-            p.error(
-                f"{flag} {value}: {', '.join(REPORTED_SETS)} are only ever scored, never trained "
-                "on or selected on (use train-fit and val)"
-            )
+    try:
+        refuse_reported_set("train-classifier", "--routes", args.routes)
+        refuse_reported_set("train-classifier", "--held-out-routes", args.held_out_routes)
+    except ConfigError as exc:
+        p.error(str(exc))
     from defix_sumo.agents.registry import AgentSpec
     from defix_sumo.config import load_yaml
     from defix_sumo.pipeline.classifier_data import (

@@ -14,7 +14,6 @@ selected checkpoint are the same as with in-process evaluations.
 from __future__ import annotations
 
 import concurrent.futures
-import copy
 import multiprocessing
 from collections import deque
 from collections.abc import Sequence
@@ -83,7 +82,7 @@ class CheckpointEvaluator:
 
     def resubmit(self, pending: PendingEval, init_kwargs: dict[str, Any]) -> None:
         """Queue an evaluation kept from an interrupted run (``pending()`` of that run)."""
-        args = (copy.deepcopy(init_kwargs), pending.state_dict, self.scenarios, self.cfg)
+        args = (init_kwargs, pending.state_dict, self.scenarios, self.cfg)
         future: concurrent.futures.Future[dict[str, float]]
         if self._pool is None:
             future = concurrent.futures.Future()

@@ -43,7 +43,7 @@ from pathlib import Path
 from typing import Any
 
 from defix_sumo.agents.registry import AgentSpec
-from defix_sumo.config import ConfigError, dump_yaml, load_yaml, to_dict
+from defix_sumo.config import ConfigError, dump_yaml, load_yaml, refuse_reported_set, to_dict
 from defix_sumo.io_utils import atomic_write_json, read_json
 from defix_sumo.pipeline.episode import EpisodeConfig
 from defix_sumo.pipeline.step_timer import StepTimer
@@ -123,18 +123,10 @@ class LoopConfig:
         ``classifier_held_out`` (its checkpoint choice) must not be ``short``, ``long`` or one
         of ``eval_sets``: those sets are only ever scored.
         """
-        from defix_sumo.pipeline.stage1 import REPORTED_SETS
-
         if self.net_file is not None and not _project_path(self.net_file).is_file():
             raise ConfigError(f"{source}: net_file = {self.net_file!r}: no such network file")
         for key in ("train_routes", "classifier_routes", "classifier_held_out"):
-            value = getattr(self, key)
-            if value in REPORTED_SETS or value in self.eval_sets:
-                raise ConfigError(
-                    f"{source}: {key} = {value!r}: {', '.join(REPORTED_SETS)} and the "
-                    "evaluation sets are only ever scored, never trained on or selected on "
-                    "(use train-fit and val)"
-                )
+            refuse_reported_set(source, key, getattr(self, key), tuple(self.eval_sets))
 
 
 def _project_path(p: str) -> Path:

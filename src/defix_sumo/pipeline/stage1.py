@@ -19,7 +19,7 @@ from pathlib import Path
 from typing import Any
 
 from defix_sumo.agents.registry import AgentSpec
-from defix_sumo.config import ConfigError, to_dict
+from defix_sumo.config import ConfigError, refuse_reported_set, to_dict
 from defix_sumo.io_utils import atomic_write_bytes, read_json
 from defix_sumo.pipeline.collect import COLLECT_DEGRADATION, CollectRequest, collect
 from defix_sumo.pipeline.dagger import DaggerRequest, dagger
@@ -84,12 +84,7 @@ class Stage1Config:
     def validate(self) -> None:
         """Refuse a selection on a reported set, and unknown options (before any work)."""
         for key in ("train_routes", "validation_routes"):
-            value = getattr(self, key)
-            if value in REPORTED_SETS or value in self.eval_sets:
-                raise ConfigError(
-                    f"Stage1Config.{key} = {value!r}: {', '.join(REPORTED_SETS)} and the "
-                    "evaluation sets are only ever scored, never trained on or selected on"
-                )
+            refuse_reported_set("Stage1Config", key, getattr(self, key), tuple(self.eval_sets))
         unknown = set(self.peers) - {kind for _label, kind in BASELINES}
         if unknown:
             raise ConfigError(f"Stage1Config.peers: unknown {sorted(unknown)}")
@@ -97,10 +92,6 @@ class Stage1Config:
             raise ConfigError(
                 f"Stage1Config.eval_rounds must be all or selected: {self.eval_rounds!r}"
             )
-
-
-REPORTED_SETS = ("short", "long")
-"""The route sets results are reported on: no choice may be made on them."""
 
 
 def run_stage1(
