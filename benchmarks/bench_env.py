@@ -20,8 +20,8 @@ from pathlib import Path
 import numpy as np
 
 from defix_sumo.envs.driving import EnvConfig, RouteEnv
-from defix_sumo.pipeline.episode import EpisodeConfig
 from defix_sumo.resources import project_root
+from defix_sumo.runtime.episode import EpisodeConfig
 
 ROOT = project_root()
 

@@ -55,7 +55,7 @@ def measure_child(cmd: list[str]) -> None:
 
 TRAIN_VIA_API = (
     "import sys; from dataclasses import replace; from pathlib import Path; "
-    "from defix_sumo.pipeline.train_il import TrainILConfig, train_il; "
+    "from defix_sumo.stage1.train_il import TrainILConfig, train_il; "
     "train_il(Path(sys.argv[1]), Path(sys.argv[2]), "
     "replace(TrainILConfig.default(), epochs=int(sys.argv[3])))"
 )

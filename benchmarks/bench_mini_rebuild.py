@@ -21,9 +21,9 @@ from pathlib import Path
 
 import libsumo
 
-from defix_sumo.pipeline.episode import EgoStart, Episode, EpisodeConfig
 from defix_sumo.record.reader import read_log
 from defix_sumo.resources import project_root
+from defix_sumo.runtime.episode import EgoStart, Episode, EpisodeConfig
 from defix_sumo.sim.mini_scenario import mini_spec
 from defix_sumo.sim.network import NetworkMap
 from defix_sumo.sim.scenario_file import load_scenario

@@ -23,8 +23,8 @@ def main() -> None:
     from torchrl.data.postprocs import MultiStep
 
     from defix_sumo.agents.dqn import policy_from_il
-    from defix_sumo.pipeline.train_rl import TrainRLConfig, make_env
     from defix_sumo.resources import project_root
+    from defix_sumo.stage2.train_rl import TrainRLConfig, make_env
 
     p = argparse.ArgumentParser(description=__doc__)
     p.add_argument("--capacity", type=int, default=TrainRLConfig.default().buffer_size)

@@ -19,8 +19,8 @@ from pathlib import Path
 import numpy as np
 
 from defix_sumo.agents.autopilot import Autopilot
-from defix_sumo.pipeline.episode import Episode, EpisodeConfig
 from defix_sumo.resources import project_root
+from defix_sumo.runtime.episode import Episode, EpisodeConfig
 from defix_sumo.sim.network import NetworkMap
 from defix_sumo.sim.scenario_file import load_scenario
 from defix_sumo.sim.traffic import BackgroundTraffic, TrafficConfig

@@ -165,7 +165,7 @@ def _random_defix_agent(vote: int):  # noqa: ANN202
     from defix_sumo.agents.dqn import policy_from_il
     from defix_sumo.agents.policy_classifier import KIND as CLF_KIND
     from defix_sumo.agents.policy_classifier import PolicyClassifierNet
-    from defix_sumo.pipeline.library import PolicyEntry, PolicyLibrary
+    from defix_sumo.agents.policy_library import PolicyEntry, PolicyLibrary
     from defix_sumo.sensors.raster_config import CHANNELS
 
     il = _random_il_agent("auto")
@@ -196,7 +196,7 @@ def run_episode(
     il_runtime: str = "auto",
 ) -> dict:
     """Steps/s of ``Episode.step`` as evaluate drives it (no MCAP log, no camera)."""
-    from defix_sumo.pipeline.episode import Episode, EpisodeConfig
+    from defix_sumo.runtime.episode import Episode, EpisodeConfig
 
     net = NetworkMap(ROOT / "networks" / "town05.net.xml")
     scenario = load_scenario(ROOT / "routes" / "long" / "long_00.rou.xml", net)

@@ -1,8 +1,8 @@
 """Which mined starts can be solved at all, by a plan chosen in hindsight? A ceiling per kind.
 
-``benchmarks/gap_oracle.py`` decides when to pull out from what it sees (privileged, but a rule).
-This script decides in hindsight: for each start (the episode ``evaluate`` drives for a
-mini-scenario file and a seed: the same start, SUMO seed and traffic) it replays the start with
+A policy decides from what it sees; this script decides in hindsight: for each start (the
+episode ``evaluate`` drives for a mini-scenario file and a seed: the same start, SUMO seed and
+traffic) it replays the start with
 a family of simple plans, each with a wait of k = 0, 1, 2, … ``--max-wait`` decisions (4 Hz, the
 RL policy's decision period), and stops at the first plan that succeeds. SUMO is deterministic
 for a seed, so the background traffic is the same in every replay until the ego's actions make
@@ -187,9 +187,9 @@ def _plans(spec, max_wait: int):  # noqa: ANN001, ANN202
 
 def _start(task: tuple[str, int, int]) -> dict:
     """Search the waits of one start (the episode ``evaluate`` drives for this file and seed)."""
-    from defix_sumo.pipeline.episode import EgoStart, EpisodeConfig, run_route
-    from defix_sumo.pipeline.evaluate import network_for
     from defix_sumo.resources import resolve_network
+    from defix_sumo.runtime.episode import EgoStart, EpisodeConfig, run_route
+    from defix_sumo.runtime.evaluate import network_for
     from defix_sumo.sim.mini_scenario import mini_spec
     from defix_sumo.sim.scenario_file import load_scenario
 

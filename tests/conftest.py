@@ -28,7 +28,7 @@ def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item
 def evaluate_once(tmp_path_factory: pytest.TempPathFactory) -> Path:
     """Run the real CLI evaluate once per session (400 steps of short_00); return its out dir.
 
-    Shared by tests/pipeline/test_replay.py and tests/robustness/, so a session pays for one run.
+    Shared by tests/replay/test_replay.py and tests/robustness/, so a session pays for one run.
     """
     out = tmp_path_factory.getbasetemp() / "replay_eval"
     log = out / "logs" / "short_00_s0.mcap"

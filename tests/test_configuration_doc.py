@@ -7,7 +7,7 @@ import re
 from pathlib import Path
 
 from defix_sumo.config import ConfigError, from_dict
-from defix_sumo.pipeline.episode import EpisodeConfig
+from defix_sumo.runtime.episode import EpisodeConfig
 
 DOC = Path(__file__).resolve().parents[1] / "docs" / "configuration.md"
 

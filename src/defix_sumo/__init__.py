@@ -1,3 +1,3 @@
 """defix_sumo: detect where a learned driving agent fails on SUMO and fix it with RL (DeFIX)."""
 
-__version__ = "0.1.0"
+__version__ = "0.2.0"

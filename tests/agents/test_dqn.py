@@ -13,8 +13,8 @@ from defix_sumo.agents.checkpoint import save_checkpoint
 from defix_sumo.agents.dqn import KIND, DQNPolicyNet, QHead, RLAgent, policy_from_il
 from defix_sumo.agents.il_net import KIND as IL_KIND
 from defix_sumo.agents.il_net import BrakeNet
+from defix_sumo.agents.policy_library import PolicyEntry, PolicyLibrary
 from defix_sumo.errors import CheckpointError
-from defix_sumo.pipeline.library import PolicyEntry, PolicyLibrary
 
 
 @pytest.fixture

@@ -9,7 +9,7 @@ from defix_sumo.agents.checkpoint import load_model
 from defix_sumo.agents.il_net import KIND
 from defix_sumo.config import ConfigError, load_yaml
 from defix_sumo.data.synthetic import make_synthetic_dataset
-from defix_sumo.pipeline.train_il import TrainILConfig, default_config_path, train_il
+from defix_sumo.stage1.train_il import TrainILConfig, default_config_path, train_il
 
 
 def _cfg(**optim) -> dict:

@@ -5,8 +5,8 @@ from __future__ import annotations
 from defix_sumo.agents.autopilot import Autopilot
 from defix_sumo.agents.overtaker import Overtaker
 from defix_sumo.agents.registry import AgentSpec, build_agent
-from defix_sumo.pipeline.episode import EgoStart, EpisodeConfig, run_route
 from defix_sumo.resources import project_root, resolve_network
+from defix_sumo.runtime.episode import EgoStart, EpisodeConfig, run_route
 from defix_sumo.sim.mini_scenario import mini_spec, seeded_start
 from defix_sumo.sim.network import NetworkMap
 from defix_sumo.sim.scenario_file import load_scenario

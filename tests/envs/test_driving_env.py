@@ -10,9 +10,10 @@ import pytest
 from gymnasium.utils.env_checker import check_env
 
 import defix_sumo.envs  # noqa: F401  (registers the ids)
-from defix_sumo.envs.driving import ACTION_NAMES, EnvConfig, action_decision
-from defix_sumo.pipeline.episode import EpisodeConfig
+from defix_sumo.agents.base import ACTION_NAMES
+from defix_sumo.envs.driving import EnvConfig, action_decision
 from defix_sumo.resources import project_root
+from defix_sumo.runtime.episode import EpisodeConfig
 from defix_sumo.sim.traffic import TrafficConfig
 
 ROOT = project_root()

@@ -25,8 +25,8 @@ def test_the_shipped_defix_agent_is_documented_and_intact() -> None:
 
 
 def test_the_shipped_library_lists_its_policies_and_their_minis() -> None:
-    from defix_sumo.pipeline.classifier_data import library_minis
-    from defix_sumo.pipeline.library import PolicyLibrary
+    from defix_sumo.agents.policy_library import PolicyLibrary
+    from defix_sumo.stage2.classifier_data import library_minis
 
     entries = {e.name: e for e in PolicyLibrary(MODEL_DIR).entries()}
     assert {"stuck_vehicle", "static_obstacle"} <= {e.scenario_kind for e in entries.values()}
@@ -38,9 +38,9 @@ def test_the_shipped_defix_agent_hands_the_stuck_car_to_its_policy(tmp_path: Pat
     """On the bundled stuck-car mini the classifier votes for the stuck-vehicle policy, which then
     drives (the IL agent alone just waits there)."""
     from defix_sumo.agents.registry import AgentSpec, build_agent
-    from defix_sumo.pipeline.episode import EgoStart, EpisodeConfig, StepRecord, run_route
-    from defix_sumo.pipeline.evaluate import network_for
     from defix_sumo.resources import resolve_network
+    from defix_sumo.runtime.episode import EgoStart, EpisodeConfig, StepRecord, run_route
+    from defix_sumo.runtime.evaluate import network_for
     from defix_sumo.sim.mini_scenario import mini_spec
     from defix_sumo.sim.scenario_file import load_scenario
 

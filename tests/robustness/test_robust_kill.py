@@ -19,11 +19,11 @@ from pathlib import Path
 import pytest
 
 from defix_sumo.io_utils import read_json
-from defix_sumo.pipeline import replay_render
-from defix_sumo.pipeline.replay import ReplayError, summarize
-from defix_sumo.pipeline.replay_export import export_scenario
-from defix_sumo.pipeline.replay_render import render
 from defix_sumo.record import read_log
+from defix_sumo.replay import render as replay_render
+from defix_sumo.replay.export import export_scenario
+from defix_sumo.replay.load import ReplayError, summarize
+from defix_sumo.replay.render import render
 from defix_sumo.resources import project_root
 
 ROOT = project_root()

@@ -19,10 +19,10 @@ from hypothesis import strategies as st
 from mcap.writer import Writer
 
 from defix_sumo import cli
-from defix_sumo.pipeline.replay import ReplayError, load_replay, summarize
-from defix_sumo.pipeline.replay_export import export_scenario
-from defix_sumo.pipeline.replay_render import render
 from defix_sumo.record import LogReadError, read_log
+from defix_sumo.replay.export import export_scenario
+from defix_sumo.replay.load import ReplayError, load_replay, summarize
+from defix_sumo.replay.render import render
 
 EXAMPLES = int(os.environ.get("DEFIX_FUZZ_EXAMPLES", "25"))
 

@@ -12,12 +12,12 @@ from defix_sumo.agents.autopilot import Autopilot
 from defix_sumo.agents.registry import AgentSpec
 from defix_sumo.config import from_dict
 from defix_sumo.io_utils import read_json
-from defix_sumo.pipeline import evaluate as evaluate_mod
-from defix_sumo.pipeline.episode import EpisodeConfig, StepRecord, run_route
-from defix_sumo.pipeline.evaluate import EvalRequest, evaluate
-from defix_sumo.pipeline.replay import format_summary, summarize
 from defix_sumo.record import read_log
+from defix_sumo.replay.load import format_summary, summarize
 from defix_sumo.resources import project_root
+from defix_sumo.runtime import evaluate as evaluate_mod
+from defix_sumo.runtime.episode import EpisodeConfig, StepRecord, run_route
+from defix_sumo.runtime.evaluate import EvalRequest, evaluate
 from defix_sumo.sim.network import NetworkMap
 from defix_sumo.sim.scenario_file import ScenarioError, load_scenario
 from defix_sumo.sim.world import SimulationError

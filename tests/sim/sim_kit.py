@@ -15,7 +15,7 @@ from typing import Any
 import numpy as np
 
 from defix_sumo.agents.base import Decision, PrivilegedInputs
-from defix_sumo.pipeline.episode import EpisodeConfig, RouteResult, StepRecord, run_route
+from defix_sumo.runtime.episode import EpisodeConfig, RouteResult, StepRecord, run_route
 from defix_sumo.sim.network import NetworkMap
 from defix_sumo.sim.scenario_file import load_scenario
 from defix_sumo.sim.state import ActorState, EgoState

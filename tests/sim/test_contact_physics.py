@@ -10,7 +10,7 @@ import sim_kit as kit
 
 from defix_sumo.agents.autopilot import Autopilot
 from defix_sumo.agents.baselines import CruiseAgent, SumoAgent
-from defix_sumo.pipeline.episode import EpisodeConfig
+from defix_sumo.runtime.episode import EpisodeConfig
 from defix_sumo.sim.contact import resolve_move
 from defix_sumo.sim.infractions import overlapping
 from defix_sumo.sim.network import NetworkMap

@@ -15,13 +15,13 @@ import sim_kit as kit  # noqa: E402
 
 from defix_sumo.agents.autopilot import Autopilot  # noqa: E402
 from defix_sumo.agents.baselines import CruiseAgent  # noqa: E402
-from defix_sumo.pipeline.episode import EgoStart, Episode, EpisodeConfig, run_route  # noqa: E402
-from defix_sumo.pipeline.mine import mine  # noqa: E402
 from defix_sumo.record.reader import read_log  # noqa: E402
+from defix_sumo.runtime.episode import EgoStart, Episode, EpisodeConfig, run_route  # noqa: E402
 from defix_sumo.sim.mini_scenario import mini_spec  # noqa: E402
 from defix_sumo.sim.network import NetworkMap  # noqa: E402
 from defix_sumo.sim.scenario_file import Scenario, ScenarioError, load_scenario  # noqa: E402
 from defix_sumo.sim.surroundings import SNAPSHOT_PREFIX, actor_pose  # noqa: E402
+from defix_sumo.stage2.mine import mine  # noqa: E402
 
 SHORT = kit.REPO_ROOT / "routes" / "short"
 STEP_S = 0.05

@@ -26,6 +26,18 @@ class Decision:
     """Name of the policy that produced it (``"il"``, ``"rl:stuck_0"``, ``"autopilot"``)."""
 
 
+ACTION_NAMES = ("brake", "lane_left", "keep_lane", "lane_right")
+"""Meaning of each discrete action of the RL policies and their gym envs (the paper's high-level
+RL actions)."""
+ACTION_DECISIONS: tuple[Decision, ...] = (
+    Decision(brake=True, lane_shift=0, policy="rl"),
+    Decision(brake=False, lane_shift=+1, policy="rl"),
+    Decision(brake=False, lane_shift=0, policy="rl"),
+    Decision(brake=False, lane_shift=-1, policy="rl"),
+)
+"""Action index → the decision the shared controllers execute."""
+
+
 @dataclass(frozen=True, slots=True)
 class Control:
     """Low-level actuation, CARLA-style ranges."""

@@ -28,7 +28,7 @@ from defix_sumo.agents.base import Decision, SensorObservation
 from defix_sumo.agents.switching import IL_CLASS, PolicySwitch, SwitchConfig
 
 LANE_CHANGES = (1, 3)
-"""The RL action indices of *lane left* and *lane right* (``envs.driving.ACTION_NAMES``)."""
+"""The RL action indices of *lane left* and *lane right* (``agents.base.ACTION_NAMES``)."""
 MAX_MANOEUVRE_STEPS = 200
 """Longest run of steps a lane-changing policy keeps the wheel against IL votes [steps]
 (10 s at 20 Hz; a pass of a stuck car takes 5–8 s of lane left)."""
@@ -61,7 +61,7 @@ class DefixAgent:
         from defix_sumo.agents.il_agent import ILAgent
         from defix_sumo.agents.il_runtime import compile_forward
         from defix_sumo.agents.policy_classifier import KIND, PolicyClassifierNet
-        from defix_sumo.pipeline.library import PolicyLibrary
+        from defix_sumo.agents.policy_library import PolicyLibrary
         from defix_sumo.sensors.raster_config import CHANNELS, RasterConfig
 
         self.il = ILAgent(

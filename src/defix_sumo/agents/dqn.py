@@ -257,8 +257,8 @@ class RLAgent:
         name: str = "rl",
         decision_period: int | None = None,
     ) -> None:
+        from defix_sumo.agents.base import ACTION_DECISIONS
         from defix_sumo.agents.checkpoint import load_model
-        from defix_sumo.envs.driving import ACTION_DECISIONS
 
         model, ckpt = load_model(checkpoint_path, KIND)
         assert isinstance(model, DQNPolicyNet)
@@ -283,7 +283,7 @@ class RLAgent:
 
     @property
     def last_action(self) -> int:
-        """The action being held (``envs.driving.ACTION_NAMES`` index; 2 = keep lane)."""
+        """The action being held (``agents.base.ACTION_NAMES`` index; 2 = keep lane)."""
         return self._action
 
     def q_values(self, obs: SensorObservation) -> np.ndarray:

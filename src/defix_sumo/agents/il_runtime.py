@@ -101,7 +101,7 @@ def _onnx_logits(model: BrakeNet, raster_shape: tuple[int, ...], device: torch.d
         )
         graph = path.read_bytes()
     options = ort.SessionOptions()
-    # as many threads as torch was given: worker processes run one each (pipeline/backend.py)
+    # as many threads as torch was given: worker processes run one each (runtime/backend.py)
     options.intra_op_num_threads = max(1, torch.get_num_threads())
     options.inter_op_num_threads = 1
     options.execution_mode = ort.ExecutionMode.ORT_SEQUENTIAL

@@ -67,7 +67,7 @@ def _rl(spec: AgentSpec) -> Agent:
         return RLAgent(Path(spec.checkpoint), name=str(policy or Path(spec.checkpoint).stem))
     if not (library and policy):
         raise ValueError("--agent rl needs --library LIB_DIR --policy NAME (or --checkpoint)")
-    from defix_sumo.pipeline.library import PolicyLibrary
+    from defix_sumo.agents.policy_library import PolicyLibrary
 
     path = PolicyLibrary(str(library)).checkpoint(str(policy))
     return RLAgent(path, name=str(policy))

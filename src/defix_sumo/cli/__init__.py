@@ -34,6 +34,7 @@ VERBS: dict[str, Callable[[list[str]], int]] = {
     "train-classifier": classifier.cmd_train_classifier,
     "loop": loop.cmd_loop,
     "report": loop.cmd_report,
+    "ship": loop.cmd_ship,
 }
 """Verb → handler, in the order ``--help`` lists them; later stages register theirs here."""
 

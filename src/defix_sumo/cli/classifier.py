@@ -73,7 +73,8 @@ def cmd_train_classifier(argv: list[str]) -> int:
         p.error(str(exc))
     from defix_sumo.agents.registry import AgentSpec
     from defix_sumo.config import load_yaml
-    from defix_sumo.pipeline.classifier_data import (
+    from defix_sumo.resources import project_root, resolve_network, resolve_routes
+    from defix_sumo.stage2.classifier_data import (
         collect_classifier_data,
         collect_library_mini_data,
         collect_policy_mini_data,
@@ -82,12 +83,11 @@ def cmd_train_classifier(argv: list[str]) -> int:
         load_labelled,
         policy_drive_count,
     )
-    from defix_sumo.pipeline.train_classifier import (
+    from defix_sumo.stage2.train_classifier import (
         TrainClassifierConfig,
         library_classes,
         train_classifier,
     )
-    from defix_sumo.resources import project_root, resolve_network, resolve_routes
 
     cfg = load_yaml(
         TrainClassifierConfig,

@@ -44,7 +44,7 @@ def _seeds(text: str) -> tuple[int, ...]:
 def _add_run_args(p: argparse.ArgumentParser) -> None:
     """Add the options of every verb that drives routes, so they read the same everywhere."""
     # the registry imports only the backends' own modules (stdlib; Ray is imported when used)
-    from defix_sumo.pipeline.workers import BACKENDS
+    from defix_sumo.runtime.workers import BACKENDS
 
     p.add_argument(
         "--routes",
@@ -83,7 +83,7 @@ def _episode_config(args: argparse.Namespace) -> Any:
     without editing it.
     """
     from defix_sumo.config import load_yaml
-    from defix_sumo.pipeline.episode import EpisodeConfig
+    from defix_sumo.runtime.episode import EpisodeConfig
 
     cfg = load_yaml(EpisodeConfig, args.config)
     if args.vehicles is not None:

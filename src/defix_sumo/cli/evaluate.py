@@ -1,7 +1,7 @@
 """CLI verb ``evaluate``: score an agent on a route set and print the table.
 
 The table formatting sits beside the verb because only ``evaluate`` prints it; the scores
-themselves come from :func:`defix_sumo.pipeline.evaluate.evaluate`, so Python callers get the
+themselves come from :func:`defix_sumo.runtime.evaluate.evaluate`, so Python callers get the
 same numbers without the CLI.
 """
 
@@ -83,8 +83,8 @@ def cmd_evaluate(argv: list[str]) -> int:
     _add_run_args(p)
     args = p.parse_args(argv)
     from defix_sumo.agents.registry import AgentSpec
-    from defix_sumo.pipeline.evaluate import EvalRequest, evaluate
     from defix_sumo.resources import resolve_network
+    from defix_sumo.runtime.evaluate import EvalRequest, evaluate
 
     name, files = _route_files(args)
     options = tuple(

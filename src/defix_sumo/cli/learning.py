@@ -22,7 +22,7 @@ def _train_config(args: argparse.Namespace) -> Any:
     """
     from dataclasses import replace
 
-    from defix_sumo.pipeline.train_il import TrainILConfig, default_config_path
+    from defix_sumo.stage1.train_il import TrainILConfig, default_config_path
 
     cfg = TrainILConfig.from_yaml(args.config or default_config_path())
     if getattr(args, "epochs", None) is not None:
@@ -61,13 +61,13 @@ def cmd_collect(argv: list[str]) -> int:
     from dataclasses import replace
 
     from defix_sumo.agents.registry import AgentSpec
-    from defix_sumo.pipeline.collect import (
+    from defix_sumo.resources import resolve_network
+    from defix_sumo.stage1.collect import (
         COLLECT_DEGRADATION,
         STANDSTILL_KEEP_ONE_IN,
         CollectRequest,
         collect,
     )
-    from defix_sumo.resources import resolve_network
 
     _name, files = _route_files(args)
     episode = _episode_config(args)
@@ -109,7 +109,7 @@ def cmd_train_il(argv: list[str]) -> int:
     p.add_argument("--config", default=None, help="YAML (default: configs/il.yaml)")
     p.add_argument("--epochs", type=int, default=None)
     args = p.parse_args(argv)
-    from defix_sumo.pipeline.train_il import train_il
+    from defix_sumo.stage1.train_il import train_il
 
     metrics = train_il(args.data, args.out, _train_config(args))
     print(json.dumps({k: v for k, v in metrics.items() if not isinstance(v, list)}, indent=2))
@@ -130,8 +130,8 @@ def cmd_dagger(argv: list[str]) -> int:
     _add_run_args(p)
     p.set_defaults(routes="train-fit")  # train less val: val stays unseen
     args = p.parse_args(argv)
-    from defix_sumo.pipeline.dagger import DaggerRequest, dagger
     from defix_sumo.resources import resolve_network
+    from defix_sumo.stage1.dagger import DaggerRequest, dagger
 
     _name, files = _route_files(args)
     ns = argparse.Namespace(config=args.train_config, epochs=args.epochs)
@@ -168,7 +168,7 @@ def cmd_stage1(argv: list[str]) -> int:
     from dataclasses import replace
 
     from defix_sumo.config import load_yaml
-    from defix_sumo.pipeline.stage1 import Stage1Config, render_markdown, run_stage1
+    from defix_sumo.stage1.run import Stage1Config, render_markdown, run_stage1
 
     cfg = load_yaml(Stage1Config, args.config)
     if args.workers is not None:

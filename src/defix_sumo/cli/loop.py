@@ -1,4 +1,4 @@
-"""CLI verbs ``loop`` (the DeFIX loop, resumable) and ``report`` (Table II of a run)."""
+"""CLI verbs ``loop`` (the DeFIX loop, resumable), ``report`` (Table II of a run) and ``ship``."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ from pathlib import Path
 
 def cmd_loop(argv: list[str]) -> int:
     """Run the DeFIX loop: evaluate, mine, fix with RL, retrain the classifier, evaluate."""
-    from defix_sumo.pipeline.workers import BACKENDS
+    from defix_sumo.runtime.workers import BACKENDS
 
     p = argparse.ArgumentParser(prog="defix_sumo loop", description=cmd_loop.__doc__)
     p.add_argument("--config", required=True, help="loop YAML (configs/tiny|quick|full.yaml)")
@@ -25,9 +25,9 @@ def cmd_loop(argv: list[str]) -> int:
     args = p.parse_args(argv)
     from dataclasses import replace
 
-    from defix_sumo.pipeline.loop import LoopConfig, run_loop
-    from defix_sumo.pipeline.report import render_report
     from defix_sumo.resources import project_root
+    from defix_sumo.stage2.loop import LoopConfig, run_loop
+    from defix_sumo.stage2.report import render_report
 
     path = Path(args.config)
     if (
@@ -56,8 +56,25 @@ def cmd_report(argv: list[str]) -> int:
     p = argparse.ArgumentParser(prog="defix_sumo report", description=cmd_report.__doc__)
     p.add_argument("run", type=Path, help="a loop run directory")
     args = p.parse_args(argv)
-    from defix_sumo.pipeline.report import render_report
+    from defix_sumo.stage2.report import render_report
 
     print(render_report(args.run))
     print(f"wrote {args.run / 'report.md'} and {args.run / 'infractions.png'}")
+    return 0
+
+
+def cmd_ship(argv: list[str]) -> int:
+    """Ship a loop iteration's DeFIX agent (library, minis, classifier) with its model card."""
+    p = argparse.ArgumentParser(prog="defix_sumo ship", description=cmd_ship.__doc__)
+    p.add_argument("run", type=Path, help="a loop run directory")
+    p.add_argument("--iteration", type=int, required=True, help="whose agent to ship (K)")
+    p.add_argument("--out", type=Path, required=True, help="destination, e.g. models/defix")
+    p.add_argument("--commit", default=None, help="the commit the run ran (default: git HEAD)")
+    p.add_argument("--config", default="CONFIG.yaml", help="the loop config it ran, for the card")
+    args = p.parse_args(argv)
+    from defix_sumo.stage2.ship import ship
+
+    card = ship(args.run, args.iteration, args.out, commit=args.commit, config_name=args.config)
+    print(f"shipped {card['what']} to {args.out} ({len(card['policies'])} policies)")
+    print(f"wrote {args.out / 'model.json'} and {args.out / 'README.md'}")
     return 0

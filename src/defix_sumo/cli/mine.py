@@ -25,7 +25,7 @@ def cmd_mine(argv: list[str]) -> int:
         "..., or background); repeatable",
     )
     args = p.parse_args(argv)
-    from defix_sumo.pipeline.mine import mine
+    from defix_sumo.stage2.mine import mine
 
     result = mine(args.runs, args.out, scenario_kinds=args.scenario_kind)
     for note in result.skipped:

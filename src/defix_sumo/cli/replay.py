@@ -2,7 +2,7 @@
 
     python -m defix_sumo replay LOG.mcap                      # summary
     python -m defix_sumo replay LOG.mcap --json               # summary as JSON
-    python -m defix_sumo replay LOG.mcap --render OUT.mp4     # video (or a folder of PNGs)
+    python -m defix_sumo replay LOG.mcap --render OUT.mp4     # video (OUT.png: strip; DIR: PNGs)
         [--from T0] [--to T1] [--around-infraction K [--window S]] [--fps F] [--scale N]
     python -m defix_sumo replay LOG.mcap --scenario OUT.rou.xml --at T   # moment -> scenario
 
@@ -41,7 +41,8 @@ def cmd_replay(argv: list[str]) -> int:
         type=Path,
         default=None,
         metavar="OUT",
-        help="write the frames: OUT.mp4 (mp4v video) or a folder of PNGs",
+        help="write the frames: OUT.mp4 (mp4v video), OUT.png (a strip of --strip frames) or "
+        "a folder of PNGs",
     )
     g.add_argument(
         "--from",
@@ -72,6 +73,9 @@ def cmd_replay(argv: list[str]) -> int:
     g.add_argument(
         "--scale", type=int, default=4, help="upscaling of the 128 px raster (default 4)"
     )
+    g.add_argument(
+        "--strip", type=int, default=4, help="frames side by side in an OUT.png (default 4)"
+    )
     e = p.add_argument_group("scenario export")
     e.add_argument(
         "--scenario",
@@ -89,10 +93,10 @@ def cmd_replay(argv: list[str]) -> int:
     )
     args = p.parse_args(argv)
 
-    from defix_sumo.pipeline.replay import ReplayError, format_summary, load_replay, summarize
-    from defix_sumo.pipeline.replay_export import export_scenario
-    from defix_sumo.pipeline.replay_render import DEFAULT_WINDOW_S, render, time_window
     from defix_sumo.record.reader import LogReadError
+    from defix_sumo.replay.export import export_scenario
+    from defix_sumo.replay.load import ReplayError, format_summary, load_replay, summarize
+    from defix_sumo.replay.render import DEFAULT_WINDOW_S, render, time_window
 
     window = DEFAULT_WINDOW_S if args.window is None else args.window
     if args.render is None and (args.t_from is not None or args.t_to is not None):
@@ -117,6 +121,7 @@ def cmd_replay(argv: list[str]) -> int:
                 fps=args.fps,
                 scale=args.scale,
                 net=args.net,
+                strip=args.strip,
             )
             for note in res.notes:
                 print(f"note: {note}", file=sys.stderr)

@@ -27,12 +27,12 @@ def cmd_train_rl(argv: list[str]) -> int:
     args = p.parse_args(argv)
     from dataclasses import replace
 
+    from defix_sumo.agents.policy_library import PolicyEntry, PolicyLibrary
     from defix_sumo.config import load_yaml
-    from defix_sumo.pipeline.library import PolicyEntry, PolicyLibrary
-    from defix_sumo.pipeline.train_rl import TrainRLConfig, train_rl
     from defix_sumo.resources import project_root, resolve_routes
     from defix_sumo.sim.mini_scenario import mini_spec
     from defix_sumo.sim.scenario_file import load_scenario
+    from defix_sumo.stage2.train_rl import TrainRLConfig, train_rl
 
     cfg = TrainRLConfig.default() if args.config is None else load_yaml(TrainRLConfig, args.config)
     overrides = {k: getattr(args, k) for k in ("frames", "workers", "seed")}

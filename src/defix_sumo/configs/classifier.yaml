@@ -1,4 +1,4 @@
-# The DeFIX policy classifier (pipeline/train_classifier.py): IL + one class per library policy,
+# The DeFIX policy classifier (stage2/train_classifier.py): IL + one class per library policy,
 # trained from scratch on the IL agent's labelled drives.
 label_rule: hazard        # hazard: while a stuck actor is the hazard ahead, moving too (docs/defix.md); window: from the first stop behind it; paper: reward <= 0
 epochs: 3

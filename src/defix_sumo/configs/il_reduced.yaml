@@ -1,4 +1,4 @@
-# IL brake-net training (pipeline.train_il.TrainILConfig; flat keys, grouped by concern).
+# IL brake-net training (stage1.train_il.TrainILConfig; flat keys, grouped by concern).
 # Paper: SGD lr 1e-2, momentum 0.9, batch 32, 50 epochs, lr x0.1 at epochs 10 and 20.
 # Defaults differ for a CPU budget: fewer epochs, and Adam lr 1e-3, because SGD at the paper's
 # settings left the BCE flat for 4 epochs on a synthetic brake task where Adam reached val F1 0.9

@@ -1,4 +1,4 @@
-# DQN on the frozen IL features (pipeline/train_rl.py); one frame = one decision held for
+# DQN on the frozen IL features (stage2/train_rl.py); one frame = one decision held for
 # decision_period simulation steps.
 frames: 30000               # decisions collected
 decision_period: 5          # [steps] an action is held (4 Hz at 20 Hz)
@@ -24,7 +24,7 @@ explore_hold_max: 20        # [decisions] an exploratory action is held 1..20 de
 eval_every_frames: 5000
 eval_episodes: 60           # greedy episodes per checkpoint evaluation: with 20 the best checkpoint was picked by noise (3 seeds held out: 76.4 vs 85.1 %, docs/results.md)
 eval_from_frames: 15000      # no evaluation while ε anneals: the 5k/10k checkpoints scored 0.00-0.17 where the best scored 0.48-0.60 (2 runs, docs/benchmarks.md)
-eval_in_background: true    # checkpoint evaluations in a second process while collection goes on (pipeline/background_eval.py)
+eval_in_background: true    # checkpoint evaluations in a second process while collection goes on (stage2/background_eval.py)
 eval_seed: 10000            # evaluation seeds 10000.. are never used in training
 seed: 0
 workers: 2                  # collector processes: a sync collector leaves the trainer's core idle while one collects (5k frames: 120 vs 210 s on 2 cores, docs/benchmarks.md)
@@ -32,6 +32,6 @@ traffic_vehicles: null      # null = the episode default
 traffic_pedestrians: null
 torch_threads: 1
 approach_share: 0.0          # share of training resets started on the approach at 7 m/s, 15-25 m before the spot (0 = the minis own starts at rest)
-prioritized_replay: false   # sample by TD error (pipeline/prioritized_replay.py); 3 seeds: 82.7 / 76.9 % held out, the same as uniform (docs/results.md)
+prioritized_replay: false   # sample by TD error (stage2/prioritized_replay.py); 3 seeds: 82.7 / 76.9 % held out, the same as uniform (docs/results.md)
 priority_alpha: 0.6
 priority_beta: 0.4

@@ -1,4 +1,4 @@
-# Stage 1 at the paper's scale (python -m defix_sumo stage1 --config ...); see pipeline/stage1.py
+# Stage 1 at the paper's scale (python -m defix_sumo stage1 --config ...); see stage1/run.py
 d0_samples: 20000        # the paper: ~22k
 train_routes: train-fit  # train less its validation routes (resources.VALIDATION_EVERY_N)
 validation_routes: val   # every round is scored here in closed loop; the best by DS is shipped

@@ -1,6 +1,6 @@
 # Stage 1 at a scale that fits a short run on 2 cores: the full 20k D0 on `train-fit` (seeds
 # 0, 1, 2, seed-major; standstill "brake" frames thinned one in 20, drive-offs after a stop
-# sampled every 2nd step; pipeline/collect.py), 2,000 DAgger samples a round (seed 0), every
+# sampled every 2nd step; stage1/collect.py), 2,000 DAgger samples a round (seed 0), every
 # round scored on `val` x seed 0, the selected round and the baselines on the first 8 short and
 # 2 long routes x 3 seeds. Train with configs/il_reduced.yaml (8 epochs).
 d0_samples: 20000

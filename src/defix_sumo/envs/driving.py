@@ -1,4 +1,4 @@
-"""Gymnasium environments over the shared stepping :class:`~defix_sumo.pipeline.episode.Episode`.
+"""Gymnasium environments over the shared stepping :class:`~defix_sumo.runtime.episode.Episode`.
 
 * ``defix_sumo/MiniScenario-v0`` — one mined failure at a time (``sim/mini_scenario.py``): each
   reset draws a mini-scenario and a start 3–10 m (the file's range) before the failure spot;
@@ -30,22 +30,12 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from defix_sumo.agents.base import Decision, SensorObservation
-from defix_sumo.pipeline.episode import SPEED_HISTORY_LEN, EgoStart, Episode, EpisodeConfig
+from defix_sumo.agents.base import ACTION_DECISIONS, Decision, SensorObservation
+from defix_sumo.runtime.episode import SPEED_HISTORY_LEN, EgoStart, Episode, EpisodeConfig
 from defix_sumo.sensors.raster_config import RasterConfig
 from defix_sumo.sim.mini_scenario import MiniSpec, mini_spec
 from defix_sumo.sim.network import NetworkMap
 from defix_sumo.sim.scenario_file import Scenario, load_scenario
-
-ACTION_NAMES = ("brake", "lane_left", "keep_lane", "lane_right")
-"""Meaning of each discrete action (the paper's high-level RL actions)."""
-ACTION_DECISIONS: tuple[Decision, ...] = (
-    Decision(brake=True, lane_shift=0, policy="rl"),
-    Decision(brake=False, lane_shift=+1, policy="rl"),
-    Decision(brake=False, lane_shift=0, policy="rl"),
-    Decision(brake=False, lane_shift=-1, policy="rl"),
-)
-"""Action index → the decision the shared controllers execute."""
 
 TARGET_BOUND_M = 100.0
 """Bound of the target's coordinates [m]: the near waypoint is 4-8 m ahead, and an episode ends

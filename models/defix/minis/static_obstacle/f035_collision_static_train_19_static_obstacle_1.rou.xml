@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- mini-scenario mined by defix_sumo.pipeline.mine from /work/main/runs/full2/iter_1/eval_train/logs/train_19_s0.mcap (t=28.3 s): collision_static at static_obstacle_1; edit freely (docs/scenarios.md) -->
+<!-- mini-scenario mined by defix_sumo.pipeline.mine from iter_1/eval_train/logs/train_19_s0.mcap (t=28.3 s): collision_static at static_obstacle_1; edit freely (docs/scenarios.md) -->
 <routes>
     <vType id="ego_car" vClass="passenger" length="4.6" width="1.9" sigma="0" />
     <vType id="adversary_car" vClass="passenger" length="4.6" width="1.9" sigma="0" />
@@ -24,7 +24,7 @@
         <param key="defix.mini.forbid" value="" />
         <param key="defix.mini.spot_x" value="0.12" />
         <param key="defix.mini.spot_y" value="378.51" />
-        <param key="defix.mini.source_log" value="/work/main/runs/full2/iter_1/eval_train/logs/train_19_s0.mcap" />
+        <param key="defix.mini.source_log" value="iter_1/eval_train/logs/train_19_s0.mcap" />
         <param key="defix.mini.source_time_s" value="28.3" />
         <param key="defix.mini.group" value="f035_collision_static_train_19_static_obstacle_1" />
     </vehicle>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- mini-scenario mined by defix_sumo.pipeline.mine from /work/main/runs/full2/iter_1/eval_train/logs/train_41_s0.mcap (t=9.0 s): collision_static at static_obstacle_0; edit freely (docs/scenarios.md) -->
+<!-- mini-scenario mined by defix_sumo.pipeline.mine from iter_1/eval_train/logs/train_41_s0.mcap (t=9.0 s): collision_static at static_obstacle_0; edit freely (docs/scenarios.md) -->
 <routes>
     <vType id="ego_car" vClass="passenger" length="4.6" width="1.9" sigma="0" />
     <vType id="adversary_car" vClass="passenger" length="4.6" width="1.9" sigma="0" />
@@ -24,7 +24,7 @@
         <param key="defix.mini.forbid" value="" />
         <param key="defix.mini.spot_x" value="701.91" />
         <param key="defix.mini.spot_y" value="587.62" />
-        <param key="defix.mini.source_log" value="/work/main/runs/full2/iter_1/eval_train/logs/train_41_s0.mcap" />
+        <param key="defix.mini.source_log" value="iter_1/eval_train/logs/train_41_s0.mcap" />
         <param key="defix.mini.source_time_s" value="9" />
         <param key="defix.mini.group" value="f038_collision_static_train_41_static_obstacle_0" />
     </vehicle>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- mini-scenario mined by defix_sumo.pipeline.mine from /work/main/runs/full/iter_0/eval_train/logs/train_02_s0.mcap (t=191.7 s): agent_blocked at stuck_vehicle_1; edit freely (docs/scenarios.md) -->
+<!-- mini-scenario mined by defix_sumo.pipeline.mine from iter_0/eval_train/logs/train_02_s0.mcap (t=191.7 s): agent_blocked at stuck_vehicle_1; edit freely (docs/scenarios.md) -->
 <routes>
     <vType id="ego_car" vClass="passenger" length="4.6" width="1.9" sigma="0" />
     <vType id="adversary_car" vClass="passenger" length="4.6" width="1.9" sigma="0" />
@@ -24,7 +24,7 @@
         <param key="defix.mini.forbid" value="" />
         <param key="defix.mini.spot_x" value="87.5" />
         <param key="defix.mini.spot_y" value="701.75" />
-        <param key="defix.mini.source_log" value="/work/main/runs/full/iter_0/eval_train/logs/train_02_s0.mcap" />
+        <param key="defix.mini.source_log" value="iter_0/eval_train/logs/train_02_s0.mcap" />
         <param key="defix.mini.source_time_s" value="191.7" />
         <param key="defix.mini.group" value="f005_agent_blocked_train_02_stuck_vehicle_1" />
     </vehicle>

@@ -1,1 +1,0 @@
-"""pipeline layer of defix_sumo."""

@@ -1,0 +1,432 @@
+"""Export the situation at one moment of an episode log as a scenario file.
+
+:func:`export_scenario` writes the moment at time ``T`` in the format users author
+(``docs/scenarios.md``) and validates it with :func:`~defix_sumo.sim.scenario_file.load_scenario`
+before it is (atomically: temp file + rename) written, so the file can go straight into
+``evaluate``: a failure seen in a log becomes a scenario that reproduces it.
+
+The log is read by :mod:`defix_sumo.replay.load`; this module only turns a
+:class:`~defix_sumo.replay.load.Replay` into route-file XML.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import re
+import tempfile
+import warnings
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+from xml.sax.saxutils import quoteattr
+
+from defix_sumo.record.reader import EpisodeLog
+from defix_sumo.replay.load import (
+    Replay,
+    ReplayError,
+    _dict,
+    _network,
+    _num,
+    _resolve_file,
+    _str,
+    load_replay,
+)
+
+NEAR_M = 50.0
+"""Actors within this distance of the ego are considered by the scenario export [m]."""
+STOPPED_MPS = 0.3
+"""An actor slower than this (over the last second before ``T``) counts as stopped [m/s]."""
+_STOPPED_WINDOW_S = 1.0
+
+ACTOR_VTYPES = {
+    "stuck_vehicle": "adversary_car",
+    "leading_brake": "adversary_car",
+    "oncoming_left_turn": "adversary_car",
+    "red_light_runner": "runner_car",
+    "static_obstacle": "obstacle_box",
+    "jaywalker": "jaywalker_ped",
+}
+"""Bundled vType of each scenario kind (used when the log's route file is not available)."""
+
+
+@dataclass(frozen=True, slots=True)
+class ExportResult:
+    """What :func:`export_scenario` wrote and decided."""
+
+    path: Path
+    route_id: str
+    time_s: float
+    edges: tuple[str, ...]
+    depart_pos_m: float
+    depart_lane: int
+    kept: tuple[str, ...]
+    """Scenario actors of the log kept (still ahead of the ego)."""
+    stuck: tuple[str, ...]
+    """Stopped actors near the ego turned into stuck vehicles (their new ids)."""
+    dropped: tuple[str, ...]
+    """``"id: why"`` for actors not exported."""
+
+
+def _lane_of(
+    net: Any, x: float, y: float, yaw: float | None, radius: float = 3.0
+) -> tuple[Any, float] | None:
+    """Find the passenger lane under ``(x, y)`` heading like ``yaw``: ``(lane, position)``."""
+    best: tuple[float, Any, float] | None = None
+    try:
+        with warnings.catch_warnings():  # sumolib warns once that rtree is not installed
+            warnings.simplefilter("ignore", UserWarning)
+            candidates = net.getNeighboringLanes(x, y, radius, includeJunctions=False)
+    except Exception:  # noqa: BLE001 - sumolib geometry on odd input
+        return None
+    for lane, dist in candidates:
+        if lane.getID().startswith(":") or not lane.allows("passenger"):
+            continue
+        pos, _ = lane.getClosestLanePosAndDist((x, y))
+        penalty = 0.0
+        if yaw is not None:
+            heading = _lane_heading(lane, pos)
+            diff = abs((yaw - heading + math.pi) % (2 * math.pi) - math.pi)
+            if diff > math.radians(60):
+                continue
+            penalty = diff
+        score = float(dist) + penalty
+        if best is None or score < best[0]:
+            best = (score, lane, float(pos))
+    return None if best is None else (best[1], best[2])
+
+
+def _lane_heading(lane: Any, pos: float) -> float:
+    shape = lane.getShape()
+    acc = 0.0
+    for (x0, y0), (x1, y1) in zip(shape, shape[1:], strict=False):
+        seg = math.hypot(x1 - x0, y1 - y0)
+        if acc + seg >= pos or (x1, y1) == shape[-1]:
+            return math.atan2(y1 - y0, x1 - x0)
+        acc += seg
+    return 0.0
+
+
+def _edge_runs(geo: Any, n_edges: int) -> list[tuple[float, float]]:
+    """``(s_start, s_end)`` along the route polyline of each route edge, in route order."""
+    runs: list[tuple[float, float]] = []
+    prev: str | None = None
+    for i, lane in enumerate(geo.lanes):
+        s0, s1 = float(geo.s[i]), float(geo.s[i + 1])
+        if lane.startswith(":"):
+            prev = lane
+            continue
+        if prev is not None and prev == lane and runs:
+            runs[-1] = (runs[-1][0], s1)
+        else:
+            runs.append((s0, s1))
+        prev = lane
+    return runs[:n_edges]
+
+
+def _safe_id(raw: str) -> str:
+    return re.sub(r"[^A-Za-z0-9_.\-]", "_", raw) or "actor"
+
+
+def _fmt(v: float) -> str:
+    return f"{v:.2f}".rstrip("0").rstrip(".") if math.isfinite(v) else "0"
+
+
+def _stopped_ids(rep: Replay, t: float) -> set[str]:
+    """Actors whose position moved less than ``STOPPED_MPS`` over the second before ``t``."""
+    window = [
+        (ts, acts) for ts, acts in rep.scenes if t - _STOPPED_WINDOW_S - 1e-6 <= ts <= t + 1e-6
+    ]
+    if len(window) < 2:
+        return set()
+    (t0, first), (t1, last) = window[0], window[-1]
+    dt = t1 - t0
+    if dt <= 1e-6:
+        return set()
+    start = {a.actor_id: a for a in first}
+    out = set()
+    for a in last:
+        b = start.get(a.actor_id)
+        if b is not None and math.hypot(a.x - b.x, a.y - b.y) / dt < STOPPED_MPS:
+            out.add(a.actor_id)
+    return out
+
+
+def export_scenario(
+    log_or_path: EpisodeLog | Replay | Path | str,
+    out: Path | str,
+    at_s: float,
+    *,
+    net: Path | str | None = None,
+    near_m: float = NEAR_M,
+) -> ExportResult:
+    """Write the situation at time ``at_s`` as a scenario file that ``evaluate`` accepts.
+
+    The ego's route is the rest of ``/route_info`` ``ego_edges`` from the edge it is on at
+    ``at_s`` (a junction counts as the next edge), starting at its lane position there. Scenario
+    actors of the log (``/route_info`` ``scenario_actors``) that are still ahead keep their
+    elements (copied from the log's route file when it is here, else rebuilt from the log);
+    other actors within ``near_m`` that are stopped at ``at_s`` become stuck vehicles when
+    they are on the new route's edges, and every other actor is dropped. The ego starts from
+    standstill (the format has no initial speed). The file is validated against the network
+    before it is (atomically) written.
+
+    Raises:
+        ReplayError: ``at_s`` outside the log, the network or route edges missing, or the
+            result does not validate.
+    """
+    from defix_sumo.authoring.route_sets import VTYPES
+    from defix_sumo.sim.scenario_file import ScenarioError, load_scenario, parse_xml
+
+    rep = log_or_path if isinstance(log_or_path, Replay) else load_replay(log_or_path)
+    out = Path(out)
+    ri = rep.route_info
+    if not rep.ego:
+        raise ReplayError(f"{rep.log.path}: no /ego messages, nothing to export")
+    t_first, t_last = rep.ego[0].time_s, rep.ego[-1].time_s
+    if not (math.isfinite(at_s) and t_first - 1e-6 <= at_s <= t_last + 1e-6):
+        raise ReplayError(f"--at {at_s}: the log covers {t_first:.2f} .. {t_last:.2f} s")
+    net_path = _resolve_file(net if net is not None else _str(ri.get("net_file")))
+    if net_path is None:
+        raise ReplayError(
+            f"network {net or ri.get('net_file') or '?'} not found: "
+            "pass --net NET to export a scenario"
+        )
+    edges_raw = ri.get("ego_edges")
+    if not (
+        isinstance(edges_raw, list) and edges_raw and all(isinstance(e, str) for e in edges_raw)
+    ):
+        raise ReplayError(f"{rep.log.path}: /route_info has no ego_edges (log too old or damaged)")
+    all_edges = tuple(edges_raw)
+    try:
+        network = _network(net_path)
+        geo = network.route_geometry(all_edges)
+    except Exception as exc:  # noqa: BLE001 - log data that does not fit this network
+        raise ReplayError(f"the log's route does not fit the network {net_path}: {exc}") from exc
+    snet = network.sumolib_net
+    ego = rep.ego_at(at_s)
+    assert ego is not None
+
+    # ---- which edge the ego is on, and where
+    runs = _edge_runs(geo, len(all_edges))
+    s = min(max(ego.progress_m, 0.0), float(geo.s[-1]))
+    k = len(runs) - 1
+    pos: float | None = None
+    for i, (s0, s1) in enumerate(runs):
+        if s < s0 - 1e-6:  # in the junction before edge i
+            k, pos = i, 0.0
+            break
+        if s <= s1 + 1e-6:
+            k, pos = i, s - s0
+            break
+    edge = all_edges[k]
+    lane_index: int | None = None
+    if ego.lane_id and not ego.lane_id.startswith(":") and ego.lane_id.rsplit("_", 1)[0] == edge:
+        try:
+            lane = snet.getLane(ego.lane_id)
+            pos = float(lane.getClosestLanePosAndDist((ego.x, ego.y))[0])
+            lane_index = int(lane.getIndex())
+        except Exception:  # noqa: BLE001 - keep the progress-based position
+            pass
+    edge_len = network.edge_length(edge)
+    depart_pos = 0.0 if pos is None else min(max(pos + 0.5 * ego.length, 0.0), edge_len)
+    new_edges = all_edges[k:]
+    new_geo = network.route_geometry(new_edges, lane_index)
+    depart_lane = int(new_geo.lanes[0].rsplit("_", 1)[1])
+    new_junctions = set(new_geo.junction_s)
+
+    # ---- scenario actors still ahead
+    original: dict[str, str] = {}
+    bundled_types = {v.split('"')[1] for v in VTYPES}  # each starts <vType id="...
+    extra_types: list[str] = []
+    ego_type = "ego_car"
+    route_file = _resolve_file(_str(ri.get("route_file")))
+    if route_file is not None:
+        try:
+            root = parse_xml(route_file)
+        except ScenarioError:
+            root = None
+        for n in root.children if root is not None else []:
+            if n.tag in ("vehicle", "person"):
+                original[n.attrib.get("id", "")] = n.to_xml()
+                if n.params().get("defix.role") == "ego" and n.attrib.get("type"):
+                    ego_type = n.attrib["type"]
+            elif n.tag == "vType" and n.attrib.get("id", "") not in bundled_types:
+                extra_types.append(n.to_xml())  # the user's own types, for the copied actors
+        if ego_type not in bundled_types and not any(f'id="{ego_type}"' in v for v in extra_types):
+            ego_type = "ego_car"
+    first_edge = new_edges[0]
+    kept: list[str] = []
+    dropped: list[str] = []
+    actor_xml: list[str] = []
+    used_ids = {"ego"}
+
+    def ahead_on(edge_id: str, at_m: float) -> bool:
+        if edge_id not in new_edges:
+            return False
+        return edge_id != first_edge or new_edges.count(edge_id) > 1 or at_m > depart_pos + 0.5
+
+    raw_specs = ri.get("scenario_actors")
+    specs: list[Any] = raw_specs if isinstance(raw_specs, list) else []
+    for spec in specs:
+        if not isinstance(spec, dict):
+            continue
+        aid, kind = _str(spec.get("id")), _str(spec.get("kind"))
+        a_edges = (
+            [e for e in spec.get("edges", []) if isinstance(e, str)]
+            if isinstance(spec.get("edges"), list)
+            else []
+        )
+        params = _dict(spec.get("params"))
+        dpos = _num(spec.get("depart_pos_m"), 0.0)
+        if not aid or kind not in ACTOR_VTYPES or not a_edges:
+            dropped.append(f"{aid or '?'}: incomplete scenario actor in /route_info")
+            continue
+        if kind in ("red_light_runner", "oncoming_left_turn"):
+            ok = _str(params.get("junction")) in new_junctions
+        elif kind == "jaywalker":
+            cross = _str(params.get("cross_edge"))
+            cpos = _num(params.get("cross_pos_m"), -1.0)
+            ok = ahead_on(cross, dpos if cpos < 0 else cpos)
+        else:
+            ok = ahead_on(a_edges[0], dpos)
+        if not ok:
+            dropped.append(f"{aid}: {kind} already passed")
+            continue
+        xml = original.get(aid) or _actor_xml(aid, kind, a_edges, dpos, params)
+        actor_xml.append(xml)
+        kept.append(aid)
+        used_ids.add(aid)
+
+    # ---- other stopped actors near the ego
+    stopped = _stopped_ids(rep, at_s)
+    scene = min(rep.scenes, key=lambda sc: abs(sc[0] - at_s))[1] if rep.scenes else []
+    stuck: list[str] = []
+    for a in scene:
+        if a.actor_id in used_ids or a.actor_id in kept:
+            continue
+        if math.hypot(a.x - ego.x, a.y - ego.y) > near_m:
+            continue
+        if a.kind == "pedestrian":
+            dropped.append(f"{a.actor_id}: pedestrian")
+            continue
+        if a.actor_id not in stopped:
+            dropped.append(f"{a.actor_id}: moving")
+            continue
+        hit = _lane_of(snet, a.x, a.y, a.yaw)
+        if hit is None:
+            dropped.append(f"{a.actor_id}: not on a driving lane")
+            continue
+        lane, lpos = hit
+        a_edge = lane.getEdge().getID()
+        front = min(max(lpos + 0.5 * a.length, 0.0), network.edge_length(a_edge))
+        if a_edge not in new_edges:
+            dropped.append(f"{a.actor_id}: stopped off the ego's route")
+            continue
+        if a_edge == first_edge and new_edges.count(a_edge) == 1:
+            if front - a.length <= depart_pos + 1.0 and front + 1.0 >= depart_pos - ego.length:
+                dropped.append(f"{a.actor_id}: overlaps the ego's start")
+                continue
+            if front < depart_pos:
+                dropped.append(f"{a.actor_id}: behind the ego")
+                continue
+        new_id = _safe_id(f"stuck_{a.actor_id}")
+        while new_id in used_ids:
+            new_id += "_"
+        used_ids.add(new_id)
+        actor_xml.append(
+            "\n".join(
+                [
+                    f'    <vehicle id={quoteattr(new_id)} type="adversary_car" depart="0" '
+                    f'departPos="{_fmt(front)}" departLane="{lane.getIndex()}">',
+                    f"        <route edges={quoteattr(a_edge)}/>",
+                    '        <param key="defix.kind" value="stuck_vehicle"/>',
+                    "    </vehicle>",
+                ]
+            )
+        )
+        stuck.append(new_id)
+
+    rid = _str(ri.get("route_id"), "replay") or "replay"
+    route_id = _safe_id(f"{rid}_t{at_s:.1f}s")
+    desc = (
+        f"exported by replay from {rep.log.path.name} at t={at_s:.2f} s (ego was at "
+        f"{ego.speed:.1f} m/s); {len(kept)} scenario actor(s) kept, "
+        f"{len(stuck)} stopped actor(s) as stuck_vehicle"
+    )
+    text = "\n".join(
+        [
+            '<?xml version="1.0" encoding="UTF-8"?>',
+            f"<!-- exported by defix_sumo replay from {_comment(str(rep.log.path))} "
+            f"at t={at_s:.2f} s -->",
+            "<routes>",
+            *(f"    {v}" for v in VTYPES),
+            *extra_types,
+            f'    <vehicle id="ego" type={quoteattr(ego_type)} depart="0" '
+            f'departPos="{_fmt(depart_pos)}" '
+            f'departLane="{depart_lane}">',
+            f"        <route edges={quoteattr(' '.join(new_edges))}/>",
+            '        <param key="defix.role" value="ego"/>',
+            f'        <param key="defix.route_id" value={quoteattr(route_id)}/>',
+            f'        <param key="defix.description" value={quoteattr(desc)}/>',
+            "    </vehicle>",
+            *actor_xml,
+            "</routes>",
+            "",
+        ]
+    )
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp_name = tempfile.mkstemp(prefix=f".{out.name}.", suffix=".tmp.rou.xml", dir=out.parent)
+    tmp = Path(tmp_name)
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            fh.write(text.encode())
+            fh.flush()
+            os.fsync(fh.fileno())
+        try:
+            load_scenario(tmp, network)
+        except ScenarioError as exc:
+            raise ReplayError(
+                f"the exported scenario does not validate ({exc}); nothing written"
+            ) from exc
+        os.replace(tmp, out)
+    finally:
+        tmp.unlink(missing_ok=True)
+    return ExportResult(
+        path=out,
+        route_id=route_id,
+        time_s=at_s,
+        edges=new_edges,
+        depart_pos_m=depart_pos,
+        depart_lane=depart_lane,
+        kept=tuple(kept),
+        stuck=tuple(stuck),
+        dropped=tuple(dropped),
+    )
+
+
+def _comment(text: str) -> str:
+    return text.replace("--", "- -")
+
+
+def _actor_xml(
+    aid: str, kind: str, edges: list[str], depart_pos: float, params: dict[str, Any]
+) -> str:
+    """Rebuild a scenario actor's element from the log (when its route file is not here)."""
+    vtype = ACTOR_VTYPES[kind]
+    tag, child = ("person", "walk") if kind == "jaywalker" else ("vehicle", "route")
+    lines = [
+        f'    <{tag} id={quoteattr(aid)} type={quoteattr(vtype)} depart="0" '
+        f'departPos="{_fmt(depart_pos)}">',
+        f"        <{child} edges={quoteattr(' '.join(edges))}/>",
+        f'        <param key="defix.kind" value={quoteattr(kind)}/>',
+    ]
+    for key, value in params.items():
+        if isinstance(value, bool) or not isinstance(value, (int, float, str)):
+            continue
+        text = _fmt(float(value)) if isinstance(value, (int, float)) else value
+        lines.append(
+            f"        <param key={quoteattr('defix.' + str(key))} value={quoteattr(text)}/>"
+        )
+    lines.append(f"    </{tag}>")
+    return "\n".join(lines)

@@ -1,0 +1,253 @@
+"""Evaluate an agent on a route set: route × seed jobs → per-route results → summary.json.
+
+Each finished job writes its result atomically to ``DIR/routes/ROUTE_sSEED.json`` before the next
+starts, so an interrupted evaluation (Ctrl-C, ``kill -9``) keeps what it finished and a rerun with
+the same arguments continues where it stopped.
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from defix_sumo.agents.registry import AgentSpec, build_agent
+from defix_sumo.config import ConfigError, to_dict
+from defix_sumo.io_utils import atomic_write_json, read_json
+from defix_sumo.metrics.aggregate import count_infractions, summarize
+from defix_sumo.metrics.brake_agreement import pooled_brake_agreement
+from defix_sumo.runtime.episode import EgoStart, EpisodeConfig, run_route
+from defix_sumo.runtime.workers import run_jobs
+from defix_sumo.sim.mini_scenario import mini_spec
+from defix_sumo.sim.network import NetworkMap
+from defix_sumo.sim.scenario_file import STUCK_KINDS, Scenario, load_scenario
+
+logger = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True, slots=True)
+class EvalJob:
+    """One route × seed to drive (picklable: crosses process boundaries)."""
+
+    net_file: str
+    route_file: str
+    route_set: str
+    seed: int
+    agent: AgentSpec
+    out_dir: str
+    episode: EpisodeConfig
+    record: bool = True
+    estimated_steps: float = 0.0
+    """Expected simulation steps (:func:`estimated_steps`), to start long jobs first."""
+
+
+def estimated_steps(scenario: Scenario, network: NetworkMap, episode: EpisodeConfig) -> float:
+    """Rough length of a route run in simulation steps, for scheduling only.
+
+    The route at cruise speed, plus the 180 s blocked timer when the route holds a stuck
+    vehicle or static obstacle (the autopilot, and an agent that learned from it, waits there
+    until the timer ends the route: most of such a run's time).
+    """
+    from defix_sumo.metrics.leaderboard import BLOCKED_TIME_S
+
+    length_m = sum(network.edge_length(e) for e in scenario.ego.edges)
+    dt = episode.world.step_length_s
+    steps = length_m / max(episode.control.cruise_speed_mps, 0.1) / dt
+    if any(a.kind in STUCK_KINDS for a in scenario.actors):
+        steps += BLOCKED_TIME_S / dt
+    return steps
+
+
+def job_key(route_id: str, seed: int) -> str:
+    """File stem of a job's result and log."""
+    return f"{route_id}_s{seed}"
+
+
+_NETWORKS: dict[str, NetworkMap] = {}
+
+
+def network_for(path: str) -> NetworkMap:
+    """One parsed network per process (parsing the town takes ~0.3 s)."""
+    if path not in _NETWORKS:
+        _NETWORKS[path] = NetworkMap(path)
+    return _NETWORKS[path]
+
+
+def run_eval_job(job: EvalJob) -> dict[str, Any]:
+    """Drive one job and write its result file; returns the summary entry."""
+    network = network_for(job.net_file)
+    scenario = load_scenario(job.route_file, network)
+    agent = build_agent(job.agent)
+    key = job_key(scenario.route_id, job.seed)
+    out = Path(job.out_dir)
+    log_rel = f"logs/{key}.mcap" if job.record else ""
+    # a mini-scenario starts before its failure spot (a seeded draw from its range) and ends
+    # by its own rules; an ordinary route file runs as authored
+    spec = mini_spec(scenario)
+    start = EgoStart.for_mini(spec, job.seed)
+    result = run_route(
+        network,
+        scenario,
+        agent,
+        job.seed,
+        job.episode,
+        start=start,
+        mini=spec,
+        log_path=out / log_rel if job.record else None,
+        log_name=log_rel,
+        route_set=job.route_set,
+    )
+    entry = result.to_json()
+    atomic_write_json(out / "routes" / f"{key}.json", entry)
+    return entry
+
+
+@dataclass(slots=True)
+class EvalRequest:
+    """What ``evaluate`` was asked to do."""
+
+    agent: AgentSpec
+    net_file: Path
+    route_set: str
+    route_files: list[Path]
+    out_dir: Path
+    seeds: tuple[int, ...] = (0,)
+    workers: int = 1
+    episode: EpisodeConfig = field(default_factory=EpisodeConfig)
+    record: bool = True
+    backend: str = "process"
+    ray_address: str | None = None
+
+
+def plan_jobs(req: EvalRequest) -> tuple[list[EvalJob], list[dict[str, Any]]]:
+    """Validate every scenario up front, and split jobs into to-do and already done."""
+    network = network_for(str(req.net_file))
+    todo: list[EvalJob] = []
+    done: list[dict[str, Any]] = []
+    for route_file in req.route_files:
+        scenario = load_scenario(route_file, network)  # bad input stops before any simulation
+        for seed in req.seeds:
+            prev = read_json(req.out_dir / "routes" / f"{job_key(scenario.route_id, seed)}.json")
+            if isinstance(prev, dict) and prev.get("route_id") == scenario.route_id:
+                done.append(prev)
+                continue
+            todo.append(
+                EvalJob(
+                    net_file=str(req.net_file),
+                    route_file=str(route_file),
+                    route_set=req.route_set,
+                    seed=seed,
+                    agent=req.agent,
+                    out_dir=str(req.out_dir),
+                    episode=req.episode,
+                    record=req.record,
+                    estimated_steps=estimated_steps(scenario, network, req.episode),
+                )
+            )
+    return todo, done
+
+
+def evaluate(
+    req: EvalRequest, on_result: Callable[[int, dict[str, Any]], None] | None = None
+) -> dict[str, Any]:
+    """Run (or resume) an evaluation and write ``summary.json``; returns the summary."""
+    req.out_dir.mkdir(parents=True, exist_ok=True)
+    todo, done = plan_jobs(req)
+    identity = {
+        "agent": {"kind": req.agent.kind, "checkpoint": req.agent.checkpoint},
+        "net_file": str(req.net_file),
+        "episode": to_dict(req.episode),
+    }
+    previous = read_json(req.out_dir / "request.json")
+    if done and isinstance(previous, dict):
+        changed = [k for k, v in identity.items() if previous.get(k) != v]
+        if changed:
+            raise ConfigError(
+                f"{req.out_dir / 'request.json'}: this directory holds results of a run with a "
+                f"different {', '.join(changed)}; resuming would mix them. Use another --out."
+            )
+    if done:
+        logger.info(
+            "resuming: %d of %d route runs already finished", len(done), len(done) + len(todo)
+        )
+        if on_result is not None:
+            for entry in done:
+                on_result(-1, entry)
+    atomic_write_json(
+        req.out_dir / "request.json",
+        {
+            **identity,
+            "route_set": req.route_set,
+            "route_files": [str(p) for p in req.route_files],
+            "seeds": list(req.seeds),
+        },
+    )
+    results = run_jobs(
+        run_eval_job,
+        todo,
+        workers=req.workers,
+        backend=req.backend,
+        address=req.ray_address,
+        on_result=on_result,
+        cost=lambda job: job.estimated_steps,
+    )
+    entries = sorted([*done, *results], key=lambda e: (str(e["route_id"]), int(e["seed"])))
+    summary = build_summary(req.agent.kind, req.route_set, list(req.seeds), entries)
+    atomic_write_json(req.out_dir / "summary.json", summary)
+    return summary
+
+
+def build_summary(
+    agent: str, route_set: str, seeds: list[int], entries: list[dict[str, Any]]
+) -> dict[str, Any]:
+    """The ``summary.json`` document: per-route entries, mean and std over routes × seeds."""
+    stats = summarize(entries)
+    per_seed = {}
+    for seed in seeds:
+        rows = [e for e in entries if int(e["seed"]) == seed]
+        if rows:
+            per_seed[str(seed)] = summarize(rows)["mean"]
+    km = sum(e["length_m"] * e["rc"] / 100.0 for e in entries) / 1000.0
+    counts = count_infractions(entries)
+    return {
+        "agent": agent,
+        "route_set": route_set,
+        "seeds": seeds,
+        "routes": entries,
+        "mean": stats["mean"],
+        "std": stats["std"],
+        "per_seed_mean": per_seed,
+        "infractions_per_km": {
+            t: (n / km if km > 0 else 0.0) for t, n in counts["by_type"].items()
+        },
+        "infraction_counts": counts,
+        "failed_routes": [job_key(e["route_id"], e["seed"]) for e in entries if e.get("failed")],
+        "brake_agreement": pooled_brake_agreement(entries),
+        **mini_success(entries),
+    }
+
+
+def mini_success(entries: list[dict[str, Any]]) -> dict[str, Any]:
+    """``{"mini_success": ...}`` when the runs were mini-scenarios, else ``{}``.
+
+    The success rate over all episodes, and per mini-scenario (its rate and episode count):
+    what "the RL policy fixes this failure" is measured by.
+    """
+    minis = [e for e in entries if e.get("success") is not None]
+    if not minis:
+        return {}
+    per: dict[str, list[bool]] = {}
+    for e in minis:
+        per.setdefault(str(e["route_id"]), []).append(bool(e["success"]))
+    return {
+        "mini_success": {
+            "episodes": len(minis),
+            "successes": sum(bool(e["success"]) for e in minis),
+            "rate": sum(bool(e["success"]) for e in minis) / len(minis),
+            "per_scenario": {
+                k: {"rate": sum(v) / len(v), "episodes": len(v)} for k, v in per.items()
+            },
+        }
+    }

@@ -1,0 +1,93 @@
+"""DAgger rounds: the IL agent drives with the autopilot watching; disagreements become D1, D2, ...
+
+Each round appends a new dataset part (earlier parts are never touched) and retrains the IL
+agent from scratch on all parts so far, as in the paper (D0 → D1 → D2). A round that finished
+(its checkpoint and ``round.json`` exist) is skipped on rerun, so an interrupted DAgger resumes.
+"""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from typing import Any
+
+from defix_sumo.agents.registry import AgentSpec
+from defix_sumo.io_utils import atomic_write_json, read_json
+from defix_sumo.runtime.episode import EpisodeConfig
+from defix_sumo.stage1.collect import CollectRequest, collect
+
+logger = logging.getLogger(__name__)
+
+
+@dataclass(slots=True)
+class DaggerRequest:
+    """What ``dagger`` was asked to do."""
+
+    checkpoint: Path
+    """The IL checkpoint of round 0 (trained on D0)."""
+    data_root: Path
+    net_file: Path
+    route_files: list[Path]
+    out_dir: Path
+    rounds: int = 2
+    seeds: tuple[int, ...] = (0,)
+    workers: int = 1
+    train_config: Any = None
+    """A ``TrainILConfig`` (None = the defaults of ``configs/il.yaml``)."""
+    episode: EpisodeConfig = field(default_factory=EpisodeConfig)
+    samples_per_round: int | None = None
+    backend: str = "process"
+    ray_address: str | None = None
+
+
+def dagger(req: DaggerRequest) -> dict[str, Any]:
+    """Run (or resume) the DAgger rounds; returns per-round stats and the final checkpoint."""
+    from defix_sumo.stage1.train_il import TrainILConfig, train_il
+
+    base_cfg = req.train_config if req.train_config is not None else TrainILConfig.default()
+    req.out_dir.mkdir(parents=True, exist_ok=True)
+    checkpoint = Path(req.checkpoint)
+    rounds: list[dict[str, Any]] = []
+    for r in range(1, req.rounds + 1):
+        round_dir = req.out_dir / f"round{r}"
+        record = read_json(round_dir / "round.json")
+        if isinstance(record, dict) and (round_dir / "best.pt").is_file():
+            logger.info("DAgger round %d already done: %s", r, round_dir / "best.pt")
+            rounds.append(record)
+            checkpoint = round_dir / "best.pt"
+            continue
+        part = f"d{r}"
+        stats = collect(
+            CollectRequest(
+                agent=AgentSpec("il", str(checkpoint)),
+                net_file=req.net_file,
+                route_files=req.route_files,
+                data_root=req.data_root,
+                part_name=part,
+                seeds=req.seeds,
+                workers=req.workers,
+                episode=req.episode,
+                mode="dagger",
+                max_samples=req.samples_per_round,
+                backend=req.backend,
+                ray_address=req.ray_address,
+            )
+        )
+        train_cfg = replace(base_cfg, resume=False) if hasattr(base_cfg, "resume") else base_cfg
+        metrics = train_il(req.data_root, round_dir, train_cfg)
+        record = {
+            "round": r,
+            "part": part,
+            "driver_checkpoint": str(checkpoint),
+            "samples_added": stats["samples_added"],
+            "part_count": stats["part_count"],
+            "metrics": metrics,
+            "checkpoint": str(round_dir / "best.pt"),
+        }
+        atomic_write_json(round_dir / "round.json", record)
+        rounds.append(record)
+        checkpoint = round_dir / "best.pt"
+    summary = {"rounds": rounds, "final_checkpoint": str(checkpoint)}
+    atomic_write_json(req.out_dir / "dagger.json", summary)
+    return summary

@@ -1,0 +1,518 @@
+"""Stage 1 end to end: D0 from the autopilot → IL → DAgger (D1, D2) → the paper's Table I.
+
+Every step writes to its own folder under ``OUT`` and is skipped when its outputs exist, so the
+whole stage resumes after an interruption; the last step renders the table to markdown
+(``docs/results.md`` when asked) with the configuration that produced it.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import os
+import platform
+import re
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from typing import Any
+
+from defix_sumo.agents.registry import AgentSpec
+from defix_sumo.config import ConfigError, refuse_reported_set, to_dict
+from defix_sumo.io_utils import atomic_write_bytes, read_json
+from defix_sumo.resources import resolve_network, resolve_routes
+from defix_sumo.runtime.episode import EpisodeConfig
+from defix_sumo.runtime.evaluate import EvalRequest, evaluate
+from defix_sumo.stage1.collect import COLLECT_DEGRADATION, CollectRequest, collect
+from defix_sumo.stage1.dagger import DaggerRequest, dagger
+
+logger = logging.getLogger(__name__)
+
+
+BASELINES = (("Cruise", "cruise"), ("SUMO", "sumo"), ("Overtaker", "overtaker"))
+"""Untrained peer rows beside the autopilot (label, agent kind): the autopilot's controllers
+that never brake, SUMO's own driver models (agents/baselines.py), and the privileged
+autopilot that also passes stuck actors (agents/overtaker.py)."""
+
+
+@dataclass(slots=True)
+class Stage1Config:
+    """Scale of a Stage 1 run (defaults: the paper's scale, shrunk to fit 2 CPU cores)."""
+
+    d0_samples: int = 20000
+    """Samples of D0 [count] (the paper: ~22k)."""
+    train_routes: str = "train-fit"
+    """Routes D0 and the DAgger rounds are driven on (``train`` less its validation routes)."""
+    validation_routes: str = "val"
+    """Routes every IL round is scored on in closed loop to choose the one to ship; never a
+    set the table reports (``short``, ``long``)."""
+    validation_seeds: tuple[int, ...] = (0, 1, 2)
+    """Seeds of the validation drives."""
+    collect_seeds: tuple[int, ...] = (0,)
+    """Seeds the autopilot drives the train routes with while collecting D0."""
+    moving_brake_every_n: int = 0
+    """D0 also samples every N steps while the expert brakes at speed (0 = off;
+    :data:`~defix_sumo.stage1.collect.MOVING_BRAKE_SAMPLE_EVERY_N_STEPS`)."""
+    dagger_rounds: int = 2
+    dagger_samples: int | None = 4000
+    """Samples budget per DAgger round [count] (the paper: ~2k per round)."""
+    dagger_seeds: tuple[int, ...] = (0,)
+    """Seeds the IL agent drives the train routes with in each DAgger round: more seeds, more
+    of the learner's own states per round."""
+    eval_rounds: str = "all"
+    """Which IL rounds the report sets score: ``all`` or ``selected`` (the validation pick)."""
+    peers: tuple[str, ...] = ("cruise", "sumo")
+    """Untrained peer rows beside the autopilot (:data:`BASELINES` kinds) that the report
+    sets score."""
+    validate_last_epoch: bool = True
+    """Also drive each round's final epoch (``last.pt``) on the validation routes when the
+    best open-loop epoch (``best.pt``) is another one. Why: the epoch with the best validation
+    F1 on frames is no guide to driving (a D1 picked its first epoch, F1 0.752); the closed-loop
+    pick chooses between the two."""
+    epochs: int | None = None
+    """Override of the train-il config's epochs (None = the config's)."""
+    eval_seeds: tuple[int, ...] = (0, 1, 2)
+    eval_sets: tuple[str, ...] = ("short", "long")
+    eval_limit: int | None = None
+    """Evaluate only the first N routes of each set (None = all)."""
+    eval_limit_per_set: dict[str, int] = field(default_factory=dict)
+    """Per-set override of ``eval_limit``, e.g. ``{long: 3}``."""
+    workers: int = 2
+    episode: EpisodeConfig = field(default_factory=EpisodeConfig)
+
+    def validate(self) -> None:
+        """Refuse a selection on a reported set, and unknown options (before any work)."""
+        for key in ("train_routes", "validation_routes"):
+            refuse_reported_set("Stage1Config", key, getattr(self, key), tuple(self.eval_sets))
+        unknown = set(self.peers) - {kind for _label, kind in BASELINES}
+        if unknown:
+            raise ConfigError(f"Stage1Config.peers: unknown {sorted(unknown)}")
+        if self.eval_rounds not in ("all", "selected"):
+            raise ConfigError(
+                f"Stage1Config.eval_rounds must be all or selected: {self.eval_rounds!r}"
+            )
+
+
+def run_stage1(
+    out: Path,
+    cfg: Stage1Config,
+    train_config: Any = None,
+    report: Path | None = None,
+    progress: Callable[[str], None] | None = None,
+    command: str = "",
+) -> dict[str, Any]:
+    """Run (or resume) Stage 1 and return the table's data (also written to ``OUT/table.json``)."""
+    from defix_sumo.stage1.train_il import TrainILConfig, train_il
+
+    say = progress or (lambda msg: logger.info("%s", msg))
+    cfg.validate()
+    net = resolve_network(None)
+    _, train_routes = resolve_routes(cfg.train_routes)
+    data = out / "data"
+    tcfg = train_config if train_config is not None else TrainILConfig.default()
+    if cfg.epochs is not None:
+        tcfg = replace(tcfg, epochs=cfg.epochs)
+    timings: dict[str, float] = {}
+
+    t = time.perf_counter()
+    say(
+        f"collect D0 ({cfg.d0_samples} samples) from the autopilot on "
+        f"{len(train_routes)} train routes"
+    )
+    collect(
+        CollectRequest(
+            agent=AgentSpec("autopilot"),
+            net_file=net,
+            route_files=train_routes,
+            data_root=data,
+            part_name="d0",
+            seeds=cfg.collect_seeds,
+            workers=cfg.workers,
+            episode=replace(cfg.episode, degradation=COLLECT_DEGRADATION),
+            max_samples=cfg.d0_samples,
+            moving_brake_every_n=cfg.moving_brake_every_n,
+        )
+    )
+    timings["collect_d0_s"] = time.perf_counter() - t
+
+    t = time.perf_counter()
+    il_d0 = out / "il_d0"
+    if not (il_d0 / "best.pt").is_file() or read_json(il_d0 / "metrics.json") is None:
+        say("train IL on D0")
+        train_il(data, il_d0, replace(tcfg, parts=["d0"]))
+    timings["train_d0_s"] = time.perf_counter() - t
+
+    t = time.perf_counter()
+    say(f"DAgger: {cfg.dagger_rounds} rounds")
+    dagger_summary = dagger(
+        DaggerRequest(
+            checkpoint=il_d0 / "best.pt",
+            data_root=data,
+            net_file=net,
+            route_files=train_routes,
+            out_dir=out / "dagger",
+            rounds=cfg.dagger_rounds,
+            seeds=cfg.dagger_seeds,
+            workers=cfg.workers,
+            train_config=replace(tcfg, parts=None),
+            episode=replace(cfg.episode, degradation=COLLECT_DEGRADATION),
+            samples_per_round=cfg.dagger_samples,
+        )
+    )
+    timings["dagger_s"] = time.perf_counter() - t
+
+    rounds: list[tuple[str, AgentSpec, str]] = [
+        ("IL (D0)", AgentSpec("il", str(il_d0 / "best.pt")), _dataset_label(data, ["d0"]))
+    ]
+    for r in dagger_summary["rounds"]:
+        parts = [f"d{k}" for k in range(r["round"] + 1)]
+        rounds.append(
+            (f"IL (D{r['round']})", AgentSpec("il", r["checkpoint"]), _dataset_label(data, parts))
+        )
+    if cfg.validate_last_epoch:
+        rounds = _with_last_epochs(rounds)
+    t = time.perf_counter()
+    selection = select_round(out, net, rounds, cfg, say)
+    timings["validation_s"] = time.perf_counter() - t
+    if cfg.eval_rounds == "selected":
+        rounds = [r for r in rounds if r[0] == selection["selected"]]
+    agents: list[tuple[str, AgentSpec, str]] = [
+        ("Autopilot", AgentSpec("autopilot"), "N/A"),
+        *((label, AgentSpec(kind), "N/A") for label, kind in BASELINES if kind in cfg.peers),
+        *rounds,
+    ]
+    from defix_sumo.data.dataset_store import DatasetStore
+
+    table: dict[str, Any] = {
+        "rows": [],
+        "selection": selection,
+        "config": to_dict(cfg),
+        "timings": timings,
+        "command": command or f"python -m defix_sumo stage1 --out {out}",
+        "parts": DatasetStore(data).counts,
+    }
+    for route_set in cfg.eval_sets:
+        _, files = resolve_routes(route_set)
+        limit = cfg.eval_limit_per_set.get(route_set, cfg.eval_limit)
+        if limit is not None:
+            files = files[:limit]
+        for label, spec, dataset in agents:
+            slug = _slug(label)
+            val = _val_metrics(spec.checkpoint)
+            expert_val = _expert_val_metrics(spec.checkpoint, data)
+            t = time.perf_counter()
+            say(
+                f"evaluate {label} on {route_set} "
+                f"({len(files)} routes x {len(cfg.eval_seeds)} seeds)"
+            )
+            summary = evaluate(
+                EvalRequest(
+                    agent=spec,
+                    net_file=net,
+                    route_set=route_set,
+                    route_files=files,
+                    out_dir=out / "eval" / route_set / slug,
+                    seeds=cfg.eval_seeds,
+                    workers=cfg.workers,
+                    episode=cfg.episode,
+                )
+            )
+            timings[f"eval_{route_set}_{slug}_s"] = time.perf_counter() - t
+            table["rows"].append(
+                {
+                    "route_set": route_set,
+                    "agent": label,
+                    "dataset": dataset,
+                    "mean": summary["mean"],
+                    "std_over_seeds": _std_over_seeds(summary),
+                    "runs": len(summary["routes"]),
+                    "blocked": summary["infraction_counts"]["by_type"].get("agent_blocked", 0),
+                    "blocked_without_scenario_cause": _blocked_without_scenario_cause(summary),
+                    "val": val,
+                    "expert_val": expert_val,
+                    "brake": _brake_rates(summary),
+                    "per_km": summary.get("infractions_per_km", {}),
+                }
+            )
+    atomic_write_bytes(out / "table.json", json.dumps(table, indent=1).encode())
+    if report is not None:
+        atomic_write_bytes(report, render_markdown(table, out).encode())
+    return table
+
+
+def select_round(
+    out: Path,
+    net: Path,
+    rounds: list[tuple[str, AgentSpec, str]],
+    cfg: Stage1Config,
+    say: Callable[[str], None],
+) -> dict[str, Any]:
+    """Score every IL round in closed loop on the validation routes and pick the best by DS.
+
+    Open-loop brake F1 does not rank driving agents (docs/results.md), so the round to ship is
+    the one that *drives* best, on routes no round trained on and no table reports: mean DS over
+    the validation routes × seeds, an earlier round on a tie. Writes ``OUT/selection.json``.
+    """
+    _, files = resolve_routes(cfg.validation_routes)
+    scored: list[dict[str, Any]] = []
+    for label, spec, dataset in rounds:
+        slug = _slug(label)
+        say(f"validate {label} on {cfg.validation_routes} ({len(files)} routes x "
+            f"{len(cfg.validation_seeds)} seeds)")  # fmt: skip
+        summary = evaluate(
+            EvalRequest(
+                agent=spec,
+                net_file=net,
+                route_set=cfg.validation_routes,
+                route_files=files,
+                out_dir=out / "validation" / slug,
+                seeds=cfg.validation_seeds,
+                workers=cfg.workers,
+                episode=cfg.episode,
+                record=False,
+            )
+        )
+        scored.append(
+            {
+                "agent": label,
+                "checkpoint": spec.checkpoint,
+                "dataset": dataset,
+                "mean": summary["mean"],
+                "std_over_seeds": _std_over_seeds(summary),
+                "runs": len(summary["routes"]),
+                "brake": _brake_rates(summary),
+            }
+        )
+    best = max(range(len(scored)), key=lambda i: (scored[i]["mean"]["ds"], -i))
+    selection = {
+        "validation_routes": cfg.validation_routes,
+        "route_files": [p.name for p in files],
+        "seeds": list(cfg.validation_seeds),
+        "rounds": scored,
+        "selected": scored[best]["agent"],
+        "selected_checkpoint": scored[best]["checkpoint"],
+        "rule": "highest mean DS over the validation routes x seeds (earlier round on a tie)",
+    }
+    atomic_write_bytes(out / "selection.json", json.dumps(selection, indent=1).encode())
+    return selection
+
+
+def _slug(label: str) -> str:
+    """A row's folder name: ``IL (D1, epoch 8)`` → ``il_d1_epoch_8``."""
+    return re.sub(r"[^a-z0-9]+", "_", label.lower()).strip("_")
+
+
+def _with_last_epochs(
+    rounds: list[tuple[str, AgentSpec, str]],
+) -> list[tuple[str, AgentSpec, str]]:
+    """Each round, followed by its final epoch when that is not the epoch ``best.pt`` holds."""
+    out: list[tuple[str, AgentSpec, str]] = []
+    for label, spec, dataset in rounds:
+        out.append((label, spec, dataset))
+        folder = Path(str(spec.checkpoint)).parent
+        record = read_json(folder / "metrics.json")
+        if not isinstance(record, dict):
+            continue
+        history = record.get("history", [])
+        last = folder / "last.pt"
+        if history and record.get("best_epoch") != history[-1]["epoch"] and last.is_file():
+            epochs = len(history)
+            out.append((f"{label[:-1]}, epoch {epochs})", AgentSpec("il", str(last)), dataset))
+    return out
+
+
+def _brake_rates(summary: dict[str, Any]) -> dict[str, Any] | None:
+    """Recall / precision while moving against the autopilot's rules (None: not measured)."""
+    brakes = summary.get("brake_agreement")
+    if not brakes:
+        return None
+    return {k: brakes[k] for k in ("recall", "precision", "recall_by_kind")}
+
+
+def _blocked_without_scenario_cause(summary: dict[str, Any]) -> int:
+    """``agent_blocked`` ends whose root cause is no scenario actor (background traffic or nothing).
+
+    The root cause is what the blocking chain ends at (``InfractionMonitor``): a queue of
+    background cars behind a stuck vehicle still counts as the stuck vehicle.
+
+    The autopilot is only ever blocked by the scenario's stuck vehicles and obstacles; an
+    agent that stops for anything else and stays stopped shows up here (the IL inertia failure).
+    """
+    return sum(
+        1
+        for route in summary["routes"]
+        for inf in route["infractions"]
+        if inf["type"] == "agent_blocked"
+        and (inf.get("details") or {}).get("scenario_kind") in (None, "", "background")
+    )
+
+
+def _val_metrics(checkpoint: str | None) -> dict[str, float] | None:
+    """Best-epoch validation brake metrics stored beside a checkpoint (None: no checkpoint)."""
+    if not checkpoint:
+        return None
+    record = read_json(Path(checkpoint).parent / "metrics.json")
+    best = record.get("best", {}) if isinstance(record, dict) else {}
+    keys = ("val/f1", "val/precision", "val/recall", "val/accuracy")
+    if not all(k in best for k in keys):
+        return None
+    return {k.split("/", 1)[1]: float(best[k]) for k in keys}
+
+
+def _expert_val_metrics(checkpoint: str | None, data: Path) -> dict[str, float] | None:
+    """Brake metrics of a checkpoint on the *expert's* frames (D0) of its validation routes.
+
+    Why beside the best-epoch figure: from D1 on, a round's validation set also holds that
+    round's DAgger frames of the held-out routes, which are by construction the frames the
+    previous agent got wrong, so that F1 is not one yardstick across rounds. The D0 frames of the
+    same routes are (for rounds that share the route split).
+    """
+    if not checkpoint:
+        return None
+    record = read_json(Path(checkpoint).parent / "metrics.json")
+    routes = record.get("val_routes") if isinstance(record, dict) else None
+    if not routes:
+        return None
+    import torch
+    from torch.utils.data import DataLoader
+
+    from defix_sumo.agents.checkpoint import load_model
+    from defix_sumo.agents.il_net import KIND
+    from defix_sumo.data.brake_dataset import BrakeDataset
+    from defix_sumo.stage1.train_il import evaluate as evaluate_net
+
+    frames = BrakeDataset(data, parts=["d0"], routes=routes)
+    if len(frames) == 0:
+        return None
+    model, _ = load_model(checkpoint, KIND)
+    metrics = evaluate_net(
+        model, DataLoader(frames, batch_size=256), torch.device("cpu"), threshold=0.5
+    )
+    return {k: float(metrics[k]) for k in ("f1", "precision", "recall", "accuracy")}
+
+
+def _dataset_label(data: Path, parts: list[str]) -> str:
+    from defix_sumo.data.dataset_store import DatasetStore
+
+    counts = DatasetStore(data).counts
+    n = sum(counts.get(p, 0) for p in parts)
+    return f"{'+'.join(p.upper() for p in parts)} → {n / 1000:.1f}k"
+
+
+def _std_over_seeds(summary: dict[str, Any]) -> dict[str, float]:
+    import numpy as np
+
+    per_seed = list(summary["per_seed_mean"].values())
+    if not per_seed:
+        return {"rc": 0.0, "is": 0.0, "ds": 0.0}
+    return {k: float(np.std([m[k] for m in per_seed])) for k in ("rc", "is", "ds")}
+
+
+def _brake_cell(brake: dict[str, Any] | None) -> str:
+    """``R / P`` of the closed-loop brake agreement, ``—`` where not measured."""
+    if not brake:
+        return "—"
+    return " / ".join(
+        "—" if brake[k] is None else f"{brake[k]:.2f}" for k in ("recall", "precision")
+    )
+
+
+def _per_km_cell(row: dict[str, Any], kind: str) -> str:
+    """Infractions of one type per km driven (``—`` for rows written without the rates)."""
+    per_km = row.get("per_km")
+    return "—" if per_km is None else f"{per_km.get(kind, 0.0):.2f}"
+
+
+def _selection_lines(selection: dict[str, Any]) -> list[str]:
+    """The validation table that chose the round to ship."""
+    lines = [
+        f"## Validation: the round to ship (`{selection['validation_routes']}`, "
+        f"{len(selection['route_files'])} routes × seeds {selection['seeds']})",
+        "",
+        "| round | trained on | RC | IS | DS | brake R / P (moving) | recall by hazard |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for r in selection["rounds"]:
+        m, s = r["mean"], r["std_over_seeds"]
+        brake = r.get("brake") or {}
+        kinds = ", ".join(
+            f"{k} {v:.2f}" for k, v in (brake.get("recall_by_kind") or {}).items() if v is not None
+        )
+        mark = " **(selected)**" if r["agent"] == selection["selected"] else ""
+        lines.append(
+            f"| {r['agent']}{mark} | {r['dataset']} | {m['rc']:.2f} ± {s['rc']:.2f} "
+            f"| {m['is']:.3f} ± {s['is']:.3f} | {m['ds']:.2f} ± {s['ds']:.2f} "
+            f"| {_brake_cell(r.get('brake'))} | {kinds or '—'} |"
+        )
+    lines += ["", f"Rule: {selection['rule']}.", ""]
+    return lines
+
+
+def render_markdown(table: dict[str, Any], out: Path) -> str:
+    """The paper's Table I layout: RC / IS / DS, mean ± std over seeds, per route set."""
+    lines = [
+        "# Stage 1 results: the paper's Table I on the SUMO town",
+        "",
+        "RC and DS in percent, IS in 0–1; mean over all routes × seeds, ± the standard",
+        "deviation of the per-seed means (the paper's ± is over its 3 runs). `blocked` counts",
+        "`agent_blocked` route ends (the stuck-vehicle failure DeFIX's Stage 2 fixes), and in",
+        "brackets those with no scenario actor ahead (stopped for traffic, or for nothing). The",
+        "validation brake F1 (precision / recall) is the checkpoint's best epoch on the held-out",
+        "train routes, at the 0.5 threshold; from D1 on that set includes the round's DAgger",
+        "frames (what the previous agent got wrong), so the last column also gives the F1 on the",
+        "expert's own (D0) frames of the same held-out routes. `brake R / P` is measured while",
+        "the agent drives: on every step at more than 1 m/s, the autopilot's brake rules are",
+        "evaluated on the agent's state and compared with its decision (recall = share of the",
+        "rules' brakes the agent also made, precision = share of its brakes the rules made).",
+        "",
+    ]
+    for route_set in dict.fromkeys(r["route_set"] for r in table["rows"]):
+        lines += [
+            f"## {route_set}",
+            "",
+            "| agent | trained on | RC | IS | DS | runs | blocked | brake R / P (moving) "
+            "| red light /km | vehicle coll. /km | val brake F1 (P / R) "
+            "| F1 on expert val frames |",
+            "|---|---|---|---|---|---|---|---|---|---|---|---|",
+        ]
+        for r in (r for r in table["rows"] if r["route_set"] == route_set):
+            m, s = r["mean"], r["std_over_seeds"]
+            v = r.get("val")
+            val = f"{v['f1']:.3f} ({v['precision']:.2f} / {v['recall']:.2f})" if v else "—"
+            e = r.get("expert_val")
+            expert = f"{e['f1']:.3f}" if e else "—"
+            n_stray = r.get("blocked_without_scenario_cause")
+            stray = "" if n_stray is None else f" ({n_stray})"
+            lines.append(
+                f"| {r['agent']} | {r['dataset']} | {m['rc']:.2f} ± {s['rc']:.2f} "
+                f"| {m['is']:.3f} ± {s['is']:.3f} "
+                f"| {m['ds']:.2f} ± {s['ds']:.2f} | {r['runs']} | {r['blocked']}{stray} "
+                f"| {_brake_cell(r.get('brake'))} | {_per_km_cell(r, 'red_light')} "
+                f"| {_per_km_cell(r, 'collision_vehicle')} | {val} | {expert} |"
+            )
+        lines.append("")
+    selection = table.get("selection")
+    if selection:
+        lines += _selection_lines(selection)
+    cfg = table["config"]
+    lines += [
+        "## How this was produced",
+        "",
+        f"- command: `{table['command']}` (every step resumes from `{out}`)",
+        "- dataset parts: " + ", ".join(f"{k} {v}" for k, v in table.get("parts", {}).items()),
+        f"- machine: {platform.platform()}, {platform.processor() or 'cpu'}, "
+        f"{os.cpu_count()} cores, no GPU",
+        f"- D0: {cfg['d0_samples']} samples on `{cfg.get('train_routes', 'train')}`, collect "
+        f"seeds {cfg['collect_seeds']}; DAgger: {cfg['dagger_rounds']} rounds, ≤ "
+        f"{cfg['dagger_samples']} samples each, seeds {cfg.get('dagger_seeds', [0])}; "
+        "evaluation seeds "
+        f"{cfg['eval_seeds']}, route limit {cfg['eval_limit']} {cfg['eval_limit_per_set'] or ''}",
+        f"- background traffic: {cfg['episode']['traffic']['vehicles']} vehicles, "
+        f"{cfg['episode']['traffic']['pedestrians']} pedestrians; cruise speed "
+        f"{cfg['episode']['control']['cruise_speed_mps']} m/s",
+        "- wall times of this invocation [s] (≈ 0 = done by an earlier, resumed invocation): "
+        + ", ".join(f"{k} {v:.0f}" for k, v in table["timings"].items()),
+        "",
+    ]
+    return "\n".join(lines)

@@ -1,0 +1,117 @@
+"""Greedy checkpoint evaluations of a DQN run, in a second process while collection goes on.
+
+Why: a ``train-rl`` run evaluates its greedy policy on ``eval_episodes`` held-out seeds every
+``eval_every_frames``; done in the trainer's own process, the collector process sits idle
+meanwhile (a sync collector waits for the next request), and the six evaluations of a 30k-frame
+run were ~40 % of its wall time on 2 cores. Here each evaluation runs on a snapshot of the
+weights in one spawned worker process (libsumo runs one simulation per process), on the core
+the trainer leaves mostly idle, while the collector keeps collecting. The results come back in
+submission order; the trainer keeps the best snapshot as ``best.pt``. Training is unchanged (an
+evaluation never touches the buffer or the exploration), so a run's trajectories and its
+selected checkpoint are the same as with in-process evaluations.
+"""
+
+from __future__ import annotations
+
+import concurrent.futures
+import multiprocessing
+from collections import deque
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import torch
+
+from defix_sumo.agents.dqn import DQNPolicyNet
+
+
+@dataclass(slots=True)
+class PendingEval:
+    """One submitted evaluation: the weights it scores and the training row it belongs to."""
+
+    frames: int
+    row: dict[str, Any]
+    state_dict: dict[str, torch.Tensor]
+
+
+def _evaluate_snapshot(
+    init_kwargs: dict[str, Any],
+    state_dict: dict[str, torch.Tensor],
+    scenarios: list[str],
+    cfg: Any,
+    seeds: list[int],
+) -> dict[str, float]:
+    from defix_sumo.stage2.train_rl import evaluate_greedy
+
+    torch.set_num_threads(cfg.torch_threads)
+    with torch.random.fork_rng(devices=[]):  # building the net draws initial weights
+        policy = DQNPolicyNet(**init_kwargs)
+    policy.load_state_dict(state_dict)
+    policy.eval()
+    return evaluate_greedy(policy, [Path(s) for s in scenarios], cfg, seeds)
+
+
+class CheckpointEvaluator:
+    """Queue of greedy evaluations of weight snapshots, run in order.
+
+    Args:
+        scenarios: the mini-scenarios evaluated (the training ones, on held-out seeds).
+        cfg: the run's ``TrainRLConfig`` (episodes, seeds, env options).
+        background: run in a spawned worker process; ``False`` evaluates at submission, in
+            this process (the same results, for debugging and one-core hosts).
+    """
+
+    def __init__(self, scenarios: Sequence[Path], cfg: Any, *, background: bool) -> None:
+        self.scenarios = [str(s) for s in scenarios]
+        self.cfg = cfg
+        self.seeds = list(range(cfg.eval_seed, cfg.eval_seed + cfg.eval_episodes))
+        self._queue: deque[tuple[PendingEval, concurrent.futures.Future[dict[str, float]]]] = (
+            deque()
+        )
+        self._pool: concurrent.futures.ProcessPoolExecutor | None = None
+        if background:
+            self._pool = concurrent.futures.ProcessPoolExecutor(
+                max_workers=1, mp_context=multiprocessing.get_context("spawn")
+            )
+
+    def submit(self, frames: int, policy: DQNPolicyNet, row: dict[str, Any]) -> None:
+        """Evaluate a snapshot of ``policy`` as it is now; ``row`` gets the ``eval/*`` keys."""
+        snapshot = {k: v.detach().clone() for k, v in policy.state_dict().items()}
+        self.resubmit(PendingEval(frames, row, snapshot), policy.init_kwargs)
+
+    def resubmit(self, pending: PendingEval, init_kwargs: dict[str, Any]) -> None:
+        """Queue an evaluation kept from an interrupted run (``pending()`` of that run)."""
+        args = (init_kwargs, pending.state_dict, self.scenarios, self.cfg)
+        future: concurrent.futures.Future[dict[str, float]]
+        if self._pool is None:
+            future = concurrent.futures.Future()
+            future.set_result(_evaluate_snapshot(*args, self.seeds))
+        else:
+            future = self._pool.submit(_evaluate_snapshot, *args, self.seeds)
+        self._queue.append((pending, future))
+
+    def finished(self, *, wait: bool = False) -> list[tuple[PendingEval, dict[str, float]]]:
+        """The evaluations done so far, oldest first (all of them with ``wait``)."""
+        out = []
+        while self._queue and (wait or self._queue[0][1].done()):
+            pending, future = self._queue.popleft()
+            out.append((pending, future.result()))
+        return out
+
+    def pending(self) -> list[PendingEval]:
+        """Submitted evaluations without a result yet (kept in ``last.pt`` for a resume)."""
+        return [p for p, _ in self._queue]
+
+    def close(self) -> None:
+        """Stop the worker; an evaluation still running is abandoned (``pending()`` has it)."""
+        if self._pool is None:
+            return
+        # shutdown() would let a running evaluation finish first (minutes); an interrupted run
+        # keeps its snapshot in last.pt and evaluates it again on resume, so end it now
+        workers = list(getattr(self._pool, "_processes", {}).values())
+        self._pool.shutdown(wait=False, cancel_futures=True)
+        for proc in workers:
+            if proc.is_alive():
+                proc.terminate()
+        self._pool = None

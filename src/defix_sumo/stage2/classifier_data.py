@@ -1,0 +1,422 @@
+"""Data for the policy classifier: states of an agent's drives, labelled IL or a library policy.
+
+An agent (the IL agent, the one DeFIX fixes) drives route × seed jobs; every ``every_n`` steps
+the sensor observation is kept with what the labels need (the reward, and from ground truth the
+hazard the autopilot would brake for: is it a stuck vehicle or obstacle, and of which scenario
+kind). Ground truth is used for labels only; the classifier sees the sensors.
+
+Three label rules (:func:`label_states`):
+
+* ``"paper"`` — the paper's Eq. (policy_classes): a state whose reward is positive is IL;
+  otherwise the class of the library policy for the scenario kind of the hazard in front of the
+  ego (IL when no policy covers it).
+* ``"window"`` — a mined failure's window: from the ego's first stop behind a stuck
+  actor of kind K for as long as that actor stays the hazard, the class of K's policy. Why: on
+  our reward a state behind a stuck car earns δ ≥ 0 and ξ·V = 0, so the paper's rule calls it a
+  failure only once the 60-s standstill term fires (``labels_report`` gives the numbers).
+* ``"hazard"`` (default) — every state where a stuck actor of kind K is the hazard ahead
+  (within the label range, which grows with speed), moving or not: the policy takes over while
+  the IL agent is still approaching, not after it has driven into the car (docs/defix.md
+  measures both).
+
+One job's samples go to one compressed ``.npz`` (rasters are sparse 0/255 planes: ~100× smaller
+than raw), written atomically, so an interrupted collection resumes by skipping finished jobs.
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, replace
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from defix_sumo.agents.autopilot import AutopilotConfig, hazard_flags
+from defix_sumo.agents.registry import AgentSpec, build_agent
+from defix_sumo.metrics.leaderboard import BLOCKED_SPEED_MPS as STANDSTILL_MPS
+from defix_sumo.runtime.episode import EgoStart, EpisodeConfig, StepRecord, run_route
+from defix_sumo.runtime.evaluate import job_key, network_for
+from defix_sumo.runtime.workers import run_jobs
+from defix_sumo.sim.mini_scenario import mini_spec
+from defix_sumo.sim.scenario_file import STUCK_KINDS, load_scenario
+
+if TYPE_CHECKING:
+    from defix_sumo.agents.policy_library import PolicyEntry
+
+logger = logging.getLogger(__name__)
+
+STANDSTILL_KEEP_ONE_IN = 4
+"""Of the sampled standstill states only one in this many is kept: the IL agent waits up to
+180 s behind a stuck car, 360 samples of one view that would swamp every other state."""
+
+LABEL_RULES = ("window", "hazard", "paper")
+
+LABEL_VEHICLE_RANGE_M = 20.0
+"""Labels look this far ahead at standstill for the stuck actor the ego stands behind [m]. The
+autopilot's own vehicle rule looks 10 m: the IL agent stops farther back than that behind a
+stuck car (and a mini-scenario starts it 8–15 m behind), which the window label must still
+call a failure's state. Moving, the range grows with speed as the autopilot's does."""
+
+LABEL_HAZARD_RULES = AutopilotConfig(vehicle_min_range_m=LABEL_VEHICLE_RANGE_M)
+
+LABELLED_KINDS = STUCK_KINDS
+"""Scenario kinds whose states the label rules can name: every rule keys on the hazard role,
+which the sampler records for stuck actors only (a red-light runner crosses the ego's path and
+is never the vehicle hazard ahead; a jaywalker is a pedestrian hazard). The loop fixes no other
+kind (``loop.pick_failure``)."""
+
+
+@dataclass(frozen=True, slots=True)
+class ClassifierDataJob:
+    """One route × seed to drive and sample (picklable)."""
+
+    net_file: str
+    route_file: str
+    seed: int
+    agent: AgentSpec
+    episode: EpisodeConfig
+    out_file: str
+    every_n: int = 10
+
+
+class StateSampler:
+    """Observer keeping every ``every_n``-th step's sensors and label facts."""
+
+    def __init__(self, every_n: int = 10) -> None:
+        if every_n < 1:
+            raise ValueError(f"every_n must be >= 1, got {every_n}")
+        self.every_n = every_n
+        self._step = 0
+        self._standstill = 0
+        self.rows: dict[str, list[Any]] = {
+            k: []
+            for k in (
+                "raster",
+                "target",
+                "speed_hist",
+                "reward",
+                "speed",
+                "stuck_hazard",
+                "hazard_role",
+                "hazard_actor",
+                "step",
+            )
+        }
+
+    def __call__(self, rec: StepRecord) -> None:
+        """Sample this step if it is on the grid (and not a thinned standstill)."""
+        step = self._step
+        self._step += 1
+        if step % self.every_n:
+            return
+        speed = float(rec.state.ego.speed)
+        if speed < STANDSTILL_MPS:
+            self._standstill += 1
+            if (self._standstill - 1) % STANDSTILL_KEEP_ONE_IN:
+                return
+        raster = rec.sensors.raster
+        if raster is None and rec.render_raster is not None:
+            raster = rec.render_raster()
+        if raster is None:
+            return
+        hazard = hazard_flags(rec.state, LABEL_HAZARD_RULES)
+        stuck = bool(hazard["is_stuck_vehicle_hazard"])
+        r = self.rows
+        r["raster"].append(np.asarray(raster, np.uint8))
+        r["target"].append(np.asarray(rec.sensors.target_ego, np.float32))
+        r["speed_hist"].append(np.asarray(rec.sensors.speed_history, np.float32))
+        r["reward"].append(float(rec.reward))
+        r["speed"].append(speed)
+        r["stuck_hazard"].append(stuck)
+        r["hazard_role"].append(str(hazard["vehicle_role"]) if stuck else "")
+        r["hazard_actor"].append(str(hazard["vehicle_id"]) if stuck else "")
+        r["step"].append(step)
+
+    def arrays(self) -> dict[str, np.ndarray]:
+        """The samples as arrays (``raster`` ``[N, C, H, W]`` uint8, ...)."""
+        out: dict[str, np.ndarray] = {}
+        for k, v in self.rows.items():
+            if k in ("hazard_role", "hazard_actor"):
+                out[k] = np.asarray(v, dtype=str)
+            elif k == "raster":
+                out[k] = np.stack(v) if v else np.zeros((0, 1, 1, 1), np.uint8)
+            else:
+                out[k] = np.asarray(v)
+        return out
+
+
+def label_states(
+    samples: Mapping[str, np.ndarray], class_of_kind: Mapping[str, int], rule: str = "hazard"
+) -> np.ndarray:
+    """Class of every sample of one drive (0 = IL), in sample order; see the module docs.
+
+    Args:
+        samples: one job's arrays (:meth:`StateSampler.arrays`), in time order.
+        class_of_kind: scenario kind → class index of the library policy trained for it.
+        rule: ``"window"`` or ``"paper"``.
+    """
+    if rule not in LABEL_RULES:
+        raise ValueError(f"label rule {rule!r}: expected one of {LABEL_RULES}")
+    roles = samples["hazard_role"]
+    n = len(roles)
+    labels = np.zeros(n, dtype=np.int64)
+    if rule == "hazard":
+        for i in range(n):
+            if str(roles[i]):
+                labels[i] = class_of_kind.get(str(roles[i]), 0)
+        return labels
+    if rule == "paper":
+        for i in range(n):
+            if float(samples["reward"][i]) <= 0.0:
+                labels[i] = class_of_kind.get(str(roles[i]), 0)
+        return labels
+    actors = samples["hazard_actor"]
+    speeds = samples["speed"]
+    window_actor = ""
+    for i in range(n):
+        actor = str(actors[i])
+        if not actor:
+            window_actor = ""
+            continue
+        if actor != window_actor and float(speeds[i]) < STANDSTILL_MPS:
+            window_actor = actor  # the first stop behind it opens the window
+        if actor == window_actor:
+            labels[i] = class_of_kind.get(str(roles[i]), 0)
+    return labels
+
+
+def run_classifier_data_job(job: ClassifierDataJob) -> dict[str, Any]:
+    """Drive one job, write its samples to ``job.out_file``; return a short summary."""
+    from defix_sumo.io_utils import atomic_write_bytes
+
+    network = network_for(job.net_file)
+    scenario = load_scenario(job.route_file, network)
+    sampler = StateSampler(job.every_n)
+    # the raster is drawn on the sampling grid even for an agent that needs none (autopilot)
+    episode = replace(job.episode, observer_raster_every_n=job.every_n)
+    # a mini-scenario plays as one (its seeded start, limit and end rules), as in evaluate:
+    # the states around a failure without the whole route before and after it
+    spec = mini_spec(scenario)
+    start = EgoStart.for_mini(spec, job.seed)
+    result = run_route(
+        network,
+        scenario,
+        build_agent(job.agent),
+        job.seed,
+        episode,
+        observers=(sampler,),
+        start=start,
+        mini=spec,
+    )
+    import io
+
+    buf = io.BytesIO()
+    arrays: dict[str, Any] = sampler.arrays()
+    arrays.update(route_id=np.asarray(scenario.route_id), seed=np.asarray(job.seed))
+    np.savez_compressed(buf, **arrays)
+    atomic_write_bytes(Path(job.out_file), buf.getvalue())
+    return {
+        "route_id": scenario.route_id,
+        "seed": job.seed,
+        "samples": len(arrays["reward"]),
+        "ds": result.ds,
+    }
+
+
+def collect_classifier_data(
+    route_files: Sequence[Path],
+    seeds: Sequence[int],
+    agent: AgentSpec,
+    out_dir: Path,
+    *,
+    net_file: Path,
+    episode: EpisodeConfig | None = None,
+    workers: int = 1,
+    every_n: int = 10,
+    on_result: Callable[[int, dict[str, Any]], None] | None = None,
+    backend: str = "process",
+    address: str | None = None,
+) -> list[Path]:
+    """Drive every route × seed not yet in ``out_dir``; return all of its ``.npz`` files.
+
+    ``backend``/``address``: where the drives run (``runtime.workers.run_jobs``).
+    """
+    out_dir.mkdir(parents=True, exist_ok=True)
+    episode = episode or EpisodeConfig(camera_every_n=0)
+    network = network_for(str(net_file))
+    jobs, files = [], []
+    for route_file in route_files:
+        scenario = load_scenario(route_file, network)  # bad input stops before any simulation
+        for seed in seeds:
+            out = out_dir / f"{job_key(scenario.route_id, seed)}.npz"
+            files.append(out)
+            if not out.is_file():
+                jobs.append(
+                    ClassifierDataJob(
+                        str(net_file), str(route_file), seed, agent, episode, str(out), every_n
+                    )
+                )
+    if len(jobs) < len(files):
+        logger.info("resuming: %d of %d drives already sampled", len(files) - len(jobs), len(files))
+    run_jobs(
+        run_classifier_data_job,
+        jobs,
+        workers=workers,
+        backend=backend,
+        address=address,
+        on_result=on_result,
+    )
+    return files
+
+
+MINI_EVERY_N = 2
+"""Sampling period in mini-scenario drives [steps]: a mini is a 250-step window on a failure, so
+it is sampled densely (whole routes: every 10th step)."""
+
+
+def library_minis(library: Path) -> list[Path]:
+    """The training mini-scenarios of every policy in ``library`` (each file once, in order).
+
+    The IL agent's drives through them are the classifier's main source of states of each
+    policy's failure: a route set holds a handful of stuck cars, the minis of one kind dozens.
+    A relative path is taken from the working directory, else from the library's folder.
+    """
+    from defix_sumo.agents.policy_library import PolicyLibrary
+
+    seen: dict[str, Path] = {}
+    for entry in PolicyLibrary(library).entries():
+        for path in _entry_minis(library, entry):
+            seen.setdefault(str(path.resolve()), path)
+    return list(seen.values())
+
+
+def _entry_minis(library: Path, entry: PolicyEntry) -> list[Path]:
+    """One library policy's training minis, resolved as :func:`library_minis` does."""
+    paths = []
+    for s in entry.scenarios:
+        path = Path(s)
+        if not path.is_absolute() and not path.is_file():
+            path = Path(library) / s  # a shipped library names its minis from its folder
+        if not path.is_file():
+            raise FileNotFoundError(
+                f"{library / 'manifest.json'}: policy {entry.name!r} lists the "
+                f"mini-scenario {s}, which does not exist"
+            )
+        paths.append(path)
+    return paths
+
+
+def policy_drive_count(library: Path) -> int:
+    """How many minis :func:`collect_policy_mini_data` drives per seed (progress bars)."""
+    from defix_sumo.agents.policy_library import PolicyLibrary
+
+    return sum(len(e.scenarios) for e in PolicyLibrary(library).entries())
+
+
+def collect_policy_mini_data(
+    library: Path,
+    seeds: Sequence[int],
+    out_dir: Path,
+    *,
+    net_file: Path,
+    episode: EpisodeConfig | None = None,
+    workers: int = 1,
+    on_result: Callable[[int, dict[str, Any]], None] | None = None,
+    backend: str = "process",
+    address: str | None = None,
+) -> list[Path]:
+    """Every library policy driving its own training minis, sampled as the IL drives are.
+
+    The paper collects the classifier's data "while evaluating the policies". The IL agent's
+    drives alone miss the states a policy itself brings about: the IL agent drives into most
+    stuck cars, a policy stops a few metres behind one and waits for a gap. In the full loop's
+    iteration 1 (``runs/full``, route ``short_30``) the classifier had seen that view only
+    behind boxes and voted for the static-obstacle policy for a minute behind a stuck car,
+    which neither policy then passed (docs/defix.md, "Data"). Labels are the same rule
+    as every drive's (the hazard ahead, from ground truth).
+    """
+    from defix_sumo.agents.policy_library import PolicyLibrary
+
+    files: list[Path] = []
+    for entry in PolicyLibrary(library).entries():
+        agent = AgentSpec("rl", None, (("library", str(library)), ("policy", entry.name)))
+        files += collect_classifier_data(
+            _entry_minis(library, entry),
+            seeds,
+            agent,
+            out_dir / entry.name,
+            net_file=net_file,
+            episode=episode,
+            workers=workers,
+            every_n=MINI_EVERY_N,
+            on_result=on_result,
+            backend=backend,
+            address=address,
+        )
+    return files
+
+
+def collect_library_mini_data(
+    library: Path,
+    seeds: Sequence[int],
+    agent: AgentSpec,
+    out_dir: Path,
+    *,
+    net_file: Path,
+    episode: EpisodeConfig | None = None,
+    workers: int = 1,
+    on_result: Callable[[int, dict[str, Any]], None] | None = None,
+    backend: str = "process",
+    address: str | None = None,
+) -> list[Path]:
+    """:func:`collect_classifier_data` on :func:`library_minis`, sampled every ``MINI_EVERY_N``."""
+    return collect_classifier_data(
+        library_minis(library),
+        seeds,
+        agent,
+        out_dir,
+        net_file=net_file,
+        episode=episode,
+        workers=workers,
+        every_n=MINI_EVERY_N,
+        on_result=on_result,
+        backend=backend,
+        address=address,
+    )
+
+
+def load_labelled(
+    files: Sequence[Path], class_of_kind: Mapping[str, int], rule: str = "hazard"
+) -> dict[str, np.ndarray]:
+    """Every file's samples and labels, concatenated, with the route id of each sample."""
+    parts: dict[str, list[np.ndarray]] = {
+        "raster": [],
+        "target": [],
+        "speed_hist": [],
+        "label": [],
+        "route": [],
+        "reward": [],
+    }
+    for f in files:
+        with np.load(f) as z:
+            arrays = {k: z[k] for k in z.files}
+        n = len(arrays["reward"])
+        if n == 0:
+            continue
+        parts["raster"].append(arrays["raster"])
+        parts["target"].append(arrays["target"])
+        parts["speed_hist"].append(arrays["speed_hist"])
+        parts["reward"].append(arrays["reward"].astype(np.float32))
+        parts["label"].append(label_states(arrays, class_of_kind, rule))
+        parts["route"].append(np.full(n, str(arrays["route_id"])))
+    if not parts["label"]:
+        raise ValueError(f"no samples in {len(files)} files")
+    return {k: np.concatenate(v) for k, v in parts.items()}
+
+
+def labels_report(data: Mapping[str, np.ndarray], class_names: Sequence[str]) -> dict[str, Any]:
+    """Counts per class (how imbalanced the data are)."""
+    counts = np.bincount(data["label"], minlength=len(class_names))
+    return {name: int(c) for name, c in zip(class_names, counts, strict=True)}

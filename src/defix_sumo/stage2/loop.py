@@ -1,0 +1,446 @@
+"""The DeFIX loop: evaluate → mine → fix one failure with RL → retrain the classifier → evaluate.
+
+Each iteration K writes ``RUN/iter_K/``:
+
+========================  ==========================================================
+``eval_train/``           the current agent on the training routes (MCAP logs)
+``mined/``                every failure group of those logs and its mini-scenario
+``pick.json``             the failure kind this iteration fixes, and why (or why none)
+``minis/``                the mini-scenarios of that kind (``mine --scenario-kind``)
+``classifier/``           the policy classifier, retrained from scratch on the library
+``eval_SET/``             the DeFIX agent of this iteration on each evaluation set
+``timings.json``          wall seconds per step (``runtime/step_timer.py``)
+``scores.json``           its RC / IS / DS per set (the iteration is finished)
+========================  ==========================================================
+
+and ``RUN/lib/`` accumulates the policies (one per fixed kind); ``RUN/timings.json`` holds the
+baselines' evaluation times. The current agent of
+iteration 0 is the IL agent; of iteration K + 1, iteration K's DeFIX agent.
+
+Pick rule: among the failure groups of the current agent on the training routes whose scenario
+kind is one RL can fix (``fixable_kinds``), whose states the classifier's labels can name
+(``classifier_data.LABELLED_KINDS``) and that no library policy covers yet, the kind with the
+most failure occurrences (ties: the first in ``fixable_kinds``); the loop stops when there is
+none, or after ``iterations``. Why the label condition: a policy whose states no label names gets
+an empty class, the classifier never hands it the wheel, and the iteration would "fix" a kind
+without changing the agent (red-light runners and jaywalkers until their labels exist;
+``pick.json`` lists them as ``unlabelled``).
+
+Resumable at every point (``kill -9`` included): every step is skipped when its output says it
+finished (``scores.json``, ``metrics.json``, ``pick.json``), and the steps it calls resume on
+their own (``evaluate`` keeps finished routes, ``train-rl`` continues from ``last.pt``, classifier
+data keep finished drives).
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from collections import Counter
+from collections.abc import Callable, Collection
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from typing import Any
+
+from defix_sumo.agents.registry import AgentSpec
+from defix_sumo.config import ConfigError, dump_yaml, load_yaml, refuse_reported_set, to_dict
+from defix_sumo.io_utils import atomic_write_json, read_json
+from defix_sumo.runtime.episode import EpisodeConfig
+from defix_sumo.runtime.step_timer import StepTimer
+
+logger = logging.getLogger(__name__)
+
+FIXABLE_KINDS = ("stuck_vehicle", "static_obstacle", "red_light_runner", "jaywalker")
+"""Scenario kinds an RL policy is trained for by default (background failures have no actor to
+rebuild a mini-scenario around)."""
+
+
+@dataclass(slots=True)
+class LoopConfig:
+    """Scale and parts of a DeFIX run (``configs/tiny.yaml``, ``quick.yaml``, ``full.yaml``)."""
+
+    iterations: int = 2
+    il_checkpoint: str = "models/il_d2/best.pt"
+    """The IL agent DeFIX starts from (relative paths: to the project root)."""
+    net_file: str | None = None
+    """The SUMO network every drive runs on (``None`` = the bundled town). With your own
+    network, name your route directories in ``train_routes``, ``classifier_routes``,
+    ``classifier_held_out`` and ``eval_sets`` (docs/defix.md, "Your own network")."""
+    train_routes: str = "train-fit"
+    """Where the current agent's failures are mined (``train`` less its validation routes)."""
+    train_seeds: list[int] = field(default_factory=lambda: [0])
+    train_limit: int | None = None
+    """Use only the first N training routes (None = all)."""
+    eval_sets: list[str] = field(default_factory=lambda: ["short", "long"])
+    eval_seeds: list[int] = field(default_factory=lambda: [0, 1, 2])
+    eval_limit: int | None = None
+    """Evaluate only the first N routes of each set (None = all)."""
+    eval_limit_per_set: dict[str, int] = field(default_factory=dict)
+    """Per-set override of ``eval_limit``, e.g. ``{long: 2}``."""
+    fixable_kinds: list[str] = field(default_factory=lambda: list(FIXABLE_KINDS))
+    rl: dict[str, Any] = field(default_factory=dict)
+    """Overrides of ``configs/rl.yaml`` (e.g. ``frames``)."""
+    classifier: dict[str, Any] = field(default_factory=dict)
+    """Overrides of ``configs/classifier.yaml``."""
+    classifier_routes: str = "train-fit"
+    classifier_held_out: str = "val"
+    """The classifier's held-out drives, which pick its checkpoint: the validation routes, never
+    an evaluation set (``validate``)."""
+    classifier_limit: int | None = None
+    classifier_seeds: list[int] = field(default_factory=lambda: [0])
+    classifier_minis: bool = True
+    """Also drive the IL agent through every library policy's training minis for the classifier's
+    training data (``classifier_data.library_minis``); without them it sees a few stuck cars."""
+    classifier_mini_seeds: list[int] = field(default_factory=lambda: [0, 1])
+    classifier_policy_drives: bool = True
+    """Also sample every library policy driving its own training minis (the paper's "data
+    collected while evaluating the policies"; ``classifier_data.collect_policy_mini_data``):
+    without them the classifier never sees a policy waiting behind its actor."""
+    baselines: list[str] = field(
+        default_factory=lambda: ["autopilot", "cruise", "sumo", "overtaker", "il", "rl"]
+    )
+    """Rows of the report besides DeFIX, evaluated once on the evaluation sets (``rl`` = the
+    first library policy driving alone)."""
+    workers: int = 2
+    backend: str = "process"
+    """Where the route and mini drives run (``runtime.workers.BACKENDS``: ``process`` or
+    ``ray``); RL training always runs here, in TorchRL's own collector processes."""
+    ray_address: str | None = None
+    """The Ray cluster with ``backend: ray`` (``None``: a local Ray instance)."""
+    episode: EpisodeConfig = field(default_factory=EpisodeConfig)
+
+    @classmethod
+    def load(cls, path: Path | str) -> LoopConfig:
+        """A config file (the YAML of this dataclass), validated."""
+        cfg = load_yaml(cls, path)
+        cfg.validate(str(path))
+        return cfg
+
+    def validate(self, source: str = "LoopConfig") -> None:
+        """Refuse training or selecting on a set results are reported on (before any work).
+
+        ``train_routes`` (mining), ``classifier_routes`` (its training drives) and
+        ``classifier_held_out`` (its checkpoint choice) must not be ``short``, ``long`` or one
+        of ``eval_sets``: those sets are only ever scored.
+        """
+        if self.net_file is not None and not _project_path(self.net_file).is_file():
+            raise ConfigError(f"{source}: net_file = {self.net_file!r}: no such network file")
+        for key in ("train_routes", "classifier_routes", "classifier_held_out"):
+            refuse_reported_set(source, key, getattr(self, key), tuple(self.eval_sets))
+
+
+def _project_path(p: str) -> Path:
+    from defix_sumo.resources import project_root
+
+    path = Path(p)
+    return path if path.is_absolute() else project_root() / path
+
+
+def _network(cfg: LoopConfig) -> Path:
+    from defix_sumo.resources import resolve_network
+
+    return resolve_network(str(_project_path(cfg.net_file)) if cfg.net_file else None)
+
+
+def _routes(name: str, limit: int | None) -> tuple[str, list[Path]]:
+    from defix_sumo.resources import resolve_routes
+
+    set_name, files = resolve_routes(name)
+    return set_name, files[:limit] if limit else files
+
+
+def _evaluate(
+    cfg: LoopConfig,
+    agent: AgentSpec,
+    routes: str,
+    seeds: list[int],
+    limit: int | None,
+    out: Path,
+    record: bool,
+) -> dict[str, Any]:
+    from defix_sumo.runtime.evaluate import EvalRequest, evaluate
+
+    set_name, files = _routes(routes, limit)
+    return evaluate(
+        EvalRequest(
+            agent=agent,
+            net_file=_network(cfg),
+            route_set=set_name,
+            route_files=files,
+            out_dir=out,
+            seeds=tuple(seeds),
+            workers=cfg.workers,
+            episode=cfg.episode,
+            record=record,
+            backend=cfg.backend,
+            ray_address=cfg.ray_address,
+        )
+    )
+
+
+def pick_failure(
+    groups: list[dict[str, Any]],
+    covered: set[str],
+    fixable: list[str],
+    labelled: Collection[str] | None = None,
+) -> dict[str, Any]:
+    """The pick rule (module docs) on ``failures.json`` groups: ``{"kind": K or None, ...}``.
+
+    Args:
+        groups: the failure groups (``scenario_kind``, ``count``).
+        covered: scenario kinds the library has a policy for.
+        fixable: kinds RL may fix, in tie-break order.
+        labelled: kinds the classifier's labels can name (None = every fixable kind).
+    """
+    counts: Counter[str] = Counter()
+    unlabelled: Counter[str] = Counter()
+    for g in groups:
+        kind = str(g.get("scenario_kind", ""))
+        if kind in fixable and kind not in covered:
+            target = counts if labelled is None or kind in labelled else unlabelled
+            target[kind] += int(g.get("count", 1))
+    info: dict[str, Any] = {"covered": sorted(covered), "unlabelled": dict(unlabelled)}
+    if not counts:
+        why = "no failure of a fixable kind that the library does not cover"
+        if labelled is not None:
+            why += " and the classifier's labels can name"
+        if unlabelled:
+            why += f" (unlabelled: {', '.join(sorted(unlabelled))})"
+        return {"kind": None, "why": why, **info}
+    top = max(counts.values())
+    kind = next(k for k in fixable if counts.get(k) == top)
+    return {"kind": kind, "occurrences": top, "candidates": dict(counts), **info}
+
+
+def run_loop(
+    cfg: LoopConfig,
+    run_dir: Path,
+    *,
+    iterations: int | None = None,
+    say: Callable[[str], None] | None = None,
+) -> dict[str, Any]:
+    """Run (or resume) the loop; returns ``{"iterations": [...], "stopped": why}``."""
+    from defix_sumo.agents.policy_library import PolicyEntry, PolicyLibrary
+    from defix_sumo.stage2.classifier_data import LABELLED_KINDS
+    from defix_sumo.stage2.mine import mine
+    from defix_sumo.stage2.train_classifier import (
+        TrainClassifierConfig,
+        library_classes,
+        train_classifier,
+    )
+    from defix_sumo.stage2.train_rl import TrainRLConfig, train_rl
+
+    say = say or (lambda msg: logger.info("%s", msg))
+    cfg.validate()
+    run_dir.mkdir(parents=True, exist_ok=True)
+    dump_yaml(cfg, run_dir / "config.yaml")
+    il = str(_project_path(cfg.il_checkpoint))
+    if not Path(il).is_file():
+        raise FileNotFoundError(f"{il}: the IL checkpoint the loop starts from is missing")
+    lib_dir = run_dir / "lib"
+    library = PolicyLibrary(lib_dir)
+    n_iter = cfg.iterations if iterations is None else iterations
+    agent = AgentSpec("il", il)
+    done: list[dict[str, Any]] = []
+    stopped = f"{n_iter} iterations done"
+    for k in range(n_iter):
+        it = run_dir / f"iter_{k}"
+        finished = read_json(it / "scores.json")
+        if isinstance(finished, dict):
+            done.append(finished)
+            agent = _defix_spec(il, lib_dir, it)
+            continue
+        t0 = time.perf_counter()
+        timer = StepTimer(it / "timings.json", say)
+        say(f"iteration {k}: evaluate {agent.kind} on {cfg.train_routes}")
+        with timer.step("evaluate_train"):
+            _evaluate(
+                cfg,
+                agent,
+                cfg.train_routes,
+                cfg.train_seeds,
+                cfg.train_limit,
+                it / "eval_train",
+                record=True,
+            )
+        say(f"iteration {k}: mine")
+        with timer.step("mine"):
+            result = mine([it / "eval_train"], it / "mined", source_root=run_dir)
+        pick = read_json(it / "pick.json")
+        if not isinstance(pick, dict):
+            covered = {e.scenario_kind for e in library.entries()}
+            groups = [g.to_json() for g in result.groups]
+            pick = pick_failure(groups, covered, cfg.fixable_kinds, LABELLED_KINDS)
+            atomic_write_json(it / "pick.json", pick)
+        kind = pick.get("kind")
+        if not kind:
+            stopped = f"iteration {k}: {pick['why']}"
+            say(stopped)
+            break
+        say(f"iteration {k}: fix {kind} ({pick['occurrences']} occurrences)")
+        with timer.step("mine"):
+            minis = mine(
+                [it / "eval_train"], it / "minis", scenario_kinds=[kind], source_root=run_dir
+            )
+        # groups that share a situation share a file: train on each drive once
+        files = list(
+            dict.fromkeys(it / "minis" / g.mini_scenario for g in minis.groups if g.mini_scenario)
+        )
+        name = f"{kind}_iter{k}"
+        rl_cfg = replace(
+            TrainRLConfig.default(),
+            **cfg.rl,
+            workers=cfg.workers,
+            net_file=str(_network(cfg)) if cfg.net_file else None,
+        )
+        with timer.step("train_rl"):
+            summary = train_rl(
+                files,
+                Path(il),
+                lib_dir / name,
+                rl_cfg,
+                meta={"failure_kind": minis.groups[0].type, "scenario_kind": kind},
+            )
+        library.add(
+            PolicyEntry.from_training(name, minis.groups[0].type, kind, list(files), summary)
+        )
+        say(f"iteration {k}: policy classifier")
+        clf_dir = it / "classifier"
+        if read_json(clf_dir / "metrics.json") is None:
+            names, class_of_kind = library_classes(lib_dir)
+            ccfg = replace(TrainClassifierConfig.default(), **cfg.classifier)
+            with timer.step("classifier_data"):
+                data = _classifier_data(cfg, run_dir, il, lib_dir, class_of_kind, ccfg.label_rule)
+            with timer.step("train_classifier"):
+                train_classifier(
+                    data["train"], data["held_out"], names, clf_dir, ccfg, meta={"iteration": k}
+                )
+        agent = _defix_spec(il, lib_dir, it)
+        scores: dict[str, Any] = {"iteration": k, "fixed": kind, "policy": name, "sets": {}}
+        for set_name in cfg.eval_sets:
+            say(f"iteration {k}: evaluate DeFIX on {set_name}")
+            with timer.step(f"evaluate_{set_name}"):
+                s = _evaluate(
+                    cfg,
+                    agent,
+                    set_name,
+                    cfg.eval_seeds,
+                    _eval_limit(cfg, set_name),
+                    it / f"eval_{set_name}",
+                    record=False,
+                )
+            scores["sets"][set_name] = {
+                "mean": s["mean"],
+                "std": s["std"],
+                "per_seed_mean": s["per_seed_mean"],
+            }
+        scores["wall_s"] = time.perf_counter() - t0
+        scores["timings_s"] = dict(timer.seconds)
+        atomic_write_json(it / "scores.json", scores)
+        done.append(scores)
+    if library.entries():
+        _baselines(cfg, run_dir, il, lib_dir, say)
+    out = {"iterations": done, "stopped": stopped, "config": to_dict(cfg)}
+    atomic_write_json(run_dir / "loop.json", out)
+    return out
+
+
+def _classifier_data(
+    cfg: LoopConfig,
+    run_dir: Path,
+    il: str,
+    lib_dir: Path,
+    class_of_kind: dict[str, int],
+    label_rule: str,
+) -> dict[str, Any]:
+    """The classifier's labelled train and held-out samples.
+
+    The IL agent on the routes and on every library policy's minis, and each policy on its own
+    minis (each drive resumes on its own).
+    """
+    from defix_sumo.stage2.classifier_data import (
+        collect_classifier_data,
+        collect_library_mini_data,
+        collect_policy_mini_data,
+        load_labelled,
+    )
+
+    # every drive for the classifier: the loop's network and episode, no camera
+    net, drive_episode = _network(cfg), replace(cfg.episode, camera_every_n=0)
+    where: dict[str, Any] = {
+        "net_file": net,
+        "episode": drive_episode,
+        "workers": cfg.workers,
+        "backend": cfg.backend,
+        "address": cfg.ray_address,
+    }
+    data = {}
+    for split, routes in (("train", cfg.classifier_routes), ("held_out", cfg.classifier_held_out)):
+        _, rfiles = _routes(routes, cfg.classifier_limit)
+        npz = collect_classifier_data(
+            rfiles,
+            cfg.classifier_seeds,
+            AgentSpec("il", il),
+            run_dir / "classifier_data" / split,
+            **where,
+        )
+        if split == "train" and cfg.classifier_minis:
+            npz += collect_library_mini_data(
+                lib_dir,
+                cfg.classifier_mini_seeds,
+                AgentSpec("il", il),
+                run_dir / "classifier_data" / "minis",
+                **where,
+            )
+        if split == "train" and cfg.classifier_policy_drives:
+            npz += collect_policy_mini_data(
+                lib_dir,
+                cfg.classifier_mini_seeds,
+                run_dir / "classifier_data" / "policies",
+                **where,
+            )
+        data[split] = load_labelled(npz, class_of_kind, label_rule)
+    return data
+
+
+def _eval_limit(cfg: LoopConfig, set_name: str) -> int | None:
+    return cfg.eval_limit_per_set.get(set_name, cfg.eval_limit)
+
+
+def _defix_spec(il: str, lib_dir: Path, it: Path) -> AgentSpec:
+    return AgentSpec(
+        "defix",
+        il,
+        (("library", str(lib_dir)), ("classifier", str(it / "classifier" / "best.pt"))),
+    )
+
+
+def _baselines(
+    cfg: LoopConfig, run_dir: Path, il: str, lib_dir: Path, say: Callable[[str], None]
+) -> None:
+    """The report's other rows, each evaluated once on every evaluation set."""
+    from defix_sumo.agents.policy_library import PolicyLibrary
+
+    first = PolicyLibrary(lib_dir).entries()[0].name
+    timer = StepTimer(run_dir / "timings.json", say)
+    specs = {
+        "il": AgentSpec("il", il),
+        "rl": AgentSpec("rl", None, (("library", str(lib_dir)), ("policy", first))),
+    }
+    for name in cfg.baselines:
+        spec = specs.get(name, AgentSpec(name))
+        for set_name in cfg.eval_sets:
+            out = run_dir / "baselines" / name / set_name
+            if read_json(out / "summary.json") is not None:
+                continue
+            say(f"baseline {name} on {set_name}")
+            with timer.step(f"baseline_{name}_{set_name}"):
+                _evaluate(
+                    cfg,
+                    spec,
+                    set_name,
+                    cfg.eval_seeds,
+                    _eval_limit(cfg, set_name),
+                    out,
+                    record=False,
+                )

@@ -1,0 +1,263 @@
+"""Train the policy classifier from scratch on labelled drives (``classifier_data``).
+
+Classes: ``il`` plus one library policy per scenario kind (the best-scoring one when the library
+holds several, e.g. three training seeds). Multi-class cross-entropy with class weights
+``n / (K · n_k)`` (each class contributes equally to the loss however rare: the states behind a
+stuck car are a few percent of a drive), Adam, a few epochs; the checkpoint with the best
+macro-averaged recall on the held-out drives is kept, with per-class precision/recall and a
+confusion-matrix PNG beside it.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+from torch import nn
+
+from defix_sumo.config import to_dict
+from defix_sumo.io_utils import atomic_write_json
+
+logger = logging.getLogger(__name__)
+
+
+@dataclass(slots=True)
+class TrainClassifierConfig:
+    """Hyper-parameters (``configs/classifier.yaml``)."""
+
+    label_rule: str = "hazard"
+    """``hazard`` (while a stuck actor is the hazard ahead, moving too), ``window`` (from the
+    first stop behind it) or ``paper`` (classifier_data.label_states; docs/defix.md)."""
+    epochs: int = 3
+    batch_size: int = 64
+    lr: float = 1e-3
+    weight_decay: float = 1e-4
+    widths: list[int] = field(default_factory=lambda: [16, 32, 64, 128, 128])
+    speed_chunk: int = 10
+    class_weighting: bool = True
+    """Weight the loss ``n / (K · n_k)`` per class (False: plain cross-entropy)."""
+    seed: int = 0
+    torch_threads: int = 2
+
+    @classmethod
+    def default(cls) -> TrainClassifierConfig:
+        """``configs/classifier.yaml`` as shipped."""
+        from defix_sumo.config import load_yaml
+
+        return load_yaml(cls, Path(__file__).resolve().parents[1] / "configs" / "classifier.yaml")
+
+
+def library_classes(
+    library: Path, policies: Sequence[str] | None = None
+) -> tuple[list[str], dict[str, int]]:
+    """Class names (``il`` first) and scenario kind → class, from a policy library.
+
+    ``policies``: the library policies to use (default: per scenario kind, the one with the best
+    success rate, first added on ties).
+    """
+    from defix_sumo.agents.policy_library import PolicyLibrary
+
+    entries = PolicyLibrary(library).entries()
+    if policies:
+        by_name = {e.name: e for e in entries}
+        missing = [p for p in policies if p not in by_name]
+        if missing:
+            raise ValueError(f"{library}: no policies {missing}; it has {sorted(by_name)}")
+        chosen = [by_name[p] for p in policies]
+    else:
+        best: dict[str, Any] = {}
+        for e in entries:
+            if e.scenario_kind not in best or e.success_rate > best[e.scenario_kind].success_rate:
+                best[e.scenario_kind] = e
+        chosen = sorted(best.values(), key=lambda e: entries.index(e))
+    if not chosen:
+        raise ValueError(f"{library}: the library holds no policy")
+    kinds = [e.scenario_kind for e in chosen]
+    if len(set(kinds)) != len(kinds):
+        raise ValueError(f"two chosen policies share a scenario kind: {kinds}")
+    return ["il", *(e.name for e in chosen)], {e.scenario_kind: i + 1 for i, e in enumerate(chosen)}
+
+
+def class_weights(labels: np.ndarray, n_classes: int) -> torch.Tensor:
+    """``n / (K · n_k)`` per class present (absent classes weigh 0)."""
+    counts = np.bincount(labels, minlength=n_classes).astype(np.float64)
+    present = counts > 0
+    w = np.zeros(n_classes)
+    w[present] = counts.sum() / (present.sum() * counts[present])
+    return torch.tensor(w, dtype=torch.float32)
+
+
+def confusion(labels: np.ndarray, predicted: np.ndarray, n_classes: int) -> np.ndarray:
+    """``[true, predicted]`` counts."""
+    m = np.zeros((n_classes, n_classes), dtype=np.int64)
+    np.add.at(m, (labels, predicted), 1)
+    return m
+
+
+def per_class_metrics(matrix: np.ndarray, names: Sequence[str]) -> dict[str, Any]:
+    """Precision, recall and support per class, macro recall and accuracy."""
+    out: dict[str, Any] = {}
+    recalls = []
+    for k, name in enumerate(names):
+        tp = int(matrix[k, k])
+        support = int(matrix[k].sum())
+        predicted = int(matrix[:, k].sum())
+        recall = tp / support if support else float("nan")
+        out[name] = {
+            "precision": tp / predicted if predicted else float("nan"),
+            "recall": recall,
+            "support": support,
+        }
+        if support:
+            recalls.append(recall)
+    out["macro_recall"] = float(np.mean(recalls)) if recalls else float("nan")
+    out["accuracy"] = float(np.trace(matrix) / max(1, matrix.sum()))
+    return out
+
+
+def _batches(data: Mapping[str, np.ndarray], idx: np.ndarray, size: int):  # type: ignore[no-untyped-def]
+    for s in range(0, len(idx), size):
+        b = idx[s : s + size]
+        yield (
+            torch.from_numpy(data["raster"][b]),
+            torch.from_numpy(data["target"][b]),
+            torch.from_numpy(data["speed_hist"][b]),
+            torch.from_numpy(data["label"][b]),
+        )
+
+
+def predict(net: nn.Module, data: Mapping[str, np.ndarray], batch_size: int = 256) -> np.ndarray:
+    """The classifier's vote for every sample."""
+    net.eval()
+    out = []
+    with torch.no_grad():
+        for r, t, s, _ in _batches(data, np.arange(len(data["label"])), batch_size):
+            out.append(net(r, t, s).argmax(-1).numpy())
+    return np.concatenate(out) if out else np.zeros(0, np.int64)
+
+
+def train_classifier(
+    train: Mapping[str, np.ndarray],
+    held_out: Mapping[str, np.ndarray],
+    class_names: Sequence[str],
+    out_dir: Path,
+    cfg: TrainClassifierConfig,
+    *,
+    meta: dict[str, Any] | None = None,
+) -> dict[str, Any]:
+    """Train from scratch; write ``best.pt``, ``metrics.json`` and ``confusion.png``."""
+    from defix_sumo.agents.checkpoint import save_checkpoint
+    from defix_sumo.agents.policy_classifier import KIND, PolicyClassifierNet
+    from defix_sumo.sensors.raster_config import CHANNELS
+
+    out_dir.mkdir(parents=True, exist_ok=True)
+    torch.manual_seed(cfg.seed)
+    torch.set_num_threads(cfg.torch_threads)
+    rng = np.random.default_rng(cfg.seed)
+    n_classes = len(class_names)
+    c, h, w = train["raster"].shape[1:]
+    net = PolicyClassifierNet(
+        class_names,
+        in_channels=c,
+        image_size=[h, w],
+        speed_len=train["speed_hist"].shape[1],
+        widths=cfg.widths,
+        speed_chunk=cfg.speed_chunk,
+    )
+    weights = class_weights(train["label"], n_classes) if cfg.class_weighting else None
+    loss_fn = nn.CrossEntropyLoss(weight=weights)
+    optim = torch.optim.Adam(net.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
+    best: dict[str, Any] = {"macro_recall": -1.0}
+    history = []
+    t0 = time.perf_counter()
+    from tqdm import tqdm
+
+    for epoch in range(cfg.epochs):
+        net.train()
+        idx = rng.permutation(len(train["label"]))
+        losses = []
+        for r, t, s, y in tqdm(
+            _batches(train, idx, cfg.batch_size),
+            total=-(-len(idx) // cfg.batch_size),
+            desc=f"classifier epoch {epoch + 1}/{cfg.epochs}",
+            leave=False,
+        ):
+            loss = loss_fn(net(r, t, s), y)
+            optim.zero_grad()
+            loss.backward()
+            optim.step()
+            losses.append(float(loss.detach()))
+        matrix = confusion(held_out["label"], predict(net, held_out), n_classes)
+        metrics = per_class_metrics(matrix, class_names)
+        row = {"epoch": epoch + 1, "train_loss": float(np.mean(losses)), **metrics}
+        history.append(row)
+        logger.info(
+            "epoch %d loss %.3f held-out macro recall %.3f",
+            epoch + 1,
+            row["train_loss"],
+            metrics["macro_recall"],
+        )
+        if metrics["macro_recall"] > best["macro_recall"]:
+            best = {**row, "confusion": matrix.tolist()}
+            save_checkpoint(
+                out_dir / "best.pt",
+                net,
+                KIND,
+                net.init_kwargs,
+                config=to_dict(cfg),
+                metrics={k: v for k, v in best.items() if k != "confusion"},
+                raster_channels=list(CHANNELS),
+            )
+    summary = {
+        **(meta or {}),
+        "class_names": list(class_names),
+        "train_counts": np.bincount(train["label"], minlength=n_classes).tolist(),
+        "held_out_counts": np.bincount(held_out["label"], minlength=n_classes).tolist(),
+        "class_weights": weights.tolist() if weights is not None else None,
+        "best": best,
+        "history": history,
+        "wall_s": time.perf_counter() - t0,
+        "config": to_dict(cfg),
+    }
+    atomic_write_json(out_dir / "metrics.json", summary)
+    plot_confusion(np.asarray(best["confusion"]), class_names, out_dir / "confusion.png")
+    return summary
+
+
+def plot_confusion(matrix: np.ndarray, names: Sequence[str], path: Path) -> None:
+    """Row-normalised confusion matrix with the counts written in (matplotlib PNG)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    rows = matrix.sum(axis=1, keepdims=True)
+    norm = np.divide(matrix, rows, out=np.zeros_like(matrix, dtype=float), where=rows > 0)
+    fig, ax = plt.subplots(figsize=(1.6 + 1.2 * len(names), 1.2 + 1.1 * len(names)))
+    ax.imshow(norm, cmap="Blues", vmin=0, vmax=1)
+    for i in range(len(names)):
+        for j in range(len(names)):
+            ax.text(
+                j,
+                i,
+                f"{matrix[i, j]}\n{norm[i, j]:.0%}",
+                ha="center",
+                va="center",
+                color="white" if norm[i, j] > 0.5 else "black",
+                fontsize=9,
+            )
+    ax.set_xticks(range(len(names)), names, rotation=30, ha="right")
+    ax.set_yticks(range(len(names)), names)
+    ax.set_xlabel("predicted")
+    ax.set_ylabel("label")
+    ax.set_title("policy classifier, held-out drives")
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=100)
+    plt.close(fig)

@@ -1,0 +1,152 @@
+"""The DeFIX loop on configs/tiny.yaml: killed with -9 after its first step, the same command
+finishes the run without redoing what was finished; then ``report`` renders Table II; and the
+pick rule on hand-made failure groups."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from defix_sumo.cli import main
+from defix_sumo.stage2.loop import pick_failure
+
+
+def test_pick_rule_takes_the_most_frequent_uncovered_fixable_kind() -> None:
+    groups = [
+        {"scenario_kind": "background", "count": 9},
+        {"scenario_kind": "stuck_vehicle", "count": 2},
+        {"scenario_kind": "stuck_vehicle", "count": 2},
+        {"scenario_kind": "static_obstacle", "count": 3},
+    ]
+    fixable = ["stuck_vehicle", "static_obstacle"]
+    assert pick_failure(groups, set(), fixable)["kind"] == "stuck_vehicle"
+    assert pick_failure(groups, {"stuck_vehicle"}, fixable)["kind"] == "static_obstacle"
+    assert pick_failure(groups, set(fixable), fixable)["kind"] is None
+
+
+def test_pick_rule_skips_kinds_the_labels_cannot_name_and_breaks_ties_by_config_order() -> None:
+    groups = [
+        {"scenario_kind": "jaywalker", "count": 5},
+        {"scenario_kind": "static_obstacle", "count": 4},
+        {"scenario_kind": "red_light_runner", "count": 4},
+    ]
+    fixable = ["stuck_vehicle", "red_light_runner", "static_obstacle", "jaywalker"]
+    assert pick_failure(groups, set(), fixable)["kind"] == "jaywalker"
+    assert pick_failure(groups[1:], set(), fixable)["kind"] == "red_light_runner"  # tie
+    labelled = {"stuck_vehicle", "static_obstacle"}
+    pick = pick_failure(groups, set(), fixable, labelled)
+    assert pick["kind"] == "static_obstacle"
+    assert pick["unlabelled"] == {"jaywalker": 5, "red_light_runner": 4}
+    none = pick_failure(groups, {"static_obstacle"}, fixable, labelled)
+    assert none["kind"] is None
+    assert "unlabelled: jaywalker, red_light_runner" in none["why"]
+
+
+@pytest.mark.parametrize(
+    ("key", "value"),
+    [("classifier_held_out", "short"), ("train_routes", "long"), ("classifier_routes", "short")],
+)
+def test_a_loop_config_that_selects_on_a_reported_set_is_refused(
+    key: str, value: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    import yaml
+
+    from defix_sumo.config import ConfigError
+    from defix_sumo.stage2.loop import LoopConfig
+
+    with pytest.raises(ConfigError, match=f"{key} = '{value}'"):
+        LoopConfig(**{key: value}).validate()
+    config = tmp_path / "bad.yaml"
+    config.write_text(yaml.safe_dump({"iterations": 1, key: value}))
+    assert main(["loop", "--config", str(config), "--run", str(tmp_path / "run")]) == 2
+    err = capsys.readouterr().err
+    assert str(config) in err and key in err
+    assert not (tmp_path / "run").exists()  # refused before any work
+    LoopConfig().validate()  # the defaults select on train-fit and val
+
+
+def test_a_loop_config_names_its_network_and_a_missing_one_is_refused() -> None:
+    from defix_sumo.config import ConfigError
+    from defix_sumo.resources import project_root, resolve_network
+    from defix_sumo.stage2.loop import LoopConfig, _network
+
+    town = LoopConfig(net_file="networks/town05.net.xml")
+    town.validate()  # relative to the project root
+    assert _network(town) == project_root() / "networks" / "town05.net.xml"
+    assert _network(LoopConfig()) == resolve_network(None)
+    with pytest.raises(ConfigError, match="net_file = 'nowhere.net.xml'"):
+        LoopConfig(net_file="nowhere.net.xml").validate()
+
+
+def test_tiny_loop_killed_then_resumed_then_reported(tmp_path: Path) -> None:
+    run = tmp_path / "run"
+    cmd = [sys.executable, "-m", "defix_sumo", "loop", "--config", "tiny.yaml", "--run", str(run)]
+    proc = subprocess.Popen(
+        cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True
+    )
+    first = run / "iter_0" / "eval_train" / "summary.json"
+    deadline = time.monotonic() + 400
+    try:
+        while time.monotonic() < deadline and proc.poll() is None and not first.exists():
+            time.sleep(0.2)
+    finally:
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.wait()
+    assert first.exists(), "the loop did not finish its first step"
+    assert not (run / "iter_0" / "scores.json").exists(), "killed too late to test resuming"
+    driven = sorted((run / "iter_0" / "eval_train" / "routes").glob("*.json"))
+    stamps = [p.stat().st_mtime_ns for p in driven]
+    done = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+    assert done.returncode == 0, done.stderr[-3000:]
+    # the routes driven before the kill were not driven again
+    assert driven and [p.stat().st_mtime_ns for p in driven] == stamps
+    scores = json.loads((run / "iter_0" / "scores.json").read_text())
+    assert scores["fixed"] == "stuck_vehicle" and "short" in scores["sets"]
+    manifest = json.loads((run / "lib" / "manifest.json").read_text())
+    assert [p["name"] for p in manifest["policies"]] == ["stuck_vehicle_iter0"]
+    assert "| DeFIX, iteration 0 (+ stuck_vehicle) |" in done.stdout
+
+    assert main(["report", str(run)]) == 0
+    report = (run / "report.md").read_text()
+    assert "| Autopilot (privileged) |" in report and "| RL agent alone |" in report
+    assert (run / "infractions.png").stat().st_size > 0
+    # where the time went: every step of the iteration, the resumed one's seconds included
+    timings = json.loads((run / "iter_0" / "timings.json").read_text())
+    steps = ("evaluate_train", "mine", "train_rl", "classifier_data", "train_classifier")
+    assert set(steps) | {"evaluate_short"} <= set(timings), timings
+    assert all(v >= 0 for v in timings.values()) and timings["train_rl"] > 0
+    assert scores["timings_s"] == timings
+    assert "## Wall time per step [min]" in report and "| train_rl |" in report
+    assert json.loads((run / "timings.json").read_text())  # the baselines' evaluations
+
+    # ship: the iteration's agent as a self-contained folder naming no path of this machine
+    shipped = tmp_path / "shipped"
+    assert main(["ship", str(run), "--iteration", "0", "--out", str(shipped)]) == 0
+    card = json.loads((shipped / "model.json").read_text())
+    assert card["evaluation"]["short"]["mean"] == scores["sets"]["short"]["mean"]
+    assert set(card["sha256"]) == {"stuck_vehicle_iter0/best.pt"}
+    for path in shipped.rglob("*"):
+        if path.suffix in {".xml", ".json", ".md", ".yaml"}:
+            assert str(tmp_path) not in path.read_text(), path
+    minis = sorted((shipped / "minis" / "stuck_vehicle").glob("*.rou.xml"))
+    assert minis and "## Scores" in (shipped / "README.md").read_text()
+    from defix_sumo.agents.defix_agent import defix_from_library
+
+    agent = defix_from_library(str(shipped))
+    assert [p.policy_name for p in agent.policies] == ["stuck_vehicle_iter0"]
+
+
+def test_shipping_an_unfinished_iteration_is_a_clear_error(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    (tmp_path / "run" / "iter_0").mkdir(parents=True)
+    assert main(["ship", str(tmp_path / "run"), "--iteration", "0", "--out", "x"]) == 2
+    err = capsys.readouterr().err
+    assert "scores.json" in err and "not found" in err

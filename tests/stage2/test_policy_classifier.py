@@ -1,0 +1,226 @@
+"""Policy classifier: label rules on hand-made drives, net shapes, a tiny overfit, the DeFIX agent
+deciding from observations built without any world."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+
+from defix_sumo.agents.base import SensorObservation
+from defix_sumo.agents.policy_classifier import PolicyClassifierNet
+from defix_sumo.sensors.raster_config import CHANNELS, RasterConfig
+from defix_sumo.stage2.classifier_data import label_states
+from defix_sumo.stage2.train_classifier import class_weights, confusion, per_class_metrics
+
+STUCK = {"stuck_vehicle": 1, "static_obstacle": 2}
+
+
+def _drive(speeds, actors, roles, rewards):  # type: ignore[no-untyped-def]
+    return {
+        "speed": np.asarray(speeds, float),
+        "hazard_actor": np.asarray(actors, dtype=str),
+        "hazard_role": np.asarray(roles, dtype=str),
+        "reward": np.asarray(rewards, float),
+    }
+
+
+def test_window_labels_start_at_the_first_stop_behind_the_actor() -> None:
+    # approaching the stuck car (moving, hazard on), stopping behind it, waiting, then a box
+    drive = _drive(
+        speeds=[5, 3, 0, 0, 0, 2, 0, 0],
+        actors=["", "s", "s", "s", "s", "", "b", "b"],
+        roles=["", *["stuck_vehicle"] * 4, "", *["static_obstacle"] * 2],
+        rewards=[7, 4, 2, 2, 2, 5, 2, -98],
+    )
+    assert label_states(drive, STUCK, "window").tolist() == [0, 0, 1, 1, 1, 0, 2, 2]
+    # the hazard variant opens the window while the ego still approaches
+    assert label_states(drive, STUCK, "hazard").tolist() == [0, 1, 1, 1, 1, 0, 2, 2]
+    with pytest.raises(ValueError, match="label rule 'nope'"):
+        label_states(drive, STUCK, "nope")
+
+
+def test_the_papers_rule_on_our_reward_fires_only_at_the_60_s_term() -> None:
+    """Behind a stuck car R = δ ≥ 0 until the standstill term: the paper's rule says IL there."""
+    drive = _drive(
+        speeds=[0, 0, 0, 0],
+        actors=["s"] * 4,
+        roles=["stuck_vehicle"] * 4,
+        rewards=[2.1, 2.1, 2.1, -97.9],  # δ, δ, δ, δ - 100 (stopped 60 s)
+    )
+    assert label_states(drive, STUCK, "paper").tolist() == [0, 0, 0, 1]
+    assert label_states(drive, STUCK, "window").tolist() == [1, 1, 1, 1]
+    with pytest.raises(ValueError, match="label rule"):
+        label_states(drive, STUCK, "nope")
+
+
+def test_weights_and_metrics() -> None:
+    labels = np.array([0] * 90 + [1] * 10)
+    w = class_weights(labels, 3)
+    assert w.tolist() == pytest.approx([100 / (2 * 90), 100 / (2 * 10), 0.0])
+    m = confusion(np.array([0, 0, 1, 1]), np.array([0, 1, 1, 1]), 2)
+    assert m.tolist() == [[1, 1], [0, 2]]
+    metrics = per_class_metrics(m, ["il", "p"])
+    assert metrics["il"]["recall"] == 0.5 and metrics["p"]["precision"] == pytest.approx(2 / 3)
+    assert metrics["macro_recall"] == pytest.approx(0.75)
+
+
+def _net(n: int = 3) -> PolicyClassifierNet:
+    torch.manual_seed(0)
+    c, h, w = RasterConfig().shape
+    names = ["il", *(f"p{i}" for i in range(1, n))]
+    return PolicyClassifierNet(names, in_channels=c, image_size=[h, w], speed_chunk=10)
+
+
+def test_shapes_and_a_tiny_overfit() -> None:
+    net = _net(3)
+    c, h, w = RasterConfig().shape
+    g = torch.Generator().manual_seed(0)
+    raster = (torch.rand(12, c, h, w, generator=g) > 0.9).to(torch.uint8) * 255
+    target = torch.randn(12, 2, generator=g)
+    speed = torch.rand(12, 120, generator=g) * 5
+    labels = torch.arange(12) % 3
+    assert net(raster, target, speed).shape == (12, 3)
+    opt = torch.optim.Adam(net.parameters(), lr=3e-3)
+    for _ in range(60):
+        loss = torch.nn.functional.cross_entropy(net(raster, target, speed), labels)
+        opt.zero_grad()
+        loss.backward()
+        opt.step()
+    net.eval()
+    assert (net.vote(raster, target, speed) == labels).float().mean() >= 0.9
+    with pytest.raises(ValueError, match="class_names"):
+        PolicyClassifierNet(["p1", "il"], in_channels=c, image_size=[h, w])
+
+
+def test_the_defix_agent_decides_from_observations_built_without_a_world(tmp_path: Path) -> None:
+    from defix_sumo.agents.checkpoint import save_checkpoint
+    from defix_sumo.agents.defix_agent import DefixAgent
+    from defix_sumo.agents.dqn import KIND as DQN_KIND
+    from defix_sumo.agents.dqn import policy_from_il
+    from defix_sumo.agents.policy_classifier import KIND
+    from defix_sumo.agents.policy_library import PolicyEntry, PolicyLibrary
+    from defix_sumo.resources import project_root
+
+    il = project_root() / "models" / "il_d2" / "best.pt"
+    lib = PolicyLibrary(tmp_path / "lib")
+    policy = policy_from_il(il, [16], False)
+    save_checkpoint(tmp_path / "lib" / "p1" / "best.pt", policy, DQN_KIND, policy.init_kwargs)
+    lib.add(PolicyEntry("p1", "agent_blocked", "stuck_vehicle", [], 1.0, "p1/best.pt"))
+    net = _net(2)
+    with torch.no_grad():  # a classifier that always votes for the policy
+        net.head[-1].weight.zero_()
+        net.head[-1].bias.copy_(torch.tensor([0.0, 5.0]))
+    clf = save_checkpoint(
+        tmp_path / "clf.pt", net, KIND, net.init_kwargs, raster_channels=list(CHANNELS)
+    )
+    agent = DefixAgent(il, clf, tmp_path / "lib")
+    assert agent.privileged is False and agent.class_names == ["il", "p1"]
+    obs = SensorObservation(
+        raster=np.zeros(RasterConfig().shape, np.uint8),
+        target_ego=np.array([6.0, 0.0], np.float32),
+        speed_history=np.zeros(120, np.float32),
+    )
+    policies = [agent.decide(obs).policy for _ in range(5)]
+    # three votes for the policy hand it control (the default hysteresis)
+    assert policies[:2] == ["il", "il"] and policies[2:] == ["rl:p1"] * 3
+
+
+def test_train_classifier_then_evaluate_defix_from_the_cli(tmp_path: Path) -> None:
+    import json
+
+    from defix_sumo.agents.checkpoint import save_checkpoint
+    from defix_sumo.agents.dqn import KIND as DQN_KIND
+    from defix_sumo.agents.dqn import policy_from_il
+    from defix_sumo.agents.policy_library import PolicyEntry, PolicyLibrary
+    from defix_sumo.cli import main
+    from defix_sumo.resources import project_root
+
+    root = project_root()
+    lib_dir = tmp_path / "lib"
+    policy = policy_from_il(root / "models" / "il_d2" / "best.pt", [16], False)
+    save_checkpoint(lib_dir / "stuck" / "best.pt", policy, DQN_KIND, policy.init_kwargs)
+    mini_file = root / "routes" / "mini" / "stuck_arterial.rou.xml"
+    PolicyLibrary(lib_dir).add(
+        PolicyEntry(
+            "stuck", "agent_blocked", "stuck_vehicle", [str(mini_file)], 1.0, "stuck/best.pt"
+        )
+    )
+    cfg = tmp_path / "clf.yaml"
+    cfg.write_text("epochs: 1\n")
+    mini = str(root / "routes" / "mini")
+    quiet = ["--seeds", "0"]
+    assert (
+        main(
+            [
+                "train-classifier",
+                "--library",
+                str(lib_dir),
+                "--data",
+                str(tmp_path / "data"),
+                "--routes",
+                "val",
+                "--limit",
+                "1",
+                "--mini-seeds",
+                "0",
+                "--held-out-routes",
+                mini,
+                "--config",
+                str(cfg),
+                *quiet,
+            ]
+        )
+        == 0
+    )
+    metrics = json.loads((lib_dir / "classifier" / "metrics.json").read_text())
+    assert metrics["class_names"] == ["il", "stuck"]
+    # a route drive gives IL states, the IL agent standing behind the stuck car of the library
+    # policy's training mini the policy's: both classes are in the data
+    assert all(n > 0 for n in metrics["train_counts"])
+    assert len(list((tmp_path / "data" / "minis").glob("*.npz"))) == 1
+    # the policy drove its own training mini too, and those states behind the stuck car are its
+    (drive,) = (tmp_path / "data" / "policies" / "stuck").glob("*.npz")
+    with np.load(drive) as z:
+        assert "stuck_vehicle" in set(z["hazard_role"].tolist())
+    assert (lib_dir / "classifier" / "confusion.png").stat().st_size > 0
+    out = tmp_path / "eval"
+    assert (
+        main(
+            [
+                "evaluate",
+                "--agent",
+                "defix",
+                "--library",
+                str(lib_dir),
+                "--routes",
+                mini,
+                "--out",
+                str(out),
+                *quiet,
+            ]
+        )
+        == 0
+    )
+    (route,) = json.loads((out / "summary.json").read_text())["routes"]
+    assert route["steps"] > 0
+
+
+def test_library_minis_lists_each_training_mini_once_and_names_a_missing_one(
+    tmp_path: Path,
+) -> None:
+    from defix_sumo.agents.policy_library import PolicyEntry, PolicyLibrary
+    from defix_sumo.stage2.classifier_data import library_minis
+
+    a, b = tmp_path / "a.rou.xml", tmp_path / "b.rou.xml"
+    a.write_text("<routes/>")
+    b.write_text("<routes/>")
+    lib = PolicyLibrary(tmp_path / "lib")
+    lib.add(PolicyEntry("p0", "agent_blocked", "stuck_vehicle", [str(a), str(b)], 1.0, "p0.pt"))
+    lib.add(PolicyEntry("p1", "collision_static", "static_obstacle", [str(b)], 1.0, "p1.pt"))
+    assert library_minis(tmp_path / "lib") == [a, b]
+    b.unlink()
+    with pytest.raises(FileNotFoundError, match=r"manifest\.json.*'p0'.*b\.rou\.xml"):
+        library_minis(tmp_path / "lib")
