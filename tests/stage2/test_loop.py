@@ -51,7 +51,12 @@ def test_pick_rule_skips_kinds_the_labels_cannot_name_and_breaks_ties_by_config_
 
 @pytest.mark.parametrize(
     ("key", "value"),
-    [("classifier_held_out", "short"), ("train_routes", "long"), ("classifier_routes", "short")],
+    [
+        ("classifier_held_out", "short"),
+        ("train_routes", "long"),
+        ("classifier_routes", "short"),
+        ("accept_routes", "long"),
+    ],
 )
 def test_a_loop_config_that_selects_on_a_reported_set_is_refused(
     key: str, value: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
@@ -108,6 +113,11 @@ def test_tiny_loop_killed_then_resumed_then_reported(tmp_path: Path) -> None:
     # the routes driven before the kill were not driven again
     assert driven and [p.stat().st_mtime_ns for p in driven] == stamps
     scores = json.loads((run / "iter_0" / "scores.json").read_text())
+    # kept or rejected on the validation routes, paired against the IL agent's drives of them
+    verdict = json.loads((run / "iter_0" / "accept.json").read_text())
+    assert verdict["pairs"] == 1 and (run / "eval_val_il" / "summary.json").is_file()
+    assert verdict["accepted"] == (verdict["mean_delta_ds"] >= verdict["threshold"])
+    assert scores["accepted"] is verdict["accepted"] is True  # tiny.yaml: accept_min_gain -100
     assert scores["fixed"] == "stuck_vehicle" and "short" in scores["sets"]
     manifest = json.loads((run / "lib" / "manifest.json").read_text())
     assert [p["name"] for p in manifest["policies"]] == ["stuck_vehicle_iter0"]
@@ -131,7 +141,7 @@ def test_tiny_loop_killed_then_resumed_then_reported(tmp_path: Path) -> None:
     assert main(["ship", str(run), "--iteration", "0", "--out", str(shipped)]) == 0
     card = json.loads((shipped / "model.json").read_text())
     assert card["evaluation"]["short"]["mean"] == scores["sets"]["short"]["mean"]
-    assert set(card["sha256"]) == {"stuck_vehicle_iter0/best.pt"}
+    assert set(card["sha256"]) == {"classifier/best.pt", "stuck_vehicle_iter0/best.pt"}
     for path in shipped.rglob("*"):
         if path.suffix in {".xml", ".json", ".md", ".yaml"}:
             assert str(tmp_path) not in path.read_text(), path
@@ -150,3 +160,83 @@ def test_shipping_an_unfinished_iteration_is_a_clear_error(
     assert main(["ship", str(tmp_path / "run"), "--iteration", "0", "--out", "x"]) == 2
     err = capsys.readouterr().err
     assert "scores.json" in err and "not found" in err
+
+
+def test_a_policy_that_makes_validation_worse_is_rejected_and_the_loop_moves_on(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """The loop's control flow with its heavy steps faked (drives, mining, training): the
+    stuck-vehicle policy lowers the validation DS and is dropped, the static-obstacle policy
+    after it is kept, and a rerun changes nothing."""
+    from types import SimpleNamespace
+
+    from defix_sumo.io_utils import atomic_write_json
+    from defix_sumo.stage2 import loop, mine, train_classifier, train_rl
+    from defix_sumo.stage2.loop import LoopConfig, run_loop
+    from defix_sumo.stage2.report import render_report
+
+    run = tmp_path / "run"
+    val_ds = {"stuck_vehicle": 10.0, "static_obstacle": 60.0}  # the IL agent: 50
+    drives: list[str] = []
+
+    def fake_evaluate(cfg, agent, routes, seeds, limit, out, record):  # noqa: ANN001
+        drives.append(str(out.relative_to(run)))
+        ds = 50.0
+        if out.name == "eval_val" and out.parent.name.startswith("iter_"):
+            ds = val_ds[json.loads((out.parent / "pick.json").read_text())["kind"]]
+        summary = {
+            "routes": [{"route_id": f"{routes}_{i}", "seed": 0, "ds": ds + i} for i in range(3)],
+            "mean": {"rc": ds, "is": 1.0, "ds": ds},
+            "std": {"rc": 0.0, "is": 0.0, "ds": 0.0},
+            "per_seed_mean": {"0": {"rc": ds, "is": 1.0, "ds": ds}},
+            "seeds": [0],
+            "infraction_counts": {"by_type": {}},
+        }
+        for r in summary["routes"]:
+            r.update(length_m=100.0, rc=ds)
+        atomic_write_json(out / "summary.json", summary)
+        return summary
+
+    def group(kind: str, n: int) -> SimpleNamespace:
+        doc = {"scenario_kind": kind, "count": n}
+        return SimpleNamespace(
+            type="agent_blocked", mini_scenario=f"{kind}.rou.xml", **doc, to_json=lambda: doc
+        )
+
+    def fake_mine(runs, out, scenario_kinds=None, source_root=None):  # noqa: ANN001
+        groups = [group("stuck_vehicle", 3), group("static_obstacle", 2)]
+        keep = [g for g in groups if scenario_kinds is None or g.scenario_kind in scenario_kinds]
+        return SimpleNamespace(groups=keep)
+
+    def fake_train_classifier(train, held_out, names, out, cfg, meta=None):  # noqa: ANN001
+        atomic_write_json(out / "metrics.json", {"class_names": names})
+
+    monkeypatch.setattr(loop, "_evaluate", fake_evaluate)
+    monkeypatch.setattr(loop, "_classifier_data", lambda *a, **k: {"train": 0, "held_out": 0})
+    monkeypatch.setattr(mine, "mine", fake_mine)
+    monkeypatch.setattr(
+        train_rl, "train_rl", lambda *a, **k: {"best_eval_success_rate": 1.0, "frames": 1}
+    )
+    monkeypatch.setattr(train_classifier, "train_classifier", fake_train_classifier)
+    cfg = LoopConfig(iterations=3, eval_sets=["short"], baselines=["il"], workers=1)
+
+    out = run_loop(cfg, run)
+    first, second = out["iterations"]
+    assert first["accepted"] is False and first["tried"] == "stuck_vehicle"
+    assert second["accepted"] is True and second["fixed"] == "static_obstacle"
+    assert out["stopped"].startswith("iteration 2: no failure")
+    assert json.loads((run / "iter_1" / "pick.json").read_text())["tried"] == ["stuck_vehicle"]
+    verdict = json.loads((run / "iter_0" / "accept.json").read_text())
+    assert verdict["mean_delta_ds"] == pytest.approx(-40.0) and "rejected" in verdict["why"]
+    names = [p["name"] for p in json.loads((run / "lib" / "manifest.json").read_text())["policies"]]
+    assert names == ["static_obstacle_iter1"]
+    # both verdicts compare against the IL agent's validation drives (nothing was kept before)
+    assert drives.count("eval_val_il") == 2 and "iter_0/eval_short" not in drives
+    report = render_report(run)
+    assert "DeFIX, iteration 1 (+ static_obstacle)" in report and "iteration 0 (" not in report
+    assert "`stuck_vehicle_iter0` rejected" in report and "`static_obstacle_iter1` kept" in report
+
+    drives.clear()
+    again = run_loop(cfg, run)  # resumed: every iteration is finished, only the pick of iter 2
+    assert [i["accepted"] for i in again["iterations"]] == [False, True]
+    assert all(not d.startswith(("iter_0", "iter_1")) for d in drives), drives

@@ -116,3 +116,18 @@ class PolicyLibrary:
             self.manifest_path,
             {"format": FORMAT, "policies": [asdict(e) for e in entries]},
         )
+
+    def remove(self, name: str) -> bool:
+        """Take a policy out of the manifest (its files stay); ``False`` if it was not there.
+
+        Why the files stay: the loop removes a policy it rejected on the validation routes, and
+        its checkpoint and learning curve are the record of what was tried.
+        """
+        entries = self.entries()
+        kept = [e for e in entries if e.name != name]
+        if len(kept) == len(entries):
+            return False
+        atomic_write_json(
+            self.manifest_path, {"format": FORMAT, "policies": [asdict(e) for e in kept]}
+        )
+        return True

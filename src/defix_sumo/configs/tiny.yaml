@@ -13,6 +13,9 @@ classifier: {epochs: 1}
 classifier_routes: train-fit
 classifier_held_out: val  # picks the classifier checkpoint: never an evaluation set
 classifier_limit: 1
+accept_routes: val  # keep the new policy only if DeFIX is not worse here (stage2/acceptance.py)
+accept_limit: 1
+accept_min_gain: -100  # a 256-frame smoke policy: judged (accept.json), always kept
 baselines: [autopilot, rl]
 workers: 1
 episode: {camera_every_n: 0}

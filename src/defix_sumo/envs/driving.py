@@ -225,7 +225,7 @@ class DrivingEnv(gym.Env[dict[str, Any], int]):
         # state (terminated); success, the step limit and the leaderboard's blocked/timeout
         # clocks only cut the episode short (truncated). Success is not an absorbing state: the
         # ego drives on, and a learner that saw it as terminal (no value after it) learned that
-        # never succeeding pays more (docs/stage2.md, "Why success truncates")
+        # never succeeding pays more (docs/stage2.md, "Design of the reward and the episode end")
         terminated = bool(
             not success
             and (

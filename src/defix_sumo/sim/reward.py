@@ -4,8 +4,8 @@
 
 * δ — distance from the ego to the latest passed route waypoint [m] (progress within a segment),
   measured *along the route*: the paper's Euclidean distance grows when the ego drives beside
-  the route, so it paid an RL agent for staying one lane off after an overtake (2,423 vs 620 for
-  braking on the bundled mini-scenario, docs/stage2.md); on the route both are the same;
+  the route, so it pays an RL agent for staying one lane off after an overtake (docs/stage2.md,
+  "Design of the reward and the episode end"); on the route both are the same;
 * V — ego speed [m/s]; β — brake command (0/1);
 * φ — a hazard the rule-based expert reacts to: red/yellow light, a vehicle or walker in its field
   of influence (:func:`defix_sumo.agents.autopilot` hazard rules);

@@ -89,8 +89,8 @@ class WorldConfig:
     docs/benchmarks.md)."""
     driver_action_step_s: float = 0.2
     """How often SUMO's background drivers revise their decisions [s]. 0.2 s is a short human
-    reaction time; deciding every 0.05 s step instead costs twice the simulation time (measured
-    in docs/benchmarks.md) for no difference an agent can see."""
+    reaction time; deciding every 0.05 s step instead costs more simulation time for no
+    difference an agent can see."""
     wrong_way_as_standing: bool = True
     """Show SUMO an ego over an opposite-direction lane as a car standing on that lane over its
     real footprint (module docstring); False places it by its front bumper and speed as on any

@@ -8,22 +8,28 @@ Each iteration K writes ``RUN/iter_K/``:
 ``pick.json``             the failure kind this iteration fixes, and why (or why none)
 ``minis/``                the mini-scenarios of that kind (``mine --scenario-kind``)
 ``classifier/``           the policy classifier, retrained from scratch on the library
-``eval_SET/``             the DeFIX agent of this iteration on each evaluation set
+``eval_val/``             the new DeFIX agent on the validation routes (``accept_routes``)
+``accept.json``           whether its policy is kept: paired validation ΔDS against the
+                          agent before it (``stage2/acceptance.py``)
+``eval_SET/``             the DeFIX agent of this iteration on each evaluation set (kept
+                          policies only)
 ``timings.json``          wall seconds per step (``runtime/step_timer.py``)
 ``scores.json``           its RC / IS / DS per set (the iteration is finished)
 ========================  ==========================================================
 
-and ``RUN/lib/`` accumulates the policies (one per fixed kind); ``RUN/timings.json`` holds the
-baselines' evaluation times. The current agent of
-iteration 0 is the IL agent; of iteration K + 1, iteration K's DeFIX agent.
+and ``RUN/lib/`` accumulates the kept policies (one per fixed kind); ``RUN/eval_val_il/`` holds
+the IL agent's validation drives, ``RUN/timings.json`` the baselines' evaluation times. The
+current agent of iteration 0 is the IL agent; of iteration K + 1, iteration K's DeFIX agent if
+its policy was kept, else iteration K's own current agent — a rejected policy leaves the
+library (its files stay in ``RUN/lib/NAME/``), and its kind counts as tried.
 
 Pick rule: among the failure groups of the current agent on the training routes whose scenario
 kind is one RL can fix (``fixable_kinds``), whose states the classifier's labels can name
-(``classifier_data.LABELLED_KINDS``) and that no library policy covers yet, the kind with the
-most failure occurrences (ties: the first in ``fixable_kinds``); the loop stops when there is
-none, or after ``iterations``. Why the label condition: a policy whose states no label names gets
-an empty class, the classifier never hands it the wheel, and the iteration would "fix" a kind
-without changing the agent (red-light runners and jaywalkers until their labels exist;
+(``classifier_data.LABELLED_KINDS``) and that no library policy covers or was tried, the kind
+with the most failure occurrences (ties: the first in ``fixable_kinds``); the loop stops when
+there is none, or after ``iterations``. Why the label condition: a policy whose states no label
+names gets an empty class, the classifier never hands it the wheel, and the iteration would
+"fix" a kind without changing the agent (red-light runners and jaywalkers until their labels exist;
 ``pick.json`` lists them as ``unlabelled``).
 
 Resumable at every point (``kill -9`` included): every step is skipped when its output says it
@@ -96,6 +102,17 @@ class LoopConfig:
     """Also sample every library policy driving its own training minis (the paper's "data
     collected while evaluating the policies"; ``classifier_data.collect_policy_mini_data``):
     without them the classifier never sees a policy waiting behind its actor."""
+    accept_routes: str | None = "val"
+    """The validation routes an iteration's new policy must not make worse
+    (``stage2/acceptance.py``; never an evaluation set); ``None`` keeps every policy."""
+    accept_seeds: list[int] = field(default_factory=lambda: [0])
+    accept_limit: int | None = None
+    """Judge on the first N validation routes only (None = all)."""
+    accept_margin_se: float = 1.0
+    """A policy is rejected when the paired validation ΔDS falls below ``accept_min_gain`` by
+    more than this many standard errors."""
+    accept_min_gain: float = 0.0
+    """The DS gain [points] a policy must bring (0: level is enough)."""
     baselines: list[str] = field(
         default_factory=lambda: ["autopilot", "cruise", "sumo", "overtaker", "il", "rl"]
     )
@@ -125,8 +142,9 @@ class LoopConfig:
         """
         if self.net_file is not None and not _project_path(self.net_file).is_file():
             raise ConfigError(f"{source}: net_file = {self.net_file!r}: no such network file")
-        for key in ("train_routes", "classifier_routes", "classifier_held_out"):
-            refuse_reported_set(source, key, getattr(self, key), tuple(self.eval_sets))
+        for key in ("train_routes", "classifier_routes", "classifier_held_out", "accept_routes"):
+            if getattr(self, key) is not None:
+                refuse_reported_set(source, key, getattr(self, key), tuple(self.eval_sets))
 
 
 def _project_path(p: str) -> Path:
@@ -221,6 +239,7 @@ def run_loop(
 ) -> dict[str, Any]:
     """Run (or resume) the loop; returns ``{"iterations": [...], "stopped": why}``."""
     from defix_sumo.agents.policy_library import PolicyEntry, PolicyLibrary
+    from defix_sumo.stage2.acceptance import accept_policy
     from defix_sumo.stage2.classifier_data import LABELLED_KINDS
     from defix_sumo.stage2.mine import mine
     from defix_sumo.stage2.train_classifier import (
@@ -241,6 +260,10 @@ def run_loop(
     library = PolicyLibrary(lib_dir)
     n_iter = cfg.iterations if iterations is None else iterations
     agent = AgentSpec("il", il)
+    reference = run_dir / "eval_val_il"
+    """Where the current agent's validation drives are (the accept/reject reference)."""
+    tried: list[str] = []
+    """Kinds whose policy was rejected on the validation routes: not picked again."""
     done: list[dict[str, Any]] = []
     stopped = f"{n_iter} iterations done"
     for k in range(n_iter):
@@ -248,7 +271,11 @@ def run_loop(
         finished = read_json(it / "scores.json")
         if isinstance(finished, dict):
             done.append(finished)
-            agent = _defix_spec(il, lib_dir, it)
+            if finished.get("accepted", True):
+                agent = _defix_spec(il, lib_dir, it)
+                reference = it / "eval_val"
+            else:
+                tried.append(str(finished["tried"]))
             continue
         t0 = time.perf_counter()
         timer = StepTimer(it / "timings.json", say)
@@ -268,9 +295,10 @@ def run_loop(
             result = mine([it / "eval_train"], it / "mined", source_root=run_dir)
         pick = read_json(it / "pick.json")
         if not isinstance(pick, dict):
-            covered = {e.scenario_kind for e in library.entries()}
+            covered = {e.scenario_kind for e in library.entries()} | set(tried)
             groups = [g.to_json() for g in result.groups]
             pick = pick_failure(groups, covered, cfg.fixable_kinds, LABELLED_KINDS)
+            pick["tried"] = list(tried)
             atomic_write_json(it / "pick.json", pick)
         kind = pick.get("kind")
         if not kind:
@@ -287,36 +315,71 @@ def run_loop(
             dict.fromkeys(it / "minis" / g.mini_scenario for g in minis.groups if g.mini_scenario)
         )
         name = f"{kind}_iter{k}"
-        rl_cfg = replace(
-            TrainRLConfig.default(),
-            **cfg.rl,
-            workers=cfg.workers,
-            net_file=str(_network(cfg)) if cfg.net_file else None,
-        )
-        with timer.step("train_rl"):
-            summary = train_rl(
-                files,
-                Path(il),
-                lib_dir / name,
-                rl_cfg,
-                meta={"failure_kind": minis.groups[0].type, "scenario_kind": kind},
+        decision = read_json(it / "accept.json")
+        rejected = isinstance(decision, dict) and not decision.get("accepted", True)
+        if rejected:  # resumed after the verdict: the policy stays out of the library
+            library.remove(name)
+        else:
+            rl_cfg = replace(
+                TrainRLConfig.default(),
+                **cfg.rl,
+                workers=cfg.workers,
+                net_file=str(_network(cfg)) if cfg.net_file else None,
             )
-        library.add(
-            PolicyEntry.from_training(name, minis.groups[0].type, kind, list(files), summary)
-        )
-        say(f"iteration {k}: policy classifier")
-        clf_dir = it / "classifier"
-        if read_json(clf_dir / "metrics.json") is None:
-            names, class_of_kind = library_classes(lib_dir)
-            ccfg = replace(TrainClassifierConfig.default(), **cfg.classifier)
-            with timer.step("classifier_data"):
-                data = _classifier_data(cfg, run_dir, il, lib_dir, class_of_kind, ccfg.label_rule)
-            with timer.step("train_classifier"):
-                train_classifier(
-                    data["train"], data["held_out"], names, clf_dir, ccfg, meta={"iteration": k}
+            with timer.step("train_rl"):
+                summary = train_rl(
+                    files,
+                    Path(il),
+                    lib_dir / name,
+                    rl_cfg,
+                    meta={"failure_kind": minis.groups[0].type, "scenario_kind": kind},
                 )
-        agent = _defix_spec(il, lib_dir, it)
-        scores: dict[str, Any] = {"iteration": k, "fixed": kind, "policy": name, "sets": {}}
+            library.add(
+                PolicyEntry.from_training(name, minis.groups[0].type, kind, list(files), summary)
+            )
+            say(f"iteration {k}: policy classifier")
+            clf_dir = it / "classifier"
+            if read_json(clf_dir / "metrics.json") is None:
+                names, class_of_kind = library_classes(lib_dir)
+                ccfg = replace(TrainClassifierConfig.default(), **cfg.classifier)
+                with timer.step("classifier_data"):
+                    data = _classifier_data(
+                        cfg, run_dir, il, lib_dir, class_of_kind, ccfg.label_rule
+                    )
+                with timer.step("train_classifier"):
+                    train_classifier(
+                        data["train"], data["held_out"], names, clf_dir, ccfg, meta={"iteration": k}
+                    )
+        new_agent = _defix_spec(il, lib_dir, it)
+        if cfg.accept_routes is not None and not isinstance(decision, dict):
+            say(f"iteration {k}: accept or reject {name} on {cfg.accept_routes}")
+            with timer.step("evaluate_val"):
+                before = _validate(cfg, agent, reference)
+                after = _validate(cfg, new_agent, it / "eval_val")
+            decision = {"kind": kind, "policy": name, **accept_policy(before, after, **_rule(cfg))}
+            atomic_write_json(it / "accept.json", decision)
+            say(f"iteration {k}: {name} {decision['why']}")
+        if isinstance(decision, dict) and not decision["accepted"]:
+            library.remove(name)
+            tried.append(kind)
+            scores = {
+                "iteration": k,
+                "fixed": None,
+                "tried": kind,
+                "policy": name,
+                "accepted": False,
+                "why": decision["why"],
+                "sets": {},
+                "wall_s": time.perf_counter() - t0,
+                "timings_s": dict(timer.seconds),
+            }
+            atomic_write_json(it / "scores.json", scores)
+            done.append(scores)
+            continue
+        agent = new_agent
+        if cfg.accept_routes is not None:
+            reference = it / "eval_val"
+        scores = {"iteration": k, "fixed": kind, "policy": name, "accepted": True, "sets": {}}
         for set_name in cfg.eval_sets:
             say(f"iteration {k}: evaluate DeFIX on {set_name}")
             with timer.step(f"evaluate_{set_name}"):
@@ -338,7 +401,7 @@ def run_loop(
         scores["timings_s"] = dict(timer.seconds)
         atomic_write_json(it / "scores.json", scores)
         done.append(scores)
-    if library.entries():
+    if done:
         _baselines(cfg, run_dir, il, lib_dir, say)
     out = {"iterations": done, "stopped": stopped, "config": to_dict(cfg)}
     atomic_write_json(run_dir / "loop.json", out)
@@ -403,6 +466,18 @@ def _classifier_data(
     return data
 
 
+def _validate(cfg: LoopConfig, agent: AgentSpec, out: Path) -> dict[str, Any]:
+    """An agent's drives of the validation routes (resumed; cheap when they exist)."""
+    assert cfg.accept_routes is not None
+    return _evaluate(
+        cfg, agent, cfg.accept_routes, cfg.accept_seeds, cfg.accept_limit, out, record=False
+    )
+
+
+def _rule(cfg: LoopConfig) -> dict[str, float]:
+    return {"margin_se": cfg.accept_margin_se, "min_gain": cfg.accept_min_gain}
+
+
 def _eval_limit(cfg: LoopConfig, set_name: str) -> int | None:
     return cfg.eval_limit_per_set.get(set_name, cfg.eval_limit)
 
@@ -421,13 +496,16 @@ def _baselines(
     """The report's other rows, each evaluated once on every evaluation set."""
     from defix_sumo.agents.policy_library import PolicyLibrary
 
-    first = PolicyLibrary(lib_dir).entries()[0].name
+    policies = PolicyLibrary(lib_dir).entries()
     timer = StepTimer(run_dir / "timings.json", say)
-    specs = {
-        "il": AgentSpec("il", il),
-        "rl": AgentSpec("rl", None, (("library", str(lib_dir)), ("policy", first))),
-    }
+    specs = {"il": AgentSpec("il", il)}
+    if policies:  # the first kept policy, driving alone
+        specs["rl"] = AgentSpec(
+            "rl", None, (("library", str(lib_dir)), ("policy", policies[0].name))
+        )
     for name in cfg.baselines:
+        if name == "rl" and not policies:
+            continue
         spec = specs.get(name, AgentSpec(name))
         for set_name in cfg.eval_sets:
             out = run_dir / "baselines" / name / set_name

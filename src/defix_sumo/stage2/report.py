@@ -36,7 +36,7 @@ def _rows(run: Path) -> list[tuple[str, dict[str, dict[str, Any]]]]:
             rows.append((LABELS.get(name, name), {k: v for k, v in found.items() if v}))
     for it in sorted(run.glob("iter_*"), key=lambda p: int(p.name.split("_")[1])):
         scores = read_json(it / "scores.json")
-        if not isinstance(scores, dict):
+        if not isinstance(scores, dict) or not scores.get("accepted", True):
             continue
         found = {s: read_json(it / f"eval_{s}" / "summary.json") for s in sets}
         label = f"DeFIX, iteration {scores['iteration']} (+ {scores['fixed']})"
@@ -84,6 +84,7 @@ def render_report(run: Path) -> str:
         ),
         "",
     ]
+    lines += _verdicts(run)
     png = run / "infractions.png"
     plot_infractions(rows, png)
     lines += [f"![infractions per km by kind]({png.name})", ""]
@@ -91,6 +92,16 @@ def render_report(run: Path) -> str:
     text = "\n".join(lines)
     (run / "report.md").write_text(text)
     return text
+
+
+def _verdicts(run: Path) -> list[str]:
+    """Each iteration's accept/reject decision on the validation routes (``accept.json``)."""
+    lines = []
+    for it in sorted(run.glob("iter_*"), key=lambda p: int(p.name.split("_")[1])):
+        decision = read_json(it / "accept.json")
+        if isinstance(decision, dict):
+            lines.append(f"- {it.name}: `{decision.get('policy')}` {decision.get('why')}")
+    return ["## Kept or rejected on the validation routes", "", *lines, ""] if lines else []
 
 
 def _timings(run: Path) -> list[str]:

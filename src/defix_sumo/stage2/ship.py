@@ -48,6 +48,15 @@ def _json(path: Path, what: str) -> dict[str, Any]:
     return data
 
 
+def _shown(path: Path) -> str:
+    """A path as a card shows it: relative to the working directory, else its last part.
+
+    Never a directory of the machine that shipped it.
+    """
+    shown = recorded_log_path(path, None)
+    return Path(shown).name if Path(shown).is_absolute() else shown
+
+
 def _sha256(path: Path) -> str:
     return hashlib.sha256(path.read_bytes()).hexdigest()
 
@@ -75,11 +84,19 @@ def _relative_strings(value: Any, renames: dict[str, str], run: Path) -> Any:
 
 
 def _library_at(run: Path, iteration: int) -> list[PolicyEntry]:
-    """The policies the iteration's agent had: the one each iteration 0..K picked and trained."""
+    """The policies the iteration's agent had: those iterations 0..K trained and kept."""
     library = PolicyLibrary(_need(run / "lib" / "manifest.json", "policy library").parent)
     by_name = {e.name: e for e in library.entries()}
     entries = []
     for k in range(iteration + 1):
+        scores = _json(run / f"iter_{k}" / "scores.json", f"iteration {k}'s scores")
+        if not scores.get("accepted", True):
+            if k == iteration:
+                raise ResourceError(
+                    f"{run / f'iter_{k}'}: its policy was rejected on the validation routes "
+                    f"({scores.get('why')}); ship an iteration whose policy was kept"
+                )
+            continue
         kind = _json(run / f"iter_{k}" / "pick.json", f"iteration {k}'s pick").get("kind")
         if kind:
             name = f"{kind}_iter{k}"
@@ -178,7 +195,7 @@ def model_card(
     run: Path, iteration: int, out: Path, commit: str, config_name: str = "CONFIG.yaml"
 ) -> dict[str, Any]:
     """``model.json``: what made the shipped agent and how it scored, from the run's files."""
-    run_name = recorded_log_path(run, None) if run.is_absolute() else run.as_posix()
+    run_name, out_name = _shown(run), _shown(out)
     import yaml
 
     cfg = yaml.safe_load(_need(run / "config.yaml", "loop config").read_text())
@@ -205,7 +222,7 @@ def model_card(
         summ = _json(path, f"{set_name} evaluation")
         evaluation[set_name] = {
             "command": (
-                f"python -m defix_sumo evaluate --agent defix --library {out.as_posix()} "
+                f"python -m defix_sumo evaluate --agent defix --library {out_name} "
                 f"--routes {set_name} --seeds {','.join(map(str, cfg['eval_seeds']))} --workers 2"
             ),
             "runs": len(summ.get("routes", [])),
@@ -218,6 +235,9 @@ def model_card(
     for k in range(iteration + 1):
         pick = _json(run / f"iter_{k}" / "pick.json", f"iteration {k}'s pick")
         picks[f"iter_{k}"] = {key: pick.get(key) for key in ("kind", "occurrences", "candidates")}
+        verdict = run / f"iter_{k}" / "accept.json"
+        if verdict.is_file():
+            picks[f"iter_{k}"]["validation"] = _json(verdict, f"iteration {k}'s verdict").get("why")
     return {
         "what": (
             f"the DeFIX agent of `loop` iteration {iteration}: IL ({cfg.get('il_checkpoint')}) + "
@@ -227,7 +247,7 @@ def model_card(
         "machine": MACHINE,
         "command": [
             f"python -m defix_sumo loop --config {config_name} --run {run_name}",
-            f"python -m defix_sumo ship {run_name} --iteration {iteration} --out {out.as_posix()}",
+            f"python -m defix_sumo ship {run_name} --iteration {iteration} --out {out_name}",
         ],
         "loop": {"config": cfg, "picks": picks},
         "policies": policies,
@@ -267,7 +287,7 @@ def render_card(card: dict[str, Any], out: Path) -> str:
         "## Use",
         "",
         "```bash",
-        f"python -m defix_sumo evaluate --agent defix --library {out.as_posix()} --routes short "
+        f"python -m defix_sumo evaluate --agent defix --library {_shown(out)} --routes short "
         "--workers 2 --out runs/defix_short",
         "```",
         "",
@@ -284,6 +304,7 @@ def render_card(card: dict[str, Any], out: Path) -> str:
         "",
         *[
             f"- {k}: {v.get('kind') or 'none'} ({v.get('occurrences') or 0} occurrences)"
+            + (f"; {v['validation']}" if v.get("validation") else "")
             for k, v in card["loop"]["picks"].items()
         ],
         "",
