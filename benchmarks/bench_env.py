@@ -1,8 +1,8 @@
 """Environment throughput: gymnasium steps/s of defix_sumo/Route-v0 with the raster observation.
 
 Random actions on a whole route (long_00, default background traffic), after a warm-up; each row
-gives decisions/s (env.step calls) and simulation steps/s for one decision period. The issue's
-target is ≥ 800 simulation steps/s on one core (pin with taskset). Also times the frozen-feature
+gives decisions/s (env.step calls) and simulation steps/s for one decision period. The target
+is ≥ 800 simulation steps/s on one core (pin with taskset). Also times the frozen-feature
 forward that train-rl adds per decision.
 
 Usage: taskset -c 1 python benchmarks/bench_env.py [--steps 600] [--periods 1,5]

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# n-step return, dueling head, the grid encoder and checkpoint selection, measured (issue 11): one
+# n-step return, dueling head, the grid encoder and checkpoint selection, measured: one
 # stuck-vehicle policy per variant, the same budget as configs/rl.yaml, greedy success on the
 # held-out `short` stuck-vehicle minis; and the scripted `overtaker` oracle on the same held-out
 # minis (the ceiling of a scripted fix). Needs the mined mini-scenarios of

@@ -240,3 +240,28 @@ def test_a_policy_that_makes_validation_worse_is_rejected_and_the_loop_moves_on(
     again = run_loop(cfg, run)  # resumed: every iteration is finished, only the pick of iter 2
     assert [i["accepted"] for i in again["iterations"]] == [False, True]
     assert all(not d.startswith(("iter_0", "iter_1")) for d in drives), drives
+
+
+@pytest.mark.slow
+def test_the_tiny_loop_run_twice_gives_the_same_policy_classifier_and_table(
+    tmp_path: Path,
+) -> None:
+    """Same config and seed, same host → the same RL weights, classifier and Table II."""
+    import torch
+
+    tables = []
+    for name in ("a", "b"):
+        run = tmp_path / name
+        assert main(["loop", "--config", "tiny.yaml", "--run", str(run)]) == 0
+        tables.append((run / "report.md").read_text().split("\n", 1)[1])  # title names the run
+    a, b = tmp_path / "a", tmp_path / "b"
+    for rel in ("lib/stuck_vehicle_iter0/best.pt", "iter_0/classifier/best.pt"):
+        sa = torch.load(a / rel, weights_only=True)["state_dict"]
+        sb = torch.load(b / rel, weights_only=True)["state_dict"]
+        assert sa.keys() == sb.keys()
+        assert all(torch.equal(sa[k], sb[k]) for k in sa), f"{rel} differs between the runs"
+
+    def scores(table: str) -> list[str]:  # Table II's rows and the verdicts, not the wall times
+        return [ln for ln in table.splitlines() if "±" in ln or ln.startswith("- iter_")]
+
+    assert scores(tables[0]) == scores(tables[1]) and len(scores(tables[0])) >= 3

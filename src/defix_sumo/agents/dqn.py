@@ -70,7 +70,7 @@ class QHead(nn.Module):
 
     Args:
         in_features: feature width (704, plus ``vehicle_grid²`` pooled cells).
-        hidden: widths of the hidden layers (the paper's 64-64; the issue's probe 128-64).
+        hidden: widths of the hidden layers (the paper's 64-64).
         n_actions: number of discrete actions.
         dueling: split the last layer into V(s) and A(s, a) − mean A (Wang et al. 2016).
         grid_encoder: > 0: the cells after the first 704 features go through a

@@ -2,7 +2,7 @@
 
 DeFIX's claim is that RL policies fix the autopilot's one structural failure, waiting for ever
 behind a stuck vehicle or a box. This baseline says how much a *scripted* fix with ground truth
-earns, so the learned one has a ceiling to be compared against (issue 12's Table II):
+earns, so the learned one has a ceiling to be compared against (Table II):
 
 1. drive as the :class:`~defix_sumo.agents.autopilot.Autopilot` (every brake rule on);
 2. after ``wait_s`` standing still because of a stuck vehicle or static obstacle (the

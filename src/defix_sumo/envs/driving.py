@@ -62,8 +62,8 @@ class EnvConfig:
     """Options of both environments."""
 
     decision_period: int = 5
-    """Simulation steps an action is held [steps] (5 = 4 Hz decisions at 20 Hz). The issue's
-    probe: deciding every step, a DQN passed 46 % of held-out stuck cars; every 5th step 93 %."""
+    """Simulation steps an action is held [steps] (5 = 4 Hz decisions at 20 Hz). Deciding
+    every step, a DQN learns too little from each exploratory action to pass a stuck car."""
     episode: EpisodeConfig = field(default_factory=lambda: EpisodeConfig(camera_every_n=0))
     """Simulation options (traffic, controllers, contact physics; no MCAP log)."""
     policy_name: str = "rl"
