@@ -85,3 +85,28 @@ def test_pooled_infractions_per_km():
         {"route_length_m": 2000.0, "rc": 50.0, "infractions": [{"type": "red_light"}]},
     ]
     assert pooled_infractions_per_km(routes)["red_light"] == pytest.approx(1.0)
+
+
+def test_infractions_per_km_are_split_by_the_policy_that_drove() -> None:
+    from defix_sumo.metrics.aggregate import infractions_per_km_by_policy
+
+    routes = [
+        {
+            "driven_by_policy": {
+                "il": {"m": 1500.0, "steps": 900},
+                "rl:a": {"m": 500.0, "steps": 300},
+            },
+            "infractions": [
+                {"type": "red_light", "policy": "rl:a"},
+                {"type": "collision_vehicle", "policy": "il"},
+            ],
+        },
+        {
+            "driven_by_policy": {"il": {"m": 500.0, "steps": 100}},
+            "infractions": [{"type": "collision_vehicle", "policy": "il"}, {"type": "red_light"}],
+        },
+    ]
+    parts = infractions_per_km_by_policy(routes)
+    assert parts["il"] == {"km": 2.0, "steps": 1000, "per_km": {"collision_vehicle": 1.0}}
+    assert parts["rl:a"] == {"km": 0.5, "steps": 300, "per_km": {"red_light": 2.0}}
+    assert infractions_per_km_by_policy([{"infractions": []}]) == {}

@@ -67,6 +67,13 @@ def test_the_shipped_defix_agent_hands_the_stuck_car_to_its_policy(tmp_path: Pat
     )
     assert result.steps > 0
     assert any(p.startswith("rl:stuck_vehicle") for p in acting), set(acting)
+    # the route's tally of who drove: every step once, under the name its decision carried
+    tally = result.driven_by_policy
+    assert {n: int(v["steps"]) for n, v in tally.items()} == {
+        n: acting.count(n) for n in set(acting)
+    }
+    assert all(v["m"] >= 0 for v in tally.values())
+    assert all(i["policy"] in tally for i in result.infractions)
 
 
 def test_a_braking_policy_hands_back_and_a_passing_one_only_for_so_long() -> None:

@@ -51,6 +51,16 @@ def format_table(summary: dict[str, Any]) -> str:
         rows.append(
             "brake vs the autopilot's rules, while moving: " + format_brake_agreement(brakes)
         )
+    parts = summary.get("by_policy") or {}
+    if len(parts) > 1:  # a switching agent: what each part did while it drove
+        for name, part in parts.items():
+            rates = ", ".join(
+                f"{t} {r:.2f}" for t, r in part["per_km"].items() if t != "outside_lanes"
+            )
+            rows.append(
+                f"while {name} drove: {part['km']:.2f} km, {part['steps']} steps; "
+                f"per km: {rates or 'no infraction'}"
+            )
     mini = summary.get("mini_success")
     if mini:
         rows.append(

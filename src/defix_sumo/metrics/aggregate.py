@@ -141,3 +141,43 @@ def pooled_infractions_per_km(route_results: Sequence[Mapping[str, Any]]) -> dic
     )
     km = max(km, MIN_KM_DRIVEN)
     return {k: v / km for k, v in counts.items()}
+
+
+def infractions_per_km_by_policy(
+    route_results: Sequence[Mapping[str, Any]],
+) -> dict[str, dict[str, Any]]:
+    """Per policy that drove (a switching agent's IL and RL parts): km, steps, infractions/km.
+
+    Why: a DeFIX agent is only as good as what each part does while it has the wheel — a
+    policy that passes stuck cars but runs red lights on the way shows up here, not in the
+    route's total. Each route entry's ``driven_by_policy`` gives the distance and steps, each
+    infraction's ``policy`` who made the decision of the step it happened on.
+
+    Returns:
+        ``{policy: {"km": km, "steps": n, "per_km": {type: rate}}}``; the distance is floored
+        at :data:`MIN_KM_DRIVEN` for the rates. Empty when no entry names its policies.
+    """
+    km: dict[str, float] = {}
+    steps: dict[str, int] = {}
+    counts: dict[str, dict[str, int]] = {}
+    for route in route_results:
+        for name, tally in (route.get("driven_by_policy") or {}).items():
+            km[name] = km.get(name, 0.0) + float(tally.get("m", 0.0)) / 1000.0
+            steps[name] = steps.get(name, 0) + int(tally.get("steps", 0))
+        for ev in route.get("infractions", ()) or ():
+            name = str(_field(ev, "policy", "") or "")
+            if name:
+                kind = str(_field(ev, "type", ""))
+                per = counts.setdefault(name, {})
+                per[kind] = per.get(kind, 0) + 1
+    return {
+        name: {
+            "km": round(km.get(name, 0.0), 3),
+            "steps": steps.get(name, 0),
+            "per_km": {
+                t: n / max(km.get(name, 0.0), MIN_KM_DRIVEN)
+                for t, n in sorted(counts.get(name, {}).items())
+            },
+        }
+        for name in sorted(set(km) | set(counts))
+    }

@@ -157,6 +157,10 @@ class RouteResult:
     brake_agreement: dict[str, Any] | None = None
     """The agent's brake decisions against the autopilot's rules on the same states, while
     moving (:mod:`defix_sumo.metrics.brake_agreement`); ``None`` when SUMO drove the ego."""
+    driven_by_policy: dict[str, dict[str, float]] = field(default_factory=dict)
+    """Per policy that made the decisions (``Decision.policy``: ``il``, ``rl:NAME``, …): metres
+    driven and steps. With each infraction's ``policy``, what each part of a switching agent
+    costs (:func:`defix_sumo.metrics.aggregate.infractions_per_km_by_policy`)."""
 
     def to_json(self) -> dict[str, Any]:
         """The summary.json entry (``is`` is a Python keyword, hence ``is_`` here)."""
@@ -355,6 +359,8 @@ class Episode:
         self._events: list[dict[str, Any]] = []
         self._raw_events: list[Infraction] = []
         self._brakes = BrakeTally()
+        self._acting = self.driver
+        self._driven_by: dict[str, list[float]] = {}
         self._rebuild: Rebuild | None = None
         self._snapshot_ids: set[str] = set()
         self._warnings: list[str] = list(self.scenario.warnings)
@@ -524,6 +530,10 @@ class Episode:
             ],
             success=(self.termination == "success") if self.mini is not None else None,
             brake_agreement=None if self.sumo_drives_ego else self._brakes.to_json(),
+            driven_by_policy={
+                name: {"m": round(m, 2), "steps": int(n)}
+                for name, (m, n) in sorted(self._driven_by.items())
+            },
         )
         self.done = True
         if self._recorder is not None:
@@ -635,6 +645,10 @@ class Episode:
                 world.step()
             self._traffic.top_up()
             self.steps += 1
+            self._acting = decision.policy or self.driver
+            tally = self._driven_by.setdefault(self._acting, [0.0, 0])
+            tally[0] += self._pose[3] * self.config.world.step_length_s
+            tally[1] += 1
             self._observe()
         except (SimulationError, libsumo.TraCIException) as exc:
             self._fail(exc)
@@ -715,7 +729,7 @@ class Episode:
         self._on_road = on_road
         for inf in mon.events:
             self._raw_events.append(inf)
-            self._events.append(_infraction_json(inf, self._director))
+            self._events.append({**_infraction_json(inf, self._director), "policy": self._acting})
             if self._recorder is not None:
                 self._recorder.infraction(
                     inf,

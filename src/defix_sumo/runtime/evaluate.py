@@ -16,7 +16,11 @@ from typing import Any
 from defix_sumo.agents.registry import AgentSpec, build_agent
 from defix_sumo.config import ConfigError, to_dict
 from defix_sumo.io_utils import atomic_write_json, read_json
-from defix_sumo.metrics.aggregate import count_infractions, summarize
+from defix_sumo.metrics.aggregate import (
+    count_infractions,
+    infractions_per_km_by_policy,
+    summarize,
+)
 from defix_sumo.metrics.brake_agreement import pooled_brake_agreement
 from defix_sumo.runtime.episode import EgoStart, EpisodeConfig, run_route
 from defix_sumo.runtime.workers import run_jobs
@@ -225,6 +229,7 @@ def build_summary(
         "infraction_counts": counts,
         "failed_routes": [job_key(e["route_id"], e["seed"]) for e in entries if e.get("failed")],
         "brake_agreement": pooled_brake_agreement(entries),
+        "by_policy": infractions_per_km_by_policy(entries),
         **mini_success(entries),
     }
 
