@@ -265,3 +265,61 @@ def test_the_tiny_loop_run_twice_gives_the_same_policy_classifier_and_table(
         return [ln for ln in table.splitlines() if "±" in ln or ln.startswith("- iter_")]
 
     assert scores(tables[0]) == scores(tables[1]) and len(scores(tables[0])) >= 3
+
+
+@pytest.mark.slow
+def test_the_tiny_loop_runs_on_a_generated_network_with_its_own_route_sets(
+    tmp_path: Path,
+) -> None:
+    """Any network: a netgenerate grid, `make-routes` on it, and the tiny loop on that network
+    with every route key a directory of the user's own — mined, fixed, judged, reported."""
+    import shutil
+
+    import yaml
+
+    from defix_sumo.authoring.town import build_grid_network
+
+    if shutil.which("netgenerate") is None:
+        pytest.skip("netgenerate not available")
+    net = build_grid_network(tmp_path / "grid.net.xml", 5, 150.0)
+    routes = tmp_path / "my_routes"
+    assert main(["make-routes", "--net", str(net), "--out", str(routes)]) == 0
+    (routes / "val").mkdir()
+    shutil.move(routes / "train" / "train_47.rou.xml", routes / "val" / "train_47.rou.xml")
+    tiny = yaml.safe_load(
+        (Path(__file__).parents[2] / "src/defix_sumo/configs/tiny.yaml").read_text()
+    )
+    tiny.update(
+        net_file=str(net),
+        train_routes=str(routes / "train"),
+        classifier_routes=str(routes / "train"),
+        classifier_held_out=str(routes / "val"),
+        accept_routes=str(routes / "val"),
+        eval_sets=[str(routes / "short")],
+    )
+    config = tmp_path / "grid.yaml"
+    config.write_text(yaml.safe_dump(tiny))
+    run = tmp_path / "run"
+    assert main(["loop", "--config", str(config), "--run", str(run)]) == 0
+    scores = json.loads((run / "iter_0" / "scores.json").read_text())
+    assert scores["fixed"] and scores["accepted"] and "short" in scores["sets"]
+    drive = json.loads(next((run / "iter_0" / "eval_train" / "routes").glob("*.json")).read_text())
+    logged = json.loads((run / "iter_0" / "eval_short" / "summary.json").read_text())
+    assert drive["route_id"] == "train_00" and logged["route_set"] == "short"
+    # every row filed inside the run, none in the user's route directories
+    for agent in ("autopilot", "rl"):
+        assert (run / "baselines" / agent / "short" / "summary.json").is_file()
+    assert not list(routes.rglob("summary.json"))
+    report = (run / "report.md").read_text()
+    assert "| Autopilot (privileged) |" in report and "| DeFIX, iteration 0" in report
+
+
+def test_route_sets_given_as_paths_are_filed_under_their_names_inside_the_run() -> None:
+    from defix_sumo.config import ConfigError
+    from defix_sumo.stage2.loop import LoopConfig, set_label
+
+    assert set_label("short") == "short"
+    assert set_label("/data/my_routes/short") == "short" == set_label("my_routes/short/")
+    assert set_label("my_routes/one_case.rou.xml") == "one_case"
+    with pytest.raises(ConfigError, match="two sets would be filed under one name"):
+        LoopConfig(eval_sets=["a/short", "b/short"]).validate()

@@ -142,9 +142,28 @@ class LoopConfig:
         """
         if self.net_file is not None and not _project_path(self.net_file).is_file():
             raise ConfigError(f"{source}: net_file = {self.net_file!r}: no such network file")
+        labels = [set_label(s) for s in self.eval_sets]
+        if len(set(labels)) < len(labels):
+            raise ConfigError(
+                f"{source}: eval_sets = {self.eval_sets!r}: two sets would be filed under one "
+                f"name ({labels}); give the directories different names"
+            )
         for key in ("train_routes", "classifier_routes", "classifier_held_out", "accept_routes"):
             if getattr(self, key) is not None:
                 refuse_reported_set(source, key, getattr(self, key), tuple(self.eval_sets))
+
+
+def set_label(routes: str) -> str:
+    """The name a route set's results are filed under in a run (``short``, ``my_routes/short``).
+
+    The bundled set and a directory of the same name alike; a single scenario file: its stem.
+    Why: a set given as a path must not become a path inside the run — joined as is, an
+    absolute one would write the run's results into the route directory itself.
+    """
+    if "/" not in routes and "\\" not in routes:
+        return routes
+    path = Path(routes)
+    return path.name.removesuffix(".rou.xml") if path.suffix == ".xml" else path.name
 
 
 def _project_path(p: str) -> Path:
@@ -382,17 +401,17 @@ def run_loop(
         scores = {"iteration": k, "fixed": kind, "policy": name, "accepted": True, "sets": {}}
         for set_name in cfg.eval_sets:
             say(f"iteration {k}: evaluate DeFIX on {set_name}")
-            with timer.step(f"evaluate_{set_name}"):
+            with timer.step(f"evaluate_{set_label(set_name)}"):
                 s = _evaluate(
                     cfg,
                     agent,
                     set_name,
                     cfg.eval_seeds,
                     _eval_limit(cfg, set_name),
-                    it / f"eval_{set_name}",
+                    it / f"eval_{set_label(set_name)}",
                     record=False,
                 )
-            scores["sets"][set_name] = {
+            scores["sets"][set_label(set_name)] = {
                 "mean": s["mean"],
                 "std": s["std"],
                 "per_seed_mean": s["per_seed_mean"],
@@ -508,11 +527,11 @@ def _baselines(
             continue
         spec = specs.get(name, AgentSpec(name))
         for set_name in cfg.eval_sets:
-            out = run_dir / "baselines" / name / set_name
+            out = run_dir / "baselines" / name / set_label(set_name)
             if read_json(out / "summary.json") is not None:
                 continue
             say(f"baseline {name} on {set_name}")
-            with timer.step(f"baseline_{name}_{set_name}"):
+            with timer.step(f"baseline_{name}_{set_label(set_name)}"):
                 _evaluate(
                     cfg,
                     spec,

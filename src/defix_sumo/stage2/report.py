@@ -14,6 +14,7 @@ from typing import Any
 import numpy as np
 
 from defix_sumo.io_utils import read_json
+from defix_sumo.stage2.loop import set_label
 
 LABELS = {
     "autopilot": "Autopilot (privileged)",
@@ -27,7 +28,7 @@ LABELS = {
 
 def _rows(run: Path) -> list[tuple[str, dict[str, dict[str, Any]]]]:
     cfg = read_json(run / "loop.json") or {}
-    sets = (cfg.get("config") or {}).get("eval_sets") or ["short", "long"]
+    sets = [set_label(s) for s in (cfg.get("config") or {}).get("eval_sets") or ["short", "long"]]
     order = (cfg.get("config") or {}).get("baselines") or list(LABELS)
     rows: list[tuple[str, dict[str, dict[str, Any]]]] = []
     for name in order:

@@ -25,6 +25,7 @@ from typing import Any
 from defix_sumo.agents.policy_library import PolicyEntry, PolicyLibrary
 from defix_sumo.io_utils import atomic_write_bytes, atomic_write_json, read_json
 from defix_sumo.resources import ResourceError, project_root
+from defix_sumo.stage2.loop import set_label
 from defix_sumo.stage2.mine import recorded_log_path
 
 MACHINE = "2-core VM (Intel Xeon, 24 GiB, no GPU), torch 2.13 CPU, SUMO 1.28"
@@ -216,11 +217,12 @@ def model_card(
     best, names = clf["best"], clf["class_names"]
     evaluation = {}
     for set_name in cfg.get("eval_sets", []):
-        path = it / f"eval_{set_name}" / "summary.json"
+        label = set_label(set_name)
+        path = it / f"eval_{label}" / "summary.json"
         if not path.is_file():
             continue
         summ = _json(path, f"{set_name} evaluation")
-        evaluation[set_name] = {
+        evaluation[label] = {
             "command": (
                 f"python -m defix_sumo evaluate --agent defix --library {out_name} "
                 f"--routes {set_name} --seeds {','.join(map(str, cfg['eval_seeds']))} --workers 2"
@@ -229,7 +231,7 @@ def model_card(
             "mean": summ["mean"],
             "std": summ["std"],
             "per_seed_mean": summ.get("per_seed_mean"),
-            "source": f"iter_{iteration}/eval_{set_name}/summary.json",
+            "source": f"iter_{iteration}/eval_{label}/summary.json",
         }
     picks = {}
     for k in range(iteration + 1):
