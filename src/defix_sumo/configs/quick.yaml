@@ -1,5 +1,5 @@
 # The README's main job: one DeFIX iteration from the shipped IL model on a subset, ending with
-# Table II (8–14 minutes on 2 cores; docs/defix.md). Train failures come from the first 12
+# Table II (13–20 minutes on 2 cores; docs/defix.md). Train failures come from the first 12
 # `train` routes; DeFIX and the baselines are scored on the first 8 `short` and 2 `long` routes.
 iterations: 1
 il_checkpoint: models/il_d2/best.pt
