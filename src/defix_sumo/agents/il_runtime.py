@@ -82,7 +82,7 @@ def _example(
 
 
 def _onnx_logits(model: BrakeNet, raster_shape: tuple[int, ...], device: torch.device) -> LogitFn:
-    """Export to ONNX (a temporary file) and open an ONNX Runtime session on its bytes."""
+    """Export to ONNX (a temporary file) and open an ONNX Runtime ``InferenceSession`` on it."""
     import onnxruntime as ort
 
     with tempfile.TemporaryDirectory(prefix="defix_il_onnx_") as tmp, warnings.catch_warnings():
@@ -106,11 +106,11 @@ def _onnx_logits(model: BrakeNet, raster_shape: tuple[int, ...], device: torch.d
     options.inter_op_num_threads = 1
     options.execution_mode = ort.ExecutionMode.ORT_SEQUENTIAL
     options.log_severity_level = 3
-    session = ort.InferenceSession(graph, options, providers=["CPUExecutionProvider"])
+    runner = ort.InferenceSession(graph, options, providers=["CPUExecutionProvider"])
 
     def logits(raster: np.ndarray, target: np.ndarray, speed: np.ndarray) -> np.ndarray:
         feed = {"raster": raster, "target": target, "speed": speed}
-        return np.asarray(session.run(None, feed)[0], dtype=np.float32).reshape(-1)
+        return np.asarray(runner.run(None, feed)[0], dtype=np.float32).reshape(-1)
 
     # a runtime that cannot run this graph fails here, not at the first decision
     logits(*(t.cpu().numpy() for t in _example(model, raster_shape, device)))
