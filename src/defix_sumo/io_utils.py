@@ -36,3 +36,18 @@ def read_json(path: Path) -> Any | None:
         return json.loads(Path(path).read_text())
     except (OSError, ValueError):
         return None
+
+
+def relative_within(path: str | Path, root: Path | None) -> str:
+    """``path`` relative to ``root`` when it lies inside it, else as given (POSIX separators).
+
+    ``root`` ``None`` is the working directory. Why: files that travel — mined minis, shipped
+    models, their cards — name the paths they came from without the directory layout of the
+    machine that wrote them.
+    """
+    given = Path(path)
+    base = Path.cwd() if root is None else Path(root)
+    try:
+        return given.resolve().relative_to(base.resolve()).as_posix()
+    except ValueError:
+        return given.as_posix()

@@ -136,9 +136,10 @@ class LoopConfig:
     def validate(self, source: str = "LoopConfig") -> None:
         """Refuse training or selecting on a set results are reported on (before any work).
 
-        ``train_routes`` (mining), ``classifier_routes`` (its training drives) and
-        ``classifier_held_out`` (its checkpoint choice) must not be ``short``, ``long`` or one
-        of ``eval_sets``: those sets are only ever scored.
+        ``train_routes`` (mining), ``classifier_routes`` (its training drives),
+        ``classifier_held_out`` (its checkpoint choice) and ``accept_routes`` (keeping a policy)
+        must not be ``short``, ``long`` or one of ``eval_sets``: those sets are only ever scored;
+        and no two evaluation sets may be filed under one name (:func:`set_label`).
         """
         if self.net_file is not None and not _project_path(self.net_file).is_file():
             raise ConfigError(f"{source}: net_file = {self.net_file!r}: no such network file")
@@ -335,10 +336,8 @@ def run_loop(
         )
         name = f"{kind}_iter{k}"
         decision = read_json(it / "accept.json")
-        rejected = isinstance(decision, dict) and not decision.get("accepted", True)
-        if rejected:  # resumed after the verdict: the policy stays out of the library
-            library.remove(name)
-        else:
+        rejected = isinstance(decision, dict) and not decision["accepted"]
+        if not rejected:  # resumed after a rejection: nothing to train; it leaves the library below
             rl_cfg = replace(
                 TrainRLConfig.default(),
                 **cfg.rl,
@@ -375,7 +374,8 @@ def run_loop(
             with timer.step("evaluate_val"):
                 before = _validate(cfg, agent, reference)
                 after = _validate(cfg, new_agent, it / "eval_val")
-            decision = {"kind": kind, "policy": name, **accept_policy(before, after, **_rule(cfg))}
+            verdict = accept_policy(before, after, cfg.accept_margin_se, cfg.accept_min_gain)
+            decision = {"kind": kind, "policy": name, **verdict}
             atomic_write_json(it / "accept.json", decision)
             say(f"iteration {k}: {name} {decision['why']}")
         if isinstance(decision, dict) and not decision["accepted"]:
@@ -491,10 +491,6 @@ def _validate(cfg: LoopConfig, agent: AgentSpec, out: Path) -> dict[str, Any]:
     return _evaluate(
         cfg, agent, cfg.accept_routes, cfg.accept_seeds, cfg.accept_limit, out, record=False
     )
-
-
-def _rule(cfg: LoopConfig) -> dict[str, float]:
-    return {"margin_se": cfg.accept_margin_se, "min_gain": cfg.accept_min_gain}
 
 
 def _eval_limit(cfg: LoopConfig, set_name: str) -> int | None:

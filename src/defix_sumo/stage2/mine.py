@@ -34,7 +34,7 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from defix_sumo.io_utils import atomic_write_bytes, atomic_write_json
+from defix_sumo.io_utils import atomic_write_bytes, atomic_write_json, relative_within
 from defix_sumo.sim.mini_scenario import DEFAULT_MAX_STEPS, MINI_PREFIX, MiniSpec
 from defix_sumo.sim.scenario_file import STUCK_KINDS
 from defix_sumo.sim.surroundings import Surroundings
@@ -552,22 +552,6 @@ def find_route_file(recorded: Path) -> Path | None:
     return bundled if recorded.name and bundled.is_file() else None
 
 
-def recorded_log_path(log: str | Path, root: Path | None) -> str:
-    """How a mini names the log it was mined from: relative to ``root`` when inside it.
-
-    ``root`` is the loop's run directory, or (``None``) the working directory.
-
-    Why: a mini is shipped and shared (``models/defix/minis/``); an absolute path would carry
-    the directory layout of the machine that mined it.
-    """
-    path = Path(log)
-    base = Path.cwd() if root is None else Path(root)
-    try:
-        return path.resolve().relative_to(base.resolve()).as_posix()
-    except ValueError:
-        return path.as_posix()
-
-
 def mine(
     runs: Iterable[Path],
     out_dir: Path,
@@ -579,7 +563,8 @@ def mine(
     ``scenario_kinds``: keep only the groups a scenario of these kinds caused (e.g. the
     stuck-vehicle failures one RL policy is trained on); ``None`` keeps every group.
     ``source_root``: the minis name their source log relative to it (default: the working
-    directory; see :func:`recorded_log_path`).
+    directory; see :func:`defix_sumo.io_utils.relative_within`: a shipped mini must not
+    carry the directory layout of the machine that mined it).
     """
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
@@ -603,7 +588,7 @@ def mine(
         if route_file is None:
             skipped.append(f"{g.group}: no mini-scenario (route file {occ.route_file} not found)")
             continue
-        spec = replace(mini_spec_for(g), source_log=recorded_log_path(occ.log, source_root))
+        spec = replace(mini_spec_for(g), source_log=relative_within(occ.log, source_root))
         twin = next((w for w, ws, wr in written if same_situation(ws, spec, wr, route_file)), None)
         if twin is not None:
             # the same drive as a more frequent group's file: one mini-scenario, two groups

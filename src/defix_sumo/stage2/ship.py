@@ -23,10 +23,9 @@ from pathlib import Path
 from typing import Any
 
 from defix_sumo.agents.policy_library import PolicyEntry, PolicyLibrary
-from defix_sumo.io_utils import atomic_write_bytes, atomic_write_json, read_json
+from defix_sumo.io_utils import atomic_write_bytes, atomic_write_json, read_json, relative_within
 from defix_sumo.resources import ResourceError, project_root
 from defix_sumo.stage2.loop import set_label
-from defix_sumo.stage2.mine import recorded_log_path
 
 MACHINE = "2-core VM (Intel Xeon, 24 GiB, no GPU), torch 2.13 CPU, SUMO 1.28"
 """The machine the shipped figures were measured on (the project's reference host)."""
@@ -54,7 +53,7 @@ def _shown(path: Path) -> str:
 
     Never a directory of the machine that shipped it.
     """
-    shown = recorded_log_path(path, None)
+    shown = relative_within(path, None)
     return Path(shown).name if Path(shown).is_absolute() else shown
 
 
@@ -79,8 +78,8 @@ def _relative_strings(value: Any, renames: dict[str, str], run: Path) -> Any:
         if value in renames:
             return renames[value]
         if Path(value).is_absolute():
-            inside_run = recorded_log_path(value, run)
-            return inside_run if inside_run != value else recorded_log_path(value, project_root())
+            inside_run = relative_within(value, run)
+            return inside_run if inside_run != value else relative_within(value, project_root())
     return value
 
 
@@ -122,7 +121,7 @@ def _ship_minis(entry: PolicyEntry, run: Path, out: Path) -> dict[str, str]:
         if MINI_PREFIX not in text:
             raise ResourceError(f"{src}: not a mini-scenario (no {MINI_PREFIX}* params)")
         # the source log, in the header comment and in its param: relative to the run
-        text = _MCAP_PATH.sub(lambda m: recorded_log_path(m.group(0), run), text)
+        text = _MCAP_PATH.sub(lambda m: relative_within(m.group(0), run), text)
         (out / dst).parent.mkdir(parents=True, exist_ok=True)
         atomic_write_bytes(out / dst, text.encode())
         renames[raw] = dst.as_posix()
