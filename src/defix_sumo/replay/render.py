@@ -424,13 +424,22 @@ def render(
     elif out.suffix.lower() == ".png":
         from defix_sumo.io_utils import atomic_write_bytes
 
-        frames = list(_chain(first, iter_frames))
-        n, end_s = len(frames), frames[-1][0]
-        picks = np.unique(np.linspace(0, n - 1, max(1, int(strip))).round().astype(int))
+        # keep only the frame nearest each of `strip` evenly spaced times, not the whole range
+        last = max(t for t in times if first[0] - 1e-9 <= t <= hi + 1e-9)
+        targets = np.linspace(first[0], last, max(1, int(strip)))
+        nearest: list[tuple[float, np.ndarray] | None] = [None] * len(targets)
+        for t, img in _chain(first, iter_frames):
+            n += 1
+            end_s = t
+            for k, target in enumerate(targets):
+                kept = nearest[k]
+                if kept is None or abs(t - target) < abs(kept[0] - target):
+                    nearest[k] = (t, img)
+        picked = list({id(f[1]): f[1] for f in nearest if f is not None}.values())
         gap = np.full((first[1].shape[0], STRIP_GAP_PX, 3), 255, dtype=np.uint8)
         tiles: list[np.ndarray] = []
-        for i in picks:
-            tiles.extend([gap, frames[int(i)][1]] if tiles else [frames[int(i)][1]])
+        for img in picked:
+            tiles.extend([gap, img] if tiles else [img])
         ok, buf = cv2.imencode(".png", np.hstack(tiles))
         if not ok:
             raise ReplayError(f"{out}: cannot encode the strip as PNG")
