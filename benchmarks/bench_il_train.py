@@ -1,5 +1,8 @@
 """IL brake-net speed on this CPU: training samples/s and single-sample inference latency.
 
+Training is timed in both memory layouts (PyTorch's default and the channels-last one
+``train-il`` uses, ``agents/conv_layout.py``) on uint8 rasters as the dataset delivers them.
+
 Usage: python benchmarks/bench_il_train.py [--quick]
 Writes benchmarks/results/il.json.
 
@@ -49,6 +52,7 @@ def main() -> None:
     import torch
     from torch.utils.data import DataLoader
 
+    from defix_sumo.agents.conv_layout import channels_last
     from defix_sumo.agents.il_net import BrakeNet
     from defix_sumo.data import BrakeDataset
     from defix_sumo.data.synthetic import make_synthetic_dataset
@@ -89,22 +93,27 @@ def main() -> None:
         res["params"] = sum(p.numel() for p in net.parameters())
 
     torch.set_num_threads(2)
-    for bs in (32, 64):
-        torch.manual_seed(0)
-        net = BrakeNet(c, size, speed_len, speed_chunk=10).train()
-        opt = torch.optim.Adam(net.parameters(), lr=1e-3)
-        x = torch.rand(bs, c, size, size)
-        t, s = torch.randn(bs, 2), torch.rand(bs, speed_len) * 10
-        y = (torch.rand(bs) < 0.3).float()
+    res["train_samples_per_s_threads2_channels_last"] = {}
+    for layout in ("contiguous", "channels_last"):
+        key = "train_samples_per_s_threads2" + ("_channels_last" if layout != "contiguous" else "")
+        for bs in (32, 64):
+            torch.manual_seed(0)
+            net = BrakeNet(c, size, speed_len, speed_chunk=10).train()
+            if layout == "channels_last":
+                net = channels_last(net)  # what train-il trains in
+            opt = torch.optim.Adam(net.parameters(), lr=1e-3)
+            x = torch.randint(0, 256, (bs, c, size, size), dtype=torch.uint8)
+            t, s = torch.randn(bs, 2), torch.rand(bs, speed_len) * 10
+            y = (torch.rand(bs) < 0.3).float()
 
-        def step() -> None:
-            loss = torch.nn.functional.binary_cross_entropy_with_logits(net(x, t, s), y)
-            opt.zero_grad()
-            loss.backward()
-            opt.step()
+            def step() -> None:
+                loss = torch.nn.functional.binary_cross_entropy_with_logits(net(x, t, s), y)
+                opt.zero_grad()
+                loss.backward()
+                opt.step()
 
-        ms = _best_ms(step, 3 if args.quick else 8, repeats=3, warmup=3)
-        res["train_samples_per_s_threads2"][f"batch={bs}"] = round(bs / ms * 1e3, 1)
+            ms = _best_ms(step, 3 if args.quick else 8, repeats=3, warmup=3)
+            res[key][f"batch={bs}"] = round(bs / ms * 1e3, 1)
 
     with tempfile.TemporaryDirectory() as root:
         n = 256 if args.quick else 1024
@@ -114,7 +123,7 @@ def main() -> None:
         ds = BrakeDataset(root)
         for bs in (32, 64):
             torch.manual_seed(0)
-            net = BrakeNet(c, size, speed_len, speed_chunk=10).train()
+            net = channels_last(BrakeNet(c, size, speed_len, speed_chunk=10).train())
             opt = torch.optim.Adam(net.parameters(), lr=1e-3)
             loader = DataLoader(ds, batch_size=bs, shuffle=True, num_workers=0, drop_last=True)
             seen, t0 = 0, time.perf_counter()

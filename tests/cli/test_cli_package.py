@@ -51,6 +51,7 @@ def test_registry_lists_every_verb_in_help_order(capsys: pytest.CaptureFixture[s
         "collect",
         "train-il",
         "dagger",
+        "ship-il",
         "mine",
         "train-rl",
         "train-classifier",

@@ -76,6 +76,26 @@ def test_dagger_mode_records_a_lasting_disagreement_once_per_ten_steps() -> None
     assert quiet.samples == []
 
 
+def test_dagger_label_mode_records_the_learners_drive_with_the_experts_brake() -> None:
+    buf = SampleBuffer(0, 0, "dagger-label", None)
+    for step in range(50):
+        rec = _record(step, speed=4.0, brake=step >= 25, disagree=step >= 25)
+        rec.decision.brake = False  # the learner drives on; the label is the expert's
+        buf(rec)
+    assert [int(s["step"]) for s in buf.samples] == [0, 10, 20, 30, 40]
+    assert [int(s["brake"]) for s in buf.samples] == [0, 0, 0, 1, 1]
+    # the standstill thinning applies to the expert's "brake" label as in D0
+    still = SampleBuffer(0, 0, "dagger-label", None, standstill_keep_one_in=20)
+    for step in range(2000):
+        still(_record(step, speed=0.0, brake=True))
+    assert still.standstill_seen == 200 and len(still.samples) == 10
+
+
+def test_an_unknown_collect_mode_is_refused() -> None:
+    with pytest.raises(ValueError, match="collect mode"):
+        SampleBuffer(0, 0, "takeover", None)
+
+
 def test_invalid_keep_ratio_is_refused() -> None:
     with pytest.raises(ValueError, match="standstill_keep_one_in"):
         SampleBuffer(0, 0, "expert", None, standstill_keep_one_in=0)

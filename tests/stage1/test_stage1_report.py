@@ -155,7 +155,7 @@ def test_the_round_to_ship_is_the_one_that_drives_best_on_the_validation_routes(
     from defix_sumo.agents.registry import AgentSpec
     from defix_sumo.resources import project_root, resolve_network
     from defix_sumo.runtime.episode import EpisodeConfig
-    from defix_sumo.stage1.run import select_round
+    from defix_sumo.stage1.run import Candidate, select_round
 
     route = project_root() / "routes" / "train" / "train_23.rou.xml"
     cfg = Stage1Config(
@@ -163,10 +163,11 @@ def test_the_round_to_ship_is_the_one_that_drives_best_on_the_validation_routes(
         validation_seeds=(0,),
         workers=1,
         episode=EpisodeConfig(max_steps=1500),
+        validation_reference=False,
     )
     rounds = [
-        ("never brakes", AgentSpec("cruise"), "-"),
-        ("brakes by the rules", AgentSpec("autopilot"), "-"),
+        Candidate.single("never brakes", AgentSpec("cruise")),
+        Candidate.single("brakes by the rules", AgentSpec("autopilot")),
     ]
     selection = select_round(tmp_path, resolve_network(None), rounds, cfg, lambda _m: None)
     by_name = {r["agent"]: r for r in selection["rounds"]}
@@ -186,7 +187,7 @@ def test_a_round_whose_best_epoch_is_not_its_last_is_also_validated_at_its_last(
     tmp_path: Path,
 ) -> None:
     from defix_sumo.agents.registry import AgentSpec
-    from defix_sumo.stage1.run import _slug, _with_last_epochs
+    from defix_sumo.stage1.run import Candidate, _slug, _with_last_epochs
 
     def round_dir(name: str, best_epoch: int) -> AgentSpec:
         folder = tmp_path / name
@@ -198,8 +199,17 @@ def test_a_round_whose_best_epoch_is_not_its_last_is_also_validated_at_its_last(
         (folder / "last.pt").write_bytes(b"")
         return AgentSpec("il", str(folder / "best.pt"))
 
-    rounds = [("IL (D0)", round_dir("d0", 7), "a"), ("IL (D1)", round_dir("d1", 0), "b")]
+    rounds = [Candidate.single("IL (D0)", round_dir("d0", 7), "a")]
+    rounds.append(Candidate.single("IL (D1)", round_dir("d1", 0), "b"))
     got = _with_last_epochs(rounds)
-    assert [label for label, _, _ in got] == ["IL (D0)", "IL (D1)", "IL (D1, epoch 8)"]
-    assert got[2][1].checkpoint == str(tmp_path / "d1" / "last.pt") and got[2][2] == "b"
+    assert [c.label for c in got] == ["IL (D0)", "IL (D1)", "IL (D1, epoch 8)"]
+    assert got[2].specs[0].checkpoint == str(tmp_path / "d1" / "last.pt") and got[2].dataset == "b"
+    # several training seeds: the final-epoch row takes every seed's last.pt once one differs
+    two = Candidate("IL (D2)", "c", (round_dir("s0", 7), round_dir("s1", 3)), (0, 1))
+    rows = _with_last_epochs([two])
+    assert [c.label for c in rows] == ["IL (D2)", "IL (D2, epoch 8)"]
+    assert [s.checkpoint for s in rows[1].specs] == [
+        str(tmp_path / "s0" / "last.pt"),
+        str(tmp_path / "s1" / "last.pt"),
+    ]
     assert _slug("IL (D1, epoch 8)") == "il_d1_epoch_8" and _slug("IL (D0)") == "il_d0"

@@ -29,6 +29,7 @@ VERBS: dict[str, Callable[[list[str]], int]] = {
     "collect": learning.cmd_collect,
     "train-il": learning.cmd_train_il,
     "dagger": learning.cmd_dagger,
+    "ship-il": learning.cmd_ship_il,
     "mine": mine.cmd_mine,
     "train-rl": rl.cmd_train_rl,
     "train-classifier": classifier.cmd_train_classifier,

@@ -127,6 +127,14 @@ def cmd_dagger(argv: list[str]) -> int:
     p.add_argument("--samples", type=int, default=None, help="samples budget per round")
     p.add_argument("--train-config", dest="train_config", default=None, help="train-il YAML")
     p.add_argument("--epochs", type=int, default=None)
+    p.add_argument(
+        "--mode",
+        choices=("takeover", "label"),
+        default="takeover",
+        help="takeover: the expert acts where the two disagree and only disagreements are "
+        "recorded (the paper); label: the IL agent keeps the wheel and the expert labels every "
+        "10th step (Ross et al.)",
+    )
     _add_run_args(p)
     p.set_defaults(routes="train-fit")  # train less val: val stays unseen
     args = p.parse_args(argv)
@@ -147,6 +155,7 @@ def cmd_dagger(argv: list[str]) -> int:
         train_config=_train_config(ns),
         episode=_episode_config(args),
         samples_per_round=args.samples,
+        mode=args.mode,
         backend=args.backend,
         ray_address=args.address,
     )
@@ -181,4 +190,29 @@ def cmd_stage1(argv: list[str]) -> int:
         args.out, cfg, _train_config(ns), report=args.report, progress=print, command=command
     )
     print(render_markdown(table, args.out))
+    return 0
+
+
+def cmd_ship_il(argv: list[str]) -> int:
+    """Ship a stage1 run's chosen IL round (weights, config, metrics) with its model card."""
+    p = argparse.ArgumentParser(prog="defix_sumo ship-il", description=cmd_ship_il.__doc__)
+    p.add_argument("run", type=Path, help="a stage1 run directory (with selection.json)")
+    p.add_argument("--out", type=Path, required=True, help="destination, e.g. models/il")
+    p.add_argument("--commit", default=None, help="the commit the run ran (default: git HEAD)")
+    p.add_argument("--config", default="STAGE1.yaml", help="the stage1 config it ran, for the card")
+    p.add_argument(
+        "--train-config", dest="train_config", default="il.yaml", help="its train-il YAML"
+    )
+    args = p.parse_args(argv)
+    from defix_sumo.stage1.ship import ship_il
+
+    card = ship_il(
+        args.run,
+        args.out,
+        commit=args.commit,
+        config_name=args.config,
+        train_config_name=args.train_config,
+    )
+    print(f"shipped {card['what']} to {args.out}")
+    print(f"wrote {args.out / 'model.json'} and {args.out / 'README.md'}")
     return 0

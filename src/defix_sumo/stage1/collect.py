@@ -81,27 +81,44 @@ class CollectJob:
     agent: AgentSpec
     episode: EpisodeConfig
     mode: str = "expert"
-    """``"expert"``: every 10th step is a sample; ``"dagger"``: the IL agent drives, the expert
-    watches, and a step where they disagree is a sample (the expert acts there)."""
+    """One of :data:`COLLECT_MODES`."""
     max_samples: int | None = None
     standstill_keep_one_in: int = STANDSTILL_KEEP_ONE_IN
     moving_brake_every_n: int = 0
 
 
-class DaggerAgent:
-    """The learner drives; where its brake differs from the expert's, the expert acts.
+COLLECT_MODES = ("expert", "dagger", "dagger-label")
+"""How a collection drives and labels.
 
-    As in the paper: samples are recorded where ``|π(s) − π*(s)| > 0.5`` and the expert's action
-    is applied in those states.
+- ``"expert"``: the expert drives; every 10th step is a sample (D0).
+- ``"dagger"`` (the paper's rounds): the IL agent drives with the expert watching; where the two
+  disagree the expert acts, and that step is a sample.
+- ``"dagger-label"`` (Ross et al.'s DAgger): the IL agent keeps the wheel throughout; every 10th
+  step of its own drive is a sample with the *expert's* brake as the label. Why: under the paper's
+  rule a disagreement where the learner brakes and the expert would drive ends at the next step
+  (the expert drives off) while one where the expert waits lasts the whole wait, so the round
+  records mostly "standing → keep braking" (59 % "brake" in a measured D1, against 19.5 % in D0);
+  here every state the learner reaches is recorded at the rate it occurs, including the ones its
+  own mistakes lead to (the standstill thinning applies as in D0).
+"""
+
+
+class DaggerAgent:
+    """The learner drives; the expert watches, and acts where the two disagree if ``takeover``.
+
+    As in the paper (``takeover=True``): samples are recorded where ``|π(s) − π*(s)| > 0.5`` and
+    the expert's action is applied in those states. With ``takeover=False`` the learner's
+    decision is always applied and the expert only labels (see :data:`COLLECT_MODES`).
     """
 
     needs_raster = True
     privileged = True
     """The expert needs ground truth; the learner is handed the sensor part alone."""
 
-    def __init__(self, learner: Agent, expert: Agent) -> None:
+    def __init__(self, learner: Agent, expert: Agent, takeover: bool = True) -> None:
         self.learner = learner
         self.expert = expert
+        self.takeover = takeover
         self.name = f"dagger({getattr(learner, 'name', 'il')})"
         self.raster_config = getattr(learner, "raster_config", None)
         self.disagreements = 0
@@ -120,15 +137,17 @@ class DaggerAgent:
         inputs.extras["expert_brake"] = theirs.brake
         if disagree:
             self.disagreements += 1
-            return Decision(theirs.brake, 0, "autopilot")
+            if self.takeover:
+                return Decision(theirs.brake, 0, "autopilot")
         return mine
 
 
 class SampleBuffer:
-    """Observer turning step records into dataset samples.
+    """Observer turning step records into dataset samples (modes: :data:`COLLECT_MODES`).
 
-    ``"expert"`` mode samples every 10th step. ``"dagger"`` mode samples steps where learner and
-    expert disagree, at most one every 10 steps: a disagreement tends to last (the learner wants
+    ``"expert"`` mode samples every 10th step, ``"dagger-label"`` mode too, labelled with the
+    expert's brake. ``"dagger"`` mode samples steps where learner and expert disagree, at most
+    one every 10 steps: a disagreement tends to last (the learner wants
     to drive on behind a stuck car for the whole 180 s the expert waits), and recording all 20
     steps a second of it filled a round's budget with copies of one frame. In both modes only
     one in ``standstill_keep_one_in`` standstill frames labelled "brake" is kept (see
@@ -146,6 +165,8 @@ class SampleBuffer:
         standstill_keep_one_in: int = STANDSTILL_KEEP_ONE_IN,
         moving_brake_every_n: int = 0,
     ) -> None:
+        if mode not in COLLECT_MODES:
+            raise ValueError(f"collect mode must be one of {COLLECT_MODES}, got {mode!r}")
         if standstill_keep_one_in < 1:
             raise ValueError(f"standstill_keep_one_in must be >= 1, got {standstill_keep_one_in}")
         if moving_brake_every_n < 0:
@@ -181,6 +202,10 @@ class SampleBuffer:
             if not rec.extras.get("dagger_disagree"):
                 return
             if step - self._last_sample_step < SAMPLE_EVERY_N_STEPS:
+                return
+            brake = bool(rec.extras.get("expert_brake"))
+        elif self.mode == "dagger-label":
+            if step % SAMPLE_EVERY_N_STEPS != 0:
                 return
             brake = bool(rec.extras.get("expert_brake"))
         else:
@@ -254,10 +279,10 @@ def run_collect_job(job: CollectJob) -> dict[str, Any]:
     network = network_for(job.net_file)
     scenario = load_scenario(job.route_file, network)
     agent = build_agent(job.agent)
-    if job.mode == "dagger":
+    if job.mode != "expert":
         from defix_sumo.agents.autopilot import Autopilot
 
-        agent = DaggerAgent(agent, Autopilot())
+        agent = DaggerAgent(agent, Autopilot(), takeover=job.mode == "dagger")
     buffer = SampleBuffer(
         job.route_index,
         job.seed,
@@ -267,7 +292,7 @@ def run_collect_job(job: CollectJob) -> dict[str, Any]:
         job.moving_brake_every_n,
     )
     episode = job.episode
-    if job.mode != "dagger" and episode.observer_raster_every_n == 0:
+    if job.mode == "expert" and episode.observer_raster_every_n == 0:
         episode = replace(episode, observer_raster_every_n=SAMPLE_EVERY_N_STEPS)
     result = run_route(network, scenario, agent, job.seed, episode, observers=(buffer,))
     return {
@@ -310,6 +335,8 @@ def collect(
     from defix_sumo.data.dataset_store import DatasetWriter
     from defix_sumo.sensors.raster_config import CHANNELS, RasterConfig
 
+    if req.mode not in COLLECT_MODES:
+        raise ValueError(f"collect mode must be one of {COLLECT_MODES}, got {req.mode!r}")
     network = network_for(str(req.net_file))
     scenarios = [load_scenario(p, network) for p in req.route_files]
     route_ids = [s.route_id for s in scenarios]

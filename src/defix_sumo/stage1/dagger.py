@@ -1,8 +1,12 @@
-"""DAgger rounds: the IL agent drives with the autopilot watching; disagreements become D1, D2, ...
+"""DAgger rounds: the IL agent drives with the autopilot watching; its states become D1, D2, ...
 
 Each round appends a new dataset part (earlier parts are never touched) and retrains the IL
-agent from scratch on all parts so far, as in the paper (D0 → D1 → D2). A round that finished
-(its checkpoint and ``round.json`` exist) is skipped on rerun, so an interrupted DAgger resumes.
+agent from scratch on D0 and the chain's parts so far, as in the paper (D0 → D1 → D2). Two
+ways to drive a round (:data:`DAGGER_MODES`): the paper's, where the expert takes over at a
+disagreement and only disagreements are recorded, and Ross et al.'s, where the learner keeps the
+wheel and the expert labels its states. Several chains (one per training seed) share D0 and
+keep their own parts (``d1s1``, ``d2s1``, ...). A round that finished (its checkpoint and
+``round.json`` exist) is skipped on rerun, so an interrupted DAgger resumes.
 """
 
 from __future__ import annotations
@@ -18,6 +22,10 @@ from defix_sumo.runtime.episode import EpisodeConfig
 from defix_sumo.stage1.collect import CollectRequest, collect
 
 logger = logging.getLogger(__name__)
+
+DAGGER_MODES = {"takeover": "dagger", "label": "dagger-label"}
+"""DAgger round kinds → their collect mode (:data:`~defix_sumo.stage1.collect.COLLECT_MODES`):
+``takeover`` is the paper's, ``label`` Ross et al.'s."""
 
 
 @dataclass(slots=True)
@@ -37,6 +45,13 @@ class DaggerRequest:
     """A ``TrainILConfig`` (None = the defaults of ``configs/il.yaml``)."""
     episode: EpisodeConfig = field(default_factory=EpisodeConfig)
     samples_per_round: int | None = None
+    mode: str = "takeover"
+    """A :data:`DAGGER_MODES` key."""
+    chain: str = ""
+    """Suffix of this chain's part names (``d1`` + chain); D0 is shared by every chain."""
+    checkpoint_name: str = "best.pt"
+    """Which checkpoint of a round drives the next one and is returned: ``best.pt`` (best
+    open-loop epoch) or ``last.pt`` (final epoch)."""
     backend: str = "process"
     ray_address: str | None = None
 
@@ -45,6 +60,8 @@ def dagger(req: DaggerRequest) -> dict[str, Any]:
     """Run (or resume) the DAgger rounds; returns per-round stats and the final checkpoint."""
     from defix_sumo.stage1.train_il import TrainILConfig, train_il
 
+    if req.mode not in DAGGER_MODES:
+        raise ValueError(f"DAgger mode must be one of {sorted(DAGGER_MODES)}, got {req.mode!r}")
     base_cfg = req.train_config if req.train_config is not None else TrainILConfig.default()
     req.out_dir.mkdir(parents=True, exist_ok=True)
     checkpoint = Path(req.checkpoint)
@@ -52,12 +69,12 @@ def dagger(req: DaggerRequest) -> dict[str, Any]:
     for r in range(1, req.rounds + 1):
         round_dir = req.out_dir / f"round{r}"
         record = read_json(round_dir / "round.json")
-        if isinstance(record, dict) and (round_dir / "best.pt").is_file():
-            logger.info("DAgger round %d already done: %s", r, round_dir / "best.pt")
+        if isinstance(record, dict) and (round_dir / req.checkpoint_name).is_file():
+            logger.info("DAgger round %d already done: %s", r, round_dir / req.checkpoint_name)
             rounds.append(record)
-            checkpoint = round_dir / "best.pt"
+            checkpoint = round_dir / req.checkpoint_name
             continue
-        part = f"d{r}"
+        part = f"d{r}{req.chain}"
         stats = collect(
             CollectRequest(
                 agent=AgentSpec("il", str(checkpoint)),
@@ -68,26 +85,29 @@ def dagger(req: DaggerRequest) -> dict[str, Any]:
                 seeds=req.seeds,
                 workers=req.workers,
                 episode=req.episode,
-                mode="dagger",
+                mode=DAGGER_MODES[req.mode],
                 max_samples=req.samples_per_round,
                 backend=req.backend,
                 ray_address=req.ray_address,
             )
         )
-        train_cfg = replace(base_cfg, resume=False) if hasattr(base_cfg, "resume") else base_cfg
+        parts = ["d0", *(f"d{k}{req.chain}" for k in range(1, r + 1))]
+        train_cfg = replace(base_cfg, parts=parts)
         metrics = train_il(req.data_root, round_dir, train_cfg)
         record = {
             "round": r,
             "part": part,
+            "parts": parts,
+            "mode": req.mode,
             "driver_checkpoint": str(checkpoint),
             "samples_added": stats["samples_added"],
             "part_count": stats["part_count"],
             "metrics": metrics,
-            "checkpoint": str(round_dir / "best.pt"),
+            "checkpoint": str(round_dir / req.checkpoint_name),
         }
         atomic_write_json(round_dir / "round.json", record)
         rounds.append(record)
-        checkpoint = round_dir / "best.pt"
+        checkpoint = round_dir / req.checkpoint_name
     summary = {"rounds": rounds, "final_checkpoint": str(checkpoint)}
     atomic_write_json(req.out_dir / "dagger.json", summary)
     return summary

@@ -25,7 +25,7 @@ from defix_sumo.resources import resolve_network, resolve_routes
 from defix_sumo.runtime.episode import EpisodeConfig
 from defix_sumo.runtime.evaluate import EvalRequest, evaluate
 from defix_sumo.stage1.collect import COLLECT_DEGRADATION, CollectRequest, collect
-from defix_sumo.stage1.dagger import DaggerRequest, dagger
+from defix_sumo.stage1.dagger import DAGGER_MODES, DaggerRequest, dagger
 
 logger = logging.getLogger(__name__)
 
@@ -60,6 +60,20 @@ class Stage1Config:
     dagger_seeds: tuple[int, ...] = (0,)
     """Seeds the IL agent drives the train routes with in each DAgger round: more seeds, more
     of the learner's own states per round."""
+    dagger_mode: str = "takeover"
+    """``takeover`` (the paper: the expert acts where the two disagree, disagreements are
+    recorded) or ``label`` (Ross et al.: the learner keeps the wheel, the expert labels every
+    10th step); :data:`~defix_sumo.stage1.dagger.DAGGER_MODES`."""
+    train_seeds: tuple[int, ...] = (0,)
+    """Training seeds: each trains its own D0 agent and drives its own DAgger chain (parts
+    ``d1s<seed>``, ...), so a round is scored as the mean over independent replications and its
+    spread is the training seeds' (one evaluation's spread is as large as a round's effect)."""
+    round_checkpoint: str = "best"
+    """Which epoch of a training stands for its round: ``best`` (best open-loop F1 on the
+    held-out frames, ``best.pt``) or ``last`` (the final epoch, ``last.pt``): open-loop F1 did
+    not rank driving agents (docs/results.md), so ``last`` selects nothing on it."""
+    validation_reference: bool = True
+    """Also drive the autopilot on the validation routes, as the yardstick of the curve."""
     eval_rounds: str = "all"
     """Which IL rounds the report sets score: ``all`` or ``selected`` (the validation pick)."""
     peers: tuple[str, ...] = ("cruise", "sumo")
@@ -92,6 +106,37 @@ class Stage1Config:
             raise ConfigError(
                 f"Stage1Config.eval_rounds must be all or selected: {self.eval_rounds!r}"
             )
+        if self.dagger_mode not in DAGGER_MODES:
+            raise ConfigError(
+                f"Stage1Config.dagger_mode must be one of {sorted(DAGGER_MODES)}: "
+                f"{self.dagger_mode!r}"
+            )
+        if self.round_checkpoint not in ("best", "last"):
+            raise ConfigError(
+                f"Stage1Config.round_checkpoint must be best or last: {self.round_checkpoint!r}"
+            )
+        if not self.train_seeds or len(set(self.train_seeds)) != len(self.train_seeds):
+            raise ConfigError(
+                f"Stage1Config.train_seeds must be distinct seeds: {list(self.train_seeds)}"
+            )
+
+
+@dataclass(frozen=True, slots=True)
+class Candidate:
+    """One IL round to validate: its checkpoint for each training seed."""
+
+    label: str
+    """Row name, e.g. ``IL (D1)``."""
+    dataset: str
+    """What it trained on, e.g. ``D0+D1 → 24.1k``."""
+    specs: tuple[AgentSpec, ...]
+    """One agent per training seed (in :attr:`Stage1Config.train_seeds` order)."""
+    train_seeds: tuple[int, ...] = (0,)
+
+    @classmethod
+    def single(cls, label: str, spec: AgentSpec, dataset: str = "-") -> Candidate:
+        """A round trained with one seed."""
+        return cls(label, dataset, (spec,))
 
 
 def run_stage1(
@@ -136,51 +181,63 @@ def run_stage1(
     )
     timings["collect_d0_s"] = time.perf_counter() - t
 
+    several = cfg.train_seeds != (0,)
+    ckpt_name = f"{cfg.round_checkpoint}.pt"
+    d0_specs: list[AgentSpec] = []
     t = time.perf_counter()
-    il_d0 = out / "il_d0"
-    if not (il_d0 / "best.pt").is_file() or read_json(il_d0 / "metrics.json") is None:
-        say("train IL on D0")
-        train_il(data, il_d0, replace(tcfg, parts=["d0"]))
+    for seed in cfg.train_seeds:
+        il_d0 = out / (f"il_d0_seed{seed}" if several else "il_d0")
+        if not (il_d0 / ckpt_name).is_file() or read_json(il_d0 / "metrics.json") is None:
+            say(f"train IL on D0 (training seed {seed})")
+            train_il(data, il_d0, replace(tcfg, parts=["d0"], seed=seed))
+        d0_specs.append(AgentSpec("il", str(il_d0 / ckpt_name)))
     timings["train_d0_s"] = time.perf_counter() - t
 
     t = time.perf_counter()
-    say(f"DAgger: {cfg.dagger_rounds} rounds")
-    dagger_summary = dagger(
-        DaggerRequest(
-            checkpoint=il_d0 / "best.pt",
-            data_root=data,
-            net_file=net,
-            route_files=train_routes,
-            out_dir=out / "dagger",
-            rounds=cfg.dagger_rounds,
-            seeds=cfg.dagger_seeds,
-            workers=cfg.workers,
-            train_config=replace(tcfg, parts=None),
-            episode=replace(cfg.episode, degradation=COLLECT_DEGRADATION),
-            samples_per_round=cfg.dagger_samples,
+    say(f"DAgger: {cfg.dagger_rounds} rounds ({cfg.dagger_mode}) x {len(cfg.train_seeds)} chains")
+    chains = [
+        dagger(
+            DaggerRequest(
+                checkpoint=Path(str(d0_spec.checkpoint)),
+                data_root=data,
+                net_file=net,
+                route_files=train_routes,
+                out_dir=out / "dagger" / f"seed{seed}" if several else out / "dagger",
+                rounds=cfg.dagger_rounds,
+                seeds=cfg.dagger_seeds,
+                workers=cfg.workers,
+                train_config=replace(tcfg, seed=seed),
+                episode=replace(cfg.episode, degradation=COLLECT_DEGRADATION),
+                samples_per_round=cfg.dagger_samples,
+                mode=cfg.dagger_mode,
+                chain=f"s{seed}" if several else "",
+                checkpoint_name=ckpt_name,
+            )
         )
-    )
+        for seed, d0_spec in zip(cfg.train_seeds, d0_specs, strict=True)
+    ]
     timings["dagger_s"] = time.perf_counter() - t
 
-    rounds: list[tuple[str, AgentSpec, str]] = [
-        ("IL (D0)", AgentSpec("il", str(il_d0 / "best.pt")), _dataset_label(data, ["d0"]))
+    rounds: list[Candidate] = [
+        Candidate("IL (D0)", _dataset_label(data, [["d0"]]), tuple(d0_specs), cfg.train_seeds)
     ]
-    for r in dagger_summary["rounds"]:
-        parts = [f"d{k}" for k in range(r["round"] + 1)]
-        rounds.append(
-            (f"IL (D{r['round']})", AgentSpec("il", r["checkpoint"]), _dataset_label(data, parts))
-        )
-    if cfg.validate_last_epoch:
+    for k in range(1, len(chains[0]["rounds"]) + 1):
+        specs = tuple(AgentSpec("il", chain["rounds"][k - 1]["checkpoint"]) for chain in chains)
+        parts = [chain["rounds"][k - 1].get("parts") or _parts_upto(k) for chain in chains]
+        rounds.append(Candidate(f"IL (D{k})", _dataset_label(data, parts), specs, cfg.train_seeds))
+    if cfg.validate_last_epoch and cfg.round_checkpoint == "best":
         rounds = _with_last_epochs(rounds)
     t = time.perf_counter()
     selection = select_round(out, net, rounds, cfg, say)
+    plot_validation_curve(selection, out / "validation_curve.png")
     timings["validation_s"] = time.perf_counter() - t
     if cfg.eval_rounds == "selected":
-        rounds = [r for r in rounds if r[0] == selection["selected"]]
+        rounds = [r for r in rounds if r.label == selection["selected"]]
+    chosen = {r["agent"]: r["checkpoint"] for r in selection["rounds"]}
     agents: list[tuple[str, AgentSpec, str]] = [
         ("Autopilot", AgentSpec("autopilot"), "N/A"),
         *((label, AgentSpec(kind), "N/A") for label, kind in BASELINES if kind in cfg.peers),
-        *rounds,
+        *((r.label, AgentSpec("il", chosen[r.label]), r.dataset) for r in rounds),
     ]
     from defix_sumo.data.dataset_store import DatasetStore
 
@@ -244,7 +301,7 @@ def run_stage1(
 def select_round(
     out: Path,
     net: Path,
-    rounds: list[tuple[str, AgentSpec, str]],
+    rounds: list[Candidate],
     cfg: Stage1Config,
     say: Callable[[str], None],
 ) -> dict[str, Any]:
@@ -252,12 +309,13 @@ def select_round(
 
     Open-loop brake F1 does not rank driving agents (docs/results.md), so the round to ship is
     the one that *drives* best, on routes no round trained on and no table reports: mean DS over
-    the validation routes × seeds, an earlier round on a tie. Writes ``OUT/selection.json``.
+    the training seeds of each seed's mean over the validation routes × seeds, an earlier round
+    on a tie. Of the chosen round, the training seed that drove best there is the checkpoint to
+    ship. Writes ``OUT/selection.json``.
     """
     _, files = resolve_routes(cfg.validation_routes)
-    scored: list[dict[str, Any]] = []
-    for label, spec, dataset in rounds:
-        slug = _slug(label)
+
+    def drive(spec: AgentSpec, folder: Path, label: str) -> dict[str, Any]:
         say(f"validate {label} on {cfg.validation_routes} ({len(files)} routes x "
             f"{len(cfg.validation_seeds)} seeds)")  # fmt: skip
         summary = evaluate(
@@ -266,36 +324,95 @@ def select_round(
                 net_file=net,
                 route_set=cfg.validation_routes,
                 route_files=files,
-                out_dir=out / "validation" / slug,
+                out_dir=folder,
                 seeds=cfg.validation_seeds,
                 workers=cfg.workers,
                 episode=cfg.episode,
                 record=False,
             )
         )
-        scored.append(
-            {
-                "agent": label,
-                "checkpoint": spec.checkpoint,
-                "dataset": dataset,
-                "mean": summary["mean"],
-                "std_over_seeds": _std_over_seeds(summary),
-                "runs": len(summary["routes"]),
-                "brake": _brake_rates(summary),
-            }
-        )
+        return {
+            "checkpoint": spec.checkpoint,
+            "mean": summary["mean"],
+            "std_over_seeds": _std_over_seeds(summary),
+            "runs": len(summary["routes"]),
+            "brake": _brake_rates(summary),
+            "per_km": summary.get("infractions_per_km", {}),
+        }
+
+    scored: list[dict[str, Any]] = []
+    for cand in rounds:
+        slug = _slug(cand.label)
+        several = len(cand.specs) > 1
+        per_seed = []
+        for seed, spec in zip(cand.train_seeds, cand.specs, strict=True):
+            folder = out / "validation" / slug / (f"seed{seed}" if several else "")
+            name = f"{cand.label} seed {seed}" if several else cand.label
+            per_seed.append({"train_seed": seed, **drive(spec, folder, name)})
+        scored.append(_combine_seeds(cand, per_seed))
     best = max(range(len(scored)), key=lambda i: (scored[i]["mean"]["ds"], -i))
-    selection = {
+    selection: dict[str, Any] = {
         "validation_routes": cfg.validation_routes,
         "route_files": [p.name for p in files],
         "seeds": list(cfg.validation_seeds),
+        "train_seeds": list(rounds[0].train_seeds) if rounds else [],
         "rounds": scored,
         "selected": scored[best]["agent"],
         "selected_checkpoint": scored[best]["checkpoint"],
-        "rule": "highest mean DS over the validation routes x seeds (earlier round on a tie)",
+        "rule": "highest mean DS over the training seeds of the validation routes x seeds "
+        "(earlier round on a tie); of that round, the training seed with the highest DS",
     }
+    if cfg.validation_reference:
+        selection["reference"] = {
+            "agent": "Autopilot",
+            **drive(AgentSpec("autopilot"), out / "validation" / "autopilot", "Autopilot"),
+        }
     atomic_write_bytes(out / "selection.json", json.dumps(selection, indent=1).encode())
     return selection
+
+
+def _combine_seeds(cand: Candidate, per_seed: list[dict[str, Any]]) -> dict[str, Any]:
+    """A round's validation record: the mean over its training seeds and the best seed."""
+    import numpy as np
+
+    ds = [p["mean"]["ds"] for p in per_seed]
+    top = per_seed[int(np.argmax(ds))]
+    mean = {k: float(np.mean([p["mean"][k] for p in per_seed])) for k in ("rc", "is", "ds")}
+    if len(per_seed) > 1:
+        spread = {k: float(np.std([p["mean"][k] for p in per_seed])) for k in ("rc", "is", "ds")}
+    else:
+        spread = per_seed[0]["std_over_seeds"]
+    return {
+        "agent": cand.label,
+        "dataset": cand.dataset,
+        "checkpoint": top["checkpoint"],
+        "mean": mean,
+        "std_over_seeds": spread,
+        "spread_over": "training seeds" if len(per_seed) > 1 else "evaluation seeds",
+        "runs": sum(p["runs"] for p in per_seed),
+        "brake": _mean_brake([p["brake"] for p in per_seed]),
+        "per_seed": per_seed,
+    }
+
+
+def _mean_brake(rates: list[dict[str, Any] | None]) -> dict[str, Any] | None:
+    """Brake recall / precision (and recall by hazard) averaged over training seeds."""
+    known = [r for r in rates if r]
+    if not known:
+        return None
+
+    def avg(values: list[Any]) -> float | None:
+        values = [v for v in values if v is not None]
+        return float(sum(values) / len(values)) if values else None
+
+    kinds = dict.fromkeys(k for r in known for k in (r.get("recall_by_kind") or {}))
+    return {
+        "recall": avg([r["recall"] for r in known]),
+        "precision": avg([r["precision"] for r in known]),
+        "recall_by_kind": {
+            k: avg([(r.get("recall_by_kind") or {}).get(k) for r in known]) for k in kinds
+        },
+    }
 
 
 def _slug(label: str) -> str:
@@ -303,22 +420,31 @@ def _slug(label: str) -> str:
     return re.sub(r"[^a-z0-9]+", "_", label.lower()).strip("_")
 
 
-def _with_last_epochs(
-    rounds: list[tuple[str, AgentSpec, str]],
-) -> list[tuple[str, AgentSpec, str]]:
-    """Each round, followed by its final epoch when that is not the epoch ``best.pt`` holds."""
-    out: list[tuple[str, AgentSpec, str]] = []
-    for label, spec, dataset in rounds:
-        out.append((label, spec, dataset))
-        folder = Path(str(spec.checkpoint)).parent
-        record = read_json(folder / "metrics.json")
-        if not isinstance(record, dict):
-            continue
-        history = record.get("history", [])
-        last = folder / "last.pt"
-        if history and record.get("best_epoch") != history[-1]["epoch"] and last.is_file():
+def _with_last_epochs(rounds: list[Candidate]) -> list[Candidate]:
+    """Each round, followed by its final epoch when that is not the epoch ``best.pt`` holds.
+
+    With several training seeds the final-epoch row takes every seed's ``last.pt`` once any
+    seed's best epoch is not its last.
+    """
+    out: list[Candidate] = []
+    for cand in rounds:
+        out.append(cand)
+        lasts, differs, epochs = [], False, 0
+        for spec in cand.specs:
+            folder = Path(str(spec.checkpoint)).parent
+            record = read_json(folder / "metrics.json")
+            if not isinstance(record, dict):
+                break
+            history = record.get("history", [])
+            if not history or not (folder / "last.pt").is_file():
+                break
+            differs |= record.get("best_epoch") != history[-1]["epoch"]
             epochs = len(history)
-            out.append((f"{label[:-1]}, epoch {epochs})", AgentSpec("il", str(last)), dataset))
+            lasts.append(AgentSpec("il", str(folder / "last.pt")))
+        else:
+            if differs:
+                label = f"{cand.label[:-1]}, epoch {epochs})"
+                out.append(Candidate(label, cand.dataset, tuple(lasts), cand.train_seeds))
     return out
 
 
@@ -392,12 +518,20 @@ def _expert_val_metrics(checkpoint: str | None, data: Path) -> dict[str, float] 
     return {k: float(metrics[k]) for k in ("f1", "precision", "recall", "accuracy")}
 
 
-def _dataset_label(data: Path, parts: list[str]) -> str:
+def _parts_upto(k: int) -> list[str]:
+    """The parts a single-chain round ``k`` trained on (runs written before ``parts`` was)."""
+    return [f"d{j}" for j in range(k + 1)]
+
+
+def _dataset_label(data: Path, parts_by_chain: list[list[str]]) -> str:
+    """``D0+D1 → 24.1k``: the round's parts and its mean sample count over the chains."""
     from defix_sumo.data.dataset_store import DatasetStore
 
     counts = DatasetStore(data).counts
-    n = sum(counts.get(p, 0) for p in parts)
-    return f"{'+'.join(p.upper() for p in parts)} → {n / 1000:.1f}k"
+    total = sum(sum(counts.get(p, 0) for p in parts) for parts in parts_by_chain)
+    n = total / max(1, len(parts_by_chain))
+    names = "+".join(f"D{j}" for j in range(len(parts_by_chain[0])))
+    return f"{names} → {n / 1000:.1f}k"
 
 
 def _std_over_seeds(summary: dict[str, Any]) -> dict[str, float]:
@@ -425,28 +559,84 @@ def _per_km_cell(row: dict[str, Any], kind: str) -> str:
 
 
 def _selection_lines(selection: dict[str, Any]) -> list[str]:
-    """The validation table that chose the round to ship."""
+    """The validation table that chose the round to ship (the DAgger curve, in numbers)."""
+    train_seeds = selection.get("train_seeds") or [0]
+    over = "training seeds" if len(train_seeds) > 1 else "evaluation seeds"
     lines = [
         f"## Validation: the round to ship (`{selection['validation_routes']}`, "
-        f"{len(selection['route_files'])} routes × seeds {selection['seeds']})",
+        f"{len(selection['route_files'])} routes × seeds {selection['seeds']}, "
+        f"training seeds {train_seeds})",
         "",
-        "| round | trained on | RC | IS | DS | brake R / P (moving) | recall by hazard |",
-        "|---|---|---|---|---|---|---|",
+        f"± is the standard deviation over the {over}; `DS by seed` lists each training seed's "
+        "mean DS.",
+        "",
+        "| round | trained on | RC | IS | DS | DS by seed | brake R / P (moving) "
+        "| recall by hazard |",
+        "|---|---|---|---|---|---|---|---|",
     ]
+    reference = selection.get("reference")
+    if reference:
+        m, s = reference["mean"], reference["std_over_seeds"]
+        lines.append(
+            f"| {reference['agent']} (privileged) | N/A | {m['rc']:.2f} ± {s['rc']:.2f} "
+            f"| {m['is']:.3f} ± {s['is']:.3f} | {m['ds']:.2f} ± {s['ds']:.2f} | — "
+            f"| {_brake_cell(reference.get('brake'))} | — |"
+        )
     for r in selection["rounds"]:
         m, s = r["mean"], r["std_over_seeds"]
         brake = r.get("brake") or {}
         kinds = ", ".join(
             f"{k} {v:.2f}" for k, v in (brake.get("recall_by_kind") or {}).items() if v is not None
         )
+        by_seed = " / ".join(f"{p['mean']['ds']:.1f}" for p in r.get("per_seed", [])) or "—"
         mark = " **(selected)**" if r["agent"] == selection["selected"] else ""
         lines.append(
             f"| {r['agent']}{mark} | {r['dataset']} | {m['rc']:.2f} ± {s['rc']:.2f} "
-            f"| {m['is']:.3f} ± {s['is']:.3f} | {m['ds']:.2f} ± {s['ds']:.2f} "
+            f"| {m['is']:.3f} ± {s['is']:.3f} | {m['ds']:.2f} ± {s['ds']:.2f} | {by_seed} "
             f"| {_brake_cell(r.get('brake'))} | {kinds or '—'} |"
         )
     lines += ["", f"Rule: {selection['rule']}.", ""]
     return lines
+
+
+def plot_validation_curve(selection: dict[str, Any], path: Path) -> Path:
+    """The DAgger curve: each round's validation DS, mean ± std over training seeds, as a PNG.
+
+    Each training seed is a dot; the autopilot's validation DS, where measured, is a line.
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    rounds = selection["rounds"]
+    fig, ax = plt.subplots(figsize=(6.4, 3.6), dpi=120)
+    xs = list(range(len(rounds)))
+    means = [r["mean"]["ds"] for r in rounds]
+    spreads = [r["std_over_seeds"]["ds"] for r in rounds]
+    ax.errorbar(
+        xs, means, yerr=spreads, fmt="o-", capsize=4, color="tab:blue", label="IL mean ± std"
+    )
+    for x, r in zip(xs, rounds, strict=True):
+        seeds = [p["mean"]["ds"] for p in r.get("per_seed", [])]
+        ax.scatter([x] * len(seeds), seeds, s=12, color="tab:blue", alpha=0.4)
+    reference = selection.get("reference")
+    if reference:
+        ax.axhline(reference["mean"]["ds"], color="tab:green", ls="--", label="autopilot")
+    ax.set_xticks(xs, [r["agent"].removeprefix("IL ") for r in rounds], fontsize=8)
+    ax.set_ylabel(f"DS on {selection['validation_routes']} [%]")
+    ax.set_title(
+        f"IL rounds on {selection['validation_routes']}: {len(selection['route_files'])} routes "
+        f"x seeds {selection['seeds']}, training seeds {selection.get('train_seeds', [0])}",
+        fontsize=9,
+    )
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path)
+    plt.close(fig)
+    return path
 
 
 def render_markdown(table: dict[str, Any], out: Path) -> str:

@@ -41,6 +41,7 @@ from torch.utils.data import DataLoader
 from tqdm import tqdm
 
 from defix_sumo.agents.checkpoint import load_checkpoint, save_checkpoint
+from defix_sumo.agents.conv_layout import channels_last
 from defix_sumo.agents.il_net import KIND, BrakeNet
 from defix_sumo.config import ConfigError
 from defix_sumo.data.brake_dataset import split_by_route
@@ -339,7 +340,7 @@ def _train(data_root: Path, out: Path, cfg: TrainILConfig, device: torch.device)
 
     torch.manual_seed(cfg.seed)
     np.random.seed(cfg.seed)
-    model = BrakeNet(**model_kwargs).to(device)
+    model = channels_last(BrakeNet(**model_kwargs).to(device))
     optimizer = _OPTIMIZERS[cfg.optimizer](model.parameters(), cfg)
     scheduler = torch.optim.lr_scheduler.MultiStepLR(
         optimizer, milestones=list(cfg.lr_milestones), gamma=cfg.lr_gamma

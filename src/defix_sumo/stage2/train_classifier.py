@@ -153,6 +153,7 @@ def train_classifier(
 ) -> dict[str, Any]:
     """Train from scratch; write ``best.pt``, ``metrics.json`` and ``confusion.png``."""
     from defix_sumo.agents.checkpoint import save_checkpoint
+    from defix_sumo.agents.conv_layout import channels_last
     from defix_sumo.agents.policy_classifier import KIND, PolicyClassifierNet
     from defix_sumo.sensors.raster_config import CHANNELS
 
@@ -162,13 +163,15 @@ def train_classifier(
     rng = np.random.default_rng(cfg.seed)
     n_classes = len(class_names)
     c, h, w = train["raster"].shape[1:]
-    net = PolicyClassifierNet(
-        class_names,
-        in_channels=c,
-        image_size=[h, w],
-        speed_len=train["speed_hist"].shape[1],
-        widths=cfg.widths,
-        speed_chunk=cfg.speed_chunk,
+    net = channels_last(
+        PolicyClassifierNet(
+            class_names,
+            in_channels=c,
+            image_size=[h, w],
+            speed_len=train["speed_hist"].shape[1],
+            widths=cfg.widths,
+            speed_chunk=cfg.speed_chunk,
+        )
     )
     weights = class_weights(train["label"], n_classes) if cfg.class_weighting else None
     loss_fn = nn.CrossEntropyLoss(weight=weights)
