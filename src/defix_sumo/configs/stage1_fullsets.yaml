@@ -1,26 +1,28 @@
-# Stage 1 on the full route sets (the run behind docs/results.md's Table I):
-# D0 = 20k autopilot samples on `train-fit` (train less its 8 validation routes), driven
-# seed-major with seeds 0, 1, 2; one DAgger round in which the IL agent drives every train-fit
-# route with seeds 0 and 1 (<= 4,000 disagreement samples; `dagger_rounds: 2` continues from it,
-# docs/results.md says why one round was run); every round scored in closed
-# loop on `val` x seeds 0, 1, 2 and the best by DS shipped; the autopilot and the selected round
-# scored on all 32 short and 9 long routes x seeds 0, 1, 2 (eval_rounds: all scores every round
-# there too, and peers: [cruise, sumo] adds the untrained peers, each at the cost of another
-# row's evaluation).
+# Stage 1 as it made models/il: the 20k D0 on `train-fit` (autopilot, seeds 0, 1, 2,
+# seed-major; standstill "brake" frames thinned one in 20, drive-offs after a stop sampled every
+# 2nd step; stage1/collect.py), then three training seeds, each with its own DAgger chain in
+# Ross et al.'s form (the IL agent keeps the wheel, the autopilot labels every 10th step),
+# every round of every seed driven on `val` x seeds 0, 1, 2 (the autopilot beside them), the
+# final epoch of each training standing for its round (open-loop F1 selects nothing), and the
+# best round by mean validation DS scored on `short` and `long` x 3 seeds. Train with
+# configs/il.yaml (12 epochs).
 d0_samples: 20000
 train_routes: train-fit
 validation_routes: val
 validation_seeds: [0, 1, 2]
+validation_reference: true
 collect_seeds: [0, 1, 2]
 moving_brake_every_n: 0
+train_seeds: [0, 1, 2]
+dagger_mode: label
 dagger_rounds: 1
-dagger_samples: 4000
-dagger_seeds: [0, 1]
+dagger_samples: 10000
+dagger_seeds: [0]
+round_checkpoint: last
 epochs: null
 eval_rounds: selected
-peers: []
 eval_seeds: [0, 1, 2]
 eval_sets: [short, long]
 eval_limit: null
-eval_limit_per_set: {}
+peers: []
 workers: 2
