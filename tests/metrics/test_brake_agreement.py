@@ -63,3 +63,49 @@ def test_nothing_to_count_is_none_not_zero() -> None:
     rates = BrakeTally().rates()
     assert rates["recall"] is None and rates["precision"] is None
     assert rates["recall_by_kind"] == {}
+
+
+def _drive(expert: list[bool], agent: list[bool], speed: float = 5.0) -> BrakeTally:
+    tally = BrakeTally()
+    for e, a in zip(expert, agent, strict=True):
+        tally.add(_hazard(vehicle=e), agent_brake=a, speed_mps=speed)
+    return tally
+
+
+def test_a_brake_half_a_second_late_meets_the_onset_that_per_step_recall_halves() -> None:
+    from defix_sumo.metrics.brake_agreement import ONSET_TOLERANCE_STEPS as TOL
+
+    late = TOL // 2
+    expert = [False] * 10 + [True] * 20 + [False] * 40
+    agent = [False] * (10 + late) + [True] * 20 + [False] * (40 - late)
+    rates = _drive(expert, agent).rates()
+    assert rates["recall"] == pytest.approx((20 - late) / 20)
+    assert rates["onset_recall"] == 1.0 and rates["onset_precision"] == 1.0
+
+
+def test_onsets_too_far_apart_or_for_nothing_are_unmet() -> None:
+    from defix_sumo.metrics.brake_agreement import ONSET_TOLERANCE_STEPS as TOL
+
+    # the rules brake at 10; the agent only TOL + 5 steps after they stop: a brake for nothing
+    expert = [False] * 10 + [True] * 5 + [False] * 100
+    agent = [False] * (15 + TOL + 5) + [True] * 3 + [False] * (100 - TOL - 8)
+    tally = _drive(expert, agent)
+    assert (tally.expert_onsets, tally.expert_onsets_met) == (1, 0)
+    assert (tally.agent_onsets, tally.agent_onsets_met) == (1, 0)
+    # an agent that brakes before the rules (within the tolerance) meets their onset
+    early = _drive([False] * 10 + [True] * 5, [False] * 5 + [True] * 10)
+    assert early.rates()["onset_recall"] == 1.0 and early.rates()["onset_precision"] == 1.0
+    # standing still opens no onset
+    still = _drive([False, True, True], [False, False, False], speed=0.0)
+    assert still.expert_onsets == 0 and still.rates()["onset_recall"] is None
+
+
+def test_onset_counts_pool_and_round_trip() -> None:
+    a = _drive([False, True, False], [False, True, False])
+    b = _drive([False, True, False], [False, False, False])
+    back = BrakeTally.from_json(a.to_json())
+    assert back.to_json() == a.to_json()
+    pooled = pooled_brake_agreement(
+        [{"brake_agreement": a.to_json()}, {"brake_agreement": b.to_json()}]
+    )
+    assert pooled is not None and pooled["onset_recall"] == 0.5

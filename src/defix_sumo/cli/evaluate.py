@@ -21,8 +21,16 @@ def format_brake_agreement(brakes: dict[str, Any]) -> str:
         return "-" if v is None else f"{v:.2f}"
 
     kinds = ", ".join(f"{k} {pct(v)}" for k, v in brakes["recall_by_kind"].items())
-    return f"recall {pct(brakes['recall'])} precision {pct(brakes['precision'])}" + (
-        f" (recall by hazard: {kinds})" if kinds else ""
+    onsets = ""
+    if "onset_recall" in brakes:
+        onsets = (
+            f"; onsets within 1 s: recall {pct(brakes['onset_recall'])} "
+            f"precision {pct(brakes['onset_precision'])}"
+        )
+    return (
+        f"recall {pct(brakes['recall'])} precision {pct(brakes['precision'])}"
+        + (f" (recall by hazard: {kinds})" if kinds else "")
+        + onsets
     )
 
 

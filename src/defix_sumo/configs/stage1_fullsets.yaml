@@ -3,9 +3,10 @@
 # 2nd step; stage1/collect.py), then three training seeds, each with its own DAgger chain in
 # Ross et al.'s form (the IL agent keeps the wheel, the autopilot labels every 10th step),
 # every round of every seed driven on `val` x seeds 0, 1, 2 (the autopilot beside them), the
-# final epoch of each training standing for its round (open-loop F1 selects nothing), and the
-# best round by mean validation DS scored on `short` and `long` x 3 seeds. Train with
-# configs/il.yaml (12 epochs).
+# final epoch of each training standing for its round (open-loop F1 selects nothing); the best
+# round by mean validation DS is shipped, and every round (its best training seed on `val`) is
+# scored on `short` and `long` x 3 seeds beside the autopilot. Train with configs/il.yaml
+# (12 epochs).
 d0_samples: 20000
 train_routes: train-fit
 validation_routes: val
@@ -20,7 +21,7 @@ dagger_samples: 10000
 dagger_seeds: [0]
 round_checkpoint: last
 epochs: null
-eval_rounds: selected
+eval_rounds: all
 eval_seeds: [0, 1, 2]
 eval_sets: [short, long]
 eval_limit: null

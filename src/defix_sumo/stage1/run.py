@@ -409,6 +409,8 @@ def _mean_brake(rates: list[dict[str, Any] | None]) -> dict[str, Any] | None:
     return {
         "recall": avg([r["recall"] for r in known]),
         "precision": avg([r["precision"] for r in known]),
+        "onset_recall": avg([r.get("onset_recall") for r in known]),
+        "onset_precision": avg([r.get("onset_precision") for r in known]),
         "recall_by_kind": {
             k: avg([(r.get("recall_by_kind") or {}).get(k) for r in known]) for k in kinds
         },
@@ -453,7 +455,8 @@ def _brake_rates(summary: dict[str, Any]) -> dict[str, Any] | None:
     brakes = summary.get("brake_agreement")
     if not brakes:
         return None
-    return {k: brakes[k] for k in ("recall", "precision", "recall_by_kind")}
+    keys = ("recall", "precision", "recall_by_kind", "onset_recall", "onset_precision")
+    return {k: brakes.get(k) for k in keys}
 
 
 def _blocked_without_scenario_cause(summary: dict[str, Any]) -> int:
@@ -543,13 +546,12 @@ def _std_over_seeds(summary: dict[str, Any]) -> dict[str, float]:
     return {k: float(np.std([m[k] for m in per_seed])) for k in ("rc", "is", "ds")}
 
 
-def _brake_cell(brake: dict[str, Any] | None) -> str:
-    """``R / P`` of the closed-loop brake agreement, ``—`` where not measured."""
+def _brake_cell(brake: dict[str, Any] | None, onsets: bool = False) -> str:
+    """``R / P`` of the closed-loop brake agreement, per step or per onset (``—``: none)."""
     if not brake:
         return "—"
-    return " / ".join(
-        "—" if brake[k] is None else f"{brake[k]:.2f}" for k in ("recall", "precision")
-    )
+    keys = ("onset_recall", "onset_precision") if onsets else ("recall", "precision")
+    return " / ".join("—" if brake.get(k) is None else f"{brake[k]:.2f}" for k in keys)
 
 
 def _per_km_cell(row: dict[str, Any], kind: str) -> str:
@@ -571,8 +573,8 @@ def _selection_lines(selection: dict[str, Any]) -> list[str]:
         "mean DS.",
         "",
         "| round | trained on | RC | IS | DS | DS by seed | brake R / P (moving) "
-        "| recall by hazard |",
-        "|---|---|---|---|---|---|---|---|",
+        "| brake onsets R / P | recall by hazard |",
+        "|---|---|---|---|---|---|---|---|---|",
     ]
     reference = selection.get("reference")
     if reference:
@@ -580,7 +582,8 @@ def _selection_lines(selection: dict[str, Any]) -> list[str]:
         lines.append(
             f"| {reference['agent']} (privileged) | N/A | {m['rc']:.2f} ± {s['rc']:.2f} "
             f"| {m['is']:.3f} ± {s['is']:.3f} | {m['ds']:.2f} ± {s['ds']:.2f} | — "
-            f"| {_brake_cell(reference.get('brake'))} | — |"
+            f"| {_brake_cell(reference.get('brake'))} "
+            f"| {_brake_cell(reference.get('brake'), onsets=True)} | — |"
         )
     for r in selection["rounds"]:
         m, s = r["mean"], r["std_over_seeds"]
@@ -593,7 +596,8 @@ def _selection_lines(selection: dict[str, Any]) -> list[str]:
         lines.append(
             f"| {r['agent']}{mark} | {r['dataset']} | {m['rc']:.2f} ± {s['rc']:.2f} "
             f"| {m['is']:.3f} ± {s['is']:.3f} | {m['ds']:.2f} ± {s['ds']:.2f} | {by_seed} "
-            f"| {_brake_cell(r.get('brake'))} | {kinds or '—'} |"
+            f"| {_brake_cell(r.get('brake'))} | {_brake_cell(r.get('brake'), onsets=True)} "
+            f"| {kinds or '—'} |"
         )
     lines += ["", f"Rule: {selection['rule']}.", ""]
     return lines
@@ -662,9 +666,9 @@ def render_markdown(table: dict[str, Any], out: Path) -> str:
             f"## {route_set}",
             "",
             "| agent | trained on | RC | IS | DS | runs | blocked | brake R / P (moving) "
-            "| red light /km | vehicle coll. /km | val brake F1 (P / R) "
-            "| F1 on expert val frames |",
-            "|---|---|---|---|---|---|---|---|---|---|---|---|",
+            "| brake onsets R / P | red light /km | vehicle coll. /km | walker coll. /km "
+            "| val brake F1 (P / R) | F1 on expert val frames |",
+            "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
         ]
         for r in (r for r in table["rows"] if r["route_set"] == route_set):
             m, s = r["mean"], r["std_over_seeds"]
@@ -678,8 +682,9 @@ def render_markdown(table: dict[str, Any], out: Path) -> str:
                 f"| {r['agent']} | {r['dataset']} | {m['rc']:.2f} ± {s['rc']:.2f} "
                 f"| {m['is']:.3f} ± {s['is']:.3f} "
                 f"| {m['ds']:.2f} ± {s['ds']:.2f} | {r['runs']} | {r['blocked']}{stray} "
-                f"| {_brake_cell(r.get('brake'))} | {_per_km_cell(r, 'red_light')} "
-                f"| {_per_km_cell(r, 'collision_vehicle')} | {val} | {expert} |"
+                f"| {_brake_cell(r.get('brake'))} | {_brake_cell(r.get('brake'), onsets=True)} "
+                f"| {_per_km_cell(r, 'red_light')} | {_per_km_cell(r, 'collision_vehicle')} "
+                f"| {_per_km_cell(r, 'collision_pedestrian')} | {val} | {expert} |"
             )
         lines.append("")
     selection = table.get("selection")

@@ -241,9 +241,9 @@ def model_card_markdown(card: dict[str, Any]) -> str:
             "All routes × the run's evaluation seeds; ± is the standard deviation of the per-seed",
             "means. Infractions per km of the distance driven.",
             "",
-            "| set | agent | RC | IS | DS | runs | brake R / P (moving) | red lights / km "
-            "| vehicle collisions / km | walker collisions / km |",
-            "|---|---|---|---|---|---|---|---|---|---|",
+            "| set | agent | RC | IS | DS | runs | brake R / P (moving) | brake onsets R / P "
+            "| red lights / km | vehicle collisions / km | walker collisions / km |",
+            "|---|---|---|---|---|---|---|---|---|---|---|",
         ]
         for row in card["scores"]:
             m, s = row["mean"], row["std_over_seeds"]
@@ -252,6 +252,8 @@ def model_card_markdown(card: dict[str, Any]) -> str:
                 f"| `{row['route_set']}` | {row['agent']} | {m['rc']:.2f} | {m['is']:.3f} "
                 f"| {m['ds']:.2f} ± {s['ds']:.2f} | {row['runs']} "
                 f"| {_f(brake.get('recall'), '.2f')} / {_f(brake.get('precision'), '.2f')} "
+                f"| {_f(brake.get('onset_recall'), '.2f')} / "
+                f"{_f(brake.get('onset_precision'), '.2f')} "
                 f"| {per_km.get('red_light', 0.0):.2f} "
                 f"| {per_km.get('collision_vehicle', 0.0):.2f} "
                 f"| {per_km.get('collision_pedestrian', 0.0):.2f} |"
