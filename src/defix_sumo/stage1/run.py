@@ -627,7 +627,7 @@ def plot_validation_curve(selection: dict[str, Any], path: Path) -> Path:
     reference = selection.get("reference")
     if reference:
         ax.axhline(reference["mean"]["ds"], color="tab:green", ls="--", label="autopilot")
-    ax.set_xticks(xs, [r["agent"].removeprefix("IL ") for r in rounds], fontsize=8)
+    ax.set_xticks(xs, [r["agent"].removeprefix("IL ").strip("()") for r in rounds], fontsize=8)
     ax.set_ylabel(f"DS on {selection['validation_routes']} [%]")
     ax.set_title(
         f"IL rounds on {selection['validation_routes']}: {len(selection['route_files'])} routes "
