@@ -1,10 +1,9 @@
 """The memory layout the image networks train in on a CPU.
 
 Why channels-last: oneDNN's CPU convolutions, forward and backward, run in NHWC without the
-reorders NCHW costs them; training the IL brake net at batch 32 takes 46 instead of 101 ms a
-batch on the project's 2-core VM (docs/benchmarks.md, "Training the image networks"). The
-weights keep their values and their checkpoints load into either layout; inference (ONNX
-Runtime) is unaffected.
+reorders NCHW costs them; the IL brake net trains 1.17–1.27× faster on the project's 2-core VM
+(``benchmarks/bench_il_train.py``; docs/benchmarks.md, "Stage 1"). The weights keep their values
+and their checkpoints load into either layout; inference (ONNX Runtime) is unaffected.
 """
 
 from __future__ import annotations

@@ -546,7 +546,7 @@ def _std_over_seeds(summary: dict[str, Any]) -> dict[str, float]:
     return {k: float(np.std([m[k] for m in per_seed])) for k in ("rc", "is", "ds")}
 
 
-def _brake_cell(brake: dict[str, Any] | None, onsets: bool = False) -> str:
+def brake_cell(brake: dict[str, Any] | None, onsets: bool = False) -> str:
     """``R / P`` of the closed-loop brake agreement, per step or per onset (``—``: none)."""
     if not brake:
         return "—"
@@ -582,8 +582,8 @@ def _selection_lines(selection: dict[str, Any]) -> list[str]:
         lines.append(
             f"| {reference['agent']} (privileged) | N/A | {m['rc']:.2f} ± {s['rc']:.2f} "
             f"| {m['is']:.3f} ± {s['is']:.3f} | {m['ds']:.2f} ± {s['ds']:.2f} | — "
-            f"| {_brake_cell(reference.get('brake'))} "
-            f"| {_brake_cell(reference.get('brake'), onsets=True)} | — |"
+            f"| {brake_cell(reference.get('brake'))} "
+            f"| {brake_cell(reference.get('brake'), onsets=True)} | — |"
         )
     for r in selection["rounds"]:
         m, s = r["mean"], r["std_over_seeds"]
@@ -596,7 +596,7 @@ def _selection_lines(selection: dict[str, Any]) -> list[str]:
         lines.append(
             f"| {r['agent']}{mark} | {r['dataset']} | {m['rc']:.2f} ± {s['rc']:.2f} "
             f"| {m['is']:.3f} ± {s['is']:.3f} | {m['ds']:.2f} ± {s['ds']:.2f} | {by_seed} "
-            f"| {_brake_cell(r.get('brake'))} | {_brake_cell(r.get('brake'), onsets=True)} "
+            f"| {brake_cell(r.get('brake'))} | {brake_cell(r.get('brake'), onsets=True)} "
             f"| {kinds or '—'} |"
         )
     lines += ["", f"Rule: {selection['rule']}.", ""]
@@ -682,7 +682,7 @@ def render_markdown(table: dict[str, Any], out: Path) -> str:
                 f"| {r['agent']} | {r['dataset']} | {m['rc']:.2f} ± {s['rc']:.2f} "
                 f"| {m['is']:.3f} ± {s['is']:.3f} "
                 f"| {m['ds']:.2f} ± {s['ds']:.2f} | {r['runs']} | {r['blocked']}{stray} "
-                f"| {_brake_cell(r.get('brake'))} | {_brake_cell(r.get('brake'), onsets=True)} "
+                f"| {brake_cell(r.get('brake'))} | {brake_cell(r.get('brake'), onsets=True)} "
                 f"| {_per_km_cell(r, 'red_light')} | {_per_km_cell(r, 'collision_vehicle')} "
                 f"| {_per_km_cell(r, 'collision_pedestrian')} | {val} | {expert} |"
             )

@@ -12,38 +12,16 @@ and a reader must be able to repeat it on their own run.
 from __future__ import annotations
 
 import hashlib
-import platform
 import shutil
-import subprocess
 from pathlib import Path
 from typing import Any
 
 from defix_sumo.io_utils import atomic_write_bytes, atomic_write_json, read_json, relative_within
+from defix_sumo.provenance import git_commit, machine_description, shown_path
 from defix_sumo.resources import ResourceError
+from defix_sumo.stage1.run import brake_cell
 
 IL_FILES = ("config.yaml", "metrics.json")
-
-
-def machine_description() -> str:
-    """``2-core AMD EPYC, 24 GiB, no GPU; torch 2.13.0 CPU`` for the machine running this."""
-    import os
-
-    import torch
-
-    cpu = platform.processor() or platform.machine()
-    try:
-        with open("/proc/cpuinfo", encoding="utf-8") as f:
-            names = [line.split(":", 1)[1].strip() for line in f if line.startswith("model name")]
-        cpu = names[0] if names else cpu
-    except OSError:
-        pass
-    try:
-        mem_gib = os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES") / 2**30
-        mem = f", {mem_gib:.0f} GiB"
-    except (ValueError, OSError, AttributeError):
-        mem = ""
-    gpu = "a GPU" if torch.cuda.is_available() else "no GPU"
-    return f"{os.cpu_count()}-core {cpu}{mem}, {gpu}; torch {torch.__version__}"
 
 
 def _json(path: Path, what: str) -> dict[str, Any]:
@@ -51,19 +29,6 @@ def _json(path: Path, what: str) -> dict[str, Any]:
     if not isinstance(data, dict):
         raise ResourceError(f"{path}: {what} missing or not a JSON object (a finished stage1 run?)")
     return data
-
-
-def _shown(path: Path) -> str:
-    """A path as a card shows it: relative to the working directory, else its last part."""
-    shown = relative_within(path, None)
-    return Path(shown).name if Path(shown).is_absolute() else shown
-
-
-def _git_commit() -> str:
-    out = subprocess.run(
-        ["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True, check=False
-    )
-    return out.stdout.strip() or "unknown"
 
 
 def ship_il(
@@ -147,10 +112,10 @@ def ship_il(
                 "ds": reference["mean"]["ds"],
             },
         },
-        "command": f"python -m defix_sumo stage1 --out {_shown(run)} "
+        "command": f"python -m defix_sumo stage1 --out {shown_path(run)} "
         f"--config {config_name} --train-config {train_config_name}",
-        "ship_command": f"python -m defix_sumo ship-il {_shown(run)} --out {_shown(out)}",
-        "commit": commit or _git_commit(),
+        "ship_command": f"python -m defix_sumo ship-il {shown_path(run)} --out {shown_path(out)}",
+        "commit": commit or git_commit(),
         "config": f"config.yaml (train-il {train_config_name}); stage1 {config_name}",
         "checkpoint": {
             "from": relative_within(ckpt, run),
@@ -174,10 +139,6 @@ def _scores(table: Any) -> list[dict[str, Any]]:
         return []
     keep = ("route_set", "agent", "mean", "std_over_seeds", "runs", "brake", "per_km")
     return [{k: row.get(k) for k in keep} for row in table.get("rows", [])]
-
-
-def _f(value: Any, fmt: str) -> str:
-    return "—" if value is None else format(value, fmt)
 
 
 def model_card_markdown(card: dict[str, Any]) -> str:
@@ -230,8 +191,7 @@ def model_card_markdown(card: dict[str, Any]) -> str:
         mark = " **(shipped)**" if r["agent"] == sel["selected"] else ""
         lines.append(
             f"| {r['agent']}{mark} | {r['dataset'] or '—'} | {r['rc']:.2f} | {r['is']:.3f} "
-            f"| {r['ds']:.2f} ± {r['ds_std']:.2f} | {by_seed} "
-            f"| {_f(brake.get('recall'), '.2f')} / {_f(brake.get('precision'), '.2f')} |"
+            f"| {r['ds']:.2f} ± {r['ds_std']:.2f} | {by_seed} | {brake_cell(brake)} |"
         )
     if card["scores"]:
         lines += [
@@ -251,9 +211,7 @@ def model_card_markdown(card: dict[str, Any]) -> str:
             lines.append(
                 f"| `{row['route_set']}` | {row['agent']} | {m['rc']:.2f} | {m['is']:.3f} "
                 f"| {m['ds']:.2f} ± {s['ds']:.2f} | {row['runs']} "
-                f"| {_f(brake.get('recall'), '.2f')} / {_f(brake.get('precision'), '.2f')} "
-                f"| {_f(brake.get('onset_recall'), '.2f')} / "
-                f"{_f(brake.get('onset_precision'), '.2f')} "
+                f"| {brake_cell(brake)} | {brake_cell(brake, onsets=True)} "
                 f"| {per_km.get('red_light', 0.0):.2f} "
                 f"| {per_km.get('collision_vehicle', 0.0):.2f} "
                 f"| {per_km.get('collision_pedestrian', 0.0):.2f} |"

@@ -17,18 +17,15 @@ from __future__ import annotations
 import hashlib
 import re
 import shutil
-import subprocess
 from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
 from defix_sumo.agents.policy_library import PolicyEntry, PolicyLibrary
 from defix_sumo.io_utils import atomic_write_bytes, atomic_write_json, read_json, relative_within
+from defix_sumo.provenance import git_commit, machine_description, shown_path
 from defix_sumo.resources import ResourceError, project_root
 from defix_sumo.stage2.loop import set_label
-
-MACHINE = "2-core VM (Intel Xeon, 24 GiB, no GPU), torch 2.13 CPU, SUMO 1.28"
-"""The machine the shipped figures were measured on (the project's reference host)."""
 
 POLICY_FILES = ("best.pt", "config.yaml", "metrics.json", "learning_curve.png")
 CLASSIFIER_FILES = ("best.pt", "metrics.json", "confusion.png")
@@ -48,24 +45,8 @@ def _json(path: Path, what: str) -> dict[str, Any]:
     return data
 
 
-def _shown(path: Path) -> str:
-    """A path as a card shows it: relative to the working directory, else its last part.
-
-    Never a directory of the machine that shipped it.
-    """
-    shown = relative_within(path, None)
-    return Path(shown).name if Path(shown).is_absolute() else shown
-
-
 def _sha256(path: Path) -> str:
     return hashlib.sha256(path.read_bytes()).hexdigest()
-
-
-def _git_commit() -> str:
-    out = subprocess.run(
-        ["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True, check=False
-    )
-    return out.stdout.strip() or "unknown"
 
 
 def _relative_strings(value: Any, renames: dict[str, str], run: Path) -> Any:
@@ -185,7 +166,7 @@ def ship(
         elif src.is_file():
             (out / "classifier").mkdir(parents=True, exist_ok=True)
             shutil.copy2(src, out / "classifier" / name)
-    card = model_card(run, iteration, out, commit or _git_commit(), config_name)
+    card = model_card(run, iteration, out, commit or git_commit(), config_name)
     atomic_write_json(out / "model.json", card)
     atomic_write_bytes(out / "README.md", render_card(card, out).encode())
     return card
@@ -195,7 +176,7 @@ def model_card(
     run: Path, iteration: int, out: Path, commit: str, config_name: str = "CONFIG.yaml"
 ) -> dict[str, Any]:
     """``model.json``: what made the shipped agent and how it scored, from the run's files."""
-    run_name, out_name = _shown(run), _shown(out)
+    run_name, out_name = shown_path(run), shown_path(out)
     import yaml
 
     cfg = yaml.safe_load(_need(run / "config.yaml", "loop config").read_text())
@@ -245,7 +226,7 @@ def model_card(
             f"{len(policies)} RL policies + the policy classifier"
         ),
         "commit": commit,
-        "machine": MACHINE,
+        "machine": machine_description(),
         "command": [
             f"python -m defix_sumo loop --config {config_name} --run {run_name}",
             f"python -m defix_sumo ship {run_name} --iteration {iteration} --out {out_name}",
@@ -288,7 +269,7 @@ def render_card(card: dict[str, Any], out: Path) -> str:
         "## Use",
         "",
         "```bash",
-        f"python -m defix_sumo evaluate --agent defix --library {_shown(out)} --routes short "
+        f"python -m defix_sumo evaluate --agent defix --library {shown_path(out)} --routes short "
         "--workers 2 --out runs/defix_short",
         "```",
         "",
