@@ -13,6 +13,7 @@ Modes (each a fresh simulation, same seed, after a warm-up):
   episode_defix_il    driven by the DeFIX agent (IL + policy classifier + one RL policy; random
                       weights) with the classifier voting IL: IL acts, the classifier runs
   episode_defix_rl    the same with the classifier voting the RL policy: the RL head acts
+                      (--defix own/1,own/5,head/5: classifier form and vote period to time)
 
 Usage: python benchmarks/bench_world.py [--vehicles 100] [--pedestrians 30] [--steps 3000]
 Writes benchmarks/results/world.json. Run on a quiet machine; pin to one core with taskset.
@@ -153,38 +154,58 @@ def _random_il_agent(il_runtime: str, speed_chunk: int = 10):  # noqa: ANN202
     return ILAgent(ckpt, runtime=il_runtime)
 
 
-def _random_defix_agent(vote: int):  # noqa: ANN202
-    """A DefixAgent on random weights whose classifier always votes ``vote``."""
+def _random_defix_agent(vote: int, classifier: str = "own", vote_every: int = 1):  # noqa: ANN202
+    """A DefixAgent on random weights whose classifier always votes ``vote``.
+
+    ``classifier``: ``own`` (a CNN of its own: a second forward a step) or ``head`` (a head on
+    the IL net's features: one forward a step); ``vote_every``: the classifier's vote period.
+    The RL policy has the shipped state (``configs/rl.yaml``: 32×32 vehicle grid, encoder 64).
+    """
     import tempfile
 
     import torch
 
-    from defix_sumo.agents.checkpoint import save_checkpoint
+    from defix_sumo.agents.checkpoint import load_checkpoint, save_checkpoint, weights_fingerprint
     from defix_sumo.agents.defix_agent import DefixAgent
     from defix_sumo.agents.dqn import KIND as DQN_KIND
     from defix_sumo.agents.dqn import policy_from_il
+    from defix_sumo.agents.policy_classifier import (
+        HEAD_KIND,
+        FeatureClassifierNet,
+        PolicyClassifierNet,
+    )
     from defix_sumo.agents.policy_classifier import KIND as CLF_KIND
-    from defix_sumo.agents.policy_classifier import PolicyClassifierNet
     from defix_sumo.agents.policy_library import PolicyEntry, PolicyLibrary
+    from defix_sumo.agents.switching import SwitchConfig
     from defix_sumo.sensors.raster_config import CHANNELS
 
     il = _random_il_agent("auto")
     tmp = Path(tempfile.mkdtemp(prefix="bench_defix_"))
-    policy = policy_from_il(il.checkpoint.path, [128, 64], False)
+    policy = policy_from_il(il.checkpoint.path, [128, 64], False, vehicle_grid=32, grid_encoder=64)
     save_checkpoint(tmp / "lib" / "p" / "best.pt", policy, DQN_KIND, policy.init_kwargs)
     PolicyLibrary(tmp / "lib").add(
         PolicyEntry("p", "agent_blocked", "stuck_vehicle", [], 1.0, "p/best.pt")
     )
-    clf = PolicyClassifierNet(
-        ["il", "p"], in_channels=len(CHANNELS), image_size=128, speed_chunk=10
-    )
-    with torch.no_grad():
-        clf.head[-1].weight.zero_()
-        clf.head[-1].bias.copy_(torch.tensor([5.0, 0.0] if vote == 0 else [0.0, 5.0]))
-    path = save_checkpoint(
-        tmp / "clf.pt", clf, CLF_KIND, clf.init_kwargs, raster_channels=list(CHANNELS)
-    )
-    return DefixAgent(il.checkpoint.path, path, tmp / "lib")
+    bias = torch.tensor([5.0, 0.0] if vote == 0 else [0.0, 5.0])
+    if classifier == "head":
+        fingerprint = weights_fingerprint(load_checkpoint(il.checkpoint.path).state_dict)
+        head = FeatureClassifierNet(["il", "p"], fingerprint)
+        with torch.no_grad():
+            head.head[-1].weight.zero_()
+            head.head[-1].bias.copy_(bias)
+        path = save_checkpoint(tmp / "clf.pt", head, HEAD_KIND, head.init_kwargs)
+    else:
+        clf = PolicyClassifierNet(
+            ["il", "p"], in_channels=len(CHANNELS), image_size=128, speed_chunk=10
+        )
+        with torch.no_grad():
+            clf.head[-1].weight.zero_()
+            clf.head[-1].bias.copy_(bias)
+        path = save_checkpoint(
+            tmp / "clf.pt", clf, CLF_KIND, clf.init_kwargs, raster_channels=list(CHANNELS)
+        )
+    switch = SwitchConfig(vote_every=vote_every)
+    return DefixAgent(il.checkpoint.path, path, tmp / "lib", switch)
 
 
 def run_episode(
@@ -194,8 +215,12 @@ def run_episode(
     steps: int,
     warmup: int = 200,
     il_runtime: str = "auto",
+    defix: str = "own/1",
 ) -> dict:
-    """Steps/s of ``Episode.step`` as evaluate drives it (no MCAP log, no camera)."""
+    """Steps/s of ``Episode.step`` as evaluate drives it (no MCAP log, no camera).
+
+    ``defix``: the DeFIX agent's ``CLASSIFIER/VOTE_EVERY`` (:func:`_random_defix_agent`).
+    """
     from defix_sumo.runtime.episode import Episode, EpisodeConfig
 
     net = NetworkMap(ROOT / "networks" / "town05.net.xml")
@@ -208,7 +233,10 @@ def run_episode(
     if mode == "episode_il":
         agent = _random_il_agent(il_runtime)
     elif mode.startswith("episode_defix"):
-        agent = _random_defix_agent(0 if mode == "episode_defix_il" else 1)
+        classifier, vote_every = defix.split("/")
+        agent = _random_defix_agent(
+            0 if mode == "episode_defix_il" else 1, classifier, int(vote_every)
+        )
     else:
         agent = Autopilot()
     learned = mode == "episode_il" or mode.startswith("episode_defix")
@@ -232,6 +260,7 @@ def run_episode(
     return {
         "mode": mode,
         "il_runtime": getattr(agent, "runtime", None),
+        "defix": defix if mode.startswith("episode_defix") else None,
         "vehicles": vehicles,
         "pedestrians": pedestrians,
         "steps": n,
@@ -256,27 +285,29 @@ def main() -> None:
         default="auto",
         help="agent mode: comma-separated IL runtimes to time (auto, onnx, torchscript, eager)",
     )
+    p.add_argument(
+        "--defix",
+        default="own/1",
+        help="episode_defix_* modes: comma-separated CLASSIFIER/VOTE_EVERY variants to time, "
+        "CLASSIFIER own (a CNN of its own) or head (on the IL features), e.g. own/1,own/5,head/5",
+    )
     p.add_argument("--out", type=Path, default=ROOT / "benchmarks" / "results" / "world.json")
     args = p.parse_args()
     rows = []
     runs = [
-        (mode, rt)
+        (mode, rt, variant)
         for mode in args.modes.split(",")
         for rt in (args.il_runtime.split(",") if mode in ("agent", "episode_il") else ["auto"])
+        for variant in (args.defix.split(",") if mode.startswith("episode_defix") else ["-"])
     ]
-    for mode, runtime in runs:
+    for mode, runtime, variant in runs:
         bench = run_episode if mode.startswith("episode") else run
-        row = bench(
-            mode,
-            args.vehicles,
-            args.pedestrians,
-            args.steps,
-            il_runtime=runtime,
-            **({} if bench is run_episode else {"speed_chunk": args.speed_chunk}),
-        )
+        extra = {"speed_chunk": args.speed_chunk} if bench is run else {"defix": variant}
+        row = bench(mode, args.vehicles, args.pedestrians, args.steps, il_runtime=runtime, **extra)
         rows.append(row)
+        label = row.get("defix") or row["il_runtime"] or ""
         print(
-            f"{mode:<8} {row['il_runtime'] or '':<11} {row['steps_per_s']:8.0f} steps/s  "
+            f"{mode:<8} {label:<11} {row['steps_per_s']:8.0f} steps/s  "
             f"{row['ms_per_step']:.3f} ms/step  "
             f"(CPU {row['cpu_steps_per_s']:.0f} steps/s)  "
             f"{row['alive_at_end']}"

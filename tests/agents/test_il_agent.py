@@ -177,3 +177,30 @@ def test_every_runtime_applies_the_speed_window(tmp_path: Path, runtime: str) ->
         batch[0], speed_history=np.r_[np.zeros(119, np.float32), batch[0].speed_history[-1:]]
     )
     assert agent.brake_probability(older_changed) == pytest.approx(want[0], abs=1e-5)
+
+
+@pytest.mark.parametrize("runtime", RUNTIMES)
+def test_every_runtime_with_features_gives_the_eager_nets_logits_and_features(
+    ckpt: tuple[Path, BrakeNet], runtime: str
+) -> None:
+    """The DeFIX agent's one forward a step: the same logit as the plain graph, and the fused
+    features the classifier head and the RL policies read."""
+    path, net = ckpt
+    agent = ILAgent(path, runtime=runtime, with_features=True)
+    plain = ILAgent(path, runtime=runtime)
+    inp = _inputs(np.random.default_rng(11))
+    logit, features = agent.logits_and_features(inp)
+    with torch.no_grad():
+        want = net.features(
+            torch.from_numpy(inp.raster[None]),
+            torch.from_numpy(inp.target_ego[None]),
+            torch.from_numpy(inp.speed_history[None]),
+        )[0].numpy()
+    assert features.shape == (704,)
+    np.testing.assert_allclose(features, want, atol=1e-5)
+    assert agent.decide_from_logit(logit) == plain.decide(inp)
+    assert float(il_runtime.sigmoid(np.array([logit]))[0]) == pytest.approx(
+        _expected_proba(net, inp), abs=1e-5
+    )
+    with pytest.raises(RuntimeError, match="with_features"):
+        plain.logits_and_features(inp)

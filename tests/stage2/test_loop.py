@@ -178,9 +178,12 @@ def test_a_policy_that_makes_validation_worse_is_rejected_and_the_loop_moves_on(
     run = tmp_path / "run"
     val_ds = {"stuck_vehicle": 10.0, "static_obstacle": 60.0}  # the IL agent: 50
     drives: list[str] = []
+    shared: list[tuple[str, str]] = []
 
-    def fake_evaluate(cfg, agent, routes, seeds, limit, out, record):  # noqa: ANN001
+    def fake_evaluate(cfg, agent, routes, seeds, limit, out, record, samples_dir=None):  # noqa: ANN001
         drives.append(str(out.relative_to(run)))
+        if samples_dir is not None:
+            shared.append((str(out.relative_to(run)), str(samples_dir.relative_to(run))))
         ds = 50.0
         if out.name == "eval_val" and out.parent.name.startswith("iter_"):
             ds = val_ds[json.loads((out.parent / "pick.json").read_text())["kind"]]
@@ -208,7 +211,7 @@ def test_a_policy_that_makes_validation_worse_is_rejected_and_the_loop_moves_on(
         keep = [g for g in groups if scenario_kinds is None or g.scenario_kind in scenario_kinds]
         return SimpleNamespace(groups=keep)
 
-    def fake_train_classifier(train, held_out, names, out, cfg, meta=None):  # noqa: ANN001
+    def fake_train_classifier(train, held_out, names, out, cfg, meta=None, il_checkpoint=None):  # noqa: ANN001
         atomic_write_json(out / "metrics.json", {"class_names": names})
 
     monkeypatch.setattr(loop, "_evaluate", fake_evaluate)
@@ -230,8 +233,17 @@ def test_a_policy_that_makes_validation_worse_is_rejected_and_the_loop_moves_on(
     assert verdict["mean_delta_ds"] == pytest.approx(-40.0) and "rejected" in verdict["why"]
     names = [p["name"] for p in json.loads((run / "lib" / "manifest.json").read_text())["policies"]]
     assert names == ["static_obstacle_iter1"]
-    # both verdicts compare against the IL agent's validation drives (nothing was kept before)
-    assert drives.count("eval_val_il") == 2 and "iter_0/eval_short" not in drives
+    # both verdicts compare against the IL agent's validation drives (nothing was kept before);
+    # each iteration drives them before its classifier, keeping their states as its held-out
+    # data, and its verdict reads them again (a real evaluation resumes them: no second drive)
+    assert drives.count("eval_val_il") == 4 and "iter_0/eval_short" not in drives
+    # (iteration 1 starts from the IL agent again: the rejection left nothing to switch to)
+    assert shared == [
+        ("iter_0/eval_train", "classifier_data/train"),
+        ("eval_val_il", "classifier_data/held_out"),
+        ("iter_1/eval_train", "classifier_data/train"),
+        ("eval_val_il", "classifier_data/held_out"),
+    ]
     report = render_report(run)
     assert "DeFIX, iteration 1 (+ static_obstacle)" in report and "iteration 0 (" not in report
     assert "`stuck_vehicle_iter0` rejected" in report and "`static_obstacle_iter1` kept" in report

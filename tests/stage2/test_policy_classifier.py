@@ -116,7 +116,9 @@ def test_the_defix_agent_decides_from_observations_built_without_a_world(tmp_pat
     clf = save_checkpoint(
         tmp_path / "clf.pt", net, KIND, net.init_kwargs, raster_channels=list(CHANNELS)
     )
-    agent = DefixAgent(il, clf, tmp_path / "lib")
+    from defix_sumo.agents.switching import SwitchConfig
+
+    agent = DefixAgent(il, clf, tmp_path / "lib", SwitchConfig(vote_every=1))
     assert agent.privileged is False and agent.class_names == ["il", "p1"]
     obs = SensorObservation(
         raster=np.zeros(RasterConfig().shape, np.uint8),
@@ -224,3 +226,195 @@ def test_library_minis_lists_each_training_mini_once_and_names_a_missing_one(
     b.unlink()
     with pytest.raises(FileNotFoundError, match=r"manifest\.json.*'p0'.*b\.rou\.xml"):
         library_minis(tmp_path / "lib")
+
+
+def _one_policy_library(tmp_path: Path, il: Path) -> Path:
+    from defix_sumo.agents.checkpoint import save_checkpoint
+    from defix_sumo.agents.dqn import KIND as DQN_KIND
+    from defix_sumo.agents.dqn import policy_from_il
+    from defix_sumo.agents.policy_library import PolicyEntry, PolicyLibrary
+
+    torch.manual_seed(0)
+    policy = policy_from_il(il, [16], False, vehicle_grid=8)
+    save_checkpoint(tmp_path / "lib" / "p1" / "best.pt", policy, DQN_KIND, policy.init_kwargs)
+    PolicyLibrary(tmp_path / "lib").add(
+        PolicyEntry("p1", "agent_blocked", "stuck_vehicle", [], 1.0, "p1/best.pt")
+    )
+    return tmp_path / "lib"
+
+
+def _head_classifier(tmp_path: Path, il: Path, bias: list[float]) -> Path:
+    from defix_sumo.agents.checkpoint import load_checkpoint, save_checkpoint, weights_fingerprint
+    from defix_sumo.agents.policy_classifier import HEAD_KIND, FeatureClassifierNet
+
+    torch.manual_seed(0)
+    head = FeatureClassifierNet(["il", "p1"], weights_fingerprint(load_checkpoint(il).state_dict))
+    with torch.no_grad():  # constant votes: the last layer's bias alone
+        head.head[-1].weight.zero_()
+        head.head[-1].bias.copy_(torch.tensor(bias))
+    return save_checkpoint(tmp_path / "head.pt", head, HEAD_KIND, head.init_kwargs)
+
+
+def _obs(seed: int = 0) -> SensorObservation:
+    rng = np.random.default_rng(seed)
+    return SensorObservation(
+        raster=(rng.random(RasterConfig().shape) < 0.05).astype(np.uint8) * 255,
+        target_ego=np.array([6.0, 0.5], np.float32),
+        speed_history=rng.uniform(0, 8, 120).astype(np.float32),
+    )
+
+
+def test_a_feature_head_classifier_drives_on_one_il_forward_a_step(tmp_path: Path) -> None:
+    """IL decision, vote and the RL policy's state from one forward; the same decisions as the
+    policy's own forward; another IL net is refused by name."""
+    from defix_sumo.agents.defix_agent import DefixAgent
+    from defix_sumo.agents.dqn import RLAgent
+    from defix_sumo.agents.il_agent import ILAgent
+    from defix_sumo.errors import CheckpointError
+    from defix_sumo.resources import project_root
+
+    il = project_root() / "models" / "il_d2" / "best.pt"
+    lib = _one_policy_library(tmp_path, il)
+    from defix_sumo.agents.switching import SwitchConfig
+
+    clf = _head_classifier(tmp_path, il, [0.0, 5.0])
+    agent = DefixAgent(il, clf, lib, SwitchConfig(vote_every=1))
+    assert agent.shared_features and agent._policy_shares == [True]
+    calls = {"n": 0}
+    forward = agent.il._forward
+
+    class Counting:
+        def __getattr__(self, name: str) -> object:
+            return getattr(forward, name)
+
+        def logits_and_features(self, *a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+            calls["n"] += 1
+            return forward.logits_and_features(*a)
+
+    agent.il._forward = Counting()  # type: ignore[assignment]
+    alone = RLAgent(lib / "p1" / "best.pt", name="p1")
+    steps = [_obs(i) for i in range(12)]
+    got = [agent.decide(o) for o in steps]
+    assert calls["n"] == len(steps)  # one forward a step, nothing else ran a CNN
+    assert [d.policy for d in got[:2]] == ["il", "il"] and {d.policy for d in got[2:]} == {"rl:p1"}
+    # the policy's decisions from the shared features are its own forward's
+    alone.reset()
+    for o, d in zip(steps[2:], got[2:], strict=True):
+        assert alone.decide(o) == d
+    np.testing.assert_allclose(
+        alone.q_values_from_features(
+            steps[0], ILAgent(il, with_features=True).logits_and_features(steps[0])[1]
+        ),
+        alone.q_values(steps[0]),
+        atol=1e-4,
+    )
+    other = tmp_path / "other_il.pt"
+    from defix_sumo.agents.checkpoint import save_checkpoint
+    from defix_sumo.agents.il_net import KIND, BrakeNet
+
+    torch.manual_seed(3)
+    net = BrakeNet(len(CHANNELS), RasterConfig().shape[1:], speed_chunk=10)
+    save_checkpoint(other, net, KIND, net.init_kwargs, raster_channels=list(CHANNELS))
+    with pytest.raises(CheckpointError, match=r"head\.pt.*another IL net.*other_il\.pt"):
+        DefixAgent(other, tmp_path / "head.pt", lib)
+
+
+def test_the_classifier_votes_every_n_steps_and_counts_votes_not_steps(tmp_path: Path) -> None:
+    from defix_sumo.agents.defix_agent import DefixAgent
+    from defix_sumo.agents.switching import SwitchConfig
+    from defix_sumo.resources import project_root
+
+    il = project_root() / "models" / "il_d2" / "best.pt"
+    lib = _one_policy_library(tmp_path, il)
+    clf = _head_classifier(tmp_path, il, [0.0, 5.0])
+    agent = DefixAgent(il, clf, lib, SwitchConfig(vote_every=5))
+    votes = {"n": 0}
+    vote = agent._switch
+
+    def counted(v: int) -> None:
+        votes["n"] += 1
+        vote(v)
+
+    agent._switch = counted  # type: ignore[method-assign]
+    policies = [agent.decide(_obs(i)).policy for i in range(20)]
+    assert votes["n"] == 4  # steps 0, 5, 10, 15
+    # three votes for the policy (steps 0, 5, 10) hand it control at the third
+    assert policies[:10] == ["il"] * 10 and policies[10:] == ["rl:p1"] * 10
+    with pytest.raises(ValueError, match="vote_every"):
+        SwitchConfig(vote_every=0)
+
+
+def test_train_classifier_on_il_features_learns_and_names_its_il_net(tmp_path: Path) -> None:
+    import dataclasses
+
+    from defix_sumo.agents.checkpoint import load_checkpoint, weights_fingerprint
+    from defix_sumo.resources import project_root
+    from defix_sumo.stage2.train_classifier import TrainClassifierConfig, train_classifier
+
+    il = project_root() / "models" / "il_d2" / "best.pt"
+    rng = np.random.default_rng(0)
+    n = 96
+    c, h, w = RasterConfig().shape
+    raster = np.zeros((n, c, h, w), np.uint8)
+    label = (np.arange(n) % 2).astype(np.int64)
+    raster[label == 1, CHANNELS.index("vehicles"), 40:64, 56:72] = 255  # a car ahead: class 1
+    data = {
+        "raster": raster,
+        "target": np.tile(np.array([[6.0, 0.0]], np.float32), (n, 1)),
+        "speed_hist": rng.uniform(0, 5, (n, 120)).astype(np.float32),
+        "label": label,
+    }
+    cfg = dataclasses.replace(TrainClassifierConfig(), trunk="il_features", epochs=30, lr=3e-3)
+    summary = train_classifier(data, data, ["il", "p1"], tmp_path / "clf", cfg, il_checkpoint=il)
+    assert summary["best"]["macro_recall"] >= 0.9
+    ckpt = load_checkpoint(tmp_path / "clf" / "best.pt", "policy_classifier_head")
+    assert ckpt.model_kwargs["il_fingerprint"] == weights_fingerprint(
+        load_checkpoint(il).state_dict
+    )
+    with pytest.raises(ValueError, match="needs the IL checkpoint"):
+        train_classifier(data, data, ["il", "p1"], tmp_path / "x", cfg)
+    with pytest.raises(ValueError, match="trunk must be one of"):
+        TrainClassifierConfig(trunk="both")
+
+
+def test_an_evaluation_that_keeps_states_gives_the_classifier_datas_own_drive(
+    tmp_path: Path,
+) -> None:
+    """The loop's shared drive: an IL evaluation of a route with ``samples_dir`` leaves the very
+    states the classifier data's own drive of it would (and the collection then skips it)."""
+    from defix_sumo.agents.registry import AgentSpec
+    from defix_sumo.resources import project_root, resolve_network
+    from defix_sumo.runtime.episode import EpisodeConfig
+    from defix_sumo.runtime.evaluate import EvalRequest, evaluate
+    from defix_sumo.stage2.classifier_data import collect_classifier_data
+
+    root = project_root()
+    route = root / "routes" / "mini" / "stuck_arterial.rou.xml"
+    agent = AgentSpec("il", str(root / "models" / "il_d2" / "best.pt"))
+    net = resolve_network(None)
+    episode = EpisodeConfig(camera_every_n=0)
+    (own,) = collect_classifier_data(
+        [route], [0], agent, tmp_path / "own", net_file=net, episode=episode
+    )
+    evaluate(
+        EvalRequest(
+            agent=agent,
+            net_file=net,
+            route_set="mini",
+            route_files=[route],
+            out_dir=tmp_path / "eval",
+            episode=episode,
+            record=False,
+            samples_dir=tmp_path / "shared",
+        )
+    )
+    shared = tmp_path / "shared" / own.name
+    with np.load(own) as a, np.load(shared) as b:
+        assert sorted(a.files) == sorted(b.files) and len(a["reward"]) >= 5
+        for key in a.files:
+            np.testing.assert_array_equal(a[key], b[key], err_msg=key)
+    before = shared.stat().st_mtime_ns
+    assert collect_classifier_data(
+        [route], [0], agent, tmp_path / "shared", net_file=net, episode=episode
+    ) == [shared]
+    assert shared.stat().st_mtime_ns == before  # found, not driven again

@@ -13,7 +13,7 @@ from __future__ import annotations
 import importlib
 import logging
 import os
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -35,6 +35,7 @@ _BUILTIN_KINDS = {
     "il_brake_net": "defix_sumo.agents.il_net:BrakeNet",
     "dqn_policy": "defix_sumo.agents.dqn:DQNPolicyNet",
     "policy_classifier": "defix_sumo.agents.policy_classifier:PolicyClassifierNet",
+    "policy_classifier_head": "defix_sumo.agents.policy_classifier:FeatureClassifierNet",
 }
 """Kinds importable on demand, so loading a checkpoint needs no prior import of its module."""
 
@@ -241,6 +242,24 @@ def load_model(
         ckpt, expected_kwargs=expected_kwargs, expected_raster_channels=expected_raster_channels
     )
     return model.eval(), ckpt
+
+
+def weights_fingerprint(weights: nn.Module | Mapping[str, torch.Tensor]) -> str:
+    """SHA-256 of a model's weights (names, shapes, dtypes and values; not the file's bytes).
+
+    Why: a net that reads another net's frozen features is only valid beside those very
+    weights; the fingerprint lets a consumer check that, whatever file or copy they came from.
+    ``weights``: a module or a state dict (e.g. :attr:`Checkpoint.state_dict`).
+    """
+    import hashlib
+
+    state = weights.state_dict() if isinstance(weights, nn.Module) else weights
+    digest = hashlib.sha256()
+    for name, tensor in sorted(state.items()):
+        t = tensor.detach().cpu().contiguous()
+        digest.update(f"{name}:{tuple(t.shape)}:{t.dtype};".encode())
+        digest.update(t.numpy().tobytes())
+    return digest.hexdigest()
 
 
 def _norm(v: Any) -> Any:

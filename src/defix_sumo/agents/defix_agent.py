@@ -1,9 +1,16 @@
 """The DeFIX agent: the IL agent, the policy library and the classifier that switches between them.
 
-Every step the policy classifier votes (IL or one library policy) from the sensor observation;
+Every ``SwitchConfig.vote_every`` steps (5: the RL policies' decision period) the policy
+classifier votes (IL or one library policy) from the sensor observation;
 :class:`~defix_sumo.agents.switching.PolicySwitch` turns the votes into the acting policy with a
 documented hysteresis, and that policy decides. Sensors only: the agent is ``privileged =
 False`` and every part of it reads a :class:`~defix_sumo.agents.base.SensorObservation`.
+
+One image network a step: with a classifier head on the IL net's frozen features
+(:class:`~defix_sumo.agents.policy_classifier.FeatureClassifierNet`) the IL forward returns
+the brake logit and the 704 features, the head votes from the features in numpy, and an RL
+policy whose frozen features are that IL net (every policy the loop trains) decides from them
+too. A classifier with a CNN of its own (``PolicyClassifierNet``) costs a second forward.
 
 Handing back: an RL policy keeps control for the switch's hold, and after it only while the
 classifier votes for it *or* the policy is still changing lanes — the classifier never saw
@@ -39,8 +46,9 @@ class DefixAgent:
 
     Args:
         il_checkpoint: the IL brake net (``models/il_d2/best.pt``).
-        classifier_checkpoint: a ``policy_classifier`` checkpoint; its class names (``il``,
-            then policy names) pick the library policies.
+        classifier_checkpoint: a ``policy_classifier_head`` checkpoint (trained on this IL
+            checkpoint's features; another IL is refused) or a ``policy_classifier`` one; its
+            class names (``il``, then policy names) pick the library policies.
         library: the policy library directory.
         switch: hysteresis thresholds.
     """
@@ -56,32 +64,65 @@ class DefixAgent:
         library: str | os.PathLike[str],
         switch: SwitchConfig | None = None,
     ) -> None:
-        from defix_sumo.agents.checkpoint import load_model
+        from defix_sumo.agents.checkpoint import (
+            build_model,
+            load_checkpoint,
+            weights_fingerprint,
+        )
         from defix_sumo.agents.dqn import RLAgent
         from defix_sumo.agents.il_agent import ILAgent
         from defix_sumo.agents.il_runtime import compile_forward
-        from defix_sumo.agents.policy_classifier import KIND, PolicyClassifierNet
+        from defix_sumo.agents.policy_classifier import (
+            HEAD_KIND,
+            KIND,
+            FeatureClassifierNet,
+            PolicyClassifierNet,
+        )
         from defix_sumo.agents.policy_library import PolicyLibrary
+        from defix_sumo.errors import CheckpointError
         from defix_sumo.sensors.raster_config import CHANNELS, RasterConfig
 
+        ckpt = load_checkpoint(classifier_checkpoint)
+        if ckpt.kind not in (KIND, HEAD_KIND):
+            raise CheckpointError(
+                f"{classifier_checkpoint}: checkpoint kind is {ckpt.kind!r}, expected "
+                f"{HEAD_KIND!r} or {KIND!r}"
+            )
+        self.shared_features = ckpt.kind == HEAD_KIND
+        """One IL forward a step serves the IL decision, the vote and the policies' state."""
         self.il = ILAgent(
-            il_checkpoint, raster_channels=CHANNELS, raster_shape=RasterConfig().shape
+            il_checkpoint,
+            raster_channels=CHANNELS,
+            raster_shape=RasterConfig().shape,
+            with_features=self.shared_features,
         )
-        model, ckpt = load_model(classifier_checkpoint, KIND, expected_raster_channels=CHANNELS)
-        assert isinstance(model, PolicyClassifierNet)
-        self.classifier = model.for_inference()
-        self.class_names = list(model.class_names)
-        # the IL agent's runtime (ONNX Runtime when it works) for the classifier too: a vote a
-        # step at batch 1 is what the DeFIX agent adds to the IL agent's cost
-        self._vote_logits = compile_forward(
-            self.classifier, RasterConfig().shape, torch.device("cpu")
-        ).logits
+        il_fingerprint = weights_fingerprint(self.il.checkpoint.state_dict)
         lib = PolicyLibrary(Path(library))
+        if self.shared_features:
+            model = build_model(ckpt)
+            assert isinstance(model, FeatureClassifierNet)
+            if model.il_fingerprint != il_fingerprint:
+                raise CheckpointError(
+                    f"{classifier_checkpoint}: this classifier reads the features of another IL "
+                    f"net than {il_checkpoint} (weights fingerprint {model.il_fingerprint[:12]} "
+                    f"vs {il_fingerprint[:12]}); give the IL checkpoint it was trained with"
+                )
+            self._head = model.eval().numpy_logits()
+        else:
+            model = build_model(ckpt, expected_raster_channels=CHANNELS)
+            assert isinstance(model, PolicyClassifierNet)
+            # the IL agent's runtime (ONNX Runtime when it works) for the classifier too
+            self._vote_forward = compile_forward(
+                model.eval().for_inference(), RasterConfig().shape, torch.device("cpu")
+            )
+        self.class_names = list(model.class_names)
         self.policies = [RLAgent(lib.checkpoint(n), name=n) for n in self.class_names[1:]]
+        self._policy_shares = [
+            self.shared_features and p.reads_features_of(il_fingerprint) for p in self.policies
+        ]
         self.switch = PolicySwitch(len(self.class_names), switch)
-        self.last_vote = IL_CLASS
-        self.active = IL_CLASS
-        self._manoeuvre_steps = 0
+        self.vote_every = self.switch.config.vote_every
+        self.reset()
 
     def reset(self) -> None:
         """A new route: IL in control."""
@@ -92,34 +133,57 @@ class DefixAgent:
         self.last_vote = IL_CLASS
         self.active = IL_CLASS
         self._manoeuvre_steps = 0
+        self._step = 0
 
     def vote(self, obs: SensorObservation) -> int:
         """The classifier's class for this observation."""
+        if self.shared_features:
+            return int(np.argmax(self._head(self.il.logits_and_features(obs)[1])))
         # the IL agent's checked, contiguous batch-1 inputs: both nets read the same sensor
-        return int(np.argmax(self._vote_logits(*self.il._arrays([obs]))))
+        return int(np.argmax(self._vote_forward.logits(*self.il._arrays([obs]))))
 
     def decide(self, inputs: SensorObservation) -> Decision:
-        """Vote, switch, and let the acting policy decide."""
-        vote = self.vote(inputs)
+        """Vote (every ``vote_every`` steps), switch, and let the acting policy decide."""
+        voting = self._step % self.vote_every == 0
+        self._step += 1
+        logit = features = None
+        if self.shared_features and (
+            voting
+            or self.active == IL_CLASS
+            or (self._policy_shares[self.active - 1] and self.policies[self.active - 1].deciding)
+        ):
+            logit, features = self.il.logits_and_features(inputs)
+        if voting:
+            if features is not None:
+                vote = int(np.argmax(self._head(features)))
+            else:
+                vote = self.vote(inputs)
+            self._switch(vote)
+        if self.active == IL_CLASS:
+            return self.il.decide(inputs) if logit is None else self.il.decide_from_logit(logit)
+        policy = self.policies[self.active - 1]
+        shared = features if self._policy_shares[self.active - 1] else None
+        return policy.decide(inputs, il_features=shared)
+
+    def _switch(self, vote: int) -> None:
+        """Count a vote: the switch's hysteresis, and a lane change in progress kept."""
         changing = (
             self.active != IL_CLASS and self.policies[self.active - 1].last_action in LANE_CHANGES
         )
-        self._manoeuvre_steps = self._manoeuvre_steps + 1 if changing else 0
+        self._manoeuvre_steps = self._manoeuvre_steps + self.vote_every if changing else 0
         if changing and vote == IL_CLASS and self._manoeuvre_steps <= MAX_MANOEUVRE_STEPS:
             vote = self.active  # mid-manoeuvre: the policy keeps the wheel
         active = self.switch.update(vote)
         if active != self.active and active != IL_CLASS:
             self.policies[active - 1].reset()  # decides afresh on its first step
         self.active, self.last_vote = active, vote
-        if active == IL_CLASS:
-            return self.il.decide(inputs)
-        return self.policies[active - 1].decide(inputs)
 
 
 def defix_from_library(
     library: str | os.PathLike[str],
     il_checkpoint: str | os.PathLike[str] | None = None,
     classifier_checkpoint: str | os.PathLike[str] | None = None,
+    switch: SwitchConfig | None = None,
 ) -> DefixAgent:
     """The DeFIX agent of a library: its ``classifier/best.pt`` and the shipped IL model."""
     from defix_sumo.resources import project_root
@@ -127,4 +191,4 @@ def defix_from_library(
     lib = Path(library)
     il = il_checkpoint or project_root() / "models" / "il_d2" / "best.pt"
     clf = classifier_checkpoint or lib / "classifier" / "best.pt"
-    return DefixAgent(il, clf, lib)
+    return DefixAgent(il, clf, lib, switch)

@@ -161,13 +161,23 @@ class FrozenFeatures(nn.Module):
             target.reshape(-1, target.shape[-1]),
             speed_history.reshape(-1, speed_history.shape[-1]),
         )
-        if self.vehicle_grid:
-            vehicles = flat[:, self._vehicles : self._vehicles + 1].float()
-            if flat.dtype == torch.uint8:
-                vehicles = vehicles / 255.0
-            pooled = nn.functional.adaptive_avg_pool2d(vehicles, self.vehicle_grid).flatten(1)
-            feats = torch.cat([feats, pooled], dim=1)
+        feats = self.with_grid(feats, flat)
         return feats.reshape(*lead, feats.shape[-1])
+
+    @torch.no_grad()
+    def with_grid(self, net_features: torch.Tensor, raster: torch.Tensor) -> torch.Tensor:
+        """The policy's state from the IL net's features and the rasters.
+
+        ``net_features`` ``[B, 704]``, ``raster`` ``[B, C, H, W]``: the pooled vehicle cells are
+        appended when ``vehicle_grid`` > 0.
+        """
+        if not self.vehicle_grid:
+            return net_features
+        vehicles = raster[:, self._vehicles : self._vehicles + 1].float()
+        if raster.dtype == torch.uint8:
+            vehicles = vehicles / 255.0
+        pooled = nn.functional.adaptive_avg_pool2d(vehicles, self.vehicle_grid).flatten(1)
+        return torch.cat([net_features, pooled], dim=1)
 
 
 @register_model(KIND)
@@ -274,12 +284,18 @@ class RLAgent:
             Decision(d.brake, d.lane_shift, policy=self.name) for d in ACTION_DECISIONS
         ]
         self.path = Path(checkpoint_path)
+        self._fingerprint: str | None = None
         self.reset()
 
     def reset(self) -> None:
         """Start a new episode: the next step decides afresh."""
         self._held = 0
         self._action = 2  # keep lane until the first decision
+
+    @property
+    def deciding(self) -> bool:
+        """Whether the next :meth:`decide` chooses a new action (it holds one otherwise)."""
+        return self._held == 0
 
     @property
     def last_action(self) -> int:
@@ -298,9 +314,40 @@ class RLAgent:
             )
         return q[0].numpy()
 
-    def decide(self, inputs: SensorObservation) -> Decision:
-        """The greedy action, re-decided every ``decision_period`` steps."""
+    def q_values_from_features(self, obs: SensorObservation, il_features: np.ndarray) -> np.ndarray:
+        """Q-values from the IL net's features of ``obs``, computed elsewhere.
+
+        The DeFIX agent's one forward a step; valid only where :meth:`reads_features_of` holds.
+        """
+        if obs.raster is None:
+            raise ValueError("RLAgent needs a bird's-eye raster (observation.raster is None)")
+        with torch.no_grad():
+            state = self.model.features.with_grid(
+                torch.from_numpy(np.asarray(il_features, np.float32).reshape(1, -1)),
+                torch.from_numpy(np.ascontiguousarray(obs.raster, dtype=np.uint8))[None],
+            )
+            return self.model.head(state)[0].numpy()
+
+    def reads_features_of(self, il_fingerprint: str) -> bool:
+        """Whether this policy's frozen features are the IL net of that weights fingerprint."""
+        from defix_sumo.agents.checkpoint import weights_fingerprint
+
+        if self._fingerprint is None:
+            self._fingerprint = weights_fingerprint(self.model.features.net)
+        return self._fingerprint == il_fingerprint
+
+    def decide(self, inputs: SensorObservation, il_features: np.ndarray | None = None) -> Decision:
+        """The greedy action, re-decided every ``decision_period`` steps.
+
+        ``il_features``: the IL net's features of ``inputs``, when the caller has them and this
+        policy reads that very net (:meth:`reads_features_of`): its own forward is skipped.
+        """
         if self._held == 0:
-            self._action = int(np.argmax(self.q_values(inputs)))
+            q = (
+                self.q_values(inputs)
+                if il_features is None
+                else self.q_values_from_features(inputs, il_features)
+            )
+            self._action = int(np.argmax(q))
         self._held = (self._held + 1) % self.decision_period
         return self._decisions[self._action]

@@ -41,6 +41,8 @@ class ILAgent:
         raster_shape: ``(C, H, W)`` of that sensor, checked the same way.
         runtime: ``auto`` (ONNX Runtime, else TorchScript, else eager; ``$DEFIX_SUMO_IL_RUNTIME``
             pins one) or one of :data:`~defix_sumo.agents.il_runtime.RUNTIMES`; see that module.
+        with_features: compile the graph with the fused features as a second output
+            (:meth:`logits_and_features`; the DeFIX agent's classifier and policies read them).
     """
 
     name = "il"
@@ -57,6 +59,7 @@ class ILAgent:
         raster_channels: Sequence[str] | None = None,
         raster_shape: Sequence[int] | None = None,
         runtime: str = "auto",
+        with_features: bool = False,
     ) -> None:
         if not 0.0 <= threshold <= 1.0:
             raise ValueError(f"threshold must be in [0, 1], got {threshold}")
@@ -86,10 +89,13 @@ class ILAgent:
             stat.st_size,
             str(device),
             wanted,
+            bool(with_features),
         )
         forward = _COMPILED_FORWARDS.get(key)
         if forward is None:
-            forward = compile_forward(self.model, self._raster_shape, self.device, wanted)
+            forward = compile_forward(
+                self.model, self._raster_shape, self.device, wanted, with_features=with_features
+            )
             _COMPILED_FORWARDS.clear()  # one checkpoint per process at a time is the use case
             _COMPILED_FORWARDS[key] = forward
         self._forward = forward
@@ -137,16 +143,25 @@ class ILAgent:
             return np.zeros(0, dtype=np.float32)
         return sigmoid(self._forward.logits(*self._arrays(batch)))
 
+    def logits_and_features(self, inputs: SensorObservation) -> tuple[float, np.ndarray]:
+        """One forward: the brake logit and the fused features ``[704]`` (``with_features``)."""
+        logits, features = self._forward.logits_and_features(*self._arrays([inputs]))
+        return float(logits[0]), features[0]
+
+    def decide_from_logit(self, logit: float) -> Decision:
+        """The decision :meth:`decide` makes for a step whose logit is already computed."""
+        p = float(sigmoid(np.array([logit], np.float32))[0])
+        return Decision(brake=p >= self.threshold, lane_shift=0, policy=self.name)
+
     def brake_probability(self, inputs: SensorObservation) -> float:
         """Return the brake probability for one step."""
         return float(self.brake_probabilities([inputs])[0])
 
     def decide(self, inputs: SensorObservation) -> Decision:
         """Brake iff the predicted probability reaches the threshold."""
-        p = self.brake_probability(inputs)
-        return Decision(brake=p >= self.threshold, lane_shift=0, policy=self.name)
+        return self.decide_from_logit(float(self._forward.logits(*self._arrays([inputs]))[0]))
 
 
-_COMPILED_FORWARDS: dict[tuple[str, int, int, str, str], CompiledForward] = {}
+_COMPILED_FORWARDS: dict[tuple[str, int, int, str, str, bool], CompiledForward] = {}
 """The compiled forward of the last checkpoint loaded in this process: exporting or tracing
 takes ~1 s, and evaluate builds a fresh agent for every route it drives."""

@@ -9,6 +9,10 @@ float rounding (tested to 1e-5), and the same runtime always gives the same logi
 
 ``DEFIX_SUMO_IL_RUNTIME`` (``onnx`` | ``torchscript`` | ``eager``) pins one, e.g. to compare them;
 worker processes inherit it.
+
+``with_features=True`` compiles a graph with a second output, the net's fused 704-d feature
+(:meth:`~defix_sumo.agents.il_net.BrakeNet.features`): the DeFIX agent's classifier and its RL
+policies read those frozen features, so one forward a step serves all three.
 """
 
 from __future__ import annotations
@@ -33,8 +37,9 @@ RUNTIMES = ("onnx", "torchscript", "eager")
 RUNTIME_ENV = "DEFIX_SUMO_IL_RUNTIME"
 ONNX_OPSET = 17
 
-LogitFn = Callable[[np.ndarray, np.ndarray, np.ndarray], np.ndarray]
-"""``(raster uint8 [B,C,H,W], target float32 [B,2], speeds float32 [B,L]) → logits [B]``."""
+OutputsFn = Callable[[np.ndarray, np.ndarray, np.ndarray], list[np.ndarray]]
+"""``(raster uint8 [B,C,H,W], target float32 [B,2], speeds float32 [B,L])`` → every output of
+the graph: ``[logits [B]]``, or ``[logits [B], features [B, 704]]``."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -42,7 +47,36 @@ class CompiledForward:
     """A net's forward on one runtime."""
 
     runtime: str
-    logits: LogitFn
+    outputs: OutputsFn
+    with_features: bool = False
+
+    def logits(self, raster: np.ndarray, target: np.ndarray, speed: np.ndarray) -> np.ndarray:
+        """Logits ``[B]`` float32."""
+        return np.asarray(self.outputs(raster, target, speed)[0], np.float32).reshape(-1)
+
+    def logits_and_features(
+        self, raster: np.ndarray, target: np.ndarray, speed: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Logits ``[B]`` and the fused features ``[B, 704]`` of one forward."""
+        if not self.with_features:
+            raise RuntimeError("this forward was compiled without features (with_features=False)")
+        logits, features = self.outputs(raster, target, speed)
+        return np.asarray(logits, np.float32).reshape(-1), np.asarray(features, np.float32)
+
+
+class _LogitsAndFeatures(torch.nn.Module):
+    """A :class:`BrakeNet` whose forward also returns the features its head read."""
+
+    def __init__(self, net: BrakeNet) -> None:
+        super().__init__()
+        self.net = net
+        self.speed_len = net.speed_len
+
+    def forward(
+        self, raster: torch.Tensor, target: torch.Tensor, speed: torch.Tensor
+    ) -> tuple[torch.Tensor, torch.Tensor]:
+        features = self.net.features(raster, target, speed)
+        return self.net.head(features).squeeze(-1), features
 
 
 def requested_runtime(runtime: str = "auto") -> str:
@@ -55,33 +89,45 @@ def requested_runtime(runtime: str = "auto") -> str:
 
 
 def compile_forward(
-    model: BrakeNet, raster_shape: tuple[int, ...], device: torch.device, runtime: str = "auto"
+    model: BrakeNet,
+    raster_shape: tuple[int, ...],
+    device: torch.device,
+    runtime: str = "auto",
+    *,
+    with_features: bool = False,
 ) -> CompiledForward:
-    """The fastest runtime that works for ``model`` (or the one asked for, falling back)."""
+    """The fastest runtime that works for ``model`` (or the one asked for, falling back).
+
+    ``with_features``: the graph also returns the fused features (:class:`CompiledForward`).
+    """
     choice = requested_runtime(runtime)
     order = list(RUNTIMES) if choice == "auto" else list(RUNTIMES[RUNTIMES.index(choice) :])
     if device.type != "cpu" and "onnx" in order:
         order.remove("onnx")  # the CPU execution provider only
     builders = {"onnx": _onnx_logits, "torchscript": _torchscript_logits, "eager": _eager_logits}
+    module: torch.nn.Module = _LogitsAndFeatures(model) if with_features else model
     for name in order:
         try:
-            return CompiledForward(name, builders[name](model, raster_shape, device))
+            built = builders[name](module, raster_shape, device)
+            return CompiledForward(name, built, with_features)
         except Exception as exc:  # noqa: BLE001 - any failure of a faster runtime: try the next
             logger.warning("IL runtime %s unavailable (%s); trying the next", name, exc)
     raise RuntimeError("no IL runtime works")  # eager cannot fail to build; kept for mypy
 
 
 def _example(
-    model: BrakeNet, raster_shape: tuple[int, ...], device: torch.device
+    model: torch.nn.Module, raster_shape: tuple[int, ...], device: torch.device
 ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
     return (
         torch.zeros((1, *raster_shape), dtype=torch.uint8, device=device),
         torch.zeros((1, 2), dtype=torch.float32, device=device),
-        torch.zeros((1, model.speed_len), dtype=torch.float32, device=device),
+        torch.zeros((1, int(model.speed_len)), dtype=torch.float32, device=device),  # type: ignore[arg-type]
     )
 
 
-def _onnx_logits(model: BrakeNet, raster_shape: tuple[int, ...], device: torch.device) -> LogitFn:
+def _onnx_logits(
+    model: torch.nn.Module, raster_shape: tuple[int, ...], device: torch.device
+) -> OutputsFn:
     """Export to ONNX (a temporary file) and open an ONNX Runtime ``InferenceSession`` on it."""
     import onnxruntime as ort
 
@@ -89,13 +135,14 @@ def _onnx_logits(model: BrakeNet, raster_shape: tuple[int, ...], device: torch.d
         path = Path(tmp) / "brake_net.onnx"
         warnings.simplefilter("ignore")  # TracerWarnings about the traced-away input checks
         batch = {0: "batch"}
+        outputs = ["logit", "features"] if isinstance(model, _LogitsAndFeatures) else ["logit"]
         torch.onnx.export(
             model,
             _example(model, raster_shape, device),
             path,
             input_names=["raster", "target", "speed"],
-            output_names=["logit"],
-            dynamic_axes={"raster": batch, "target": batch, "speed": batch, "logit": batch},
+            output_names=outputs,
+            dynamic_axes={name: batch for name in ["raster", "target", "speed", *outputs]},
             opset_version=ONNX_OPSET,
             dynamo=False,
         )
@@ -108,18 +155,17 @@ def _onnx_logits(model: BrakeNet, raster_shape: tuple[int, ...], device: torch.d
     options.log_severity_level = 3
     runner = ort.InferenceSession(graph, options, providers=["CPUExecutionProvider"])
 
-    def logits(raster: np.ndarray, target: np.ndarray, speed: np.ndarray) -> np.ndarray:
-        feed = {"raster": raster, "target": target, "speed": speed}
-        return np.asarray(runner.run(None, feed)[0], dtype=np.float32).reshape(-1)
+    def run(raster: np.ndarray, target: np.ndarray, speed: np.ndarray) -> list[np.ndarray]:
+        return list(runner.run(None, {"raster": raster, "target": target, "speed": speed}))
 
     # a runtime that cannot run this graph fails here, not at the first decision
-    logits(*(t.cpu().numpy() for t in _example(model, raster_shape, device)))
-    return logits
+    run(*(t.cpu().numpy() for t in _example(model, raster_shape, device)))
+    return run
 
 
 def _torchscript_logits(
-    model: BrakeNet, raster_shape: tuple[int, ...], device: torch.device
-) -> LogitFn:
+    model: torch.nn.Module, raster_shape: tuple[int, ...], device: torch.device
+) -> OutputsFn:
     """The forward traced and frozen by TorchScript (~23 % faster than eager at batch 1)."""
     example = _example(model, raster_shape, device)
     with warnings.catch_warnings():
@@ -130,21 +176,24 @@ def _torchscript_logits(
     return _torch_logits(frozen, device)
 
 
-def _eager_logits(model: BrakeNet, raster_shape: tuple[int, ...], device: torch.device) -> LogitFn:
+def _eager_logits(
+    model: torch.nn.Module, raster_shape: tuple[int, ...], device: torch.device
+) -> OutputsFn:
     return _torch_logits(model, device)
 
 
-def _torch_logits(module: Callable[..., torch.Tensor], device: torch.device) -> LogitFn:
-    def logits(raster: np.ndarray, target: np.ndarray, speed: np.ndarray) -> np.ndarray:
+def _torch_logits(module: Callable[..., object], device: torch.device) -> OutputsFn:
+    def run(raster: np.ndarray, target: np.ndarray, speed: np.ndarray) -> list[np.ndarray]:
         with torch.inference_mode():
             out = module(
                 torch.from_numpy(raster).to(device),
                 torch.from_numpy(target).to(device),
                 torch.from_numpy(speed).to(device),
             )
-            return out.float().cpu().numpy().reshape(-1)
+            outs = out if isinstance(out, tuple) else (out,)
+            return [o.float().cpu().numpy() for o in outs]  # type: ignore[union-attr]
 
-    return logits
+    return run
 
 
 def sigmoid(logits: np.ndarray) -> np.ndarray:

@@ -1,16 +1,21 @@
 """The DeFIX policy classifier: which policy should drive now, from the sensors alone.
 
-Same inputs and trunk as the IL brake net (raster → CNN → 512, target → 64, speed history →
-LSTM → 128, concatenated 704 → 64 → 64 → 64), its own weights trained from scratch (the paper
-trains IL and classifier separately), and an N-way head: class 0 is the IL agent, class k ≥ 1
-the k-th policy of the library. Retrained from scratch whenever the library grows, so N is
-fixed per checkpoint and the class names travel with it.
+An N-way head: class 0 is the IL agent, class k ≥ 1 the k-th policy of the library. Retrained
+from scratch whenever the library grows, so N is fixed per checkpoint and the class names travel
+with it. Two forms (``TrainClassifierConfig.trunk``):
+
+* :class:`PolicyClassifierNet` (``own``, the default): the paper's separate classifier, the IL
+  net's trunk (raster → CNN → 512, target → 64, speed history → LSTM → 128) with weights of
+  its own trained from scratch.
+* :class:`FeatureClassifierNet` (``il_features``): the head (704 → 64 → 64 → 64 → N) on the IL
+  net's frozen fused features, one image network a DeFIX step.
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
 
+import numpy as np
 import torch
 from torch import nn
 
@@ -61,3 +66,92 @@ class PolicyClassifierNet(BrakeNet):
     ) -> torch.Tensor:
         """The argmax class of each input ``[B]`` (no gradients)."""
         return self.forward(raster, target, speed_hist).argmax(-1)
+
+
+HEAD_KIND = "policy_classifier_head"
+"""Checkpoint kind of :class:`FeatureClassifierNet`."""
+
+
+@register_model(HEAD_KIND)
+class FeatureClassifierNet(nn.Module):
+    """The policy classifier as a head on the IL net's frozen fused features.
+
+    Why a second form: :class:`PolicyClassifierNet` runs a CNN of its own over the raster the IL
+    net has just read, so a DeFIX step costs two image networks. This head reads the IL net's
+    704 features (image 512 | target 64 | speed 128, the RL policies' state too) through the
+    same 704 → 64 → 64 → 64 → N layers: the DeFIX agent computes one forward a step for IL,
+    classifier and policies, and the classifier trains in seconds on features computed once.
+    It is valid only beside the IL weights it was trained on: ``il_fingerprint``
+    (:func:`~defix_sumo.agents.checkpoint.weights_fingerprint`) names them and the DeFIX agent
+    refuses any other IL checkpoint.
+
+    Args:
+        class_names: ``["il", POLICY_1, ...]``, the library order.
+        il_fingerprint: the weights fingerprint of the IL net whose features it reads.
+        in_features: feature width (704).
+    """
+
+    def __init__(
+        self, class_names: Sequence[str], il_fingerprint: str, in_features: int = 704
+    ) -> None:
+        super().__init__()
+        if len(class_names) < 2 or class_names[0] != "il":
+            raise ValueError(f"class_names must be ['il', policy, ...], got {list(class_names)}")
+        self.class_names = [str(n) for n in class_names]
+        self.il_fingerprint = str(il_fingerprint)
+        self.in_features = int(in_features)
+        self.head = nn.Sequential(
+            nn.Linear(self.in_features, 64),
+            nn.ReLU(inplace=True),
+            nn.Linear(64, 64),
+            nn.ReLU(inplace=True),
+            nn.Linear(64, 64),
+            nn.ReLU(inplace=True),
+            nn.Linear(64, len(self.class_names)),
+        )
+
+    @property
+    def n_classes(self) -> int:
+        """Number of classes (IL + library policies)."""
+        return len(self.class_names)
+
+    @property
+    def init_kwargs(self) -> dict:
+        """Constructor arguments, stored in checkpoints to rebuild the net."""
+        return {
+            "class_names": list(self.class_names),
+            "il_fingerprint": self.il_fingerprint,
+            "in_features": self.in_features,
+        }
+
+    def forward(self, features: torch.Tensor) -> torch.Tensor:
+        """Class logits ``[B, N]`` from features ``[B, 704]``."""
+        return self.head(features)
+
+    def numpy_logits(self) -> NumpyHead:
+        """The head as numpy matrices.
+
+        At batch 1 four small matmuls cost a few µs in numpy against ~50 µs of torch dispatch.
+        """
+        layers = [m for m in self.head if isinstance(m, nn.Linear)]
+        return NumpyHead(
+            [m.weight.detach().float().numpy().T.copy() for m in layers],
+            [m.bias.detach().float().numpy().copy() for m in layers],
+        )
+
+
+class NumpyHead:
+    """Linear layers with ReLUs between them, in numpy (``FeatureClassifierNet.numpy_logits``)."""
+
+    def __init__(self, weights: list[np.ndarray], biases: list[np.ndarray]) -> None:
+        self.weights, self.biases = weights, biases
+
+    def __call__(self, features: np.ndarray) -> np.ndarray:
+        """Logits ``[..., N]`` of features ``[..., 704]``."""
+        h = np.asarray(features, np.float32)
+        last = len(self.weights) - 1
+        for i, (w, b) in enumerate(zip(self.weights, self.biases, strict=True)):
+            h = h @ w + b
+            if i < last:
+                np.maximum(h, 0.0, out=h)
+        return h

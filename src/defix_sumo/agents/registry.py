@@ -80,10 +80,14 @@ def _defix(spec: AgentSpec) -> Agent:
     library = options.get("library")
     if not library:
         raise ValueError("--agent defix needs --library LIB_DIR (with LIB_DIR/classifier/best.pt)")
+    from defix_sumo.agents.switching import SwitchConfig
+
+    vote_every = options.get("vote_every")
     return defix_from_library(
         str(library),
         il_checkpoint=spec.checkpoint,
         classifier_checkpoint=str(options["classifier"]) if options.get("classifier") else None,
+        switch=None if vote_every is None else SwitchConfig(vote_every=int(str(vote_every))),
     )
 
 

@@ -1,6 +1,7 @@
 """Hysteresis between the IL agent and the library's RL policies (the DeFIX agent's switch).
 
-The policy classifier votes every step for IL (class 0) or one RL policy (class k ≥ 1). Acting
+The policy classifier votes for IL (class 0) or one RL policy (class k ≥ 1), every
+``vote_every`` steps. Acting
 on every vote would flicker between policies whose actions contradict each other (IL keeps the
 lane, the RL policy holds "lane left" for 20 decisions to pass a car). The paper switches to RL
 "after a few positive votes" and lets it act for 100 steps before handing back; this module
@@ -41,9 +42,23 @@ class SwitchConfig:
     votes_to_swap: int = 3
     """Consecutive votes for another RL policy that take control from the acting one, hold or
     not [steps]."""
+    vote_every: int = 5
+    """The classifier votes every this many steps [steps]; the policy in control keeps it in
+    between. The vote counts above are then counts of votes (``votes_to_switch`` 3 at
+    ``vote_every`` 5 = 15 steps), the hold stays in steps. Why 5, the RL policies' decision
+    period: the classifier's forward is the one image network the DeFIX agent adds to the IL
+    agent's step, and on the validation routes (``models/defix``, ``val`` × seeds 0–2) voting
+    every 5th step scored DS 44.5 against 41.5 every step (paired ΔDS +3.1 ± 2.1 SE) in 0.63 of
+    the wall time (docs/benchmarks.md, "Where a DeFIX step goes"). 1 = every step."""
 
     def __post_init__(self) -> None:
-        for name in ("votes_to_switch", "hold_steps", "votes_to_return", "votes_to_swap"):
+        for name in (
+            "votes_to_switch",
+            "hold_steps",
+            "votes_to_return",
+            "votes_to_swap",
+            "vote_every",
+        ):
             if getattr(self, name) < 1:
                 raise ValueError(f"SwitchConfig.{name} must be >= 1, got {getattr(self, name)}")
 
@@ -67,7 +82,7 @@ class PolicySwitch:
         self.switches = 0
 
     def update(self, vote: int) -> int:
-        """Count this step's vote and return the class that acts this step."""
+        """Count a vote; return the class that acts from this step for ``vote_every`` steps."""
         if not 0 <= vote < self.n_classes:
             raise ValueError(f"vote {vote} outside 0..{self.n_classes - 1}")
         c = self.config
@@ -76,7 +91,7 @@ class PolicySwitch:
         else:
             self._streak_class, self._streak = vote, 1
         if self.active != IL_CLASS:
-            self._held += 1
+            self._held += c.vote_every
             if vote not in (IL_CLASS, self.active) and self._streak >= c.votes_to_swap:
                 self._give(vote)
                 return self.active

@@ -152,6 +152,7 @@ def cmd_train_classifier(argv: list[str]) -> int:
         names,
         out,
         cfg,
+        il_checkpoint=il,
         meta={
             "library": str(args.library),
             "il_checkpoint": il,

@@ -95,6 +95,13 @@ def cmd_evaluate(argv: list[str]) -> int:
         default=None,
         help="policy classifier checkpoint (--agent defix; default LIB/classifier/best.pt)",
     )
+    p.add_argument(
+        "--vote-every",
+        type=int,
+        default=None,
+        help="--agent defix: the classifier votes every N steps (default 5, the RL policies' "
+        "decision period; 1: every step)",
+    )
     p.add_argument("--policy", default=None, help="policy name in the library (--agent rl)")
     p.add_argument("--out", required=True, type=Path, help="output directory")
     p.add_argument("--no-log", action="store_true", help="do not write MCAP logs")
@@ -111,6 +118,7 @@ def cmd_evaluate(argv: list[str]) -> int:
             ("library", args.library),
             ("policy", args.policy),
             ("classifier", args.classifier),
+            ("vote_every", args.vote_every),
         )
         if v is not None
     )

@@ -1,12 +1,13 @@
 # The DeFIX policy classifier (stage2/train_classifier.py): IL + one class per library policy,
 # trained from scratch on the IL agent's labelled drives.
+trunk: own                # own: a CNN of its own (the paper); il_features: a head on the IL net's frozen features, one image network a DeFIX step but a lower held-out recall (docs/benchmarks.md)
 label_rule: hazard        # hazard: while a stuck actor is the hazard ahead, moving too (docs/defix.md); window: from the first stop behind it; paper: reward <= 0
 epochs: 3
 batch_size: 64
 lr: 0.001
 weight_decay: 0.0001
-widths: [16, 32, 64, 128, 128]
-speed_chunk: 10           # speeds per LSTM step, as the IL configs
+widths: [16, 32, 64, 128, 128]   # trunk own only
+speed_chunk: 10           # trunk own only: speeds per LSTM step, as the IL configs
 class_weighting: true     # loss weight n / (K n_k) per class
 seed: 0
 torch_threads: 2

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import logging
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -23,6 +23,7 @@ from defix_sumo.metrics.aggregate import (
 )
 from defix_sumo.metrics.brake_agreement import pooled_brake_agreement
 from defix_sumo.runtime.episode import EgoStart, EpisodeConfig, run_route
+from defix_sumo.runtime.state_sampler import StateSampler
 from defix_sumo.runtime.workers import run_jobs
 from defix_sumo.sim.mini_scenario import mini_spec
 from defix_sumo.sim.network import NetworkMap
@@ -45,6 +46,10 @@ class EvalJob:
     record: bool = True
     estimated_steps: float = 0.0
     """Expected simulation steps (:func:`estimated_steps`), to start long jobs first."""
+    samples_dir: str = ""
+    """When set, the drive's classifier states also go to ``samples_dir/<route>_s<seed>.npz``
+    (:class:`~defix_sumo.runtime.state_sampler.StateSampler`): the loop drives a route once
+    where it needs it both scored and as classifier data."""
 
 
 def estimated_steps(scenario: Scenario, network: NetworkMap, episode: EpisodeConfig) -> float:
@@ -91,18 +96,25 @@ def run_eval_job(job: EvalJob) -> dict[str, Any]:
     # by its own rules; an ordinary route file runs as authored
     spec = mini_spec(scenario)
     start = EgoStart.for_mini(spec, job.seed)
+    sampler = StateSampler() if job.samples_dir else None
+    episode = job.episode
+    if sampler is not None:  # the raster drawn on the sampling grid, for any agent
+        episode = replace(episode, observer_raster_every_n=sampler.every_n)
     result = run_route(
         network,
         scenario,
         agent,
         job.seed,
-        job.episode,
+        episode,
         start=start,
         mini=spec,
         log_path=out / log_rel if job.record else None,
         log_name=log_rel,
         route_set=job.route_set,
+        observers=(sampler,) if sampler is not None else (),
     )
+    if sampler is not None:
+        sampler.save(Path(job.samples_dir) / f"{key}.npz", scenario.route_id, job.seed)
     entry = result.to_json()
     atomic_write_json(out / "routes" / f"{key}.json", entry)
     return entry
@@ -123,6 +135,8 @@ class EvalRequest:
     record: bool = True
     backend: str = "process"
     ray_address: str | None = None
+    samples_dir: Path | None = None
+    """Also keep each drive's classifier states there (:attr:`EvalJob.samples_dir`)."""
 
 
 def plan_jobs(req: EvalRequest) -> tuple[list[EvalJob], list[dict[str, Any]]]:
@@ -148,6 +162,7 @@ def plan_jobs(req: EvalRequest) -> tuple[list[EvalJob], list[dict[str, Any]]]:
                     episode=req.episode,
                     record=req.record,
                     estimated_steps=estimated_steps(scenario, network, req.episode),
+                    samples_dir=str(req.samples_dir or ""),
                 )
             )
     return todo, done

@@ -195,6 +195,7 @@ def _evaluate(
     limit: int | None,
     out: Path,
     record: bool,
+    samples_dir: Path | None = None,
 ) -> dict[str, Any]:
     from defix_sumo.runtime.evaluate import EvalRequest, evaluate
 
@@ -212,8 +213,25 @@ def _evaluate(
             record=record,
             backend=cfg.backend,
             ray_address=cfg.ray_address,
+            samples_dir=samples_dir,
         )
     )
+
+
+def _shared_samples(
+    cfg: LoopConfig, agent: AgentSpec, il: str, run_dir: Path, routes: str | None, split: str
+) -> Path | None:
+    """Where a drive of ``routes`` also leaves its classifier states, if it stands in for one.
+
+    It does when the driver is the loop's IL agent (the classifier data's driver) and the routes
+    are the classifier's ``split`` routes: ``collect_classifier_data`` then skips the drives
+    whose states are there (same agent, route, seed and world: the same drive), and never reads
+    the states of routes or seeds outside its own set.
+    """
+    wanted = cfg.classifier_routes if split == "train" else cfg.classifier_held_out
+    if agent != AgentSpec("il", il) or routes is None or routes != wanted:
+        return None
+    return run_dir / "classifier_data" / split
 
 
 def pick_failure(
@@ -309,6 +327,7 @@ def run_loop(
                 cfg.train_limit,
                 it / "eval_train",
                 record=True,
+                samples_dir=_shared_samples(cfg, agent, il, run_dir, cfg.train_routes, "train"),
             )
         say(f"iteration {k}: mine")
         with timer.step("mine"):
@@ -358,6 +377,10 @@ def run_loop(
             say(f"iteration {k}: policy classifier")
             clf_dir = it / "classifier"
             if read_json(clf_dir / "metrics.json") is None:
+                held_out = _shared_samples(cfg, agent, il, run_dir, cfg.accept_routes, "held_out")
+                if held_out is not None:  # the verdict's reference drives, done now and shared
+                    with timer.step("evaluate_val"):
+                        _validate(cfg, agent, reference, samples_dir=held_out)
                 names, class_of_kind = library_classes(lib_dir)
                 ccfg = replace(TrainClassifierConfig.default(), **cfg.classifier)
                 with timer.step("classifier_data"):
@@ -366,7 +389,13 @@ def run_loop(
                     )
                 with timer.step("train_classifier"):
                     train_classifier(
-                        data["train"], data["held_out"], names, clf_dir, ccfg, meta={"iteration": k}
+                        data["train"],
+                        data["held_out"],
+                        names,
+                        clf_dir,
+                        ccfg,
+                        meta={"iteration": k},
+                        il_checkpoint=il,
                     )
         new_agent = _defix_spec(il, lib_dir, it)
         if cfg.accept_routes is not None and not isinstance(decision, dict):
@@ -485,11 +514,20 @@ def _classifier_data(
     return data
 
 
-def _validate(cfg: LoopConfig, agent: AgentSpec, out: Path) -> dict[str, Any]:
+def _validate(
+    cfg: LoopConfig, agent: AgentSpec, out: Path, samples_dir: Path | None = None
+) -> dict[str, Any]:
     """An agent's drives of the validation routes (resumed; cheap when they exist)."""
     assert cfg.accept_routes is not None
     return _evaluate(
-        cfg, agent, cfg.accept_routes, cfg.accept_seeds, cfg.accept_limit, out, record=False
+        cfg,
+        agent,
+        cfg.accept_routes,
+        cfg.accept_seeds,
+        cfg.accept_limit,
+        out,
+        record=False,
+        samples_dir=samples_dir,
     )
 
 

@@ -6,6 +6,12 @@ holds several, e.g. three training seeds). Multi-class cross-entropy with class 
 stuck car are a few percent of a drive), Adam, a few epochs; the checkpoint with the best
 macro-averaged recall on the held-out drives is kept, with per-class precision/recall and a
 confusion-matrix PNG beside it.
+
+``trunk: own`` (the default) trains the paper's classifier, a CNN of its own over the raster.
+``trunk: il_features`` trains a head on the IL net's frozen features, computed once per sample
+before the first epoch (:class:`~defix_sumo.agents.policy_classifier.FeatureClassifierNet`): one
+image network a DeFIX step and a training of seconds, at a lower held-out recall where it was
+measured (docs/benchmarks.md), so not the default.
 """
 
 from __future__ import annotations
@@ -26,11 +32,19 @@ from defix_sumo.io_utils import atomic_write_json
 
 logger = logging.getLogger(__name__)
 
+TRUNKS = ("il_features", "own")
+"""What the classifier reads (``TrainClassifierConfig.trunk``)."""
+FEATURE_BATCH = 256
+"""Samples per forward when the IL features of a data set are computed."""
+
 
 @dataclass(slots=True)
 class TrainClassifierConfig:
     """Hyper-parameters (``configs/classifier.yaml``)."""
 
+    trunk: str = "own"
+    """``own``: a CNN of its own, trained from scratch; ``il_features``: a head on the frozen
+    features of the IL checkpoint the DeFIX agent drives with (one image network a step)."""
     label_rule: str = "hazard"
     """``hazard`` (while a stuck actor is the hazard ahead, moving too), ``window`` (from the
     first stop behind it) or ``paper`` (classifier_data.label_states; docs/defix.md)."""
@@ -44,6 +58,10 @@ class TrainClassifierConfig:
     """Weight the loss ``n / (K · n_k)`` per class (False: plain cross-entropy)."""
     seed: int = 0
     torch_threads: int = 2
+
+    def __post_init__(self) -> None:
+        if self.trunk not in TRUNKS:
+            raise ValueError(f"classifier trunk must be one of {TRUNKS}, got {self.trunk!r}")
 
     @classmethod
     def default(cls) -> TrainClassifierConfig:
@@ -122,14 +140,18 @@ def per_class_metrics(matrix: np.ndarray, names: Sequence[str]) -> dict[str, Any
 
 
 def _batches(data: Mapping[str, np.ndarray], idx: np.ndarray, size: int):  # type: ignore[no-untyped-def]
+    """``(inputs, labels)`` batches: the IL features when the data have them, else the sensors."""
     for s in range(0, len(idx), size):
         b = idx[s : s + size]
-        yield (
-            torch.from_numpy(data["raster"][b]),
-            torch.from_numpy(data["target"][b]),
-            torch.from_numpy(data["speed_hist"][b]),
-            torch.from_numpy(data["label"][b]),
-        )
+        if "features" in data:
+            inputs: tuple[torch.Tensor, ...] = (torch.from_numpy(data["features"][b]),)
+        else:
+            inputs = (
+                torch.from_numpy(data["raster"][b]),
+                torch.from_numpy(data["target"][b]),
+                torch.from_numpy(data["speed_hist"][b]),
+            )
+        yield inputs, torch.from_numpy(data["label"][b])
 
 
 def predict(net: nn.Module, data: Mapping[str, np.ndarray], batch_size: int = 256) -> np.ndarray:
@@ -137,9 +159,61 @@ def predict(net: nn.Module, data: Mapping[str, np.ndarray], batch_size: int = 25
     net.eval()
     out = []
     with torch.no_grad():
-        for r, t, s, _ in _batches(data, np.arange(len(data["label"])), batch_size):
-            out.append(net(r, t, s).argmax(-1).numpy())
+        for inputs, _ in _batches(data, np.arange(len(data["label"])), batch_size):
+            out.append(net(*inputs).argmax(-1).numpy())
     return np.concatenate(out) if out else np.zeros(0, np.int64)
+
+
+def il_features(
+    il_checkpoint: str | Path, data: Mapping[str, np.ndarray], batch_size: int = FEATURE_BATCH
+) -> np.ndarray:
+    """The IL net's fused features ``[N, 704]`` of every sample.
+
+    BatchNorm folded, as the DeFIX agent's forward computes them.
+    """
+    from defix_sumo.agents.checkpoint import load_model
+    from defix_sumo.agents.il_net import KIND, BrakeNet
+
+    model, _ = load_model(il_checkpoint, KIND)
+    assert isinstance(model, BrakeNet)
+    net = model.for_inference()
+    out = np.zeros((len(data["label"]), 704), np.float32)
+    with torch.inference_mode():
+        for s in range(0, len(out), batch_size):
+            out[s : s + batch_size] = net.features(
+                torch.from_numpy(data["raster"][s : s + batch_size]),
+                torch.from_numpy(data["target"][s : s + batch_size]),
+                torch.from_numpy(data["speed_hist"][s : s + batch_size]),
+            ).numpy()
+    return out
+
+
+def _classifier_net(
+    cfg: TrainClassifierConfig,
+    class_names: Sequence[str],
+    train: Mapping[str, np.ndarray],
+    il_checkpoint: str | Path | None,
+) -> nn.Module:
+    from defix_sumo.agents.conv_layout import channels_last
+    from defix_sumo.agents.policy_classifier import FeatureClassifierNet, PolicyClassifierNet
+
+    if cfg.trunk == "il_features":
+        from defix_sumo.agents.checkpoint import load_checkpoint, weights_fingerprint
+
+        assert il_checkpoint is not None
+        fingerprint = weights_fingerprint(load_checkpoint(il_checkpoint).state_dict)
+        return FeatureClassifierNet(class_names, fingerprint, train["features"].shape[1])
+    c, h, w = train["raster"].shape[1:]
+    return channels_last(
+        PolicyClassifierNet(
+            class_names,
+            in_channels=c,
+            image_size=[h, w],
+            speed_len=train["speed_hist"].shape[1],
+            widths=cfg.widths,
+            speed_chunk=cfg.speed_chunk,
+        )
+    )
 
 
 def train_classifier(
@@ -150,11 +224,15 @@ def train_classifier(
     cfg: TrainClassifierConfig,
     *,
     meta: dict[str, Any] | None = None,
+    il_checkpoint: str | Path | None = None,
 ) -> dict[str, Any]:
-    """Train from scratch; write ``best.pt``, ``metrics.json`` and ``confusion.png``."""
+    """Train from scratch; write ``best.pt``, ``metrics.json`` and ``confusion.png``.
+
+    ``il_checkpoint``: the IL net whose frozen features a ``trunk: il_features`` head reads
+    (required there; the DeFIX agent must drive with the same checkpoint).
+    """
     from defix_sumo.agents.checkpoint import save_checkpoint
-    from defix_sumo.agents.conv_layout import channels_last
-    from defix_sumo.agents.policy_classifier import KIND, PolicyClassifierNet
+    from defix_sumo.agents.policy_classifier import HEAD_KIND, KIND
     from defix_sumo.sensors.raster_config import CHANNELS
 
     out_dir.mkdir(parents=True, exist_ok=True)
@@ -162,36 +240,34 @@ def train_classifier(
     torch.set_num_threads(cfg.torch_threads)
     rng = np.random.default_rng(cfg.seed)
     n_classes = len(class_names)
-    c, h, w = train["raster"].shape[1:]
-    net = channels_last(
-        PolicyClassifierNet(
-            class_names,
-            in_channels=c,
-            image_size=[h, w],
-            speed_len=train["speed_hist"].shape[1],
-            widths=cfg.widths,
-            speed_chunk=cfg.speed_chunk,
-        )
-    )
+    t0 = time.perf_counter()
+    if cfg.trunk == "il_features":
+        if il_checkpoint is None:
+            raise ValueError("trunk il_features needs the IL checkpoint whose features it reads")
+        train = {"features": il_features(il_checkpoint, train), "label": train["label"]}
+        held_out = {"features": il_features(il_checkpoint, held_out), "label": held_out["label"]}
+        logger.info("IL features of %d + %d states", len(train["label"]), len(held_out["label"]))
+    net = _classifier_net(cfg, class_names, train, il_checkpoint)
+    init_kwargs: dict[str, Any] = dict(getattr(net, "init_kwargs"))  # noqa: B009 - both nets have it
+    kind = HEAD_KIND if cfg.trunk == "il_features" else KIND
     weights = class_weights(train["label"], n_classes) if cfg.class_weighting else None
     loss_fn = nn.CrossEntropyLoss(weight=weights)
     optim = torch.optim.Adam(net.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
     best: dict[str, Any] = {"macro_recall": -1.0}
     history = []
-    t0 = time.perf_counter()
     from tqdm import tqdm
 
     for epoch in range(cfg.epochs):
         net.train()
         idx = rng.permutation(len(train["label"]))
         losses = []
-        for r, t, s, y in tqdm(
+        for inputs, y in tqdm(
             _batches(train, idx, cfg.batch_size),
             total=-(-len(idx) // cfg.batch_size),
             desc=f"classifier epoch {epoch + 1}/{cfg.epochs}",
             leave=False,
         ):
-            loss = loss_fn(net(r, t, s), y)
+            loss = loss_fn(net(*inputs), y)
             optim.zero_grad()
             loss.backward()
             optim.step()
@@ -211,8 +287,8 @@ def train_classifier(
             save_checkpoint(
                 out_dir / "best.pt",
                 net,
-                KIND,
-                net.init_kwargs,
+                kind,
+                init_kwargs,
                 config=to_dict(cfg),
                 metrics={k: v for k, v in best.items() if k != "confusion"},
                 raster_channels=list(CHANNELS),
