@@ -16,7 +16,23 @@ def pytest_addoption(parser: pytest.Parser) -> None:
     parser.addoption("--runslow", action="store_true", default=False, help="run slow tests")
 
 
+LONGEST_FIRST = (
+    "tests/stage2/test_train_rl.py::test_a_short_training_run_learns_to_pass_the_stuck_car",
+    "tests/stage2/test_loop.py::test_tiny_loop_killed_then_resumed_then_reported",
+    "tests/stage2/test_policy_classifier.py::test_train_classifier_then_evaluate_defix_from_the_cli",
+    "tests/stage2/test_train_rl.py::test_kill_9_mid_training_then_the_same_command_resumes",
+    "tests/stage2/test_train_rl.py::test_background_evaluations_select_what_in_process_ones_would",
+)
+"""Node ids (prefixes) of the default suite's longest tests, run first: with one test process
+per core (``-n auto``) a two-minute test handed out last would run alone at the end."""
+
+
 def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
+    def rank(item: pytest.Item) -> int:
+        hits = [i for i, prefix in enumerate(LONGEST_FIRST) if item.nodeid.startswith(prefix)]
+        return hits[0] if hits else len(LONGEST_FIRST)
+
+    items.sort(key=rank)  # stable: every other test keeps its collection order
     if config.getoption("--runslow"):
         return
     skip_slow = pytest.mark.skip(reason="slow: pass --runslow")

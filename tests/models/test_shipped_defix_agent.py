@@ -6,6 +6,8 @@ import hashlib
 import json
 from pathlib import Path
 
+import pytest
+
 from defix_sumo.resources import project_root
 
 MODEL_DIR = project_root() / "models" / "defix"
@@ -76,14 +78,18 @@ def test_the_shipped_defix_agent_hands_the_stuck_car_to_its_policy(tmp_path: Pat
     assert all(i["policy"] in tally for i in result.infractions)
 
 
-def test_a_braking_policy_hands_back_and_a_passing_one_only_for_so_long() -> None:
+@pytest.mark.parametrize("vote_every", [1, 5])
+def test_a_braking_policy_hands_back_and_a_passing_one_only_for_so_long(vote_every: int) -> None:
     """Past the switch's hold, IL votes take the wheel back from a policy whose last action was
-    a brake; a policy changing lanes keeps it, but not for more than MAX_MANOEUVRE_STEPS."""
+    a brake; a policy changing lanes keeps it, but not for more than MAX_MANOEUVRE_STEPS. With
+    a vote every ``vote_every`` steps the counts are of votes: the k-th vote is at step
+    ``(k - 1) · vote_every + 1``."""
     from defix_sumo.agents.base import Decision
     from defix_sumo.agents.defix_agent import MAX_MANOEUVRE_STEPS
     from defix_sumo.agents.registry import AgentSpec, build_agent
 
-    agent = build_agent(AgentSpec("defix", None, (("library", str(MODEL_DIR)),)))
+    options = (("library", str(MODEL_DIR)), ("vote_every", vote_every))
+    agent = build_agent(AgentSpec("defix", None, options))
     agent.vote = lambda obs: 0  # the classifier votes IL from now on
     agent.il.decide = lambda obs: Decision(brake=False, lane_shift=0, policy="il")
     policy = agent.policies[0]
@@ -101,7 +107,13 @@ def test_a_braking_policy_hands_back_and_a_passing_one_only_for_so_long() -> Non
                 return n
         return -1
 
+    def at_vote(k: int) -> int:
+        return (k - 1) * vote_every + 1
+
     votes_to_return = agent.switch.config.votes_to_return
-    assert steps_until_il(0) == votes_to_return  # braking: no manoeuvre to finish
-    assert steps_until_il(2) == votes_to_return  # settled in its lane
-    assert steps_until_il(1) == MAX_MANOEUVRE_STEPS + votes_to_return  # lane left, held at most
+    assert agent.switch.config.vote_every == vote_every
+    assert steps_until_il(0) == at_vote(votes_to_return)  # braking: no manoeuvre to finish
+    assert steps_until_il(2) == at_vote(votes_to_return)  # settled in its lane
+    # lane left: held for at most MAX_MANOEUVRE_STEPS steps, then the IL votes count
+    held_votes = MAX_MANOEUVRE_STEPS // vote_every
+    assert steps_until_il(1) == at_vote(held_votes + votes_to_return)

@@ -151,6 +151,14 @@ def test_tiny_loop_killed_then_resumed_then_reported(tmp_path: Path) -> None:
 
     agent = defix_from_library(str(shipped))
     assert [p.policy_name for p in agent.policies] == ["stuck_vehicle_iter0"]
+    # the shipped folder, evaluated by a user, reproduces the loop's own evaluation of it
+    again = tmp_path / "again"
+    cli = ["evaluate", "--agent", "defix", "--library", str(shipped), "--routes", "short"]
+    assert main([*cli, "--limit", "1", "--seeds", "0", "--no-log", "--out", str(again)]) == 0
+    (mine,) = json.loads((run / "iter_0" / "eval_short" / "summary.json").read_text())["routes"]
+    (theirs,) = json.loads((again / "summary.json").read_text())["routes"]
+    for key in ("route_id", "steps", "rc", "is", "ds", "infractions", "driven_by_policy"):
+        assert theirs[key] == mine[key], key
 
 
 def test_shipping_an_unfinished_iteration_is_a_clear_error(

@@ -200,6 +200,7 @@ def test_kill_9_mid_training_then_the_same_command_resumes(il_ckpt: Path, tmp_pa
     assert frames == sorted(frames) and frames[0] < frames_at_kill  # kept from before the kill
 
 
+@pytest.mark.slow
 def test_a_short_training_run_learns_to_pass_the_stuck_car(tmp_path: Path) -> None:
     """On the trivial mini-scenario (open lane beside a stuck car), 15k decisions of DQN on the
     shipped IL features pass the car greedily, where uniformly random actions never do.
@@ -208,7 +209,8 @@ def test_a_short_training_run_learns_to_pass_the_stuck_car(tmp_path: Path) -> No
     frames: training seed 0 0.3 / 0.4 / 1.0 / 1.0 / 1.0, seed 1 0.0 / 0.4 / 0.6 / 1.0 / 1.0,
     seed 2 0.7 / 0.3 / 1.0 / 1.0 / 1.0; a CI host reached only 0.4 by 10k with seed 0 (the
     collector processes' float paths differ between CPUs), hence 15k frames (~2 min on 2
-    workers) for a margin."""
+    workers) for a margin. A learning run: behind ``--runslow``, and ``.ci/run`` runs it after
+    the default suite."""
     import numpy as np
 
     from defix_sumo.envs.driving import EnvConfig, MiniScenarioEnv

@@ -162,8 +162,9 @@ class DefixAgent:
         if self.active == IL_CLASS:
             return self.il.decide(inputs) if logit is None else self.il.decide_from_logit(logit)
         policy = self.policies[self.active - 1]
-        shared = features if self._policy_shares[self.active - 1] else None
-        return policy.decide(inputs, il_features=shared)
+        if features is None or not self._policy_shares[self.active - 1]:
+            return policy.decide(inputs)
+        return policy.decide(inputs, il_features=features)
 
     def _switch(self, vote: int) -> None:
         """Count a vote: the switch's hysteresis, and a lane change in progress kept."""

@@ -48,8 +48,9 @@ class SwitchConfig:
     ``vote_every`` 5 = 15 steps), the hold stays in steps. Why 5, the RL policies' decision
     period: the classifier's forward is the one image network the DeFIX agent adds to the IL
     agent's step, and on the validation routes (``models/defix``, ``val`` × seeds 0–2) voting
-    every 5th step scored DS 44.5 against 41.5 every step (paired ΔDS +3.1 ± 2.1 SE) in 0.63 of
-    the wall time (docs/benchmarks.md, "Where a DeFIX step goes"). 1 = every step."""
+    every 5th step scored DS 44.5 against 41.5 every step (paired ΔDS +3.1 ± 2.1 SE), and a
+    step with IL acting runs 1.26× faster (docs/benchmarks.md, "IL and DeFIX episodes").
+    1 = every step."""
 
     def __post_init__(self) -> None:
         for name in (

@@ -3,7 +3,8 @@
 Owns: :mod:`.episode` (one route or mini, step by step, with its MCAP log and leaderboard
 score), :mod:`.evaluate` (a route set × seeds → ``summary.json``), :mod:`.workers` and the
 backends it picks from (:mod:`.backend`, :mod:`.process_backend`, :mod:`.ray_backend`: one
-libsumo simulation per process), and :mod:`.step_timer` (wall time per pipeline step).
+libsumo simulation per process), :mod:`.step_timer` (wall time per pipeline step) and
+:mod:`.state_sampler` (a drive's states kept for the policy classifier).
 
 May import: the world and its drivers (``sim``, ``control``, ``sensors``, ``record``,
 ``metrics``, ``agents``, ``config``). Never ``envs``, ``stage1``, ``stage2``, ``replay`` or
