@@ -14,6 +14,9 @@ Modes (each a fresh simulation, same seed, after a warm-up):
                       weights) with the classifier voting IL: IL acts, the classifier runs
   episode_defix_rl    the same with the classifier voting the RL policy: the RL head acts
                       (--defix own/1,own/5,head/5: classifier form and vote period to time)
+  episode_rl          driven by the RL policy alone (decides every 5th step)
+Episode modes draw the raster only for steps whose decision reads it, as evaluate does
+(``wants_raster``); --raster-every-step draws it every step.
 
 Usage: python benchmarks/bench_world.py [--vehicles 100] [--pedestrians 30] [--steps 3000]
 Writes benchmarks/results/world.json. Run on a quiet machine; pin to one core with taskset.
@@ -216,6 +219,7 @@ def run_episode(
     warmup: int = 200,
     il_runtime: str = "auto",
     defix: str = "own/1",
+    raster_on_demand: bool = True,
 ) -> dict:
     """Steps/s of ``Episode.step`` as evaluate drives it (no MCAP log, no camera).
 
@@ -237,19 +241,27 @@ def run_episode(
         agent = _random_defix_agent(
             0 if mode == "episode_defix_il" else 1, classifier, int(vote_every)
         )
+    elif mode == "episode_rl":
+        defix_agent = _random_defix_agent(1)
+        agent = defix_agent.policies[0]
     else:
         agent = Autopilot()
-    learned = mode == "episode_il" or mode.startswith("episode_defix")
+    learned = mode in ("episode_il", "episode_rl") or mode.startswith("episode_defix")
     episode = Episode(net, scenario, 0, cfg, needs_raster=learned, driver=agent.name)
     episode.reset()
     agent.reset()
+    # as runtime.episode.run_route: the raster drawn only for steps whose decision reads it
+    wants_raster = getattr(agent, "wants_raster", None) if raster_on_demand else None
     t0 = cpu0 = 0.0
     done_at = None
     for i in range(warmup + steps):
         if i == warmup:
             t0 = time.perf_counter()
             cpu0 = time.process_time()
-        episode.step(agent.decide(episode.inputs_for(agent)))
+        decision = agent.decide(episode.inputs_for(agent))
+        if wants_raster is not None:
+            episode.needs_raster = bool(wants_raster())
+        episode.step(decision)
         if episode.done:
             done_at = i
             break
@@ -261,6 +273,7 @@ def run_episode(
         "mode": mode,
         "il_runtime": getattr(agent, "runtime", None),
         "defix": defix if mode.startswith("episode_defix") else None,
+        "raster_on_demand": raster_on_demand,
         "vehicles": vehicles,
         "pedestrians": pedestrians,
         "steps": n,
@@ -291,6 +304,11 @@ def main() -> None:
         help="episode_defix_* modes: comma-separated CLASSIFIER/VOTE_EVERY variants to time, "
         "CLASSIFIER own (a CNN of its own) or head (on the IL features), e.g. own/1,own/5,head/5",
     )
+    p.add_argument(
+        "--raster-every-step",
+        action="store_true",
+        help="episode modes: draw the raster every step even where the agent does not read it",
+    )
     p.add_argument("--out", type=Path, default=ROOT / "benchmarks" / "results" / "world.json")
     args = p.parse_args()
     rows = []
@@ -302,7 +320,11 @@ def main() -> None:
     ]
     for mode, runtime, variant in runs:
         bench = run_episode if mode.startswith("episode") else run
-        extra = {"speed_chunk": args.speed_chunk} if bench is run else {"defix": variant}
+        extra = (
+            {"speed_chunk": args.speed_chunk}
+            if bench is run
+            else {"defix": variant, "raster_on_demand": not args.raster_every_step}
+        )
         row = bench(mode, args.vehicles, args.pedestrians, args.steps, il_runtime=runtime, **extra)
         rows.append(row)
         label = row.get("defix") or row["il_runtime"] or ""

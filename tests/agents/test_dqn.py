@@ -160,3 +160,33 @@ def test_grid_encoder_reads_the_pooled_plane_and_learns_with_the_head(
         QHead(704 + 36, (8,), 4, False, grid_encoder=16)
     with pytest.raises(ValueError, match="needs vehicle_grid"):
         policy_from_il(il_ckpt, hidden=(8,), dueling=False, grid_encoder=16)
+
+
+@pytest.mark.parametrize("runtime", ["onnx", "torchscript", "eager"])
+def test_rl_agent_gives_the_eager_nets_q_values_on_every_runtime(
+    tmp_path: Path, runtime: str, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """The policy's frozen features run on the IL agent's runtimes (ONNX Runtime first)."""
+    from defix_sumo.agents.il_runtime import RUNTIME_ENV
+
+    monkeypatch.setenv(RUNTIME_ENV, runtime)
+    torch.manual_seed(2)
+    # a backbone whose last map (2×2) the 2×2 pool divides: the shape ONNX export supports
+    net = BrakeNet(in_channels=10, image_size=32, widths=(8, 16, 16))
+    il = save_checkpoint(tmp_path / "il_small.pt", net, IL_KIND, net.init_kwargs)
+    policy = policy_from_il(il, hidden=(16,), dueling=True, vehicle_grid=8)
+    path = save_checkpoint(tmp_path / f"p_{runtime}.pt", policy, KIND, policy.init_kwargs)
+    agent = RLAgent(path)
+    assert agent.runtime == runtime
+    for seed in range(3):
+        obs = _obs(np.random.default_rng(seed))
+        with torch.no_grad():
+            expected = policy(
+                torch.from_numpy(obs.raster)[None],
+                torch.from_numpy(obs.target_ego)[None],
+                torch.from_numpy(obs.speed_history)[None],
+            )[0].numpy()
+        np.testing.assert_allclose(agent.q_values(obs), expected, rtol=1e-4, atol=1e-5)
+    wrong = SensorObservation(np.zeros((10, 16, 16), np.uint8), obs.target_ego, obs.speed_history)
+    with pytest.raises(ValueError, match=r"\(10, 16, 16\).*\(10, 32, 32\)"):
+        agent.q_values(wrong)

@@ -188,6 +188,7 @@ def test_every_runtime_with_features_gives_the_eager_nets_logits_and_features(
     path, net = ckpt
     agent = ILAgent(path, runtime=runtime, with_features=True)
     plain = ILAgent(path, runtime=runtime)
+    assert agent.runtime == plain.runtime == runtime
     inp = _inputs(np.random.default_rng(11))
     logit, features = agent.logits_and_features(inp)
     with torch.no_grad():

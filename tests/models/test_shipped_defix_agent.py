@@ -117,3 +117,66 @@ def test_a_braking_policy_hands_back_and_a_passing_one_only_for_so_long(vote_eve
     # lane left: held for at most MAX_MANOEUVRE_STEPS steps, then the IL votes count
     held_votes = MAX_MANOEUVRE_STEPS // vote_every
     assert steps_until_il(1) == at_vote(held_votes + votes_to_return)
+
+
+@pytest.mark.parametrize("kind", ["rl", "defix"])
+def test_a_raster_drawn_only_when_read_changes_no_decision(kind: str) -> None:
+    """``wants_raster``: an RL policy holding its action, or the DeFIX agent between votes while
+    a policy drives, reads no raster, and the episode skips drawing it. The drive is the same
+    as with a raster every step, with fewer drawn."""
+    from defix_sumo.agents.registry import AgentSpec, build_agent
+    from defix_sumo.resources import resolve_network
+    from defix_sumo.runtime import episode as episode_mod
+    from defix_sumo.runtime.episode import EgoStart, EpisodeConfig, run_route
+    from defix_sumo.runtime.evaluate import network_for
+    from defix_sumo.sim.mini_scenario import mini_spec
+    from defix_sumo.sim.scenario_file import load_scenario
+
+    options = [("library", str(MODEL_DIR))]
+    if kind == "rl":
+        options.append(("policy", "stuck_vehicle_iter0"))
+    network = network_for(str(resolve_network(None)))
+    scenario = load_scenario(project_root() / "routes" / "mini" / "stuck_arterial.rou.xml", network)
+    spec = mini_spec(scenario)
+    drawn = {"n": 0}
+    draw = episode_mod._draw_raster
+
+    def counted(*args: object) -> object:
+        drawn["n"] += 1
+        return draw(*args)  # type: ignore[arg-type]
+
+    class EveryStep:
+        """The same agent without ``wants_raster``: the raster drawn every step."""
+
+        def __init__(self, agent: object) -> None:
+            self._agent = agent
+
+        def __getattr__(self, name: str) -> object:
+            if name == "wants_raster":
+                raise AttributeError(name)
+            return getattr(self._agent, name)
+
+    results, counts = [], []
+    for wrap in (False, True):
+        agent = build_agent(AgentSpec(kind, None, tuple(options)))
+        drawn["n"] = 0
+        episode_mod._draw_raster = counted
+        try:
+            result = run_route(
+                network,
+                scenario,
+                EveryStep(agent) if wrap else agent,
+                0,
+                EpisodeConfig(camera_every_n=0),
+                start=EgoStart.for_mini(spec, 0),
+                mini=spec,
+            )
+        finally:
+            episode_mod._draw_raster = draw
+        entry = result.to_json()
+        entry.pop("wall_s")
+        results.append(entry)
+        counts.append(drawn["n"])
+    assert results[0] == results[1]
+    assert counts[0] < counts[1], counts
+    assert counts[1] >= results[1]["steps"]

@@ -166,6 +166,16 @@ class DefixAgent:
             return policy.decide(inputs)
         return policy.decide(inputs, il_features=features)
 
+    def wants_raster(self) -> bool:
+        """Whether the next :meth:`decide` reads the raster.
+
+        It does for a vote, while IL drives, and when the acting policy chooses its next action;
+        ``runtime.episode.run_route`` draws the raster for those steps only.
+        """
+        if self._step % self.vote_every == 0 or self.active == IL_CLASS:
+            return True
+        return self.policies[self.active - 1].deciding
+
     def _switch(self, vote: int) -> None:
         """Count a vote: the switch's hysteresis, and a lane change in progress kept."""
         changing = (

@@ -16,6 +16,7 @@ import math
 import os
 from collections.abc import Sequence
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import torch
@@ -143,6 +144,29 @@ class FrozenFeatures(nn.Module):
         from defix_sumo.sensors.raster_config import channel_index
 
         self._vehicles = channel_index("vehicles")
+        self._compiled: Any = None
+
+    def use_runtime(self, on: bool = True, compiled: Any = None) -> FrozenFeatures:
+        """Compute the features on the IL agent's fastest runtime (``on=False``: eager again).
+
+        ONNX Runtime takes ~0.7 ms a batch-1 forward against ~2 ms eager, the same features to
+        1e-5. It is what the RL agent runs at evaluation (:class:`RLAgent`), so training's
+        collectors and greedy evaluations use it too: the state a policy learns from is the
+        state it will be fed. ``compiled``: this net's forward with features, compiled already
+        (the RL agent keeps one per checkpoint and process).
+        """
+        if not on:
+            self._compiled = None
+            return self
+        if compiled is None:
+            from defix_sumo.agents.il_runtime import compile_forward
+
+            shape = (self.net.in_channels, *self.net.image_size)
+            compiled = compile_forward(
+                self.net.for_inference(), shape, torch.device("cpu"), with_features=True
+            )
+        self._compiled = compiled
+        return self
 
     @property
     def dim(self) -> int:
@@ -156,11 +180,17 @@ class FrozenFeatures(nn.Module):
         """Features ``[..., 704]`` for any leading batch shape."""
         lead = raster.shape[:-3]
         flat = raster.reshape(-1, *raster.shape[-3:])
-        feats = self.net.features(
-            flat,
-            target.reshape(-1, target.shape[-1]),
-            speed_history.reshape(-1, speed_history.shape[-1]),
-        )
+        targets = target.reshape(-1, target.shape[-1])
+        speeds = speed_history.reshape(-1, speed_history.shape[-1])
+        if self._compiled is not None and flat.device.type == "cpu":
+            _, out = self._compiled.logits_and_features(
+                np.ascontiguousarray(flat.numpy(), dtype=np.uint8),
+                np.ascontiguousarray(targets.numpy(), dtype=np.float32),
+                np.ascontiguousarray(speeds.numpy(), dtype=np.float32),
+            )
+            feats = torch.from_numpy(out)
+        else:
+            feats = self.net.features(flat, targets, speeds)
         feats = self.with_grid(feats, flat)
         return feats.reshape(*lead, feats.shape[-1])
 
@@ -224,6 +254,31 @@ class DQNPolicyNet(nn.Module):
         return self.head(self.features(raster, target, speed_history))
 
 
+_FEATURE_FORWARDS: dict[tuple[str, int, int, str], Any] = {}
+"""Compiled frozen-feature forwards by policy checkpoint (path, mtime, size, runtime): evaluate
+builds a fresh agent for every route, and exporting a graph takes a second."""
+_MAX_FEATURE_FORWARDS = 8
+"""Policies whose graphs a process keeps (a DeFIX library's policies, a few at a time)."""
+
+
+def _compiled_features(path: Path, net: BrakeNet) -> Any:
+    """A policy checkpoint's frozen IL net, compiled with features on the fastest runtime."""
+    from defix_sumo.agents.il_runtime import compile_forward, requested_runtime
+
+    stat = path.stat()
+    key = (str(path.resolve()), stat.st_mtime_ns, stat.st_size, requested_runtime())
+    forward = _FEATURE_FORWARDS.get(key)
+    if forward is None:
+        shape = (net.in_channels, *net.image_size)
+        forward = compile_forward(
+            net.for_inference(), shape, torch.device("cpu"), key[3], with_features=True
+        )
+        if len(_FEATURE_FORWARDS) >= _MAX_FEATURE_FORWARDS:
+            _FEATURE_FORWARDS.pop(next(iter(_FEATURE_FORWARDS)))
+        _FEATURE_FORWARDS[key] = forward
+    return forward
+
+
 def policy_from_il(
     il_checkpoint: str | os.PathLike[str],
     hidden: Sequence[int],
@@ -285,6 +340,11 @@ class RLAgent:
         ]
         self.path = Path(checkpoint_path)
         self._fingerprint: str | None = None
+        forward = _compiled_features(self.path, self.model.features.net)
+        self.model.features.use_runtime(compiled=forward)
+        self.runtime = forward.runtime
+        """Where the frozen features run (``onnx``, ``torchscript`` or ``eager``; see
+        ``agents/il_runtime.py``): the IL agent's runtimes, same features to 1e-5."""
         self.reset()
 
     def reset(self) -> None:
@@ -297,6 +357,13 @@ class RLAgent:
         """Whether the next :meth:`decide` chooses a new action (it holds one otherwise)."""
         return self._held == 0
 
+    def wants_raster(self) -> bool:
+        """Whether the next :meth:`decide` reads the raster: only when it decides.
+
+        ``runtime.episode.run_route`` draws the raster for those steps only.
+        """
+        return self.deciding
+
     @property
     def last_action(self) -> int:
         """The action being held (``agents.base.ACTION_NAMES`` index; 2 = keep lane)."""
@@ -306,11 +373,21 @@ class RLAgent:
         """Q-values of one observation, float32 ``[4]``."""
         if obs.raster is None:
             raise ValueError("RLAgent needs a bird's-eye raster (observation.raster is None)")
+        net = self.model.features.net
+        raster = np.ascontiguousarray(obs.raster, dtype=np.uint8)
+        speeds = np.ascontiguousarray(obs.speed_history, dtype=np.float32)
+        if raster.shape != (net.in_channels, *net.image_size) or speeds.shape != (net.speed_len,):
+            raise ValueError(
+                f"observation raster {raster.shape} / speed history {speeds.shape} do not fit "
+                f"the policy's features: ({net.in_channels}, {net.image_size[0]}, "
+                f"{net.image_size[1]}) / ({net.speed_len},)"
+            )
+        target = np.ascontiguousarray(obs.target_ego, dtype=np.float32).reshape(1, 2)
         with torch.no_grad():
             q = self.model(
-                torch.from_numpy(np.ascontiguousarray(obs.raster, dtype=np.uint8))[None],
-                torch.from_numpy(np.asarray(obs.target_ego, dtype=np.float32))[None],
-                torch.from_numpy(np.asarray(obs.speed_history, dtype=np.float32))[None],
+                torch.from_numpy(raster)[None],
+                torch.from_numpy(target),
+                torch.from_numpy(speeds)[None],
             )
         return q[0].numpy()
 

@@ -105,7 +105,7 @@ def compile_forward(
     if device.type != "cpu" and "onnx" in order:
         order.remove("onnx")  # the CPU execution provider only
     builders = {"onnx": _onnx_logits, "torchscript": _torchscript_logits, "eager": _eager_logits}
-    module: torch.nn.Module = _LogitsAndFeatures(model) if with_features else model
+    module: torch.nn.Module = _LogitsAndFeatures(model).eval() if with_features else model
     for name in order:
         try:
             built = builders[name](module, raster_shape, device)

@@ -857,11 +857,18 @@ def run_route(
         sumo_drives_ego=bool(getattr(agent, "drives_in_sumo", False)),
         mini=mini,
     )
+    # an agent that reads the raster only on some steps (an RL policy holding its action, the
+    # DeFIX agent between votes while a policy drives) says so: the raster is drawn for those
+    # steps only, the same drawing of the same state (camera and observers keep their own grid)
+    wants_raster = getattr(agent, "wants_raster", None)
     try:
         episode.reset()
         agent.reset()
         while not episode.done:
-            episode.step(agent.decide(episode.inputs_for(agent)))
+            decision = agent.decide(episode.inputs_for(agent))
+            if wants_raster is not None:
+                episode.needs_raster = bool(wants_raster())
+            episode.step(decision)
     finally:
         episode.close()
     return episode.result()

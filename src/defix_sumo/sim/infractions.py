@@ -1,10 +1,10 @@
 """Infraction detection for the ego, step by step.
 
-Collisions are found with our own oriented-box overlap (separating axis test, vectorised over all
-actors): SUMO misses contacts off its lane model — an ego shifted into the opposite lane, a
-head-on, a walker on a crossing. Red lights are judged at the moment the ego's front crosses a
-stop line of its route. Route-ending checks follow the CARLA leaderboard (deviation > 30 m,
-blocked < 0.1 m/s for 180 s, timeout).
+Collisions are found with our own oriented-box overlap (separating axis test: one by one for the
+few actors within touching distance, vectorised over many): SUMO misses contacts off its lane
+model — an ego shifted into the opposite lane, a head-on, a walker on a crossing. Red lights are
+judged at the moment the ego's front crosses a stop line of its route. Route-ending checks
+follow the CARLA leaderboard (deviation > 30 m, blocked < 0.1 m/s for 180 s, timeout).
 """
 
 from __future__ import annotations
@@ -63,9 +63,51 @@ def overlapping(ego: EgoState, actors: tuple[ActorState, ...], margin_m: float =
     ]
     if not close:
         return result
+    if len(close) <= SCALAR_SAT_MAX_ACTORS:
+        for i in close:
+            result[i] = _overlaps_one(ego, actors[i], margin_m)
+        return result
     sub = [actors[i] for i in close]
     result[close] = _overlapping_exact(ego, tuple(sub), margin_m)
     return result
+
+
+SCALAR_SAT_MAX_ACTORS = 8
+"""Up to this many actors within touching distance are tested one by one in plain Python:
+numpy's per-call overhead on arrays of a few corners is ~10× the arithmetic, and an ego
+waiting behind a stuck car (up to 180 s, 3,600 steps) has one or two such actors every step."""
+
+
+def _corners(
+    x: float, y: float, yaw: float, length: float, width: float
+) -> list[tuple[float, float]]:
+    """The box's corners in :func:`box_corners`'s order and arithmetic."""
+    c, s = math.cos(yaw), math.sin(yaw)
+    hl, hw = 0.5 * length, 0.5 * width
+    out = []
+    for lx, ly in ((1.0, 1.0), (1.0, -1.0), (-1.0, -1.0), (-1.0, 1.0)):
+        dx, dy = lx * hl, ly * hw
+        out.append((x + dx * c - dy * s, y + dx * s + dy * c))
+    return out
+
+
+def _overlaps_one(ego: EgoState, actor: ActorState, margin_m: float) -> bool:
+    """:func:`_overlapping_exact` for one actor, in plain Python (same boxes, same axes)."""
+    alen = max(actor.length, 0.5) + margin_m
+    awid = max(actor.width, 0.5) + margin_m
+    reach = 0.5 * (ego.length + alen) + 0.5 * (ego.width + awid)
+    if (actor.x - ego.x) ** 2 + (actor.y - ego.y) ** 2 >= reach**2:
+        return False
+    pa = _corners(actor.x, actor.y, actor.yaw, alen, awid)
+    pe = _corners(ego.x, ego.y, ego.yaw, ego.length, ego.width)
+    ce, se = math.cos(ego.yaw), math.sin(ego.yaw)
+    ca, sa = math.cos(actor.yaw), math.sin(actor.yaw)
+    for ux, uy in ((ce, se), (-se, ce), (ca, sa), (-sa, ca)):
+        proj_a = [px * ux + py * uy for px, py in pa]
+        proj_e = [px * ux + py * uy for px, py in pe]
+        if max(proj_a) < min(proj_e) or min(proj_a) > max(proj_e):
+            return False  # a separating axis
+    return True
 
 
 def _overlapping_exact(
