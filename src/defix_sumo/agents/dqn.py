@@ -150,10 +150,11 @@ class FrozenFeatures(nn.Module):
         """Compute the features on the IL agent's fastest runtime (``on=False``: eager again).
 
         ONNX Runtime takes ~0.7 ms a batch-1 forward against ~2 ms eager, the same features to
-        1e-5. It is what the RL agent runs at evaluation (:class:`RLAgent`), so training's
-        collectors and greedy evaluations use it too: the state a policy learns from is the
-        state it will be fed. ``compiled``: this net's forward with features, compiled already
-        (the RL agent keeps one per checkpoint and process).
+        1e-5 (tested): the RL agent decides on it (:class:`RLAgent`). Training keeps eager
+        PyTorch: its collectors are bound by the simulation, not by this forward (the same
+        frames/s either way, docs/benchmarks.md), and trainings stay those of the recorded
+        runs. ``compiled``: this net's forward with features, compiled already (the RL agent
+        keeps one per checkpoint and process).
         """
         if not on:
             self._compiled = None

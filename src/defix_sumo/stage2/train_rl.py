@@ -206,7 +206,7 @@ class _EnvFactory:
         return TransformedEnv(
             env,
             Compose(
-                FrozenILFeatures(FrozenFeatures(net, self.cfg.vehicle_grid).use_runtime()),
+                FrozenILFeatures(FrozenFeatures(net, self.cfg.vehicle_grid)),
                 RewardScaling(loc=0.0, scale=self.cfg.reward_scale),
             ),
         )
@@ -241,7 +241,6 @@ def _evaluate_greedy(
 ) -> dict[str, float]:
     from defix_sumo.envs.driving import MiniScenarioEnv
 
-    policy.features.use_runtime()  # the RL agent's runtime: what `evaluate --agent rl` runs
     env = MiniScenarioEnv(list(scenarios), net=cfg.net_file, config=_env_config(cfg))
     successes, returns, lengths = [], [], []
     try:
@@ -261,7 +260,6 @@ def _evaluate_greedy(
             lengths.append(n)
     finally:
         env.close()
-        policy.features.use_runtime(False)
     return {
         "success_rate": float(np.mean(successes)),
         "return": float(np.mean(returns)),
