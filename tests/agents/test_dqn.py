@@ -33,6 +33,17 @@ def _obs(rng: np.random.Generator) -> SensorObservation:
     )
 
 
+def _eager_q(policy: DQNPolicyNet, obs: SensorObservation) -> np.ndarray:
+    """The policy net's own eager Q-values for one observation (what the agent must give)."""
+    assert obs.raster is not None
+    with torch.no_grad():
+        return policy(
+            torch.from_numpy(obs.raster)[None],
+            torch.from_numpy(obs.target_ego)[None],
+            torch.from_numpy(obs.speed_history)[None],
+        )[0].numpy()
+
+
 @pytest.mark.parametrize("dueling", [False, True])
 def test_q_head_shapes_and_only_the_head_learns(il_ckpt: Path, dueling: bool) -> None:
     policy = policy_from_il(il_ckpt, hidden=(32, 16), dueling=dueling)
@@ -67,13 +78,7 @@ def test_rl_agent_round_trip_and_holds_its_action(il_ckpt: Path, tmp_path: Path)
     agent = RLAgent(path, name="stuck")
     assert agent.name == "rl:stuck" and agent.decision_period == 3 and not agent.privileged
     obs = _obs(np.random.default_rng(0))
-    with torch.no_grad():
-        expected = policy(
-            torch.from_numpy(obs.raster)[None],
-            torch.from_numpy(obs.target_ego)[None],
-            torch.from_numpy(obs.speed_history)[None],
-        )[0].numpy()
-    np.testing.assert_allclose(agent.q_values(obs), expected, rtol=1e-5, atol=1e-6)
+    np.testing.assert_allclose(agent.q_values(obs), _eager_q(policy, obs), rtol=1e-5, atol=1e-6)
     agent.reset()
     first = agent.decide(obs)
     other = _obs(np.random.default_rng(1))
@@ -180,13 +185,7 @@ def test_rl_agent_gives_the_eager_nets_q_values_on_every_runtime(
     assert agent.runtime == runtime
     for seed in range(3):
         obs = _obs(np.random.default_rng(seed))
-        with torch.no_grad():
-            expected = policy(
-                torch.from_numpy(obs.raster)[None],
-                torch.from_numpy(obs.target_ego)[None],
-                torch.from_numpy(obs.speed_history)[None],
-            )[0].numpy()
-        np.testing.assert_allclose(agent.q_values(obs), expected, rtol=1e-4, atol=1e-5)
+        np.testing.assert_allclose(agent.q_values(obs), _eager_q(policy, obs), rtol=1e-4, atol=1e-5)
     wrong = SensorObservation(np.zeros((10, 16, 16), np.uint8), obs.target_ego, obs.speed_history)
     with pytest.raises(ValueError, match=r"\(10, 16, 16\).*\(10, 32, 32\)"):
         agent.q_values(wrong)
