@@ -124,40 +124,23 @@ def test_the_sumo_peer_drives_the_ego_itself(town: NetworkMap, obstacle_file) ->
 def test_the_one_by_one_box_test_agrees_with_the_vectorised_one() -> None:
     """The plain-Python separating-axis test used for a few close actors decides as the
     vectorised one over random boxes (overlapping, touching, apart; with and without margin)."""
+    import dataclasses
+
     import numpy as np
 
     from defix_sumo.sim.infractions import _overlapping_exact, _overlaps_one
-    from defix_sumo.sim.state import ActorState, EgoState
 
     rng = np.random.default_rng(0)
     overlaps = 0
     for _ in range(5000):
-        ego = EgoState(
-            x=float(rng.uniform(-1, 1)),
-            y=float(rng.uniform(-1, 1)),
-            yaw=float(rng.uniform(-math.pi, math.pi)),
-            speed=0.0,
-            length=4.5,
-            width=1.9,
-            lane_id="",
-            edge_id="",
-            lateral_offset_m=0.0,
-            steer=0.0,
-            throttle=0.0,
-            brake=0.0,
-        )
+        x, y, yaw = rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-math.pi, math.pi)
+        ego = dataclasses.replace(EGO, x=float(x), y=float(y), yaw=float(yaw), length=4.5)
+        ax, ay = rng.uniform(-6, 6, 2)
+        length, width = rng.uniform(0.3, 6.0), rng.uniform(0.3, 2.5)
         actor = ActorState(
-            actor_id="a",
-            kind="vehicle",
-            x=float(rng.uniform(-6, 6)),
-            y=float(rng.uniform(-6, 6)),
-            yaw=float(rng.uniform(-math.pi, math.pi)),
-            speed=0.0,
-            length=float(rng.uniform(0.3, 6.0)),
-            width=float(rng.uniform(0.3, 2.5)),
-            role="",
-            lane_id="",
-        )
+            "a", "vehicle", float(ax), float(ay), float(rng.uniform(-math.pi, math.pi)), 0.0,
+            float(length), float(width),
+        )  # fmt: skip
         margin = float(rng.choice([0.0, 0.5]))
         vectorised = bool(_overlapping_exact(ego, (actor,), margin)[0])
         assert _overlaps_one(ego, actor, margin) is vectorised

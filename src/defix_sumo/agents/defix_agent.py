@@ -96,9 +96,10 @@ class DefixAgent:
             raster_shape=RasterConfig().shape,
             with_features=self.shared_features,
         )
-        il_fingerprint = weights_fingerprint(self.il.checkpoint.state_dict)
         lib = PolicyLibrary(Path(library))
-        if self.shared_features:
+        il_fingerprint = ""
+        if self.shared_features:  # only this form reads the IL net's features: check them
+            il_fingerprint = weights_fingerprint(self.il.checkpoint.state_dict)
             model = build_model(ckpt)
             assert isinstance(model, FeatureClassifierNet)
             if model.il_fingerprint != il_fingerprint:

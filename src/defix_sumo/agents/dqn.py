@@ -146,28 +146,16 @@ class FrozenFeatures(nn.Module):
         self._vehicles = channel_index("vehicles")
         self._compiled: Any = None
 
-    def use_runtime(self, on: bool = True, compiled: Any = None) -> FrozenFeatures:
-        """Compute the features on the IL agent's fastest runtime (``on=False``: eager again).
+    def use_compiled(self, forward: Any) -> None:
+        """Compute the features with ``forward``: this net compiled with features.
 
-        ONNX Runtime takes ~0.7 ms a batch-1 forward against ~2 ms eager, the same features to
-        1e-5 (tested): the RL agent decides on it (:class:`RLAgent`). Training keeps eager
-        PyTorch: its collectors are bound by the simulation, not by this forward (the same
-        frames/s either way, docs/benchmarks.md), and trainings stay those of the recorded
-        runs. ``compiled``: this net's forward with features, compiled already (the RL agent
-        keeps one per checkpoint and process).
+        ``il_runtime.cached_forward`` on the IL agent's runtimes: ONNX Runtime takes ~0.7 ms a
+        batch-1 forward against ~2 ms eager, the same features to 1e-5 (tested). The RL agent
+        decides on it (:class:`RLAgent`); training keeps eager PyTorch: its collectors are bound
+        by the simulation, not by this forward (the same frames/s either way,
+        docs/benchmarks.md), and trainings stay those of the recorded runs.
         """
-        if not on:
-            self._compiled = None
-            return self
-        if compiled is None:
-            from defix_sumo.agents.il_runtime import compile_forward
-
-            shape = (self.net.in_channels, *self.net.image_size)
-            compiled = compile_forward(
-                self.net.for_inference(), shape, torch.device("cpu"), with_features=True
-            )
-        self._compiled = compiled
-        return self
+        self._compiled = forward
 
     @property
     def dim(self) -> int:
@@ -255,31 +243,6 @@ class DQNPolicyNet(nn.Module):
         return self.head(self.features(raster, target, speed_history))
 
 
-_FEATURE_FORWARDS: dict[tuple[str, int, int, str], Any] = {}
-"""Compiled frozen-feature forwards by policy checkpoint (path, mtime, size, runtime): evaluate
-builds a fresh agent for every route, and exporting a graph takes a second."""
-_MAX_FEATURE_FORWARDS = 8
-"""Policies whose graphs a process keeps (a DeFIX library's policies, a few at a time)."""
-
-
-def _compiled_features(path: Path, net: BrakeNet) -> Any:
-    """A policy checkpoint's frozen IL net, compiled with features on the fastest runtime."""
-    from defix_sumo.agents.il_runtime import compile_forward, requested_runtime
-
-    stat = path.stat()
-    key = (str(path.resolve()), stat.st_mtime_ns, stat.st_size, requested_runtime())
-    forward = _FEATURE_FORWARDS.get(key)
-    if forward is None:
-        shape = (net.in_channels, *net.image_size)
-        forward = compile_forward(
-            net.for_inference(), shape, torch.device("cpu"), key[3], with_features=True
-        )
-        if len(_FEATURE_FORWARDS) >= _MAX_FEATURE_FORWARDS:
-            _FEATURE_FORWARDS.pop(next(iter(_FEATURE_FORWARDS)))
-        _FEATURE_FORWARDS[key] = forward
-    return forward
-
-
 def policy_from_il(
     il_checkpoint: str | os.PathLike[str],
     hidden: Sequence[int],
@@ -341,8 +304,17 @@ class RLAgent:
         ]
         self.path = Path(checkpoint_path)
         self._fingerprint: str | None = None
-        forward = _compiled_features(self.path, self.model.features.net)
-        self.model.features.use_runtime(compiled=forward)
+        from defix_sumo.agents.il_runtime import cached_forward
+
+        net = self.model.features.net
+        forward = cached_forward(
+            self.path,
+            net.for_inference,
+            (net.in_channels, *net.image_size),
+            torch.device("cpu"),
+            with_features=True,
+        )
+        self.model.features.use_compiled(forward)
         self.runtime = forward.runtime
         """Where the frozen features run (``onnx``, ``torchscript`` or ``eager``; see
         ``agents/il_runtime.py``): the IL agent's runtimes, same features to 1e-5."""

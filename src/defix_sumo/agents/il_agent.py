@@ -10,7 +10,6 @@ from __future__ import annotations
 import logging
 import os
 from collections.abc import Sequence
-from pathlib import Path
 
 import numpy as np
 import torch
@@ -18,12 +17,7 @@ import torch
 from defix_sumo.agents.base import Decision, SensorObservation
 from defix_sumo.agents.checkpoint import load_model
 from defix_sumo.agents.il_net import KIND, BrakeNet
-from defix_sumo.agents.il_runtime import (
-    CompiledForward,
-    compile_forward,
-    requested_runtime,
-    sigmoid,
-)
+from defix_sumo.agents.il_runtime import cached_forward, sigmoid
 
 logger = logging.getLogger(__name__)
 
@@ -81,23 +75,14 @@ class ILAgent:
         self.checkpoint = ckpt
         self.raster_channels = ckpt.raster_channels
         self._raster_shape = (self.model.in_channels, *self.model.image_size)
-        stat = os.stat(checkpoint_path)
-        wanted = requested_runtime(runtime)
-        key = (
-            str(Path(checkpoint_path).resolve()),
-            stat.st_mtime_ns,
-            stat.st_size,
-            str(device),
-            wanted,
-            bool(with_features),
+        forward = cached_forward(
+            checkpoint_path,
+            lambda: self.model,
+            self._raster_shape,
+            self.device,
+            runtime,
+            with_features=with_features,
         )
-        forward = _COMPILED_FORWARDS.get(key)
-        if forward is None:
-            forward = compile_forward(
-                self.model, self._raster_shape, self.device, wanted, with_features=with_features
-            )
-            _COMPILED_FORWARDS.clear()  # one checkpoint per process at a time is the use case
-            _COMPILED_FORWARDS[key] = forward
         self._forward = forward
         self.runtime = forward.runtime
         """The runtime the net runs on (``onnx``, ``torchscript`` or ``eager``)."""
@@ -160,8 +145,3 @@ class ILAgent:
     def decide(self, inputs: SensorObservation) -> Decision:
         """Brake iff the predicted probability reaches the threshold."""
         return self.decide_from_logit(float(self._forward.logits(*self._arrays([inputs]))[0]))
-
-
-_COMPILED_FORWARDS: dict[tuple[str, int, int, str, str, bool], CompiledForward] = {}
-"""The compiled forward of the last checkpoint loaded in this process: exporting or tracing
-takes ~1 s, and evaluate builds a fresh agent for every route it drives."""

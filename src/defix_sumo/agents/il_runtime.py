@@ -115,6 +115,48 @@ def compile_forward(
     raise RuntimeError("no IL runtime works")  # eager cannot fail to build; kept for mypy
 
 
+_CACHE: dict[tuple[str, int, int, str, str, bool], CompiledForward] = {}
+"""Compiled forwards by (checkpoint path, mtime, size, device, runtime, with features):
+exporting a graph takes ~1 s and evaluate builds fresh agents for every route it drives."""
+CACHE_SIZE = 8
+"""Forwards a process keeps (the IL net and a DeFIX library's policies), oldest dropped."""
+
+
+def cached_forward(
+    checkpoint_path: str | os.PathLike[str],
+    build_model: Callable[[], BrakeNet],
+    raster_shape: tuple[int, ...],
+    device: torch.device,
+    runtime: str = "auto",
+    *,
+    with_features: bool = False,
+) -> CompiledForward:
+    """:func:`compile_forward` of a checkpoint's net, once per process and file version.
+
+    ``build_model`` makes the inference net (BatchNorm folded) when it has to be compiled; a
+    checkpoint rewritten in place (new mtime or size) is compiled afresh.
+    """
+    stat = os.stat(checkpoint_path)
+    wanted = requested_runtime(runtime)
+    key = (
+        str(Path(checkpoint_path).resolve()),
+        stat.st_mtime_ns,
+        stat.st_size,
+        str(device),
+        wanted,
+        bool(with_features),
+    )
+    forward = _CACHE.get(key)
+    if forward is None:
+        forward = compile_forward(
+            build_model(), raster_shape, device, wanted, with_features=with_features
+        )
+        if len(_CACHE) >= CACHE_SIZE:
+            _CACHE.pop(next(iter(_CACHE)))
+        _CACHE[key] = forward
+    return forward
+
+
 def _example(
     model: torch.nn.Module, raster_shape: tuple[int, ...], device: torch.device
 ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:

@@ -27,6 +27,7 @@ import numpy as np
 import torch
 from torch import nn
 
+from defix_sumo.agents.il_net import BrakeNet
 from defix_sumo.config import to_dict
 from defix_sumo.io_utils import atomic_write_json
 
@@ -165,18 +166,12 @@ def predict(net: nn.Module, data: Mapping[str, np.ndarray], batch_size: int = 25
 
 
 def il_features(
-    il_checkpoint: str | Path, data: Mapping[str, np.ndarray], batch_size: int = FEATURE_BATCH
+    net: BrakeNet, data: Mapping[str, np.ndarray], batch_size: int = FEATURE_BATCH
 ) -> np.ndarray:
     """The IL net's fused features ``[N, 704]`` of every sample.
 
-    BatchNorm folded, as the DeFIX agent's forward computes them.
+    ``net``: BatchNorm folded (``BrakeNet.for_inference``), as the DeFIX agent's forward has it.
     """
-    from defix_sumo.agents.checkpoint import load_model
-    from defix_sumo.agents.il_net import KIND, BrakeNet
-
-    model, _ = load_model(il_checkpoint, KIND)
-    assert isinstance(model, BrakeNet)
-    net = model.for_inference()
     out = np.zeros((len(data["label"]), 704), np.float32)
     with torch.inference_mode():
         for s in range(0, len(out), batch_size):
@@ -192,17 +187,13 @@ def _classifier_net(
     cfg: TrainClassifierConfig,
     class_names: Sequence[str],
     train: Mapping[str, np.ndarray],
-    il_checkpoint: str | Path | None,
+    il_fingerprint: str,
 ) -> nn.Module:
     from defix_sumo.agents.conv_layout import channels_last
     from defix_sumo.agents.policy_classifier import FeatureClassifierNet, PolicyClassifierNet
 
     if cfg.trunk == "il_features":
-        from defix_sumo.agents.checkpoint import load_checkpoint, weights_fingerprint
-
-        assert il_checkpoint is not None
-        fingerprint = weights_fingerprint(load_checkpoint(il_checkpoint).state_dict)
-        return FeatureClassifierNet(class_names, fingerprint, train["features"].shape[1])
+        return FeatureClassifierNet(class_names, il_fingerprint, train["features"].shape[1])
     c, h, w = train["raster"].shape[1:]
     return channels_last(
         PolicyClassifierNet(
@@ -241,13 +232,21 @@ def train_classifier(
     rng = np.random.default_rng(cfg.seed)
     n_classes = len(class_names)
     t0 = time.perf_counter()
+    il_fingerprint = ""
     if cfg.trunk == "il_features":
+        from defix_sumo.agents.checkpoint import load_model, weights_fingerprint
+        from defix_sumo.agents.il_net import KIND as IL_KIND
+
         if il_checkpoint is None:
             raise ValueError("trunk il_features needs the IL checkpoint whose features it reads")
-        train = {"features": il_features(il_checkpoint, train), "label": train["label"]}
-        held_out = {"features": il_features(il_checkpoint, held_out), "label": held_out["label"]}
+        il, il_ckpt = load_model(il_checkpoint, IL_KIND)
+        assert isinstance(il, BrakeNet)
+        il_fingerprint = weights_fingerprint(il_ckpt.state_dict)
+        frozen = il.for_inference()
+        train = {"features": il_features(frozen, train), "label": train["label"]}
+        held_out = {"features": il_features(frozen, held_out), "label": held_out["label"]}
         logger.info("IL features of %d + %d states", len(train["label"]), len(held_out["label"]))
-    net = _classifier_net(cfg, class_names, train, il_checkpoint)
+    net = _classifier_net(cfg, class_names, train, il_fingerprint)
     init_kwargs: dict[str, Any] = dict(getattr(net, "init_kwargs"))  # noqa: B009 - both nets have it
     kind = HEAD_KIND if cfg.trunk == "il_features" else KIND
     weights = class_weights(train["label"], n_classes) if cfg.class_weighting else None
