@@ -70,6 +70,7 @@ class CheckpointEvaluator:
             deque()
         )
         self._pool: concurrent.futures.ProcessPoolExecutor | None = None
+        self._closed = False
         if background:
             self._pool = concurrent.futures.ProcessPoolExecutor(
                 max_workers=1, mp_context=multiprocessing.get_context("spawn")
@@ -92,7 +93,14 @@ class CheckpointEvaluator:
         self._queue.append((pending, future))
 
     def finished(self, *, wait: bool = False) -> list[tuple[PendingEval, dict[str, float]]]:
-        """The evaluations done so far, oldest first (all of them with ``wait``)."""
+        """The evaluations done so far, oldest first (all of them with ``wait``).
+
+        After :meth:`close` none: the ones left were abandoned with their worker (a terminated
+        worker fails its future with ``BrokenProcessPool`` a moment later) and stay in
+        :meth:`pending` for the resume to evaluate again.
+        """
+        if self._closed:
+            return []
         out = []
         while self._queue and (wait or self._queue[0][1].done()):
             pending, future = self._queue.popleft()
@@ -107,6 +115,7 @@ class CheckpointEvaluator:
         """Stop the worker; an evaluation still running is abandoned (``pending()`` has it)."""
         if self._pool is None:
             return
+        self._closed = True
         # shutdown() would let a running evaluation finish first (minutes); an interrupted run
         # keeps its snapshot in last.pt and evaluates it again on resume, so end it now
         workers = list(getattr(self._pool, "_processes", {}).values())
