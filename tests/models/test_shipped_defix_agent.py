@@ -5,7 +5,9 @@ from __future__ import annotations
 import hashlib
 import json
 from pathlib import Path
+from typing import Any
 
+import numpy as np
 import pytest
 
 from defix_sumo.resources import project_root
@@ -103,7 +105,7 @@ def test_a_braking_policy_hands_back_and_a_passing_one_only_for_so_long(vote_eve
         policy.decide = lambda obs: Decision(brake=last_action == 0, lane_shift=0, policy="rl")
         policy._action = last_action
         for n in range(1, 1000):
-            if agent.decide(None).policy == "il":
+            if agent.decide(_observation(speed_mps=5.0)).policy == "il":
                 return n
         return -1
 
@@ -117,6 +119,52 @@ def test_a_braking_policy_hands_back_and_a_passing_one_only_for_so_long(vote_eve
     # lane left: held for at most MAX_MANOEUVRE_STEPS steps, then the IL votes count
     held_votes = MAX_MANOEUVRE_STEPS // vote_every
     assert steps_until_il(1) == at_vote(held_votes + votes_to_return)
+
+
+def _observation(speed_mps: float) -> Any:
+    """A sensor observation whose speed history says the ego drives at ``speed_mps``."""
+    from defix_sumo.agents.base import SensorObservation
+    from defix_sumo.runtime.episode import SPEED_HISTORY_LEN
+
+    return SensorObservation(
+        None, np.zeros(2, np.float32), np.full(SPEED_HISTORY_LEN, speed_mps, np.float32)
+    )
+
+
+def test_a_policy_that_holds_the_ego_still_hands_back_until_it_moves() -> None:
+    """The standstill limit: a policy the classifier keeps voting for, with the ego standing
+    still, hands back to IL after ``standstill_limit_steps``; votes for it count as IL votes
+    until the ego moves faster than MOVING_AGAIN_MPS, then it may take the wheel again."""
+    from defix_sumo.agents.base import Decision
+    from defix_sumo.agents.defix_agent import MOVING_AGAIN_MPS
+    from defix_sumo.agents.registry import AgentSpec, build_agent
+
+    limit = 40
+    options = (("library", str(MODEL_DIR)), ("vote_every", 1), ("standstill_limit_steps", limit))
+    agent = build_agent(AgentSpec("defix", None, options))
+    agent.vote = lambda obs: 1  # the classifier always votes for the first policy
+    agent.il.decide = lambda obs: Decision(brake=True, lane_shift=0, policy="il")
+    agent.policies[0].decide = lambda obs: Decision(brake=True, lane_shift=0, policy="rl")
+    agent.reset()
+    votes_to_switch = agent.switch.config.votes_to_switch
+    still = [agent.decide(_observation(0.0)).policy for _ in range(votes_to_switch + limit + 200)]
+    took = still.index("rl")
+    assert took == votes_to_switch - 1
+    assert still[took : took + limit] == ["rl"] * limit  # `limit` steps standing still
+    assert set(still[took + limit :]) == {"il"}  # handed back, not given the wheel again standing
+    slow = [agent.decide(_observation(MOVING_AGAIN_MPS)).policy for _ in range(50)]
+    assert set(slow) == {"il"}  # creeping is not moving again
+    moving = [agent.decide(_observation(MOVING_AGAIN_MPS + 1.0)).policy for _ in range(50)]
+    assert moving.index("rl") == votes_to_switch - 1  # the bar lifts: three votes, then the policy
+    unlimited = build_agent(
+        AgentSpec("defix", None, (*options[:2], ("standstill_limit_steps", 0)))
+    )
+    unlimited.vote = agent.vote
+    unlimited.il.decide = agent.il.decide
+    unlimited.policies[0].decide = agent.policies[0].decide
+    unlimited.reset()
+    forever = [unlimited.decide(_observation(0.0)).policy for _ in range(limit + 200)]
+    assert set(forever[votes_to_switch - 1 :]) == {"rl"}
 
 
 @pytest.mark.parametrize("kind", ["rl", "defix"])

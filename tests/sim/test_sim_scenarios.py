@@ -3,12 +3,17 @@
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import sim_kit as kit
 
+from defix_sumo.agents.autopilot import hazard_flags
+from defix_sumo.agents.baselines import CruiseAgent
 from defix_sumo.metrics.leaderboard import BLOCKED_SPEED_MPS, BLOCKED_TIME_S
+from defix_sumo.runtime.state_sampler import LABEL_HAZARD_RULES, scenario_hazard
 from defix_sumo.sim.infractions import COLLISION_TYPE_BY_KIND
 from defix_sumo.sim.network import NetworkMap
+from defix_sumo.sim.reward import RED_LIGHT_PENALTY, REWARD_TERMS, reward_terms
 
 COLLISIONS = set(COLLISION_TYPE_BY_KIND.values())
 
@@ -178,3 +183,62 @@ def test_collision_step_carries_the_collision_penalty(pedestrian_hit_run: kit.Ru
     assert [e.type for e in records[first].events] == ["collision_pedestrian"]
     before = records[:first]
     assert before and all(r.reward_terms["collision"] == 0.0 for r in before)
+
+
+# ---------------------------------------------------------------------- red light (the ego's)
+
+
+def test_running_a_red_light_carries_the_red_light_penalty(
+    town: NetworkMap, tmp_path: Path
+) -> None:
+    """A car that never brakes crosses the arterial's signal at red: that step pays −1000."""
+    path = kit.write_scenario(
+        tmp_path, "red", kit.ego_xml(f"{kit.ARTERIAL} c1r2_c2r2", depart_pos=120.0)
+    )
+    run = kit.run_scenario(town, path, CruiseAgent(), config=kit.quiet_config(max_steps=300))
+    assert run.infraction_types() == ["red_light"]
+    charged = [i for i, r in enumerate(run.records) if r.reward_terms["red_light"] != 0.0]
+    ran = [i for i, r in enumerate(run.records) if any(e.type == "red_light" for e in r.events)]
+    assert charged == ran and len(ran) == 1
+    assert run.records[ran[0]].reward_terms["red_light"] == -RED_LIGHT_PENALTY
+
+
+def test_a_stuck_car_at_a_red_light_does_not_pay_speed() -> None:
+    """ξ yields to a red light: behind a stuck car at a red signal, speed costs as at any red."""
+    common = dict(progress_m=0.0, speed_mps=5.0, brake=False, stopped_60s=False, collided=False)
+    stuck = reward_terms(hazard=True, stuck_hazard=True, **common)
+    at_red = reward_terms(hazard=True, stuck_hazard=True, red_light_hazard=True, **common)
+    assert stuck["speed_stuck"] == 5.0 and stuck["speed_hazard"] == 0.0
+    assert at_red["speed_stuck"] == 0.0 and at_red["speed_hazard"] == -5.0
+    assert tuple(at_red) == REWARD_TERMS
+
+
+# ---------------------------------------------------------------------- labels of every kind
+
+
+def _faced(run: kit.Run) -> list[tuple[str, str]]:
+    """The scenario actor the ego faces at each step, as the classifier's labels read it."""
+    return [scenario_hazard(r.state, hazard_flags(r.state, LABEL_HAZARD_RULES)) for r in run.records]
+
+
+def test_the_labels_name_the_actor_of_every_kind_the_ego_faces(
+    stuck_run: kit.Run, runner_run: kit.Run, jaywalk_run: kit.Run
+) -> None:
+    """A stuck car ahead, a runner crossing the ego's path, a jaywalker on it: each run's faced
+    actor is its scenario actor (and only it), from before the collision or the stop."""
+    expected = [
+        (stuck_run, ("stuck_vehicle", "stuck")),
+        (runner_run, ("red_light_runner", "runner")),
+        (jaywalk_run, ("jaywalker", "jaywalker")),
+    ]
+    for run, actor in expected:
+        faced = _faced(run)
+        named = [i for i, f in enumerate(faced) if f != ("", "")]
+        assert named and {faced[i] for i in named} == {actor}, actor
+        assert faced[0] == ("", ""), actor  # not from the start: when it is in the ego's way
+    # the runner is faced while it crosses ahead, before it hits the ego
+    hit_s = next(
+        i["time_s"] for i in runner_run.result.infractions if i["type"] == "collision_vehicle"
+    )
+    runner_faced = [r.state.time_s for r, f in zip(runner_run.records, _faced(runner_run)) if f[0]]
+    assert min(runner_faced) < hit_s - 0.5

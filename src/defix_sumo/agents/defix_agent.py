@@ -20,7 +20,9 @@ last action being *lane left* or *lane right*, for at most ``MAX_MANOEUVRE_STEPS
 row. Braking is not a manoeuvre: a policy that brakes behind a stuck car hands back as soon as
 the classifier votes for IL (it used to keep the wheel whenever its last action was anything but
 *keep lane*, and in 5 of 14 logged routes a stuck-car policy braked behind its car for the rest
-of the route).
+of the route). And no policy keeps the wheel forever: one that has held the ego at a standstill
+for ``SwitchConfig.standstill_limit_steps`` hands back to IL, and votes for it count as IL votes
+until the ego moves again (faster than ``MOVING_AGAIN_MPS``).
 """
 
 from __future__ import annotations
@@ -36,6 +38,8 @@ from defix_sumo.agents.switching import IL_CLASS, PolicySwitch, SwitchConfig
 
 LANE_CHANGES = (1, 3)
 """The RL action indices of *lane left* and *lane right* (``agents.base.ACTION_NAMES``)."""
+MOVING_AGAIN_MPS = 1.0
+"""Speed at which a policy handed back at a standstill may take the wheel again [m/s]."""
 MAX_MANOEUVRE_STEPS = 200
 """Longest run of steps a lane-changing policy keeps the wheel against IL votes [steps]
 (10 s at 20 Hz; a pass of a stuck car takes 5–8 s of lane left)."""
@@ -135,6 +139,9 @@ class DefixAgent:
         self.active = IL_CLASS
         self._manoeuvre_steps = 0
         self._step = 0
+        self._standstill_steps = 0
+        self._barred = IL_CLASS
+        """The policy handed back at a standstill (IL_CLASS: none)."""
 
     def vote(self, obs: SensorObservation) -> int:
         """The classifier's class for this observation."""
@@ -147,6 +154,7 @@ class DefixAgent:
         """Vote (every ``vote_every`` steps), switch, and let the acting policy decide."""
         voting = self._step % self.vote_every == 0
         self._step += 1
+        self._watch_standstill(float(inputs.speed_history[-1]))
         logit = features = None
         if self.shared_features and (
             voting
@@ -177,8 +185,24 @@ class DefixAgent:
             return True
         return self.policies[self.active - 1].deciding
 
+    def _watch_standstill(self, speed_mps: float) -> None:
+        """The standstill limit (module docs): count, hand back, lift the bar once moving."""
+        from defix_sumo.metrics.leaderboard import BLOCKED_SPEED_MPS
+
+        limit = self.switch.config.standstill_limit_steps
+        if self._barred != IL_CLASS and speed_mps > MOVING_AGAIN_MPS:
+            self._barred = IL_CLASS
+        still = self.active != IL_CLASS and speed_mps < BLOCKED_SPEED_MPS
+        self._standstill_steps = self._standstill_steps + 1 if still else 0
+        if limit and self._standstill_steps >= limit:
+            self._barred, self._standstill_steps = self.active, 0
+            self.switch.hand_back()
+            self.active = IL_CLASS
+
     def _switch(self, vote: int) -> None:
         """Count a vote: the switch's hysteresis, and a lane change in progress kept."""
+        if vote == self._barred:
+            vote = IL_CLASS  # handed back at a standstill: not again until the ego moves
         changing = (
             self.active != IL_CLASS and self.policies[self.active - 1].last_action in LANE_CHANGES
         )

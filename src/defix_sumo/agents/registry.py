@@ -82,12 +82,16 @@ def _defix(spec: AgentSpec) -> Agent:
         raise ValueError("--agent defix needs --library LIB_DIR (with LIB_DIR/classifier/best.pt)")
     from defix_sumo.agents.switching import SwitchConfig
 
-    vote_every = options.get("vote_every")
+    switch_options = {
+        key: int(str(options[key]))
+        for key in ("vote_every", "standstill_limit_steps")
+        if options.get(key) is not None
+    }
     return defix_from_library(
         str(library),
         il_checkpoint=spec.checkpoint,
         classifier_checkpoint=str(options["classifier"]) if options.get("classifier") else None,
-        switch=None if vote_every is None else SwitchConfig(vote_every=int(str(vote_every))),
+        switch=SwitchConfig(**switch_options) if switch_options else None,
     )
 
 

@@ -51,6 +51,14 @@ class SwitchConfig:
     every 5th step scored DS 44.5 against 41.5 every step (paired ΔDS +3.1 ± 2.1 SE), and a
     step with IL acting runs 1.26× faster (docs/benchmarks.md, "IL and DeFIX episodes").
     1 = every step."""
+    standstill_limit_steps: int = 600
+    """A policy that has held the ego at a standstill this long hands back to IL, and the
+    classifier's votes for it count as IL votes until the ego moves again [steps] (30 s at
+    20 Hz; the DeFIX agent applies it, ``agents/defix_agent.py``). Why: the classifier votes
+    for a policy as long as its actor is ahead, so a policy that waits behind a car it cannot
+    pass, or at a junction, would otherwise keep the wheel until the leaderboard's 180-s
+    blocked timer ends the route. 30 s is half the reward's 60-s standstill term (τ), which
+    every policy was trained to avoid. 0 = no limit."""
 
     def __post_init__(self) -> None:
         for name in (
@@ -62,6 +70,11 @@ class SwitchConfig:
         ):
             if getattr(self, name) < 1:
                 raise ValueError(f"SwitchConfig.{name} must be >= 1, got {getattr(self, name)}")
+        if self.standstill_limit_steps < 0:
+            raise ValueError(
+                f"SwitchConfig.standstill_limit_steps must be >= 0, got "
+                f"{self.standstill_limit_steps}"
+            )
 
 
 class PolicySwitch:
@@ -103,6 +116,12 @@ class PolicySwitch:
         elif vote == IL_CLASS and self.active != IL_CLASS and self._streak >= c.votes_to_return:
             self._give(IL_CLASS)
         return self.active
+
+    def hand_back(self) -> None:
+        """IL takes control now, whatever the votes (the DeFIX agent's standstill limit)."""
+        if self.active != IL_CLASS:
+            self._give(IL_CLASS)
+        self._streak_class, self._streak = IL_CLASS, 0
 
     def _give(self, cls: int) -> None:
         self.active = cls

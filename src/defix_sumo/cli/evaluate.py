@@ -102,6 +102,13 @@ def cmd_evaluate(argv: list[str]) -> int:
         help="--agent defix: the classifier votes every N steps (default 5, the RL policies' "
         "decision period; 1: every step)",
     )
+    p.add_argument(
+        "--standstill-limit",
+        type=int,
+        default=None,
+        help="--agent defix: a policy that has held the ego still this many steps hands back to "
+        "IL (default 600, 30 s; 0: no limit)",
+    )
     p.add_argument("--policy", default=None, help="policy name in the library (--agent rl)")
     p.add_argument("--out", required=True, type=Path, help="output directory")
     p.add_argument("--no-log", action="store_true", help="do not write MCAP logs")
@@ -119,6 +126,7 @@ def cmd_evaluate(argv: list[str]) -> int:
             ("policy", args.policy),
             ("classifier", args.classifier),
             ("vote_every", args.vote_every),
+            ("standstill_limit_steps", args.standstill_limit),
         )
         if v is not None
     )

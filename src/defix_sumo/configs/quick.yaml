@@ -2,7 +2,7 @@
 # Table II (13–20 minutes on 2 cores; docs/defix.md). Train failures come from the first 12
 # `train` routes; DeFIX and the baselines are scored on the first 8 `short` and 2 `long` routes.
 iterations: 1
-il_checkpoint: models/il_d2/best.pt
+il_checkpoint: models/il/best.pt  # the IL agent that brakes (docs/results.md, Table I)
 train_routes: train-fit  # train less its validation routes
 train_limit: 12
 train_seeds: [0]

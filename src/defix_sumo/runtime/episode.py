@@ -430,6 +430,7 @@ class Episode:
             )
             self._on_road = True
             self._left_road = False
+            self._ran_red_light = False
             if self._recorder is not None:
                 self._recorder.route_info(self._route_info())
             self._observe()
@@ -687,6 +688,8 @@ class Episode:
             collided=collided,
             off_route_m=abs(planner.lateral_error_m),
             left_road=self._left_road,
+            red_light_hazard=bool(hazard["red_light"]),
+            ran_red_light=self._ran_red_light,
         )
 
     def _fail(self, exc: Exception) -> None:
@@ -727,6 +730,7 @@ class Episode:
         on_road = self._road_map.is_road(x, y)
         self._left_road = self._on_road and not on_road
         self._on_road = on_road
+        self._ran_red_light = any(inf.type == "red_light" for inf in mon.events)
         for inf in mon.events:
             self._raw_events.append(inf)
             self._events.append({**_infraction_json(inf, self._director), "policy": self._acting})

@@ -1,7 +1,8 @@
 """States of a drive kept for the policy classifier, with the facts its labels read.
 
-Every ``every_n``-th step's sensors, with what the label rules read from ground truth (the
-hazard the autopilot's rules would brake for). Why in ``runtime``: an evaluation can keep them
+Every ``every_n``-th step's sensors, with what the label rules read from ground truth: the
+scenario actor the ego faces (:func:`scenario_hazard`: the hazard the autopilot's rules brake
+for, or a scenario car crossing the ego's path) and its kind. Why in ``runtime``: an evaluation can keep them
 while it drives (``EvalJob.samples_dir``), so a drive the loop needs both as a score and as
 classifier data runs once (``stage2.loop``); ``stage2.classifier_data`` labels them. Ground
 truth goes into the labels only; the classifier reads the sensor arrays.
@@ -10,6 +11,7 @@ truth goes into the labels only; the classifier reads the sensor arrays.
 from __future__ import annotations
 
 import io
+import math
 from pathlib import Path
 from typing import Any
 
@@ -19,6 +21,7 @@ from defix_sumo.agents.autopilot import AutopilotConfig, hazard_flags
 from defix_sumo.io_utils import atomic_write_bytes
 from defix_sumo.metrics.leaderboard import BLOCKED_SPEED_MPS as STANDSTILL_MPS
 from defix_sumo.runtime.episode import StepRecord
+from defix_sumo.sim.state import ActorState, PrivilegedState
 
 STANDSTILL_KEEP_ONE_IN = 4
 """Of the sampled standstill states only one in this many is kept: the IL agent waits up to
@@ -31,6 +34,94 @@ stuck car (and a mini-scenario starts it 8–15 m behind), which the window labe
 call a failure's state. Moving, the range grows with speed as the autopilot's does."""
 
 LABEL_HAZARD_RULES = AutopilotConfig(vehicle_min_range_m=LABEL_VEHICLE_RANGE_M)
+
+BACKGROUND_ROLE = "background"
+
+CROSSING_HORIZON_S = 3.0
+"""How far ahead in time the crossing rule draws both paths [s]: the autopilot's vehicle headway
+(``AutopilotConfig.vehicle_headway_s``), so a runner is a hazard as early as a car ahead is."""
+CROSSING_MIN_REACH_M = 15.0
+"""The shortest ego path the crossing rule draws [m]: a junction's width, so a runner is seen
+crossing while the ego waits at or creeps up to the junction."""
+CROSSING_ACTOR_MIN_REACH_M = 5.0
+"""The shortest path drawn ahead of a crossing actor [m], so one that has stopped on the ego's
+path (a runner that braked mid-junction) still crosses it."""
+
+
+def scenario_hazard(state: PrivilegedState, flags: dict[str, Any]) -> tuple[str, str]:
+    """The scenario actor the ego is facing now, as ``(role, actor_id)``, or ``("", "")``.
+
+    Three ground-truth tests, in order, each for an actor a scenario spawned (role not
+    ``background``):
+
+    * the expert's vehicle rule fired for it (a stuck vehicle or obstacle, a leading car that
+      brakes): the car ahead in the ego's lane;
+    * the expert's walker rule fired for it (a jaywalker on or stepping onto the ego's path);
+    * its path over the next ``CROSSING_HORIZON_S`` crosses the ego's (a red-light runner, a
+      car turning across the ego's lane): the expert's rules ignore crossing traffic (SUMO's
+      drivers yield to the ego), so without this test no label could name a runner's states.
+
+    Labels only: the classifier reads the sensors, where the same actor is in the raster.
+    """
+    role = str(flags.get("vehicle_role", ""))
+    if flags.get("vehicle_id") and role not in ("", BACKGROUND_ROLE):
+        return role, str(flags["vehicle_id"])
+    walker = str(flags.get("pedestrian_id", ""))
+    if walker:
+        for a in state.actors:
+            if a.actor_id == walker and a.role != BACKGROUND_ROLE:
+                return a.role, a.actor_id
+    crossing = _crossing_actor(state)
+    if crossing is not None:
+        return crossing.role, crossing.actor_id
+    return "", ""
+
+
+def _crossing_actor(state: PrivilegedState) -> ActorState | None:
+    """The nearest scenario vehicle whose path segment crosses the ego's (see above)."""
+    ego = state.ego
+    cy, sy = math.cos(ego.yaw), math.sin(ego.yaw)
+    reach = max(CROSSING_MIN_REACH_M, CROSSING_HORIZON_S * max(0.0, ego.speed))
+    ax0, ay0 = ego.x + 0.5 * ego.length * cy, ego.y + 0.5 * ego.length * sy
+    ax1, ay1 = ax0 + reach * cy, ay0 + reach * sy
+    best: ActorState | None = None
+    best_d2 = math.inf
+    for a in state.actors:
+        if a.kind != "vehicle" or a.role == BACKGROUND_ROLE:
+            continue
+        d2 = (a.x - ego.x) ** 2 + (a.y - ego.y) ** 2
+        a_reach = max(CROSSING_ACTOR_MIN_REACH_M, CROSSING_HORIZON_S * max(0.0, a.speed))
+        if d2 >= best_d2 or d2 > (reach + a_reach + a.length) ** 2:
+            continue
+        ca, sa = math.cos(a.yaw), math.sin(a.yaw)
+        bx0, by0 = a.x - 0.5 * a.length * ca, a.y - 0.5 * a.length * sa
+        bx1, by1 = a.x + (0.5 * a.length + a_reach) * ca, a.y + (0.5 * a.length + a_reach) * sa
+        if _segments_cross(ax0, ay0, ax1, ay1, bx0, by0, bx1, by1):
+            best, best_d2 = a, d2
+    return best
+
+
+def _segments_cross(
+    ax0: float,
+    ay0: float,
+    ax1: float,
+    ay1: float,
+    bx0: float,
+    by0: float,
+    bx1: float,
+    by1: float,
+) -> bool:
+    """Whether segments a and b intersect (proper crossings; collinear overlap is the vehicle
+    rule's case, a car ahead in the lane)."""
+
+    def side(px: float, py: float, qx: float, qy: float, rx: float, ry: float) -> float:
+        return (qx - px) * (ry - py) - (qy - py) * (rx - px)
+
+    d1 = side(bx0, by0, bx1, by1, ax0, ay0)
+    d2 = side(bx0, by0, bx1, by1, ax1, ay1)
+    d3 = side(ax0, ay0, ax1, ay1, bx0, by0)
+    d4 = side(ax0, ay0, ax1, ay1, bx1, by1)
+    return d1 * d2 < 0.0 and d3 * d4 < 0.0
 
 
 class StateSampler:
@@ -75,6 +166,7 @@ class StateSampler:
             return
         hazard = hazard_flags(rec.state, LABEL_HAZARD_RULES)
         stuck = bool(hazard["is_stuck_vehicle_hazard"])
+        role, actor = scenario_hazard(rec.state, hazard)
         r = self.rows
         r["raster"].append(np.asarray(raster, np.uint8))
         r["target"].append(np.asarray(rec.sensors.target_ego, np.float32))
@@ -82,8 +174,8 @@ class StateSampler:
         r["reward"].append(float(rec.reward))
         r["speed"].append(speed)
         r["stuck_hazard"].append(stuck)
-        r["hazard_role"].append(str(hazard["vehicle_role"]) if stuck else "")
-        r["hazard_actor"].append(str(hazard["vehicle_id"]) if stuck else "")
+        r["hazard_role"].append(role)
+        r["hazard_actor"].append(actor)
         r["step"].append(step)
 
     def arrays(self) -> dict[str, np.ndarray]:

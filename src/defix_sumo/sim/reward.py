@@ -1,6 +1,7 @@
 """The paper's reward, Eq. (reward_function), as named terms.
 
-    R = δ + (1 − ξ)·[(1 − φ)·V + 50·φ·β − φ·V] + ξ·V − 100·τ − 1500·ζ  (− w·ρ − 1500·λ, ours)
+    R = δ + (1 − ξ)·[(1 − φ)·V + 50·φ·β − φ·V] + ξ·V − 100·τ − 1500·ζ
+        (− w·ρ − 1500·λ − 1000·κ, ours)
 
 * δ — distance from the ego to the latest passed route waypoint [m] (progress within a segment),
   measured *along the route*: the paper's Euclidean distance grows when the ego drives beside
@@ -11,14 +12,20 @@
   of influence (:func:`defix_sumo.agents.autopilot` hazard rules);
 * ξ — the paper's ``ĉ(s_i) = 2`` case. The paper does not define it further; we read it as "the
   hazard is a stuck vehicle or static obstacle", the one situation in which driving on (around
-  it) is the right thing, so speed is rewarded despite φ;
+  it) is the right thing, so speed is rewarded despite φ — unless a red or yellow light the
+  expert stops for is a hazard too: then ξ = 0 and the light's terms apply (without that, a
+  policy behind a stuck car at a junction was paid for driving on over a red light);
 * τ — standing still (< 0.1 m/s) for 60 consecutive seconds; ζ — any collision this step;
 * leaving the road (ours): −1500 on the step the ego's centre leaves every vehicle lane and
   junction (a sidewalk, a verge), ``OFF_ROAD_PENALTY``;
 * ρ — our addition: how far the ego's centre is off the route beyond ``OFF_ROUTE_FREE_M`` [m],
   weighted ``OFF_ROUTE_PENALTY_PER_M``: without it nothing in R asks an overtaking agent to come
   back to its route (which a mini-scenario's success needs), and the paper's lane changes make
-  leaving it a single action. Small beside V (−1.25 a step while one lane over, V ≈ 5–7).
+  leaving it a single action. Small beside V (−1.25 a step while one lane over, V ≈ 5–7);
+* κ — ours: the ego's front crossed a stop line at red this step (the leaderboard's red-light
+  infraction), −``RED_LIGHT_PENALTY``. The paper's reward pays braking at a red light (φ·β) but
+  never charges running one, so a policy that overtook a stuck car just before a junction lost
+  nothing for driving on over the red.
 
 The terms are returned separately (HighwayEnv's ``_rewards`` habit) so logs and labels can say why
 a reward was negative.
@@ -36,6 +43,7 @@ REWARD_TERMS = (
     "collision",
     "off_route",
     "off_road",
+    "red_light",
 )
 """Names of the reward terms, in a fixed order (datasets store them as a vector)."""
 
@@ -43,6 +51,10 @@ OFF_ROAD_PENALTY = 1500.0
 """Reward lost on the step the ego's centre leaves the road (ours; as a collision: in CARLA the
 kerb, poles and walls beside the road make leaving it one). Without it a DQN passed stuck cars
 on one-lane streets over the sidewalk, where nothing else stood in its way."""
+RED_LIGHT_PENALTY = 1000.0
+"""Reward lost on the step the ego runs a red light (ours). Scaled to the leaderboard: a red
+light multiplies the infraction score by 0.70, a vehicle collision (−1500 here) by 0.60, and
+1500 · ln 0.70 / ln 0.60 ≈ 1050."""
 OFF_ROUTE_FREE_M = 1.0
 """Distance from the route the reward tolerates [m] (a mini-scenario's ``back_on_route_m``)."""
 OFF_ROUTE_PENALTY_PER_M = 0.5
@@ -60,9 +72,15 @@ def reward_terms(
     collided: bool,
     off_route_m: float = 0.0,
     left_road: bool = False,
+    red_light_hazard: bool = False,
+    ran_red_light: bool = False,
 ) -> dict[str, float]:
-    """Every term of the reward for one step; the reward is their sum."""
-    xi = 1.0 if stuck_hazard else 0.0
+    """Every term of the reward for one step; the reward is their sum.
+
+    ``red_light_hazard``: the expert's red-light rule fires (it also counts in ``hazard``);
+    ``ran_red_light``: the leaderboard's red-light infraction happened this step.
+    """
+    xi = 1.0 if stuck_hazard and not red_light_hazard else 0.0
     phi = 1.0 if hazard else 0.0
     beta = 1.0 if brake else 0.0
     v = float(speed_mps)
@@ -76,6 +94,7 @@ def reward_terms(
         "collision": -1500.0 if collided else 0.0,
         "off_route": -OFF_ROUTE_PENALTY_PER_M * max(0.0, float(off_route_m) - OFF_ROUTE_FREE_M),
         "off_road": -OFF_ROAD_PENALTY if left_road else 0.0,
+        "red_light": -RED_LIGHT_PENALTY if ran_red_light else 0.0,
     }
 
 

@@ -2,22 +2,24 @@
 
 An agent (the IL agent, the one DeFIX fixes) drives route × seed jobs; every ``every_n`` steps
 the sensor observation is kept with what the labels need (the reward, and from ground truth the
-hazard the autopilot would brake for: is it a stuck vehicle or obstacle, and of which scenario
-kind). Ground truth is used for labels only; the classifier sees the sensors.
+scenario actor the ego faces and its kind: a stuck vehicle or obstacle or braking car ahead, a
+jaywalker on its path, a red-light runner or turning car crossing it;
+``state_sampler.scenario_hazard``). Ground truth is used for labels only; the classifier sees the
+sensors.
 
 Three label rules (:func:`label_states`):
 
 * ``"paper"`` — the paper's Eq. (policy_classes): a state whose reward is positive is IL;
-  otherwise the class of the library policy for the scenario kind of the hazard in front of the
-  ego (IL when no policy covers it).
+  otherwise the class of the library policy for the scenario kind of the actor the ego faces
+  (IL when no policy covers it).
 * ``"window"`` — a mined failure's window: from the ego's first stop behind a stuck
   actor of kind K for as long as that actor stays the hazard, the class of K's policy. Why: on
   our reward a state behind a stuck car earns δ ≥ 0 and ξ·V = 0, so the paper's rule calls it a
   failure only once the 60-s standstill term fires (``labels_report`` gives the numbers).
-* ``"hazard"`` (default) — every state where a stuck actor of kind K is the hazard ahead
+* ``"hazard"`` (default) — every state where a scenario actor of kind K is the one the ego faces
   (within the label range, which grows with speed), moving or not: the policy takes over while
-  the IL agent is still approaching, not after it has driven into the car (docs/defix.md
-  measures both).
+  the IL agent is still approaching a stuck car, not after it has driven into it (docs/defix.md
+  measures both), and while a runner or a jaywalker is on or crossing its path.
 
 One job's samples go to one compressed ``.npz`` (rasters are sparse 0/255 planes: ~100× smaller
 than raw), written atomically, so an interrupted collection resumes by skipping finished jobs.
@@ -45,7 +47,7 @@ from defix_sumo.runtime.state_sampler import (  # noqa: F401 - re-exported: the 
 )
 from defix_sumo.runtime.workers import run_jobs
 from defix_sumo.sim.mini_scenario import mini_spec
-from defix_sumo.sim.scenario_file import STUCK_KINDS, load_scenario
+from defix_sumo.sim.scenario_file import SCENARIO_KINDS, load_scenario
 
 if TYPE_CHECKING:
     from defix_sumo.agents.policy_library import PolicyEntry
@@ -54,11 +56,12 @@ logger = logging.getLogger(__name__)
 
 LABEL_RULES = ("window", "hazard", "paper")
 
-LABELLED_KINDS = STUCK_KINDS
-"""Scenario kinds whose states the label rules can name: every rule keys on the hazard role,
-which the sampler records for stuck actors only (a red-light runner crosses the ego's path and
-is never the vehicle hazard ahead; a jaywalker is a pedestrian hazard). The loop fixes no other
-kind (``loop.pick_failure``)."""
+LABELLED_KINDS = frozenset(SCENARIO_KINDS)
+"""Scenario kinds whose states the label rules can name: every kind, since the sampler records
+the scenario actor the ego faces whichever rule finds it (``state_sampler.scenario_hazard``: the
+car ahead, the walker on the ego's path, the car crossing it). Failures with no scenario actor
+(the ego's own red-light runs, collisions with background traffic) have none to key on; the loop
+does not fix them (``loop.FIXABLE_KINDS``)."""
 
 
 @dataclass(frozen=True, slots=True)

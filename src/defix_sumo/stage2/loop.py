@@ -25,12 +25,15 @@ library (its files stay in ``RUN/lib/NAME/``), and its kind counts as tried.
 
 Pick rule: among the failure groups of the current agent on the training routes whose scenario
 kind is one RL can fix (``fixable_kinds``), whose states the classifier's labels can name
-(``classifier_data.LABELLED_KINDS``) and that no library policy covers or was tried, the kind
-with the most failure occurrences (ties: the first in ``fixable_kinds``); the loop stops when
-there is none, or after ``iterations``. Why the label condition: a policy whose states no label
-names gets an empty class, the classifier never hands it the wheel, and the iteration would
-"fix" a kind without changing the agent (red-light runners and jaywalkers until their labels exist;
-``pick.json`` lists them as ``unlabelled``).
+(``classifier_data.LABELLED_KINDS``: every scenario kind, since the labels name the scenario
+actor the ego faces, whether it stands ahead, walks onto its path or crosses it) and that no
+library policy covers or was tried, the kind with the most failure occurrences (ties: the first
+in ``fixable_kinds``); the loop stops when there is none, or after ``iterations``. Why the label
+condition: a policy whose states no label names gets an empty class, the classifier never hands
+it the wheel, and the iteration would "fix" a kind without changing the agent (``pick.json``
+lists such kinds as ``unlabelled``). Failures with no scenario actor (the ego's own red-light
+runs, collisions with background traffic) are not in ``FIXABLE_KINDS``: no actor names their
+states, and their minis have nothing scripted to rebuild (docs/defix.md, "What the loop fixes").
 
 Resumable at every point (``kill -9`` included): every step is skipped when its output says it
 finished (``scores.json``, ``metrics.json``, ``pick.json``), and the steps it calls resume on
