@@ -38,8 +38,12 @@ def test_pick_rule_skips_kinds_the_labels_cannot_name_and_breaks_ties_by_config_
         {"scenario_kind": "red_light_runner", "count": 4},
     ]
     fixable = ["stuck_vehicle", "red_light_runner", "static_obstacle", "jaywalker"]
-    assert pick_failure(groups, set(), fixable)["kind"] == "jaywalker"
-    assert pick_failure(groups[1:], set(), fixable)["kind"] == "red_light_runner"  # tie
+    first = pick_failure(groups, set(), fixable)
+    assert first["kind"] == "jaywalker"
+    assert first["left"] == {"static_obstacle": 4, "red_light_runner": 4}
+    assert "most failure occurrences (5)" in first["why"]
+    tie = pick_failure(groups[1:], set(), fixable)
+    assert tie["kind"] == "red_light_runner" and "a tie" in tie["why"]
     labelled = {"stuck_vehicle", "static_obstacle"}
     pick = pick_failure(groups, set(), fixable, labelled)
     assert pick["kind"] == "static_obstacle"
@@ -343,3 +347,12 @@ def test_route_sets_given_as_paths_are_filed_under_their_names_inside_the_run() 
     assert set_label("my_routes/one_case.rou.xml") == "one_case"
     with pytest.raises(ConfigError, match="two sets would be filed under one name"):
         LoopConfig(eval_sets=["a/short", "b/short"]).validate()
+
+
+def test_every_kind_the_loop_fixes_is_one_the_labels_can_name() -> None:
+    """Red-light runners and jaywalkers too: the loop is not stopped by a kind without labels."""
+    from defix_sumo.stage2.classifier_data import LABELLED_KINDS
+    from defix_sumo.stage2.loop import FIXABLE_KINDS
+
+    assert set(FIXABLE_KINDS) <= LABELLED_KINDS
+    assert {"red_light_runner", "jaywalker"} <= set(FIXABLE_KINDS)

@@ -270,3 +270,21 @@ def test_a_mini_names_its_source_log_relative_to_the_run_not_by_a_machine_path(
     assert str(logs) not in text and str(tmp_path) not in text
     spec = mini_spec(load_scenario(mini, NetworkMap(kit.TOWN_NET)))
     assert spec is not None and spec.source_log.startswith("cruise/logs/stuck_s")
+
+
+def test_a_success_line_past_the_routes_end_is_moved_to_it(town: NetworkMap) -> None:
+    """A stuck car near its route's end: the mini's success line goes to the end, not past it
+    (the mini was refused); one already on the route is left alone."""
+    from dataclasses import replace
+
+    from defix_sumo.resources import project_root
+    from defix_sumo.stage2.mine import _success_line_on_route
+
+    path = project_root() / "routes" / "mini" / "stuck_arterial.rou.xml"
+    scenario = load_scenario(path, town)
+    spec = mini_spec(scenario)
+    assert spec is not None
+    length = town.route_length(scenario.ego.edges)
+    assert _success_line_on_route(spec, path, town) == spec
+    beyond = _success_line_on_route(replace(spec, pass_progress_m=length + 4.1), path, town)
+    assert length - 0.01 <= beyond.pass_progress_m <= length

@@ -268,7 +268,18 @@ def pick_failure(
         return {"kind": None, "why": why, **info}
     top = max(counts.values())
     kind = next(k for k in fixable if counts.get(k) == top)
-    return {"kind": kind, "occurrences": top, "candidates": dict(counts), **info}
+    left = {k: n for k, n in counts.items() if k != kind}
+    why = f"{kind}: the most failure occurrences ({top}) of the fixable kinds not yet covered"
+    if list(counts.values()).count(top) > 1:
+        why += " (a tie: the first in fixable_kinds)"
+    return {
+        "kind": kind,
+        "occurrences": top,
+        "why": why,
+        "candidates": dict(counts),
+        "left": left,
+        **info,
+    }
 
 
 def run_loop(

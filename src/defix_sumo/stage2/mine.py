@@ -508,6 +508,24 @@ def _network_for(occ: Occurrence, cache: dict[str, NetworkMap | None]) -> Networ
     return cache[occ.net_file]
 
 
+def _success_line_on_route(spec: MiniSpec, route_file: Path, network: NetworkMap) -> MiniSpec:
+    """The spec with its success line moved back to the route's end if it lies past it.
+
+    A stuck car within ``PASS_MARGIN_M`` of the route's end put the line beyond it, and the
+    mini was refused (one of the 12 quick-loop training routes' five stuck cars, 2026-12-18):
+    the route ends there, so reaching its end past the car is the pass.
+    """
+    from defix_sumo.sim.scenario_file import ScenarioError, load_scenario
+
+    try:
+        length = network.route_length(load_scenario(route_file, network).ego.edges)
+    except ScenarioError:
+        return spec  # _check_mini names what is wrong with the file
+    if spec.pass_progress_m <= length:
+        return spec
+    return replace(spec, pass_progress_m=math.floor(length * 100.0) / 100.0)
+
+
 def _check_mini(path: Path, network: NetworkMap | None) -> str:
     """Why a written mini cannot run (``""``: it can), read as every consumer reads it."""
     from defix_sumo.sim.mini_scenario import mini_spec
@@ -589,6 +607,9 @@ def mine(
             skipped.append(f"{g.group}: no mini-scenario (route file {occ.route_file} not found)")
             continue
         spec = replace(mini_spec_for(g), source_log=relative_within(occ.log, source_root))
+        network = _network_for(occ, networks)
+        if network is not None:
+            spec = _success_line_on_route(spec, route_file, network)
         twin = next((w for w, ws, wr in written if same_situation(ws, spec, wr, route_file)), None)
         if twin is not None:
             # the same drive as a more frequent group's file: one mini-scenario, two groups
@@ -598,7 +619,6 @@ def mine(
         around = start_snapshot(Path(occ.log), spec, occ.time_s)
         if around is None:
             skipped.append(f"{g.group}: its log has no /surroundings; the mini draws fresh traffic")
-        network = _network_for(occ, networks)
         if around is not None and network is not None:
             around, misfits = fit_to_network(around, network, f"{target.name}")
             skipped.extend(misfits)

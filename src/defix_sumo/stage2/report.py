@@ -85,7 +85,9 @@ def render_report(run: Path) -> str:
         ),
         "",
     ]
+    lines += _picks(run)
     lines += _verdicts(run)
+    lines += _who_drove(run, sets)
     png = run / "infractions.png"
     plot_infractions(rows, png)
     lines += [f"![infractions per km by kind]({png.name})", ""]
@@ -93,6 +95,73 @@ def render_report(run: Path) -> str:
     text = "\n".join(lines)
     (run / "report.md").write_text(text)
     return text
+
+
+def _iterations(run: Path) -> list[Path]:
+    return sorted(run.glob("iter_*"), key=lambda p: int(p.name.split("_")[1]))
+
+
+def _picks(run: Path) -> list[str]:
+    """What each iteration picked, from which candidates, and what it left (``pick.json``)."""
+    lines = []
+    for it in _iterations(run):
+        pick = read_json(it / "pick.json")
+        if not isinstance(pick, dict):
+            continue
+        tried = ", ".join(pick.get("tried") or []) or "none"
+        covered = ", ".join(pick.get("covered") or []) or "none"
+        if pick.get("kind"):
+            left = ", ".join(f"{k} {n}" for k, n in (pick.get("left") or {}).items()) or "none"
+            lines.append(
+                f"- {it.name}: **{pick['kind']}** ({pick.get('occurrences')} occurrences); "
+                f"left: {left}; covered: {covered}; tried: {tried}"
+            )
+        else:
+            lines.append(f"- {it.name}: nothing picked: {pick.get('why')}")
+    return ["## What each iteration fixed", "", *lines, ""] if lines else []
+
+
+WHO_DROVE_TYPES = (
+    "red_light",
+    "collision_vehicle",
+    "collision_pedestrian",
+    "collision_static",
+    "agent_blocked",
+)
+"""Infraction types of the who-drove table, in its column order."""
+
+
+def _who_drove(run: Path, sets: list[str]) -> list[str]:
+    """Infractions per km of each kind while IL and while each policy drove the last DeFIX
+    agent (``summary.json`` → ``by_policy``): what each part of the agent costs."""
+    last = None
+    for it in _iterations(run):
+        scores = read_json(it / "scores.json")
+        if isinstance(scores, dict) and scores.get("accepted", True):
+            last = it
+    if last is None:
+        return []
+    head = "| set | driven by | km | share of steps | " + " | ".join(WHO_DROVE_TYPES) + " |"
+    lines = [
+        f"## Who drove the last DeFIX agent ({last.name}): infractions per km",
+        "",
+        head,
+        "|---|---|---|---|" + "---|" * len(WHO_DROVE_TYPES),
+    ]
+    for s in sets:
+        summary = read_json(last / f"eval_{s}" / "summary.json")
+        by_policy = summary.get("by_policy") if isinstance(summary, dict) else None
+        if not by_policy:
+            continue
+        steps = sum(int(v.get("steps", 0)) for v in by_policy.values()) or 1
+        for name, v in by_policy.items():
+            rates = v.get("per_km") or {}
+            cells = [f"{float(rates.get(t, 0.0)):.2f}" for t in WHO_DROVE_TYPES]
+            lines.append(
+                f"| {s} | {name} | {float(v.get('km', 0.0)):.2f} | "
+                f"{int(v.get('steps', 0)) / steps:.2f} | " + " | ".join(cells) + " |"
+            )
+    return [*lines, ""] if len(lines) > 4 else []
 
 
 def _verdicts(run: Path) -> list[str]:
