@@ -121,50 +121,91 @@ def test_a_braking_policy_hands_back_and_a_passing_one_only_for_so_long(vote_eve
     assert steps_until_il(1) == at_vote(held_votes + votes_to_return)
 
 
-def _observation(speed_mps: float) -> Any:
+def _observation(speed_mps: float, raster: bool = True) -> Any:
     """A sensor observation whose speed history says the ego drives at ``speed_mps``."""
     from defix_sumo.agents.base import SensorObservation
     from defix_sumo.runtime.episode import SPEED_HISTORY_LEN
 
     return SensorObservation(
-        None, np.zeros(2, np.float32), np.full(SPEED_HISTORY_LEN, speed_mps, np.float32)
+        np.zeros((1, 8, 8), np.uint8) if raster else None,
+        np.zeros(2, np.float32),
+        np.full(SPEED_HISTORY_LEN, speed_mps, np.float32),
     )
 
 
-def test_a_policy_that_holds_the_ego_still_hands_back_until_it_moves() -> None:
+class _BrakingPolicy:
+    """An RL policy that brakes, choosing every 5th step and holding in between (reading the
+    raster only when it chooses, as ``RLAgent`` does)."""
+
+    period = 5
+    last_action = 0  # brake
+
+    def __init__(self) -> None:
+        self.reset()
+
+    def reset(self) -> None:
+        self._steps = 0
+
+    @property
+    def deciding(self) -> bool:
+        return self._steps % self.period == 0
+
+    def decide(self, obs: Any) -> Any:
+        from defix_sumo.agents.base import Decision
+
+        assert obs.raster is not None or not self.deciding
+        self._steps += 1
+        return Decision(brake=True, lane_shift=0, policy="rl")
+
+
+@pytest.mark.parametrize("vote_every", [1, 5])
+def test_a_policy_that_holds_the_ego_still_hands_back_until_it_moves(vote_every: int) -> None:
     """The standstill limit: a policy the classifier keeps voting for, with the ego standing
-    still, hands back to IL after ``standstill_limit_steps``; votes for it count as IL votes
-    until the ego moves faster than MOVING_AGAIN_MPS, then it may take the wheel again."""
+    still, hands back to IL after ``standstill_limit_steps`` (on the next vote); votes for it
+    count as IL votes until the ego moves faster than MOVING_AGAIN_MPS, then it may take the
+    wheel again. Rasters come only where ``wants_raster`` asks, as in an episode: IL never
+    decides without one."""
     from defix_sumo.agents.base import Decision
     from defix_sumo.agents.defix_agent import MOVING_AGAIN_MPS
     from defix_sumo.agents.registry import AgentSpec, build_agent
 
-    limit = 40
-    options = (("library", str(MODEL_DIR)), ("vote_every", 1), ("standstill_limit_steps", limit))
-    agent = build_agent(AgentSpec("defix", None, options))
-    agent.vote = lambda obs: 1  # the classifier always votes for the first policy
-    agent.il.decide = lambda obs: Decision(brake=True, lane_shift=0, policy="il")
-    agent.policies[0].decide = lambda obs: Decision(brake=True, lane_shift=0, policy="rl")
-    agent.reset()
-    votes_to_switch = agent.switch.config.votes_to_switch
-    still = [agent.decide(_observation(0.0)).policy for _ in range(votes_to_switch + limit + 200)]
+    limit = 42  # not a multiple of vote_every: the count runs out between two votes
+    library = ("library", str(MODEL_DIR))
+
+    def built(limit_steps: int) -> Any:
+        options = (library, ("vote_every", vote_every), ("standstill_limit_steps", limit_steps))
+        agent = build_agent(AgentSpec("defix", None, options))
+        agent.vote = lambda obs: 1  # the classifier always votes for the first policy
+
+        def il_decides(obs: Any) -> Decision:
+            assert obs.raster is not None, "IL asked to decide without a raster"
+            return Decision(brake=True, lane_shift=0, policy="il")
+
+        agent.il.decide = il_decides
+        agent.policies[0] = _BrakingPolicy()
+        agent.reset()
+        return agent
+
+    def drive(agent: Any, speed_mps: float, steps: int) -> list[str]:
+        return [
+            agent.decide(_observation(speed_mps, agent.wants_raster())).policy
+            for _ in range(steps)
+        ]
+
+    agent = built(limit)
+    switch_steps = (agent.switch.config.votes_to_switch - 1) * vote_every
+    still = drive(agent, 0.0, switch_steps + limit + 200)
     took = still.index("rl")
-    assert took == votes_to_switch - 1
-    assert still[took : took + limit] == ["rl"] * limit  # `limit` steps standing still
-    assert set(still[took + limit :]) == {"il"}  # handed back, not given the wheel again standing
-    slow = [agent.decide(_observation(MOVING_AGAIN_MPS)).policy for _ in range(50)]
-    assert set(slow) == {"il"}  # creeping is not moving again
-    moving = [agent.decide(_observation(MOVING_AGAIN_MPS + 1.0)).policy for _ in range(50)]
-    assert moving.index("rl") == votes_to_switch - 1  # the bar lifts: three votes, then the policy
-    unlimited = build_agent(
-        AgentSpec("defix", None, (*options[:2], ("standstill_limit_steps", 0)))
-    )
-    unlimited.vote = agent.vote
-    unlimited.il.decide = agent.il.decide
-    unlimited.policies[0].decide = agent.policies[0].decide
-    unlimited.reset()
-    forever = [unlimited.decide(_observation(0.0)).policy for _ in range(limit + 200)]
-    assert set(forever[votes_to_switch - 1 :]) == {"rl"}
+    assert took == switch_steps
+    back = still.index("il", took)
+    # `limit` steps standing still, then IL on the next vote
+    assert limit <= back - took < limit + vote_every and back % vote_every == 0
+    assert set(still[back:]) == {"il"}  # not given the wheel again standing
+    assert set(drive(agent, MOVING_AGAIN_MPS, 50)) == {"il"}  # creeping is not moving again
+    moving = drive(agent, MOVING_AGAIN_MPS + 1.0, 50)
+    assert "rl" in moving  # the bar lifts: the classifier's votes count again
+    forever = drive(built(0), 0.0, switch_steps + limit + 200)
+    assert set(forever[switch_steps:]) == {"rl"}  # 0: no limit
 
 
 @pytest.mark.parametrize("kind", ["rl", "defix"])

@@ -218,7 +218,8 @@ def test_a_stuck_car_at_a_red_light_does_not_pay_speed() -> None:
 
 def _faced(run: kit.Run) -> list[tuple[str, str]]:
     """The scenario actor the ego faces at each step, as the classifier's labels read it."""
-    return [scenario_hazard(r.state, hazard_flags(r.state, LABEL_HAZARD_RULES)) for r in run.records]
+    rules = LABEL_HAZARD_RULES
+    return [scenario_hazard(r.state, hazard_flags(r.state, rules)) for r in run.records]
 
 
 def test_the_labels_name_the_actor_of_every_kind_the_ego_faces(
@@ -240,5 +241,6 @@ def test_the_labels_name_the_actor_of_every_kind_the_ego_faces(
     hit_s = next(
         i["time_s"] for i in runner_run.result.infractions if i["type"] == "collision_vehicle"
     )
-    runner_faced = [r.state.time_s for r, f in zip(runner_run.records, _faced(runner_run)) if f[0]]
+    faced = _faced(runner_run)
+    runner_faced = [r.state.time_s for r, f in zip(runner_run.records, faced, strict=True) if f[0]]
     assert min(runner_faced) < hit_s - 0.5

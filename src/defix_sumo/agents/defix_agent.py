@@ -35,6 +35,7 @@ import torch
 
 from defix_sumo.agents.base import Decision, SensorObservation
 from defix_sumo.agents.switching import IL_CLASS, PolicySwitch, SwitchConfig
+from defix_sumo.metrics.leaderboard import BLOCKED_SPEED_MPS
 
 LANE_CHANGES = (1, 3)
 """The RL action indices of *lane left* and *lane right* (``agents.base.ACTION_NAMES``)."""
@@ -154,7 +155,7 @@ class DefixAgent:
         """Vote (every ``vote_every`` steps), switch, and let the acting policy decide."""
         voting = self._step % self.vote_every == 0
         self._step += 1
-        self._watch_standstill(float(inputs.speed_history[-1]))
+        self._watch_standstill(float(inputs.speed_history[-1]), voting)
         logit = features = None
         if self.shared_features and (
             voting
@@ -185,16 +186,18 @@ class DefixAgent:
             return True
         return self.policies[self.active - 1].deciding
 
-    def _watch_standstill(self, speed_mps: float) -> None:
-        """The standstill limit (module docs): count, hand back, lift the bar once moving."""
-        from defix_sumo.metrics.leaderboard import BLOCKED_SPEED_MPS
+    def _watch_standstill(self, speed_mps: float, voting: bool) -> None:
+        """The standstill limit (module docs): count, hand back, lift the bar once moving.
 
+        The hand-back waits for a voting step (at most ``vote_every`` − 1 steps late): only
+        those are sure to have a raster (``wants_raster``), which the IL agent needs.
+        """
         limit = self.switch.config.standstill_limit_steps
         if self._barred != IL_CLASS and speed_mps > MOVING_AGAIN_MPS:
             self._barred = IL_CLASS
         still = self.active != IL_CLASS and speed_mps < BLOCKED_SPEED_MPS
         self._standstill_steps = self._standstill_steps + 1 if still else 0
-        if limit and self._standstill_steps >= limit:
+        if voting and limit and self._standstill_steps >= limit:
             self._barred, self._standstill_steps = self.active, 0
             self.switch.hand_back()
             self.active = IL_CLASS

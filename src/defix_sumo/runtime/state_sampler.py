@@ -2,10 +2,10 @@
 
 Every ``every_n``-th step's sensors, with what the label rules read from ground truth: the
 scenario actor the ego faces (:func:`scenario_hazard`: the hazard the autopilot's rules brake
-for, or a scenario car crossing the ego's path) and its kind. Why in ``runtime``: an evaluation can keep them
-while it drives (``EvalJob.samples_dir``), so a drive the loop needs both as a score and as
-classifier data runs once (``stage2.loop``); ``stage2.classifier_data`` labels them. Ground
-truth goes into the labels only; the classifier reads the sensor arrays.
+for, or a scenario car crossing the ego's path) and its kind. Why in ``runtime``: an evaluation
+can keep them while it drives (``EvalJob.samples_dir``), so a drive the loop needs both as a
+score and as classifier data runs once (``stage2.loop``); ``stage2.classifier_data`` labels
+them. Ground truth goes into the labels only; the classifier reads the sensor arrays.
 """
 
 from __future__ import annotations
@@ -111,8 +111,11 @@ def _segments_cross(
     bx1: float,
     by1: float,
 ) -> bool:
-    """Whether segments a and b intersect (proper crossings; collinear overlap is the vehicle
-    rule's case, a car ahead in the lane)."""
+    """Whether segments a and b intersect.
+
+    Proper crossings only: a collinear overlap is the vehicle rule's case, a car ahead in the
+    lane.
+    """
 
     def side(px: float, py: float, qx: float, qy: float, rx: float, ry: float) -> float:
         return (qx - px) * (ry - py) - (qy - py) * (rx - px)

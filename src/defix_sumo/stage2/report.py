@@ -132,8 +132,10 @@ WHO_DROVE_TYPES = (
 
 
 def _who_drove(run: Path, sets: list[str]) -> list[str]:
-    """Infractions per km of each kind while IL and while each policy drove the last DeFIX
-    agent (``summary.json`` → ``by_policy``): what each part of the agent costs."""
+    """Infractions per km of each kind while IL and while each policy drove the last DeFIX agent.
+
+    From ``summary.json`` → ``by_policy``: what each part of the agent costs.
+    """
     last = None
     for it in _iterations(run):
         scores = read_json(it / "scores.json")
