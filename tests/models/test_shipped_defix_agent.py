@@ -188,8 +188,7 @@ def test_a_policy_that_holds_the_ego_still_hands_back_until_it_moves(vote_every:
 
     def drive(agent: Any, speed_mps: float, steps: int) -> list[str]:
         return [
-            agent.decide(_observation(speed_mps, agent.wants_raster())).policy
-            for _ in range(steps)
+            agent.decide(_observation(speed_mps, agent.wants_raster())).policy for _ in range(steps)
         ]
 
     agent = built(limit)

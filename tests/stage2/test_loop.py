@@ -218,7 +218,10 @@ def test_a_policy_that_makes_validation_worse_is_rejected_and_the_loop_moves_on(
             type="agent_blocked", mini_scenario=f"{kind}.rou.xml", **doc, to_json=lambda: doc
         )
 
+    mined_from: list[str] = []
+
     def fake_mine(runs, out, scenario_kinds=None, source_root=None):  # noqa: ANN001
+        mined_from.extend(str(Path(r).relative_to(run)) for r in runs)
         groups = [group("stuck_vehicle", 3), group("static_obstacle", 2)]
         keep = [g for g in groups if scenario_kinds is None or g.scenario_kind in scenario_kinds]
         return SimpleNamespace(groups=keep)
@@ -249,21 +252,25 @@ def test_a_policy_that_makes_validation_worse_is_rejected_and_the_loop_moves_on(
     # each iteration drives them before its classifier, keeping their states as its held-out
     # data, and its verdict reads them again (a real evaluation resumes them: no second drive)
     assert drives.count("eval_val_il") == 4 and "iter_0/eval_short" not in drives
-    # (iteration 1 starts from the IL agent again: the rejection left nothing to switch to)
+    # iteration 1 starts from the IL agent again (the rejection left nothing to switch to) and
+    # mines iteration 0's drives of it instead of driving the training routes again
     assert shared == [
         ("iter_0/eval_train", "classifier_data/train"),
         ("eval_val_il", "classifier_data/held_out"),
-        ("iter_1/eval_train", "classifier_data/train"),
         ("eval_val_il", "classifier_data/held_out"),
     ]
+    assert "iter_1/eval_train" not in drives and "iter_2/eval_train" in drives
+    assert mined_from[:3] == ["iter_0/eval_train"] * 3  # iter_0's two mines, iter_1's first
     report = render_report(run)
     assert "DeFIX, iteration 1 (+ static_obstacle)" in report and "iteration 0 (" not in report
     assert "`stuck_vehicle_iter0` rejected" in report and "`static_obstacle_iter1` kept" in report
 
     drives.clear()
+    mined_from.clear()
     again = run_loop(cfg, run)  # resumed: every iteration is finished, only the pick of iter 2
     assert [i["accepted"] for i in again["iterations"]] == [False, True]
     assert all(not d.startswith(("iter_0", "iter_1")) for d in drives), drives
+    assert set(mined_from) == {"iter_2/eval_train"}  # the kept policy's agent, driven in iter 2
 
 
 @pytest.mark.slow

@@ -3,7 +3,8 @@
 Each iteration K writes ``RUN/iter_K/``:
 
 ========================  ==========================================================
-``eval_train/``           the current agent on the training routes (MCAP logs)
+``eval_train/``           the current agent on the training routes (MCAP logs; absent when
+                          the agent is the previous iteration's, whose drives are mined)
 ``mined/``                every failure group of those logs and its mini-scenario
 ``pick.json``             the failure kind this iteration fixes, and why (or why none)
 ``minis/``                the mini-scenarios of that kind (``mine --scenario-kind``)
@@ -316,6 +317,10 @@ def run_loop(
     """Where the current agent's validation drives are (the accept/reject reference)."""
     tried: list[str] = []
     """Kinds whose policy was rejected on the validation routes: not picked again."""
+    agent_drives: Path | None = None
+    """The current agent's drives of the training routes, once made: an iteration whose policy
+    was rejected leaves the agent as it was, and the next one mines the same drives again
+    instead of repeating them (same agent and seeds, same drives)."""
     done: list[dict[str, Any]] = []
     stopped = f"{n_iter} iterations done"
     for k in range(n_iter):
@@ -326,26 +331,33 @@ def run_loop(
             if finished.get("accepted", True):
                 agent = _defix_spec(il, lib_dir, it)
                 reference = it / "eval_val"
+                agent_drives = None
             else:
                 tried.append(str(finished["tried"]))
+                if (it / "eval_train" / "summary.json").is_file():
+                    agent_drives = it / "eval_train"
             continue
         t0 = time.perf_counter()
         timer = StepTimer(it / "timings.json", say)
-        say(f"iteration {k}: evaluate {agent.kind} on {cfg.train_routes}")
-        with timer.step("evaluate_train"):
-            _evaluate(
-                cfg,
-                agent,
-                cfg.train_routes,
-                cfg.train_seeds,
-                cfg.train_limit,
-                it / "eval_train",
-                record=True,
-                samples_dir=_shared_samples(cfg, agent, il, run_dir, cfg.train_routes, "train"),
-            )
+        if agent_drives is None:
+            agent_drives = it / "eval_train"
+            say(f"iteration {k}: evaluate {agent.kind} on {cfg.train_routes}")
+            with timer.step("evaluate_train"):
+                _evaluate(
+                    cfg,
+                    agent,
+                    cfg.train_routes,
+                    cfg.train_seeds,
+                    cfg.train_limit,
+                    agent_drives,
+                    record=True,
+                    samples_dir=_shared_samples(cfg, agent, il, run_dir, cfg.train_routes, "train"),
+                )
+        else:
+            say(f"iteration {k}: the agent is unchanged: its drives in {agent_drives.parent.name}")
         say(f"iteration {k}: mine")
         with timer.step("mine"):
-            result = mine([it / "eval_train"], it / "mined", source_root=run_dir)
+            result = mine([agent_drives], it / "mined", source_root=run_dir)
         pick = read_json(it / "pick.json")
         if not isinstance(pick, dict):
             covered = {e.scenario_kind for e in library.entries()} | set(tried)
@@ -360,9 +372,7 @@ def run_loop(
             break
         say(f"iteration {k}: fix {kind} ({pick['occurrences']} occurrences)")
         with timer.step("mine"):
-            minis = mine(
-                [it / "eval_train"], it / "minis", scenario_kinds=[kind], source_root=run_dir
-            )
+            minis = mine([agent_drives], it / "minis", scenario_kinds=[kind], source_root=run_dir)
         # groups that share a situation share a file: train on each drive once
         files = list(
             dict.fromkeys(it / "minis" / g.mini_scenario for g in minis.groups if g.mini_scenario)
@@ -438,7 +448,7 @@ def run_loop(
             atomic_write_json(it / "scores.json", scores)
             done.append(scores)
             continue
-        agent = new_agent
+        agent, agent_drives = new_agent, None
         if cfg.accept_routes is not None:
             reference = it / "eval_val"
         scores = {"iteration": k, "fixed": kind, "policy": name, "accepted": True, "sets": {}}
