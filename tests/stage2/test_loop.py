@@ -243,7 +243,9 @@ def test_a_policy_that_makes_validation_worse_is_rejected_and_the_loop_moves_on(
     assert first["accepted"] is False and first["tried"] == "stuck_vehicle"
     assert second["accepted"] is True and second["fixed"] == "static_obstacle"
     assert out["stopped"].startswith("iteration 2: no failure")
-    assert json.loads((run / "iter_1" / "pick.json").read_text())["tried"] == ["stuck_vehicle"]
+    pick_1 = json.loads((run / "iter_1" / "pick.json").read_text())
+    assert pick_1["tried"] == ["stuck_vehicle"] and pick_1["covered"] == []  # rejected: no policy
+    assert pick_1["kind"] == "static_obstacle" and pick_1["left"] == {}
     verdict = json.loads((run / "iter_0" / "accept.json").read_text())
     assert verdict["mean_delta_ds"] == pytest.approx(-40.0) and "rejected" in verdict["why"]
     names = [p["name"] for p in json.loads((run / "lib" / "manifest.json").read_text())["policies"]]

@@ -360,10 +360,10 @@ def run_loop(
             result = mine([agent_drives], it / "mined", source_root=run_dir)
         pick = read_json(it / "pick.json")
         if not isinstance(pick, dict):
-            covered = {e.scenario_kind for e in library.entries()} | set(tried)
+            covered = {e.scenario_kind for e in library.entries()}
             groups = [g.to_json() for g in result.groups]
-            pick = pick_failure(groups, covered, cfg.fixable_kinds, LABELLED_KINDS)
-            pick["tried"] = list(tried)
+            pick = pick_failure(groups, covered | set(tried), cfg.fixable_kinds, LABELLED_KINDS)
+            pick["covered"], pick["tried"] = sorted(covered), list(tried)
             atomic_write_json(it / "pick.json", pick)
         kind = pick.get("kind")
         if not kind:
