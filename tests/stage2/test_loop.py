@@ -363,5 +363,8 @@ def test_every_kind_the_loop_fixes_is_one_the_labels_can_name() -> None:
     from defix_sumo.stage2.classifier_data import LABELLED_KINDS
     from defix_sumo.stage2.loop import FIXABLE_KINDS
 
+    from defix_sumo.sim.scenario_file import SCENARIO_KINDS
+
     assert set(FIXABLE_KINDS) <= LABELLED_KINDS
-    assert {"red_light_runner", "jaywalker"} <= set(FIXABLE_KINDS)
+    assert set(FIXABLE_KINDS) == set(SCENARIO_KINDS)  # every kind with an actor
+    assert FIXABLE_KINDS[:4] == ("stuck_vehicle", "static_obstacle", "red_light_runner", "jaywalker")

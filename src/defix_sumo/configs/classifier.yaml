@@ -1,7 +1,7 @@
 # The DeFIX policy classifier (stage2/train_classifier.py): IL + one class per library policy,
 # trained from scratch on the IL agent's labelled drives.
 trunk: own                # own: a CNN of its own (the paper); il_features: a head on the IL net's frozen features, one image network a DeFIX step but a lower held-out recall (docs/benchmarks.md)
-label_rule: hazard        # hazard: while a stuck actor is the hazard ahead, moving too (docs/defix.md); window: from the first stop behind it; paper: reward <= 0
+label_rule: hazard        # hazard: while the ego faces a scenario actor of the policy's kind, moving too (docs/defix.md); window: from the first stop facing it; paper: reward <= 0
 epochs: 3
 batch_size: 64
 lr: 0.001

@@ -1,7 +1,9 @@
-# The README's main job: one DeFIX iteration from the shipped IL model on a subset, ending with
-# Table II (13–20 minutes on 2 cores; docs/defix.md). Train failures come from the first 12
-# `train` routes; DeFIX and the baselines are scored on the first 8 `short` and 2 `long` routes.
-iterations: 1
+# The README's main job: the DeFIX loop from the shipped IL model on a subset, going on until
+# every failure kind it mines has been tried (at most 6 iterations: one per scenario kind), ending
+# with Table II (docs/defix.md, "The quick loop", for its time). Train failures come from the
+# first 12 `train-fit` routes; DeFIX and the baselines are scored on the first 8 `short` and 2
+# `long` routes.
+iterations: 6
 il_checkpoint: models/il/best.pt  # the IL agent that brakes (docs/results.md, Table I)
 train_routes: train-fit  # train less its validation routes
 train_limit: 12

@@ -57,12 +57,15 @@ from defix_sumo.config import ConfigError, dump_yaml, load_yaml, refuse_reported
 from defix_sumo.io_utils import atomic_write_json, read_json
 from defix_sumo.runtime.episode import EpisodeConfig
 from defix_sumo.runtime.step_timer import StepTimer
+from defix_sumo.sim.scenario_file import SCENARIO_KINDS
 
 logger = logging.getLogger(__name__)
 
-FIXABLE_KINDS = ("stuck_vehicle", "static_obstacle", "red_light_runner", "jaywalker")
-"""Scenario kinds an RL policy is trained for by default (background failures have no actor to
-rebuild a mini-scenario around)."""
+FIXABLE_KINDS = tuple(SCENARIO_KINDS)
+"""Scenario kinds an RL policy is trained for by default: every kind a scenario spawns an actor
+for (stuck vehicle, static obstacle, red-light runner, jaywalker, leading brake, oncoming left
+turn), in that order for ties. Background failures have no scripted actor to rebuild a
+mini-scenario around (module docs)."""
 
 
 @dataclass(slots=True)
