@@ -89,7 +89,7 @@ def hazard_flags(state: PrivilegedState, config: AutopilotConfig | None = None) 
     Returns:
         ``brake`` (any rule fired), ``red_light``, ``pedestrian``, ``vehicle`` (bools),
         ``red_light_id`` (tls id), ``pedestrian_id``, ``vehicle_id`` (the nearest actor that
-        triggered the rule, ``""`` if none), ``vehicle_role`` (its role) and
+        triggered the rule, ``""`` if none), ``pedestrian_role``, ``vehicle_role`` (their roles) and
         ``is_stuck_vehicle_hazard`` (the vehicle rule fired for an actor whose role is in
         :data:`STUCK_ROLES`; a background car queued behind a stuck one does not count).
     """
@@ -110,9 +110,6 @@ def hazard_flags(state: PrivilegedState, config: AutopilotConfig | None = None) 
             if stoppable:
                 red_id = tls.tls_id
 
-    ped_id = ""
-    veh_id = ""
-    veh_role = ""
     # Cheap pure-Python pre-filter: only actors that could satisfy a rule reach numpy, whose
     # per-call overhead dominates for a handful of actors.
     rng = max(c.vehicle_min_range_m, c.vehicle_headway_s * v)
@@ -138,7 +135,8 @@ def hazard_flags(state: PrivilegedState, config: AutopilotConfig | None = None) 
             if d2 < reach * reach:
                 vehicles.append(a)
 
-    ped_id = _walker_hazard(c, ego.x, ego.y, ego.length, cy, sy, walkers) if walkers else ""
+    walker = _walker_hazard(c, ego.x, ego.y, ego.length, cy, sy, walkers) if walkers else None
+    ped_id = walker.actor_id if walker is not None else ""
     veh_id = ""
     veh_role = ""
     best_eff = math.inf
@@ -173,6 +171,7 @@ def hazard_flags(state: PrivilegedState, config: AutopilotConfig | None = None) 
         "vehicle": bool(veh_id),
         "red_light_id": red_id,
         "pedestrian_id": ped_id,
+        "pedestrian_role": walker.role if walker is not None else "",
         "vehicle_id": veh_id,
         "vehicle_role": veh_role,
         "is_stuck_vehicle_hazard": bool(veh_id) and veh_role in STUCK_ROLES,
@@ -187,8 +186,8 @@ def _walker_hazard(
     cy: float,
     sy: float,
     walkers: list[ActorState],
-) -> str:
-    """Id of the nearest walker (by distance to the ego front) that is a hazard, or ``""``.
+) -> ActorState | None:
+    """The nearest walker (by distance to the ego front) that is a hazard, or ``None``.
 
     Plain Python: a step sees a handful of walkers, where numpy's per-call overhead would cost
     more than the arithmetic.
@@ -198,7 +197,7 @@ def _walker_hazard(
     ray = c.ego_ray_m
     ux, uy = ray * cy, ray * sy
     span = c.walker_behind_m + c.walker_ahead_m
-    best_id = ""
+    best: ActorState | None = None
     best_d = math.inf
     for a in walkers:
         wx, wy = a.x, a.y
@@ -209,19 +208,27 @@ def _walker_hazard(
             # Segment test for moving walkers: q + s·w, s in [0, 1].
             hx, hy = math.cos(a.yaw), math.sin(a.yaw)
             vx, vy = span * hx, span * hy
-            denom = ux * vy - uy * vx
-            if abs(denom) > 1e-6:
-                dx = wx - c.walker_behind_m * hx - px
-                dy = wy - c.walker_behind_m * hy - py
-                tt = (dx * vy - dy * vx) / denom
-                ss = (dx * uy - dy * ux) / denom
-                hit = 0.0 <= tt <= 1.0 and 0.0 <= ss <= 1.0
+            qx, qy = wx - c.walker_behind_m * hx, wy - c.walker_behind_m * hy
+            hit = segments_intersect(px, py, ux, uy, qx, qy, vx, vy)
         if hit:
             d = math.hypot(wx - px, wy - py)
             if d < best_d:
                 best_d = d
-                best_id = a.actor_id
-    return best_id
+                best = a
+    return best
+
+
+def segments_intersect(
+    px: float, py: float, ux: float, uy: float, qx: float, qy: float, vx: float, vy: float
+) -> bool:
+    """Whether segments p + t·u and q + s·v (t, s in [0, 1]) meet; parallel ones never do."""
+    denom = ux * vy - uy * vx
+    if abs(denom) <= 1e-6:
+        return False
+    dx, dy = qx - px, qy - py
+    t = (dx * vy - dy * vx) / denom
+    s = (dx * uy - dy * ux) / denom
+    return 0.0 <= t <= 1.0 and 0.0 <= s <= 1.0
 
 
 class Autopilot:

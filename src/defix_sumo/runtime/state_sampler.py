@@ -17,11 +17,11 @@ from typing import Any
 
 import numpy as np
 
-from defix_sumo.agents.autopilot import AutopilotConfig, hazard_flags
+from defix_sumo.agents.autopilot import AutopilotConfig, hazard_flags, segments_intersect
 from defix_sumo.io_utils import atomic_write_bytes
 from defix_sumo.metrics.leaderboard import BLOCKED_SPEED_MPS as STANDSTILL_MPS
 from defix_sumo.runtime.episode import StepRecord
-from defix_sumo.sim.state import ActorState, PrivilegedState
+from defix_sumo.sim.state import BACKGROUND_ROLE, ActorState, PrivilegedState
 
 STANDSTILL_KEEP_ONE_IN = 4
 """Of the sampled standstill states only one in this many is kept: the IL agent waits up to
@@ -34,8 +34,6 @@ stuck car (and a mini-scenario starts it 8–15 m behind), which the window labe
 call a failure's state. Moving, the range grows with speed as the autopilot's does."""
 
 LABEL_HAZARD_RULES = AutopilotConfig(vehicle_min_range_m=LABEL_VEHICLE_RANGE_M)
-
-BACKGROUND_ROLE = "background"
 
 CROSSING_HORIZON_S = 3.0
 """How far ahead in time the crossing rule draws both paths [s]: the autopilot's vehicle headway
@@ -66,11 +64,9 @@ def scenario_hazard(state: PrivilegedState, flags: dict[str, Any]) -> tuple[str,
     role = str(flags.get("vehicle_role", ""))
     if flags.get("vehicle_id") and role not in ("", BACKGROUND_ROLE):
         return role, str(flags["vehicle_id"])
-    walker = str(flags.get("pedestrian_id", ""))
-    if walker:
-        for a in state.actors:
-            if a.actor_id == walker and a.role != BACKGROUND_ROLE:
-                return a.role, a.actor_id
+    role = str(flags.get("pedestrian_role", ""))
+    if flags.get("pedestrian_id") and role not in ("", BACKGROUND_ROLE):
+        return role, str(flags["pedestrian_id"])
     crossing = _crossing_actor(state)
     if crossing is not None:
         return crossing.role, crossing.actor_id
@@ -82,8 +78,7 @@ def _crossing_actor(state: PrivilegedState) -> ActorState | None:
     ego = state.ego
     cy, sy = math.cos(ego.yaw), math.sin(ego.yaw)
     reach = max(CROSSING_MIN_REACH_M, CROSSING_HORIZON_S * max(0.0, ego.speed))
-    ax0, ay0 = ego.x + 0.5 * ego.length * cy, ego.y + 0.5 * ego.length * sy
-    ax1, ay1 = ax0 + reach * cy, ay0 + reach * sy
+    ax, ay = ego.x + 0.5 * ego.length * cy, ego.y + 0.5 * ego.length * sy
     best: ActorState | None = None
     best_d2 = math.inf
     for a in state.actors:
@@ -94,37 +89,11 @@ def _crossing_actor(state: PrivilegedState) -> ActorState | None:
         if d2 >= best_d2 or d2 > (reach + a_reach + a.length) ** 2:
             continue
         ca, sa = math.cos(a.yaw), math.sin(a.yaw)
-        bx0, by0 = a.x - 0.5 * a.length * ca, a.y - 0.5 * a.length * sa
-        bx1, by1 = a.x + (0.5 * a.length + a_reach) * ca, a.y + (0.5 * a.length + a_reach) * sa
-        if _segments_cross(ax0, ay0, ax1, ay1, bx0, by0, bx1, by1):
+        span = a.length + a_reach  # from its rear bumper to a_reach ahead of its front
+        bx, by = a.x - 0.5 * a.length * ca, a.y - 0.5 * a.length * sa
+        if segments_intersect(ax, ay, reach * cy, reach * sy, bx, by, span * ca, span * sa):
             best, best_d2 = a, d2
     return best
-
-
-def _segments_cross(
-    ax0: float,
-    ay0: float,
-    ax1: float,
-    ay1: float,
-    bx0: float,
-    by0: float,
-    bx1: float,
-    by1: float,
-) -> bool:
-    """Whether segments a and b intersect.
-
-    Proper crossings only: a collinear overlap is the vehicle rule's case, a car ahead in the
-    lane.
-    """
-
-    def side(px: float, py: float, qx: float, qy: float, rx: float, ry: float) -> float:
-        return (qx - px) * (ry - py) - (qy - py) * (rx - px)
-
-    d1 = side(bx0, by0, bx1, by1, ax0, ay0)
-    d2 = side(bx0, by0, bx1, by1, ax1, ay1)
-    d3 = side(ax0, ay0, ax1, ay1, bx0, by0)
-    d4 = side(ax0, ay0, ax1, ay1, bx1, by1)
-    return d1 * d2 < 0.0 and d3 * d4 < 0.0
 
 
 class StateSampler:

@@ -28,6 +28,10 @@ def yaw_to_sumo_angle(yaw: float) -> float:
     return (90.0 - math.degrees(yaw)) % 360.0
 
 
+BACKGROUND_ROLE = "background"
+"""The role of an actor no scenario spawned (``ActorState.role``)."""
+
+
 @dataclass(slots=True)
 class ActorState:
     """A vehicle, pedestrian or static obstacle near the ego."""
@@ -41,7 +45,7 @@ class ActorState:
     speed: float
     length: float
     width: float
-    role: str = "background"
+    role: str = BACKGROUND_ROLE
     """``"background"`` or the scenario kind that spawned it (``"stuck_vehicle"``, ...)."""
     lane_id: str = ""
 

@@ -26,6 +26,11 @@ LABELS = {
 }
 
 
+def _iterations(run: Path) -> list[Path]:
+    """The run's ``iter_K`` folders, in iteration order."""
+    return sorted(run.glob("iter_*"), key=lambda p: int(p.name.split("_")[1]))
+
+
 def _rows(run: Path) -> list[tuple[str, dict[str, dict[str, Any]]]]:
     cfg = read_json(run / "loop.json") or {}
     sets = [set_label(s) for s in (cfg.get("config") or {}).get("eval_sets") or ["short", "long"]]
@@ -35,7 +40,7 @@ def _rows(run: Path) -> list[tuple[str, dict[str, dict[str, Any]]]]:
         found = {s: read_json(run / "baselines" / name / s / "summary.json") for s in sets}
         if any(isinstance(v, dict) for v in found.values()):
             rows.append((LABELS.get(name, name), {k: v for k, v in found.items() if v}))
-    for it in sorted(run.glob("iter_*"), key=lambda p: int(p.name.split("_")[1])):
+    for it in _iterations(run):
         scores = read_json(it / "scores.json")
         if not isinstance(scores, dict) or not scores.get("accepted", True):
             continue
@@ -95,10 +100,6 @@ def render_report(run: Path) -> str:
     text = "\n".join(lines)
     (run / "report.md").write_text(text)
     return text
-
-
-def _iterations(run: Path) -> list[Path]:
-    return sorted(run.glob("iter_*"), key=lambda p: int(p.name.split("_")[1]))
 
 
 def _picks(run: Path) -> list[str]:
@@ -169,7 +170,7 @@ def _who_drove(run: Path, sets: list[str]) -> list[str]:
 def _verdicts(run: Path) -> list[str]:
     """Each iteration's accept/reject decision on the validation routes (``accept.json``)."""
     lines = []
-    for it in sorted(run.glob("iter_*"), key=lambda p: int(p.name.split("_")[1])):
+    for it in _iterations(run):
         decision = read_json(it / "accept.json")
         if isinstance(decision, dict):
             lines.append(f"- {it.name}: `{decision.get('policy')}` {decision.get('why')}")
@@ -179,7 +180,7 @@ def _verdicts(run: Path) -> list[str]:
 def _timings(run: Path) -> list[str]:
     """Where the run's wall time went: minutes per step and iteration (``timings.json``)."""
     columns: list[tuple[str, dict[str, float]]] = []
-    for it in sorted(run.glob("iter_*"), key=lambda p: int(p.name.split("_")[1])):
+    for it in _iterations(run):
         found = read_json(it / "timings.json")
         if isinstance(found, dict):
             columns.append((it.name, {k: float(v) for k, v in found.items()}))
