@@ -24,6 +24,23 @@ def git_commit() -> str:
     return out.stdout.strip() or "unknown"
 
 
+def cpu_model() -> str:
+    """The CPU's model name (``AMD EPYC``), as ``/proc/cpuinfo`` gives it.
+
+    Torch and ONNX Runtime pick kernels by CPU type, so floating-point results, and with them
+    a learned agent's trajectories, can differ in the last bits between CPU models: a recorded
+    drive is reproduced exactly only on the CPU model that drove it.
+    """
+    cpu = platform.processor() or platform.machine()
+    try:
+        with open("/proc/cpuinfo", encoding="utf-8") as f:
+            names = [line.split(":", 1)[1].strip() for line in f if line.startswith("model name")]
+        cpu = names[0] if names else cpu
+    except OSError:
+        pass
+    return cpu
+
+
 def machine_description() -> str:
     """The machine running this: ``2-core AMD EPYC, 24 GiB, no GPU; torch 2.13.0+cpu, SUMO 1.28.0``.
 
@@ -32,13 +49,7 @@ def machine_description() -> str:
     """
     import torch
 
-    cpu = platform.processor() or platform.machine()
-    try:
-        with open("/proc/cpuinfo", encoding="utf-8") as f:
-            names = [line.split(":", 1)[1].strip() for line in f if line.startswith("model name")]
-        cpu = names[0] if names else cpu
-    except OSError:
-        pass
+    cpu = cpu_model()
     try:
         mem = f", {os.sysconf('SC_PAGE_SIZE') * os.sysconf('SC_PHYS_PAGES') / 2**30:.0f} GiB"
     except (ValueError, OSError, AttributeError):

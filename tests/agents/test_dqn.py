@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import numpy as np
@@ -13,7 +14,7 @@ from defix_sumo.agents.checkpoint import save_checkpoint
 from defix_sumo.agents.dqn import KIND, DQNPolicyNet, QHead, RLAgent, policy_from_il
 from defix_sumo.agents.il_net import KIND as IL_KIND
 from defix_sumo.agents.il_net import BrakeNet
-from defix_sumo.agents.policy_library import PolicyEntry, PolicyLibrary
+from defix_sumo.agents.policy_library import FORMAT, PolicyEntry, PolicyLibrary
 from defix_sumo.errors import CheckpointError
 
 
@@ -116,6 +117,44 @@ def test_library_manifest_round_trip(il_ckpt: Path, tmp_path: Path) -> None:
     (tmp_path / "lib" / "manifest.json").write_text("[1, 2]")
     with pytest.raises(CheckpointError, match="manifest"):
         again.entries()
+
+
+def test_the_library_keeps_the_il_checkpoint_its_policies_were_trained_on(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """The manifest's ``il_checkpoint`` survives adding and removing policies, and the DeFIX
+    agent of the library brakes with that IL net unless told another."""
+    from defix_sumo.agents import defix_agent
+    from defix_sumo.resources import project_root
+
+    lib = PolicyLibrary(tmp_path / "lib")
+    assert lib.il_checkpoint is None
+    lib.set_il_checkpoint("models/il/best.pt")
+    lib.add(PolicyEntry("stuck", "agent_blocked", "stuck_vehicle", [], 0.9, "s/best.pt"))
+    lib.add(PolicyEntry("runner", "collision_vehicle", "red_light_runner", [], 0.5, "r/best.pt"))
+    assert lib.remove("runner")
+    again = PolicyLibrary(tmp_path / "lib")
+    assert again.il_checkpoint == "models/il/best.pt" and again.names() == ["stuck"]
+
+    built: list[Path] = []
+
+    class Recorded:
+        def __init__(self, il: Path, clf: Path, lib: Path, switch: object) -> None:
+            built.append(Path(il))
+
+    monkeypatch.setattr(defix_agent, "DefixAgent", Recorded)
+    defix_agent.defix_from_library(tmp_path / "lib")
+    defix_agent.defix_from_library(tmp_path / "lib", il_checkpoint=tmp_path / "other.pt")
+    assert built == [project_root() / "models" / "il" / "best.pt", tmp_path / "other.pt"]
+    (tmp_path / "old").mkdir()  # a library that names no IL: the first shipped ones'
+    (tmp_path / "old" / "manifest.json").write_text(json.dumps({"format": FORMAT}))
+    defix_agent.defix_from_library(tmp_path / "old")
+    assert built[2] == project_root() / defix_agent.DEFAULT_IL
+    (tmp_path / "old" / "manifest.json").write_text(
+        json.dumps({"format": FORMAT, "il_checkpoint": 3})
+    )
+    with pytest.raises(CheckpointError, match="il_checkpoint must be a path"):
+        defix_agent.defix_from_library(tmp_path / "old")
 
 
 def test_dqn_policy_rebuilds_from_its_kwargs(il_ckpt: Path) -> None:

@@ -144,6 +144,11 @@ def test_tiny_loop_killed_then_resumed_then_reported(tmp_path: Path) -> None:
     shipped = tmp_path / "shipped"
     assert main(["ship", str(run), "--iteration", "0", "--out", str(shipped)]) == 0
     card = json.loads((shipped / "model.json").read_text())
+    from defix_sumo.agents.policy_library import PolicyLibrary
+
+    # the run's library and the shipped one name the IL net their policies read
+    assert PolicyLibrary(run / "lib").il_checkpoint == "models/il_d2/best.pt"
+    assert PolicyLibrary(shipped).il_checkpoint == "models/il_d2/best.pt"
     assert card["evaluation"]["short"]["mean"] == scores["sets"]["short"]["mean"]
     assert set(card["sha256"]) == {"classifier/best.pt", "stuck_vehicle_iter0/best.pt"}
     for path in shipped.rglob("*"):
@@ -163,6 +168,29 @@ def test_tiny_loop_killed_then_resumed_then_reported(tmp_path: Path) -> None:
     (theirs,) = json.loads((again / "summary.json").read_text())["routes"]
     for key in ("route_id", "steps", "rc", "is", "ds", "infractions", "driven_by_policy"):
         assert theirs[key] == mine[key], key
+    # ... and its card keeps that run, outcome by outcome, for a user to drive again
+    from defix_sumo.stage2.ship import REPRODUCED_KEYS
+
+    (kept,) = card["reproduce"]["runs"]
+    assert kept["route_file"] == f"routes/short/{mine['route_id']}.rou.xml"
+    assert {k: kept[k] for k in REPRODUCED_KEYS} == {k: mine[k] for k in REPRODUCED_KEYS}
+    assert kept["route_file"] in (shipped / "README.md").read_text()
+
+
+def test_a_run_resumed_with_another_il_checkpoint_is_refused(tmp_path: Path) -> None:
+    """The library records the loop's IL net; a resume naming another one is refused, since
+    the library's policies read the recorded net's features."""
+    from defix_sumo.agents.policy_library import PolicyLibrary
+    from defix_sumo.config import ConfigError
+    from defix_sumo.resources import project_root
+    from defix_sumo.stage2.loop import _record_il
+
+    library = PolicyLibrary(tmp_path / "lib")
+    _record_il(library, str(project_root() / "models" / "il" / "best.pt"))
+    assert library.il_checkpoint == "models/il/best.pt"
+    _record_il(library, str(project_root() / "models" / "il" / "best.pt"))  # the same: fine
+    with pytest.raises(ConfigError, match="il_checkpoint is models/il/best.pt.*il_d2"):
+        _record_il(library, str(project_root() / "models" / "il_d2" / "best.pt"))
 
 
 def test_shipping_an_unfinished_iteration_is_a_clear_error(

@@ -218,16 +218,26 @@ class DefixAgent:
         self.active, self.last_vote = active, vote
 
 
+DEFAULT_IL = "models/il_d2/best.pt"
+"""The IL agent of a library whose manifest names none (the first shipped libraries')."""
+
+
 def defix_from_library(
     library: str | os.PathLike[str],
     il_checkpoint: str | os.PathLike[str] | None = None,
     classifier_checkpoint: str | os.PathLike[str] | None = None,
     switch: SwitchConfig | None = None,
 ) -> DefixAgent:
-    """The DeFIX agent of a library: its ``classifier/best.pt`` and the shipped IL model."""
+    """The DeFIX agent of a library: its ``classifier/best.pt`` and the IL model it names.
+
+    The IL agent is ``il_checkpoint`` if given, else the one the library's manifest records (its
+    policies' frozen features are that net's), else ``DEFAULT_IL`` (libraries that record none).
+    """
+    from defix_sumo.agents.policy_library import PolicyLibrary
     from defix_sumo.resources import project_root
 
     lib = Path(library)
-    il = il_checkpoint or project_root() / "models" / "il_d2" / "best.pt"
+    recorded = PolicyLibrary(lib).il_checkpoint
+    il = il_checkpoint or project_root() / (recorded or DEFAULT_IL)
     clf = classifier_checkpoint or lib / "classifier" / "best.pt"
     return DefixAgent(il, clf, lib, switch)

@@ -2,9 +2,10 @@
 
 Each policy lives in ``LIB_DIR/NAME/`` (``best.pt``, ``metrics.json``, ``config.yaml``, the
 learning curve); the manifest lists name, failure kind, scenario kind, training scenarios,
-evaluation success rate and checkpoint path (relative to the library). The manifest is rewritten
-atomically, so a crash never leaves a half-written library, and adding a policy under a name that
-exists replaces that entry.
+evaluation success rate and checkpoint path (relative to the library), and the IL checkpoint whose
+frozen features the policies read (``il_checkpoint``: the DeFIX agent of the library must brake
+with that IL agent, not another). The manifest is rewritten atomically, so a crash never leaves a
+half-written library, and adding a policy under a name that exists replaces that entry.
 """
 
 from __future__ import annotations
@@ -70,20 +71,49 @@ class PolicyLibrary:
         """``LIB_DIR/manifest.json``."""
         return self.root / MANIFEST
 
-    def entries(self) -> list[PolicyEntry]:
-        """The policies, in the order they were added (empty for a new library)."""
+    def _manifest(self) -> dict[str, Any]:
         if not self.manifest_path.exists():
-            return []
+            return {"format": FORMAT, "policies": []}
         data = read_json(self.manifest_path)
         if not isinstance(data, dict) or data.get("format") != FORMAT:
             raise CheckpointError(
                 f"{self.manifest_path}: not a policy library manifest (expected a JSON object "
                 f'with "format": "{FORMAT}")'
             )
+        return data
+
+    def _write(self, entries: list[PolicyEntry], il_checkpoint: str | None) -> None:
+        data: dict[str, Any] = {"format": FORMAT}
+        if il_checkpoint:
+            data["il_checkpoint"] = il_checkpoint
+        data["policies"] = [asdict(e) for e in entries]
+        self.root.mkdir(parents=True, exist_ok=True)
+        atomic_write_json(self.manifest_path, data)
+
+    def entries(self) -> list[PolicyEntry]:
+        """The policies, in the order they were added (empty for a new library)."""
         try:
-            return [PolicyEntry(**e) for e in data.get("policies", [])]
+            return [PolicyEntry(**e) for e in self._manifest().get("policies", [])]
         except TypeError as exc:
             raise CheckpointError(f"{self.manifest_path}: malformed policy entry ({exc})") from exc
+
+    @property
+    def il_checkpoint(self) -> str | None:
+        """The IL checkpoint the policies were trained on, as recorded (``None``: not recorded).
+
+        A relative path is relative to the project root (``models/il/best.pt``), so a shipped
+        library names no directory of the machine that made it.
+        """
+        value = self._manifest().get("il_checkpoint")
+        if value is not None and not isinstance(value, str):
+            raise CheckpointError(
+                f"{self.manifest_path}: il_checkpoint must be a path string, got {value!r}"
+            )
+        return value or None
+
+    def set_il_checkpoint(self, path: str) -> None:
+        """Record the IL checkpoint the library's policies read their features from."""
+        self._write(self.entries(), path)
 
     def names(self) -> list[str]:
         """Policy names."""
@@ -111,11 +141,7 @@ class PolicyLibrary:
         if not entry.created:
             entry.created = time.strftime("%Y-%m-%dT%H:%M:%S%z")
         entries = [e for e in self.entries() if e.name != entry.name] + [entry]
-        self.root.mkdir(parents=True, exist_ok=True)
-        atomic_write_json(
-            self.manifest_path,
-            {"format": FORMAT, "policies": [asdict(e) for e in entries]},
-        )
+        self._write(entries, self.il_checkpoint)
 
     def remove(self, name: str) -> bool:
         """Take a policy out of the manifest (its files stay); ``False`` if it was not there.
@@ -127,7 +153,5 @@ class PolicyLibrary:
         kept = [e for e in entries if e.name != name]
         if len(kept) == len(entries):
             return False
-        atomic_write_json(
-            self.manifest_path, {"format": FORMAT, "policies": [asdict(e) for e in kept]}
-        )
+        self._write(kept, self.il_checkpoint)
         return True

@@ -181,6 +181,27 @@ def _project_path(p: str) -> Path:
     return path if path.is_absolute() else project_root() / path
 
 
+def _record_il(library: Any, il: str) -> None:
+    """Name the loop's IL checkpoint in its library (relative to the project when inside it).
+
+    So ``evaluate --agent defix --library RUN/lib`` brakes with the IL agent the policies were
+    trained on. A resumed run whose library names another IL is refused: its policies read
+    the other net's features.
+    """
+    from defix_sumo.io_utils import relative_within
+    from defix_sumo.resources import project_root
+
+    shown = relative_within(il, project_root())
+    recorded = library.il_checkpoint
+    if recorded is None:
+        library.set_il_checkpoint(shown)
+    elif (project_root() / recorded).resolve() != Path(il).resolve():
+        raise ConfigError(
+            f"{library.manifest_path}: il_checkpoint is {recorded}, but the loop's config names "
+            f"{shown}; resume with the IL checkpoint the library was trained on, or a new --run"
+        )
+
+
 def _network(cfg: LoopConfig) -> Path:
     from defix_sumo.resources import resolve_network
 
@@ -314,6 +335,7 @@ def run_loop(
         raise FileNotFoundError(f"{il}: the IL checkpoint the loop starts from is missing")
     lib_dir = run_dir / "lib"
     library = PolicyLibrary(lib_dir)
+    _record_il(library, il)
     n_iter = cfg.iterations if iterations is None else iterations
     agent = AgentSpec("il", il)
     reference = run_dir / "eval_val_il"

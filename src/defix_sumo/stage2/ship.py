@@ -23,13 +23,17 @@ from typing import Any
 
 from defix_sumo.agents.policy_library import PolicyEntry, PolicyLibrary
 from defix_sumo.io_utils import atomic_write_bytes, atomic_write_json, read_json, relative_within
-from defix_sumo.provenance import git_commit, machine_description, shown_path
-from defix_sumo.resources import ResourceError, project_root
+from defix_sumo.provenance import cpu_model, git_commit, machine_description, shown_path
+from defix_sumo.resources import ResourceError, project_root, resolve_routes
 from defix_sumo.stage2.loop import set_label
 
 POLICY_FILES = ("best.pt", "config.yaml", "metrics.json", "learning_curve.png")
 CLASSIFIER_FILES = ("best.pt", "metrics.json", "confusion.png")
 _MCAP_PATH = re.compile(r'[^\s"<>]+\.mcap')
+REPRODUCE_RUNS = 3
+"""Runs of the loop's own evaluation the card keeps for a user (and a test) to drive again."""
+REPRODUCED_KEYS = ("steps", "rc", "is", "ds", "termination", "infractions", "driven_by_policy")
+"""What a run kept in the card must come out as again (``infractions`` in full)."""
 
 
 def _need(path: Path, what: str) -> Path:
@@ -87,6 +91,20 @@ def _library_at(run: Path, iteration: int) -> list[PolicyEntry]:
     return entries
 
 
+def _il_of(run: Path) -> str:
+    """The IL checkpoint the run's policies read: its library's record, else its config's."""
+    import yaml
+
+    recorded = PolicyLibrary(run / "lib").il_checkpoint
+    if recorded:
+        return relative_within(recorded, project_root())
+    cfg = yaml.safe_load(_need(run / "config.yaml", "loop config").read_text()) or {}
+    il = cfg.get("il_checkpoint") if isinstance(cfg, dict) else None
+    if not il:
+        raise ResourceError(f"{run / 'config.yaml'}: names no il_checkpoint")
+    return relative_within(str(il), project_root())
+
+
 def _ship_minis(entry: PolicyEntry, run: Path, out: Path) -> dict[str, str]:
     """Copy a policy's training minis to ``out/minis/<kind>/``; old path → shipped path."""
     from defix_sumo.sim.mini_scenario import MINI_PREFIX
@@ -141,6 +159,7 @@ def ship(
     entries = _library_at(run, iteration)
     out.mkdir(parents=True, exist_ok=True)
     lib = PolicyLibrary(out)
+    lib.set_il_checkpoint(_il_of(run))
     for entry in entries:
         src_dir = run / "lib" / entry.name
         renames = _ship_minis(entry, run, out)
@@ -250,6 +269,46 @@ def model_card(
             f.relative_to(out).as_posix(): _sha256(f) for f in sorted(out.glob("*/best.pt"))
         },
         "evaluation": evaluation,
+        "reproduce": _reproduce(it, cfg),
+    }
+
+
+def _reproduce(it: Path, cfg: dict[str, Any]) -> dict[str, Any]:
+    """A few of the iteration's evaluation runs, outcome by outcome, to be driven again.
+
+    Why: a shipped agent that does not drive as the loop saw it drive (a missing file, a
+    changed default, a runtime that decides otherwise) would carry the loop's scores without
+    earning them. The runs kept are of the first evaluation set and seed, those where an RL
+    policy drove first (they exercise the classifier and the library), the quickest first.
+    """
+    sets = cfg.get("eval_sets") or []
+    seeds = cfg.get("eval_seeds") or [0]
+    if not sets:
+        return {}
+    label = set_label(sets[0])
+    summary = _json(it / f"eval_{label}" / "summary.json", f"{sets[0]} evaluation")
+    runs = [
+        r for r in summary.get("routes", []) if r.get("seed") == seeds[0] and not r.get("failed")
+    ]
+
+    def only_il(r: dict[str, Any]) -> bool:
+        return set(r.get("driven_by_policy") or {"il": 0}) <= {"il"}
+
+    runs.sort(key=lambda r: (only_il(r), float(r.get("wall_s", 0.0)), r["route_id"]))
+    _, files = resolve_routes(str(sets[0]))
+    by_id = {f.name.removesuffix(".rou.xml"): f for f in files}
+    return {
+        "cpu": cpu_model(),  # the shipping machine's: as a rule the one that ran the loop
+        "runs": [
+            {
+                "route_file": relative_within(by_id[r["route_id"]], project_root()),
+                "route_id": r["route_id"],
+                "seed": r["seed"],
+                **{k: r.get(k) for k in REPRODUCED_KEYS},
+            }
+            for r in runs[:REPRODUCE_RUNS]
+            if r["route_id"] in by_id
+        ],
     }
 
 
@@ -326,6 +385,21 @@ def render_card(card: dict[str, Any], out: Path) -> str:
             f"| {s} | {ev['runs']} | {_score_cell(ev, 'ds')} | "
             f"{_score_cell(ev, 'rc')} | {_score_cell(ev, 'is')} |"
             for s, ev in card["evaluation"].items()
+        ],
+        "",
+        "## Drive it again",
+        "",
+        "Runs of the loop's own evaluation, which this folder reproduces (on the CPU model "
+        f"that made them, {card.get('reproduce', {}).get('cpu', 'unrecorded')}, exactly; "
+        "`tests/models/test_shipped_defix_agent.py`):",
+        "",
+        "| command | steps | RC | DS |",
+        "|---|---|---|---|",
+        *[
+            f"| `python -m defix_sumo evaluate --agent defix --library {shown_path(out)} "
+            f"--routes {r['route_file']} --seeds {r['seed']} --out runs/again` | {r['steps']} | "
+            f"{r['rc']:.2f} | {r['ds']:.2f} |"
+            for r in card.get("reproduce", {}).get("runs", [])
         ],
         "",
         "## Limits",
