@@ -294,6 +294,8 @@ def test_a_policy_that_makes_validation_worse_is_rejected_and_the_loop_moves_on(
     report = render_report(run)
     assert "DeFIX, iteration 1 (+ static_obstacle)" in report and "iteration 0 (" not in report
     assert "`stuck_vehicle_iter0` rejected" in report and "`static_obstacle_iter1` kept" in report
+    # the kept agent paired against IL on the same route × seed runs (the fakes drive alike)
+    assert "| short | IL | 3 | 51.00 | 51.00 | +0.00 ± 0.00 | 0 / 0 |" in report
 
     drives.clear()
     mined_from.clear()
@@ -301,6 +303,25 @@ def test_a_policy_that_makes_validation_worse_is_rejected_and_the_loop_moves_on(
     assert [i["accepted"] for i in again["iterations"]] == [False, True]
     assert all(not d.startswith(("iter_0", "iter_1")) for d in drives), drives
     assert set(mined_from) == {"iter_2/eval_train"}  # the kept policy's agent, driven in iter 2
+
+
+def test_failures_per_run_count_each_scenario_kind_and_the_own_red_lights() -> None:
+    from defix_sumo.stage2.report import failures_per_run
+
+    def event(kind: str, scenario_kind: str | None = None) -> dict[str, object]:
+        return {"type": kind, "details": {"scenario_kind": scenario_kind} if scenario_kind else {}}
+
+    summary = {
+        "routes": [
+            {"infractions": [event("agent_blocked", "stuck_vehicle"), event("red_light")]},
+            {"infractions": [event("collision_vehicle", "red_light_runner"), event("red_light")]},
+            {"infractions": [event("collision_vehicle")]},  # a background car: no column
+            {"infractions": []},
+        ]
+    }
+    per_run = failures_per_run(summary)
+    assert per_run["stuck_vehicle"] == per_run["red_light_runner"] == 0.25
+    assert per_run["own red light"] == 0.5 and per_run["jaywalker"] == 0.0
 
 
 @pytest.mark.slow

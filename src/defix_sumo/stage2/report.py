@@ -93,6 +93,7 @@ def render_report(run: Path) -> str:
     lines += _picks(run)
     lines += _verdicts(run)
     lines += _who_drove(run, sets)
+    lines += _against(run, sets)
     png = run / "infractions.png"
     plot_infractions(rows, png)
     lines += [f"![infractions per km by kind]({png.name})", ""]
@@ -137,11 +138,7 @@ def _who_drove(run: Path, sets: list[str]) -> list[str]:
 
     From ``summary.json`` → ``by_policy``: what each part of the agent costs.
     """
-    last = None
-    for it in _iterations(run):
-        scores = read_json(it / "scores.json")
-        if isinstance(scores, dict) and scores.get("accepted", True):
-            last = it
+    last = _last_kept(run)
     if last is None:
         return []
     head = "| set | driven by | km | share of steps | " + " | ".join(WHO_DROVE_TYPES) + " |"
@@ -165,6 +162,104 @@ def _who_drove(run: Path, sets: list[str]) -> list[str]:
                 f"{int(v.get('steps', 0)) / steps:.2f} | " + " | ".join(cells) + " |"
             )
     return [*lines, ""] if len(lines) > 4 else []
+
+
+def _last_kept(run: Path) -> Path | None:
+    """The last iteration whose policy was kept (its agent is the loop's result)."""
+    last = None
+    for it in _iterations(run):
+        scores = read_json(it / "scores.json")
+        if isinstance(scores, dict) and scores.get("accepted", True):
+            last = it
+    return last
+
+
+AGAINST = ("il", "autopilot")
+"""Baselines the last DeFIX agent is paired against: the agent it fixes, the one it must beat."""
+FAILURE_COLUMNS = (
+    ("stuck_vehicle", None),
+    ("static_obstacle", None),
+    ("red_light_runner", None),
+    ("jaywalker", None),
+    ("oncoming_left_turn", None),
+    ("leading_brake", None),
+    ("own red light", "red_light"),
+)
+"""Failures per run, by scenario kind (any infraction with that actor), and the ego's own red
+lights (``red_light`` infractions, which have no actor)."""
+
+
+def failures_per_run(summary: dict[str, Any]) -> dict[str, float]:
+    """Infractions per run of each :data:`FAILURE_COLUMNS` column (route blocks included)."""
+    routes = summary.get("routes") or []
+    n = max(len(routes), 1)
+    out = {}
+    for column, infraction_type in FAILURE_COLUMNS:
+        count = 0
+        for route in routes:
+            for ev in route.get("infractions") or ():
+                if infraction_type is not None:
+                    count += ev.get("type") == infraction_type
+                else:
+                    count += (ev.get("details") or {}).get("scenario_kind") == column
+        out[column] = count / n
+    return out
+
+
+def _against(run: Path, sets: list[str]) -> list[str]:
+    """The last DeFIX agent against IL and the autopilot, paired over route × seed.
+
+    With its failures per run by kind beside theirs: the figures the loop's targets are stated
+    in (DeFIX above the autopilot; each kind's failures against IL's).
+    """
+    from defix_sumo.stage2.acceptance import paired_ds_change
+
+    last = _last_kept(run)
+    if last is None:
+        return []
+    lines = [
+        f"## The last DeFIX agent ({last.name}) against IL and the autopilot",
+        "",
+        "ΔDS = DeFIX − the baseline over the route × seed runs both drove, ± its standard "
+        "error; failures per run by the scenario kind of the actor involved (route blocks "
+        "included), and the ego's own red lights.",
+        "",
+        "| set | against | runs | their DS | DeFIX DS | ΔDS ± SE | DeFIX better / worse |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    failures = [
+        "| set | agent | " + " | ".join(c for c, _ in FAILURE_COLUMNS) + " |",
+        "|---|---|" + "---|" * len(FAILURE_COLUMNS),
+    ]
+    for s in sets:
+        mine = read_json(last / f"eval_{s}" / "summary.json")
+        if not isinstance(mine, dict):
+            continue
+        for name in AGAINST:
+            theirs = read_json(run / "baselines" / name / s / "summary.json")
+            if not isinstance(theirs, dict):
+                continue
+            d = paired_ds_change(theirs, mine)
+            lines.append(
+                f"| {s} | {LABELS.get(name, name)} | {d['pairs']} | {d['before_ds']:.2f} | "
+                f"{d['after_ds']:.2f} | {d['mean_delta_ds']:+.2f} ± {d['se_delta_ds']:.2f} | "
+                f"{d['better_starts']} / {d['worse_starts']} |"
+            )
+            per_run = failures_per_run(theirs)
+            failures.append(
+                f"| {s} | {LABELS.get(name, name)} | "
+                + " | ".join(f"{per_run[c]:.2f}" for c, _ in FAILURE_COLUMNS)
+                + " |"
+            )
+        per_run = failures_per_run(mine)
+        failures.append(
+            f"| {s} | DeFIX ({last.name}) | "
+            + " | ".join(f"{per_run[c]:.2f}" for c, _ in FAILURE_COLUMNS)
+            + " |"
+        )
+    if len(lines) == 6:
+        return []
+    return [*lines, "", "Failures per run:", "", *failures, ""]
 
 
 def _verdicts(run: Path) -> list[str]:
