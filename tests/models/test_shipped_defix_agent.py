@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import hashlib
 import json
-from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -32,15 +31,27 @@ def test_the_shipped_library_lists_its_policies_and_their_minis() -> None:
     from defix_sumo.agents.policy_library import PolicyLibrary
     from defix_sumo.stage2.classifier_data import library_minis
 
+    card = json.loads((MODEL_DIR / "model.json").read_text())
     entries = {e.name: e for e in PolicyLibrary(MODEL_DIR).entries()}
-    assert {"stuck_vehicle", "static_obstacle"} <= {e.scenario_kind for e in entries.values()}
+    assert len(entries) >= 2  # the loop kept more than one kind
+    kinds = {name: p["scenario_kind"] for name, p in card["policies"].items()}
+    assert {name: e.scenario_kind for name, e in entries.items()} == kinds
     minis = library_minis(MODEL_DIR)  # every training mini ships beside the policies
     assert len(minis) == sum(len(e.scenarios) for e in entries.values())
 
 
-def test_the_shipped_defix_agent_hands_the_stuck_car_to_its_policy(tmp_path: Path) -> None:
-    """On the bundled stuck-car mini the classifier votes for the stuck-vehicle policy, which then
-    drives (the IL agent alone just waits there)."""
+def _policy_names() -> list[str]:
+    from defix_sumo.agents.policy_library import PolicyLibrary
+
+    return PolicyLibrary(MODEL_DIR).names()
+
+
+@pytest.mark.parametrize("name", _policy_names())
+def test_the_shipped_defix_agent_hands_a_policy_its_own_failure(name: str) -> None:
+    """On the first of a policy's own training minis (shipped beside it) the classifier votes
+    for that policy and it drives, from sensors alone; the route's tally of who drove counts
+    every step once."""
+    from defix_sumo.agents.policy_library import PolicyLibrary
     from defix_sumo.agents.registry import AgentSpec, build_agent
     from defix_sumo.resources import resolve_network
     from defix_sumo.runtime.episode import EgoStart, EpisodeConfig, StepRecord, run_route
@@ -51,7 +62,8 @@ def test_the_shipped_defix_agent_hands_the_stuck_car_to_its_policy(tmp_path: Pat
     agent = build_agent(AgentSpec("defix", None, (("library", str(MODEL_DIR)),)))
     assert not agent.privileged
     network = network_for(str(resolve_network(None)))
-    scenario = load_scenario(project_root() / "routes" / "mini" / "stuck_arterial.rou.xml", network)
+    entry = PolicyLibrary(MODEL_DIR).get(name)
+    scenario = load_scenario(MODEL_DIR / sorted(entry.scenarios)[0], network)
     spec = mini_spec(scenario)
     assert spec is not None
     acting: list[str] = []
@@ -70,8 +82,7 @@ def test_the_shipped_defix_agent_hands_the_stuck_car_to_its_policy(tmp_path: Pat
         mini=spec,
     )
     assert result.steps > 0
-    assert any(p.startswith("rl:stuck_vehicle") for p in acting), set(acting)
-    # the route's tally of who drove: every step once, under the name its decision carried
+    assert f"rl:{name}" in acting, set(acting)
     tally = result.driven_by_policy
     assert {n: int(v["steps"]) for n, v in tally.items()} == {
         n: acting.count(n) for n in set(acting)
@@ -222,7 +233,7 @@ def test_a_raster_drawn_only_when_read_changes_no_decision(kind: str) -> None:
 
     options = [("library", str(MODEL_DIR))]
     if kind == "rl":
-        options.append(("policy", "stuck_vehicle_iter0"))
+        options.append(("policy", _policy_names()[0]))
     network = network_for(str(resolve_network(None)))
     scenario = load_scenario(project_root() / "routes" / "mini" / "stuck_arterial.rou.xml", network)
     spec = mini_spec(scenario)

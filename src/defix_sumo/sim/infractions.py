@@ -252,6 +252,14 @@ class InfractionMonitor:
         self._touching = touching_now
         # red lights: front bumper crossing a stop line of the route
         front_s = state.route_progress_m + 0.5 * ego.length
+        if t == self._start_time:
+            # stop lines behind an ego that starts mid-route (a mini-scenario) were never crossed
+            # by it: skip them, or whichever of them shows red at the start counts as run
+            while (
+                self._next_stop < len(self._stop_lines)
+                and front_s >= self._stop_lines[self._next_stop][2]
+            ):
+                self._next_stop += 1
         while (
             self._next_stop < len(self._stop_lines)
             and front_s >= self._stop_lines[self._next_stop][2]
