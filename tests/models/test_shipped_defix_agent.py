@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -279,3 +280,32 @@ def test_a_raster_drawn_only_when_read_changes_no_decision(kind: str) -> None:
     assert results[0] == results[1]
     assert counts[0] < counts[1], counts
     assert counts[1] >= results[1]["steps"]
+
+
+def test_the_shipped_defix_agent_drives_its_card_runs_as_the_loop_did(tmp_path: Path) -> None:
+    """``evaluate --agent defix --library models/defix`` on the runs the card keeps from the
+    loop's own evaluation gives what the loop recorded: on the CPU model that recorded them,
+    step for step and infraction for infraction. Torch and ONNX Runtime choose kernels by CPU
+    type, so elsewhere a decision may flip in the last bits of a probability; there the outcome
+    must still be the loop's (how the route ended, RC and DS within a few points)."""
+    from defix_sumo.cli import main
+    from defix_sumo.provenance import cpu_model
+    from defix_sumo.stage2.ship import REPRODUCE_RUNS, REPRODUCED_KEYS
+
+    card = json.loads((MODEL_DIR / "model.json").read_text())
+    kept = card["reproduce"]["runs"]
+    assert len(kept) == REPRODUCE_RUNS
+    assert any(set(r["driven_by_policy"]) - {"il"} for r in kept), "no run where a policy drove"
+    exact = card["reproduce"]["cpu"] == cpu_model()
+    for n, run in enumerate(kept):
+        out = tmp_path / str(n)
+        argv = ["evaluate", "--agent", "defix", "--library", str(MODEL_DIR), "--no-log"]
+        route = str(project_root() / run["route_file"])
+        assert main([*argv, "--routes", route, "--seeds", str(run["seed"]), "--out", str(out)]) == 0
+        (again,) = json.loads((out / "summary.json").read_text())["routes"]
+        assert again["route_id"] == run["route_id"]
+        if exact:
+            assert {k: again[k] for k in REPRODUCED_KEYS} == {k: run[k] for k in REPRODUCED_KEYS}
+        else:
+            assert again["termination"] == run["termination"], run["route_id"]
+            assert abs(again["rc"] - run["rc"]) <= 5.0 and abs(again["ds"] - run["ds"]) <= 5.0

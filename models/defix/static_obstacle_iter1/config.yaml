@@ -2,7 +2,7 @@ frames: 30000
 decision_period: 5
 frames_per_batch: 64
 init_random_frames: 1000
-buffer_size: 200000
+buffer_size: 40000
 batch_size: 64
 updates_per_batch: 16
 lr: 0.0005
@@ -11,8 +11,8 @@ gamma: 0.99
 n_steps: 5
 double_dqn: true
 dueling: false
-vehicle_grid: 16
-grid_encoder: 0
+vehicle_grid: 32
+grid_encoder: 64
 hidden:
 - 128
 - 64
@@ -22,10 +22,17 @@ eps_end: 0.05
 eps_anneal_frames: 15000
 explore_hold_max: 20
 eval_every_frames: 5000
-eval_episodes: 20
+eval_episodes: 60
+eval_from_frames: 15000
+eval_in_background: true
 eval_seed: 10000
 seed: 0
 workers: 2
+net_file: null
 traffic_vehicles: null
 traffic_pedestrians: null
 torch_threads: 1
+approach_share: 0.0
+prioritized_replay: false
+priority_alpha: 0.6
+priority_beta: 0.4

@@ -1,7 +1,8 @@
 # The paper's scale: full route sets, 3 evaluation seeds, up to 6 iterations (one failure kind
 # tried per iteration, each policy kept only if DeFIX is not worse on `val`; the loop stops
-# when every mined kind has been tried), every baseline row of Table II. Two iterations and the
-# baselines took about 1.6 h on 2 cores (2026-12-16, docs/benchmarks.md, "The DeFIX loop").
+# when every mined kind has been tried), every baseline row of Table II. Four iterations
+# (`--iterations 4`) and the baselines took 2 h 10 min on 2 cores, each iteration 23-29 min
+# (2026-12-18, docs/benchmarks.md, "The DeFIX loop"; models/defix is that run's agent).
 iterations: 6
 il_checkpoint: models/il/best.pt  # the IL agent that brakes (docs/results.md, Table I)
 train_routes: train-fit  # train less its validation routes

@@ -247,7 +247,8 @@ def model_card(
         "commit": commit,
         "machine": machine_description(),
         "command": [
-            f"python -m defix_sumo loop --config {config_name} --run {run_name}",
+            f"python -m defix_sumo loop --config {config_name} --run {run_name}"
+            + _iterations_flag(run, cfg),
             f"python -m defix_sumo ship {run_name} --iteration {iteration} --out {out_name}",
         ],
         "loop": {"config": cfg, "picks": picks},
@@ -271,6 +272,20 @@ def model_card(
         "evaluation": evaluation,
         "reproduce": _reproduce(it, cfg),
     }
+
+
+def _iterations_flag(run: Path, cfg: dict[str, Any]) -> str:
+    """`` --iterations N`` when the run was given fewer iterations than its config allows.
+
+    ``loop.json`` says so (``stopped``: "N iterations done"); the card's command must be the one
+    that makes these files.
+    """
+    done = read_json(run / "loop.json")
+    stopped = str(done.get("stopped", "")) if isinstance(done, dict) else ""
+    match = re.fullmatch(r"(\d+) iterations done", stopped)
+    if match and int(match.group(1)) != int(cfg.get("iterations", 0)):
+        return f" --iterations {match.group(1)}"
+    return ""
 
 
 def _reproduce(it: Path, cfg: dict[str, Any]) -> dict[str, Any]:
