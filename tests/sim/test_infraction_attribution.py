@@ -6,11 +6,29 @@ from defix_sumo.sim.infractions import InfractionMonitor
 from defix_sumo.sim.state import ActorState, EgoState, PrivilegedState
 
 
-def _state(t: float, actors: tuple[ActorState, ...]) -> PrivilegedState:
+def _state(
+    t: float, actors: tuple[ActorState, ...] = (), progress_m: float = 0.0
+) -> PrivilegedState:
+    """The ego ``progress_m`` along a straight route (moving at 5 m/s when past its start)."""
+    speed = 5.0 if progress_m else 0.0
     ego = EgoState(
-        x=0.0, y=0.0, yaw=0.0, speed=0.0, length=4.6, width=1.9, lane_id="e_1", edge_id="e"
+        x=progress_m,
+        y=0.0,
+        yaw=0.0,
+        speed=speed,
+        length=4.6,
+        width=1.9,
+        lane_id="e_1",
+        edge_id="e",
     )
-    return PrivilegedState(time_s=t, step=int(t * 20), ego=ego, actors=actors, next_tls=None)
+    return PrivilegedState(
+        time_s=t,
+        step=int(t * 20),
+        ego=ego,
+        actors=actors,
+        next_tls=None,
+        route_progress_m=progress_m,
+    )
 
 
 def _car(actor_id: str, x: float, role: str) -> ActorState:
@@ -46,33 +64,13 @@ def test_a_collision_is_reported_once_while_touching() -> None:
     assert second.events == [] and second.collided
 
 
-def _at(t: float, progress_m: float) -> PrivilegedState:
-    return PrivilegedState(
-        time_s=t,
-        step=int(t * 20),
-        ego=EgoState(
-            x=progress_m,
-            y=0.0,
-            yaw=0.0,
-            speed=5.0,
-            length=4.6,
-            width=1.9,
-            lane_id="e_1",
-            edge_id="e",
-        ),
-        actors=(),
-        next_tls=None,
-        route_progress_m=progress_m,
-    )
-
-
 def test_stop_lines_behind_a_mid_route_start_are_not_run() -> None:
     """A mini starts the ego past two of its route's stop lines, both red: not a red light the
     ego ran. The next one it crosses at red is."""
     lines = [("tls", 0, 50.0), ("tls", 1, 80.0), ("tls", 2, 120.0)]
     monitor = InfractionMonitor(500.0, lines, 0.05)
-    assert monitor.update(_at(10.0, 100.0), lambda *_: "r").events == []
-    assert monitor.update(_at(10.05, 110.0), lambda *_: "r").events == []
-    (event,) = monitor.update(_at(10.1, 120.0), lambda *_: "r").events
+    assert monitor.update(_state(10.0, progress_m=100.0), lambda *_: "r").events == []
+    assert monitor.update(_state(10.05, progress_m=110.0), lambda *_: "r").events == []
+    (event,) = monitor.update(_state(10.1, progress_m=120.0), lambda *_: "r").events
     assert event.type == "red_light" and event.other == "tls"
     assert event.details["link_index"] == 2
