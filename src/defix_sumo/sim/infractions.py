@@ -252,20 +252,16 @@ class InfractionMonitor:
         self._touching = touching_now
         # red lights: front bumper crossing a stop line of the route
         front_s = state.route_progress_m + 0.5 * ego.length
-        if t == self._start_time:
-            # stop lines behind an ego that starts mid-route (a mini-scenario) were never crossed
-            # by it: skip them, or whichever of them shows red at the start counts as run
-            while (
-                self._next_stop < len(self._stop_lines)
-                and front_s >= self._stop_lines[self._next_stop][2]
-            ):
-                self._next_stop += 1
         while (
             self._next_stop < len(self._stop_lines)
             and front_s >= self._stop_lines[self._next_stop][2]
         ):
             tls, link, _s = self._stop_lines[self._next_stop]
             self._next_stop += 1
+            if t == self._start_time:
+                # behind an ego that starts mid-route (a mini-scenario): never crossed by it, so
+                # one showing red at the start is not a red light run
+                continue
             sig = signal_of(tls, link)
             if sig in ("r", "R") and state.distance_to_route_m < 5.0:
                 out.events.append(

@@ -191,19 +191,20 @@ lights (``red_light`` infractions, which have no actor)."""
 
 def failures_per_run(summary: dict[str, Any]) -> dict[str, float]:
     """Infractions per run of each :data:`FAILURE_COLUMNS` column (route blocks included)."""
+    from defix_sumo.metrics.aggregate import count_infractions
+
     routes = summary.get("routes") or []
+    counts = count_infractions(routes)
     n = max(len(routes), 1)
-    out = {}
-    for column, infraction_type in FAILURE_COLUMNS:
-        count = 0
-        for route in routes:
-            for ev in route.get("infractions") or ():
-                if infraction_type is not None:
-                    count += ev.get("type") == infraction_type
-                else:
-                    count += (ev.get("details") or {}).get("scenario_kind") == column
-        out[column] = count / n
-    return out
+    return {
+        column: (
+            counts["by_type"].get(infraction_type, 0)
+            if infraction_type is not None
+            else sum(counts["by_kind"].get(column, {}).values())
+        )
+        / n
+        for column, infraction_type in FAILURE_COLUMNS
+    }
 
 
 def _against(run: Path, sets: list[str]) -> list[str]:
@@ -231,6 +232,7 @@ def _against(run: Path, sets: list[str]) -> list[str]:
         "| set | agent | " + " | ".join(c for c, _ in FAILURE_COLUMNS) + " |",
         "|---|---|" + "---|" * len(FAILURE_COLUMNS),
     ]
+    header = len(lines)
     for s in sets:
         mine = read_json(last / f"eval_{s}" / "summary.json")
         if not isinstance(mine, dict):
@@ -257,7 +259,7 @@ def _against(run: Path, sets: list[str]) -> list[str]:
             + " | ".join(f"{per_run[c]:.2f}" for c, _ in FAILURE_COLUMNS)
             + " |"
         )
-    if len(lines) == 6:
+    if len(lines) == header:  # no baseline to pair against
         return []
     return [*lines, "", "Failures per run:", "", *failures, ""]
 

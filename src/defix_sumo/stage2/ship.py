@@ -302,16 +302,18 @@ def _reproduce(it: Path, cfg: dict[str, Any]) -> dict[str, Any]:
         return {}
     label = set_label(sets[0])
     summary = _json(it / f"eval_{label}" / "summary.json", f"{sets[0]} evaluation")
+    _, files = resolve_routes(str(sets[0]))
+    by_id = {f.name.removesuffix(".rou.xml"): f for f in files}
     runs = [
-        r for r in summary.get("routes", []) if r.get("seed") == seeds[0] and not r.get("failed")
+        r
+        for r in summary.get("routes", [])
+        if r.get("seed") == seeds[0] and not r.get("failed") and r["route_id"] in by_id
     ]
 
     def only_il(r: dict[str, Any]) -> bool:
         return set(r.get("driven_by_policy") or {"il": 0}) <= {"il"}
 
     runs.sort(key=lambda r: (only_il(r), float(r.get("wall_s", 0.0)), r["route_id"]))
-    _, files = resolve_routes(str(sets[0]))
-    by_id = {f.name.removesuffix(".rou.xml"): f for f in files}
     return {
         "cpu": cpu_model(),  # the shipping machine's: as a rule the one that ran the loop
         "runs": [
@@ -322,7 +324,6 @@ def _reproduce(it: Path, cfg: dict[str, Any]) -> dict[str, Any]:
                 **{k: r.get(k) for k in REPRODUCED_KEYS},
             }
             for r in runs[:REPRODUCE_RUNS]
-            if r["route_id"] in by_id
         ],
     }
 
