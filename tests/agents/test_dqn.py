@@ -228,3 +228,24 @@ def test_rl_agent_gives_the_eager_nets_q_values_on_every_runtime(
     wrong = SensorObservation(np.zeros((10, 16, 16), np.uint8), obs.target_ego, obs.speed_history)
     with pytest.raises(ValueError, match=r"\(10, 16, 16\).*\(10, 32, 32\)"):
         agent.q_values(wrong)
+
+
+@pytest.mark.parametrize("batch", [1, 64])
+def test_the_grid_encoders_fast_path_is_the_plain_convolutions(batch: int) -> None:
+    """The encoder hands its planes over with channels-last strides for speed; the function,
+    and its gradients, stay those of the plain NCHW convolutions."""
+    import copy
+
+    from defix_sumo.agents.dqn import GridEncoder
+
+    torch.manual_seed(0)
+    fast = GridEncoder(32, 64)
+    plain = copy.deepcopy(fast)
+    cells = torch.rand(batch, 32 * 32)
+    out_fast = fast(cells)
+    out_plain = plain.net(cells.reshape(-1, 1, 32, 32).contiguous())
+    torch.testing.assert_close(out_fast, out_plain, rtol=1e-6, atol=1e-7)
+    out_fast.square().sum().backward()
+    out_plain.square().sum().backward()
+    for p_fast, p_plain in zip(fast.parameters(), plain.parameters(), strict=True):
+        torch.testing.assert_close(p_fast.grad, p_plain.grad, rtol=1e-5, atol=1e-6)

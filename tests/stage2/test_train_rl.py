@@ -170,7 +170,7 @@ def test_kill_9_mid_training_then_the_same_command_resumes(il_ckpt: Path, tmp_pa
         "--il-checkpoint",
         str(il_ckpt),
         "--config",
-        str(_config(tmp_path, frames=320, eval_every_frames=320)),
+        str(_config(tmp_path, frames=320, eval_every_frames=320, checkpoint_every_s=0.0)),
     ]
     proc = subprocess.Popen(
         cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True
@@ -256,8 +256,9 @@ def test_a_short_training_run_learns_to_pass_the_stuck_car(tmp_path: Path) -> No
 def test_background_evaluations_select_what_in_process_ones_would(
     il_ckpt: Path, tmp_path: Path
 ) -> None:
-    """The checkpoint evaluations run beside the collector, on weight snapshots: same training
-    rows, same evaluation results, same best checkpoint as when the trainer runs them itself
+    """The checkpoint evaluations run beside the collector, on weight snapshots, their seeds
+    split over two processes: same training rows, same evaluation results, same best
+    checkpoint as when the trainer runs them itself
     (and a second run of the same seed is the same run: train-rl is deterministic). None
     before ``eval_from_frames``."""
     from defix_sumo.agents.checkpoint import load_checkpoint
@@ -271,7 +272,8 @@ def test_background_evaluations_select_what_in_process_ones_would(
             frames=96,
             eval_every_frames=32,
             eval_from_frames=64,
-            eval_episodes=1,
+            eval_episodes=2,  # split over the two background workers
+            eval_workers=2,
             eval_in_background=background,
         )
         out = tmp_path / name / "lib" / "stuck"
@@ -313,3 +315,41 @@ def test_an_evaluation_cut_off_by_a_kill_is_kept_and_gives_the_same_result_on_re
     again.resubmit(kept, policy.init_kwargs)
     ((_, metrics),) = again.finished()
     assert metrics == evaluate_greedy(policy, [MINI], cfg, [cfg.eval_seed])
+
+
+class _CountingCollector:
+    """A stand-in for TorchRL's sync collector: each batch records the weights version the
+    workers held when it was asked for (``update_policy_weights_`` hands them the current one)."""
+
+    def __init__(self, policy: dict[str, int], batches: int) -> None:
+        self.policy = policy
+        self.batches = batches
+        self.workers_version = -1
+
+    def update_policy_weights_(self) -> None:
+        self.workers_version = self.policy["version"]
+
+    def __iter__(self):  # type: ignore[no-untyped-def]
+        for _ in range(self.batches):
+            yield self.workers_version  # asked for now: collected with these weights
+
+
+@pytest.mark.parametrize("pipelined", [True, False])
+def test_pipelined_batches_are_collected_exactly_one_update_round_behind(pipelined: bool) -> None:
+    """Batch k+1 is collected by the weights after batch k−1's updates when pipelined (the
+    workers collect while the trainer updates), after batch k's when not — never by weights
+    that depend on how fast the trainer was."""
+    from defix_sumo.stage2.train_rl import _Batches
+
+    policy = {"version": 0}
+    collector = _CountingCollector(policy, batches=5)
+    collector.update_policy_weights_()
+    batches = _Batches(collector, pipelined=pipelined)
+    seen = []
+    while (batch := batches.take()) is not None:
+        seen.append(batch)
+        batches.ask_next()
+        policy["version"] += 1  # this batch's updates
+        batches.trained()
+    batches.close()
+    assert seen == ([0, 0, 1, 2, 3] if pipelined else [0, 1, 2, 3, 4])

@@ -62,8 +62,16 @@ class GridEncoder(nn.Module):
         )
 
     def forward(self, cells: torch.Tensor) -> torch.Tensor:
-        """``[B, grid²]`` pooled cells → ``[B, out_features]``."""
-        return self.net(cells.reshape(-1, 1, self.grid, self.grid))
+        """``[B, grid²]`` pooled cells → ``[B, out_features]``.
+
+        The one-channel planes are handed over with channels-last strides (the same memory:
+        one channel): oneDNN then takes its fast kernel for the first convolution, 0.26 against
+        1.6 ms a forward at batch 64 on this project's CPUs (the trainer runs this encoder three
+        times an update). Outputs and gradients are the same to float rounding (tested; a
+        training's first TD losses agree to 8 digits, then drift like any change of float order).
+        """
+        planes = cells.reshape(-1, 1, self.grid, self.grid)
+        return self.net(planes.contiguous(memory_format=torch.channels_last))
 
 
 class QHead(nn.Module):
@@ -149,11 +157,10 @@ class FrozenFeatures(nn.Module):
     def use_compiled(self, forward: Any) -> None:
         """Compute the features with ``forward``: this net compiled with features.
 
-        ``il_runtime.cached_forward`` on the IL agent's runtimes: ONNX Runtime takes ~0.7 ms a
-        batch-1 forward against ~2 ms eager, the same features to 1e-5 (tested). The RL agent
-        decides on it (:class:`RLAgent`); training keeps eager PyTorch: its collectors are bound
-        by the simulation, not by this forward (the same frames/s either way,
-        docs/benchmarks.md), and trainings stay those of the recorded runs.
+        A forward of the IL agent's runtimes (``agents/il_runtime.py``): ONNX Runtime takes
+        ~0.7 ms a batch-1 forward against ~2.4 ms eager, the same features to 1e-5 (tested).
+        The RL agent decides on it (:class:`RLAgent`), and ``train-rl``'s collector workers and
+        checkpoint evaluations compute their states with it (``stage2/train_rl.py``).
         """
         self._compiled = forward
 

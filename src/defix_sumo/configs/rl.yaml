@@ -25,8 +25,11 @@ eval_every_frames: 5000
 eval_episodes: 60           # greedy episodes per checkpoint evaluation: with 20 the best checkpoint was picked by noise (3 seeds held out: 76.4 vs 85.1 %, docs/results.md)
 eval_from_frames: 15000      # no evaluation while ε anneals: the 5k/10k checkpoints scored 0.00-0.17 where the best scored 0.48-0.60 (2 runs, docs/benchmarks.md)
 eval_in_background: true    # checkpoint evaluations in a second process while collection goes on (stage2/background_eval.py)
+eval_workers: 2             # processes an evaluation's seeds are split over (same figures as one)
 eval_seed: 10000            # evaluation seeds 10000.. are never used in training
 seed: 0
+pipelined: true             # the workers collect the next batch while the trainer updates on this one (policy one batch behind; docs/benchmarks.md)
+checkpoint_every_s: 10.0    # [s] longest time between two writes of last.pt (and at every evaluation)
 workers: 2                  # collector processes: a sync collector leaves the trainer's core idle while one collects (5k frames: 120 vs 210 s on 2 cores, docs/benchmarks.md)
 traffic_vehicles: null      # null = the episode default
 traffic_pedestrians: null

@@ -12,8 +12,10 @@ Every ``eval_every_frames`` the greedy policy is evaluated on held-out seeds of 
 scenarios, on a snapshot of the weights in a second process while collection goes on
 (``stage2/background_eval.py``); the best checkpoint is kept with its metadata. ``last.pt``
 (weights, optimizer, exploration, counters, evaluations still running) is written atomically
-after every batch, so a killed run resumes from it (its replay buffer restarts empty: refilled
-within a few batches). One ``seed`` fixes the run: the collector workers' env RNGs, torch and
+every ``checkpoint_every_s`` and whenever an evaluation is handed out or comes back, so a killed
+run resumes from it (its replay buffer restarts empty: refilled within a few batches). With
+``pipelined`` the collector workers gather the next batch while the trainer updates on this one
+(:class:`_Batches`). One ``seed`` fixes the run: the collector workers' env RNGs, torch and
 numpy (two runs of a config on one host give the same weights).
 """
 
@@ -95,11 +97,22 @@ class TrainRLConfig:
     eval_in_background: bool = True
     """Run the checkpoint evaluations in a second process while collection goes on
     (``stage2/background_eval.py``); the same results, ~40 % less wall time on 2 cores."""
+    eval_workers: int = 2
+    """Processes a background checkpoint evaluation's seeds are split over (the same figures
+    as one process; the last evaluation, which the trainer waits for, runs on every core)."""
     eval_seed: int = 10000
     """Evaluation episodes use seeds eval_seed, eval_seed+1, ... (never used in training)."""
     seed: int = 0
     workers: int = 1
     """Collector processes (libsumo runs one simulation per process)."""
+    pipelined: bool = True
+    """The workers collect the next batch while the trainer runs its updates on this one, the
+    policy they act on one batch behind (:class:`_Batches`); ``False``: the workers wait for the
+    updates (TorchRL's plain sync loop)."""
+    checkpoint_every_s: float = 10.0
+    """Longest wall time between two writes of ``last.pt`` [s] (it is also written whenever a
+    checkpoint evaluation is handed out or comes back, and at the end): a killed run loses at
+    most this much collection. Every batch would be 469 writes of 6.5 MB a 30k-frame run."""
     net_file: str | None = None
     """The SUMO network the minis run on (``None`` = the bundled town)."""
     traffic_vehicles: int | None = None
@@ -196,6 +209,8 @@ class _EnvFactory:
         np.random.seed(self.cfg.seed)
         net = BrakeNet(**self.il_state["kwargs"])
         net.load_state_dict(self.il_state["state_dict"])
+        features = FrozenFeatures(net, self.cfg.vehicle_grid)
+        features.use_compiled(inference_forward(net))
         env = GymWrapper(
             MiniScenarioEnv(
                 [Path(p) for p in self.scenarios],
@@ -206,10 +221,27 @@ class _EnvFactory:
         return TransformedEnv(
             env,
             Compose(
-                FrozenILFeatures(FrozenFeatures(net, self.cfg.vehicle_grid)),
+                FrozenILFeatures(features),
                 RewardScaling(loc=0.0, scale=self.cfg.reward_scale),
             ),
         )
+
+
+def inference_forward(net: Any) -> Any:
+    """The frozen IL net on the IL agent's fastest runtime (``agents/il_runtime.py``).
+
+    ONNX Runtime at batch 1: ~0.7 ms a forward against ~2.4 ms eager, the same features to
+    1e-5 (tested); the collectors and the checkpoint evaluations step their envs one frame at
+    a time, so this forward is paid on every decision.
+    """
+    from defix_sumo.agents.il_runtime import compile_forward
+
+    return compile_forward(
+        net.for_inference(),
+        (net.in_channels, *net.image_size),
+        torch.device("cpu"),
+        with_features=True,
+    )
 
 
 def evaluate_greedy(
@@ -218,31 +250,52 @@ def evaluate_greedy(
     cfg: TrainRLConfig,
     seeds: Sequence[int],
 ) -> dict[str, float]:
-    """Greedy success rate of ``policy`` on the scenarios, one episode per seed.
+    """Greedy success rate of ``policy`` on the scenarios, one episode per seed."""
+    return summarise_episodes(greedy_episodes(policy, scenarios, cfg, seeds))
+
+
+def greedy_episodes(
+    policy: DQNPolicyNet,
+    scenarios: Sequence[Path],
+    cfg: TrainRLConfig,
+    seeds: Sequence[int],
+) -> dict[str, list[float]]:
+    """Each seed's greedy episode: ``success`` (0/1), ``return`` and ``length`` [decisions].
 
     Runs in the calling process (the Q-head argmax on the env's own observations), not through
-    the collector: evaluation must not explore and must not touch the replay buffer. The global
-    torch and numpy RNG states are restored afterwards, so whether a trainer evaluates in its own
+    the collector: evaluation must not explore and must not touch the replay buffer. Each
+    episode is fixed by its seed alone, so seeds can be split over processes. The global torch
+    and numpy RNG states are restored afterwards, so whether a trainer evaluates in its own
     process or in another one does not change what it samples next.
     """
     numpy_state = np.random.get_state()
     with torch.random.fork_rng(devices=[]):
         try:
-            return _evaluate_greedy(policy, scenarios, cfg, seeds)
+            return _greedy_episodes(policy, scenarios, cfg, seeds)
         finally:
             np.random.set_state(numpy_state)
 
 
-def _evaluate_greedy(
+def summarise_episodes(episodes: dict[str, list[float]]) -> dict[str, float]:
+    """The evaluation's figures from its episodes (:func:`greedy_episodes`)."""
+    return {
+        "success_rate": float(np.mean(episodes["success"])),
+        "return": float(np.mean(episodes["return"])),
+        "length": float(np.mean(episodes["length"])),
+        "episodes": float(len(episodes["success"])),
+    }
+
+
+def _greedy_episodes(
     policy: DQNPolicyNet,
     scenarios: Sequence[Path],
     cfg: TrainRLConfig,
     seeds: Sequence[int],
-) -> dict[str, float]:
+) -> dict[str, list[float]]:
     from defix_sumo.envs.driving import MiniScenarioEnv
 
     env = MiniScenarioEnv(list(scenarios), net=cfg.net_file, config=_env_config(cfg))
-    successes, returns, lengths = [], [], []
+    episodes: dict[str, list[float]] = {"success": [], "return": [], "length": []}
     try:
         for seed in seeds:
             obs, _ = env.reset(seed=int(seed))
@@ -255,17 +308,12 @@ def _evaluate_greedy(
                 n += 1
                 if terminated or truncated:
                     break
-            successes.append(bool(info["is_success"]))
-            returns.append(total)
-            lengths.append(n)
+            episodes["success"].append(float(bool(info["is_success"])))
+            episodes["return"].append(total)
+            episodes["length"].append(float(n))
     finally:
         env.close()
-    return {
-        "success_rate": float(np.mean(successes)),
-        "return": float(np.mean(returns)),
-        "length": float(np.mean(lengths)),
-        "episodes": float(len(seeds)),
-    }
+    return episodes
 
 
 def make_replay_buffer(cfg: TrainRLConfig) -> Any:
@@ -345,6 +393,7 @@ def train_rl(
     optim = torch.optim.Adam(loss.parameters(), lr=cfg.lr)
 
     frames, updates, best_success, wall_before = 0, 0, -1.0, 0.0
+    wait_before, update_s = 0.0, 0.0
     history: list[dict[str, Any]] = []
     pending_evals: list[PendingEval] = []
     last = out_dir / "last.pt"
@@ -358,6 +407,8 @@ def train_rl(
         frames, updates = int(extra["frames"]), int(extra["updates"])
         best_success = float(extra["best_success"])
         wall_before = float(extra["wall_s"])
+        wait_before = float(extra.get("collect_wait_s", 0.0))
+        update_s = float(extra.get("update_s", 0.0))
         history = list(extra.get("history", []))
         pending_evals = [PendingEval(**p) for p in extra.get("pending_evals", [])]
         logger.info("resuming %s at %d frames", out_dir, frames)
@@ -402,13 +453,19 @@ def train_rl(
     while next_eval < cfg.eval_from_frames:
         next_eval += cfg.eval_every_frames
     train_meta = {**(meta or {}), "scenarios": [str(s) for s in scenarios]}
+    batches = _Batches(collector, pipelined=cfg.pipelined)
+    saved_at = time.perf_counter()
     try:
-        for batch in collector:
+        while (batch := batches.take()) is not None:
             batch = batch.reshape(-1)
             n = batch.numel()
             frames += n
             greedy.step(n)
             buffer.extend(batch)
+            # pipelined: the workers collect the next batch with the weights of the updates
+            # so far (one batch behind) while this process trains on the one just taken
+            batches.ask_next()
+            t_update = time.perf_counter()
             losses = []
             if frames >= cfg.init_random_frames:
                 for _ in range(cfg.updates_per_batch):
@@ -423,7 +480,8 @@ def train_rl(
                     target.step()
                     updates += 1
                     losses.append(float(value.detach()))
-            collector.update_policy_weights_()
+            update_s += time.perf_counter() - t_update
+            batches.trained()
             done = batch.get(("next", "done")).squeeze(-1)
             rewards = batch.get(("next", "reward")).squeeze(-1)
             wall = wall_before + time.perf_counter() - t0
@@ -435,14 +493,18 @@ def train_rl(
                 "train/loss": float(np.mean(losses)) if losses else float("nan"),
                 "time/wall_s": wall,
                 "time/fps": frames / max(wall, 1e-9),
+                "time/collect_wait_s": wait_before + batches.wait_s,
+                "time/update_s": update_s,
             }
-            if frames >= next_eval or frames >= cfg.frames:
+            submitted = frames >= next_eval or frames >= cfg.frames
+            if submitted:
                 evaluator.submit(frames, policy_net, row)
                 next_eval += cfg.eval_every_frames
             _log_row(csv, row)
             history.append(row)
-            best_success = _keep_best(  # the last batch waits for every evaluation
-                evaluator.finished(wait=frames >= cfg.frames),
+            finished = evaluator.finished(wait=frames >= cfg.frames)  # the last batch waits
+            best_success = _keep_best(
+                finished,
                 best_success,
                 policy_net,
                 out_dir / "best.pt",
@@ -450,31 +512,39 @@ def train_rl(
                 meta=train_meta,
                 csv=csv,
             )
-            save_checkpoint(
-                last,
-                policy_net,
-                KIND,
-                policy_net.init_kwargs,
-                config=to_dict(cfg),
-                extra={
-                    "loss": loss.state_dict(),
-                    "optim": optim.state_dict(),
-                    "eps": float(greedy.eps),
-                    "frames": frames,
-                    "updates": updates,
-                    "best_success": best_success,
-                    "wall_s": wall,
-                    "history": history,
-                    "pending_evals": [
-                        {"frames": p.frames, "row": p.row, "state_dict": p.state_dict}
-                        for p in evaluator.pending()
-                    ],
-                },
-            )
+            # last.pt (6.5 MB) at most every checkpoint_every_s, and whenever an evaluation
+            # was handed out or came back, so that best.pt and last.pt always agree
+            due = time.perf_counter() - saved_at >= cfg.checkpoint_every_s
+            if due or submitted or finished:
+                saved_at = time.perf_counter()
+                save_checkpoint(
+                    last,
+                    policy_net,
+                    KIND,
+                    policy_net.init_kwargs,
+                    config=to_dict(cfg),
+                    extra={
+                        "loss": loss.state_dict(),
+                        "optim": optim.state_dict(),
+                        "eps": float(greedy.eps),
+                        "frames": frames,
+                        "updates": updates,
+                        "best_success": best_success,
+                        "wall_s": wall,
+                        "collect_wait_s": wait_before + batches.wait_s,
+                        "update_s": update_s,
+                        "history": history,
+                        "pending_evals": [
+                            {"frames": p.frames, "row": p.row, "state_dict": p.state_dict}
+                            for p in evaluator.pending()
+                        ],
+                    },
+                )
             if bar is not None:
                 bar.update(n)
                 bar.set_postfix(eps=f"{float(greedy.eps):.2f}", best=f"{best_success:.2f}")
     finally:
+        batches.close()
         collector.shutdown()
         evaluator.close()
         if bar is not None:
@@ -486,12 +556,65 @@ def train_rl(
         "frames": frames,
         "updates": updates,
         "wall_s": wall_before + time.perf_counter() - t0,
+        "collect_wait_s": wait_before + batches.wait_s,
+        "update_s": update_s,
         "best_eval_success_rate": best_success,
         "il_checkpoint": str(il_checkpoint),
         "config": to_dict(cfg),
     }
     atomic_write_json(out_dir / "metrics.json", summary)
     return summary
+
+
+class _Batches:
+    """The collector's batches, optionally one ahead of the trainer (``pipelined``).
+
+    TorchRL's ``MultiSyncCollector`` starts collecting only when the next batch is asked for,
+    so with the plain loop the collector workers sit idle while the trainer runs its
+    ``updates_per_batch`` gradient steps (~0.3 s a batch, a third of a run's wall time on
+    2 cores). Pipelined, the next batch is asked for (in a helper thread, which only waits on
+    the workers' queue) as soon as one is taken, after the weights of the updates so far went
+    to the workers: batch k+1 is collected by the policy as it stood after batch k−1's updates
+    while the trainer works on batch k. The lag is always exactly one batch, whatever the
+    timing, so a seed still fixes the run. Not pipelined, batch k+1 is collected by the weights
+    after batch k's updates, as in TorchRL's examples.
+    """
+
+    def __init__(self, collector: Any, *, pipelined: bool) -> None:
+        import concurrent.futures
+
+        self._collector = collector
+        self._source = iter(collector)
+        self._thread = concurrent.futures.ThreadPoolExecutor(1) if pipelined else None
+        self._ahead: Any = None
+        self.wait_s = 0.0
+        """Wall time spent waiting for the workers' batches [s]."""
+        if self._thread is not None:
+            self._ahead = self._thread.submit(next, self._source, None)
+
+    def take(self) -> Any:
+        """The next batch, ``None`` when the collector is done."""
+        t = time.perf_counter()
+        batch = self._ahead.result() if self._ahead is not None else next(self._source, None)
+        self._ahead = None
+        self.wait_s += time.perf_counter() - t
+        return batch
+
+    def ask_next(self) -> None:
+        """Pipelined: hand the workers the current weights and start the next batch."""
+        if self._thread is not None:
+            self._collector.update_policy_weights_()
+            self._ahead = self._thread.submit(next, self._source, None)
+
+    def trained(self) -> None:
+        """Not pipelined: the workers get the weights of this batch's updates."""
+        if self._thread is None:
+            self._collector.update_policy_weights_()
+
+    def close(self) -> None:
+        """Stop asking; a batch in flight is dropped (the collector's shutdown ends it)."""
+        if self._thread is not None:
+            self._thread.shutdown(wait=False, cancel_futures=True)
 
 
 def _log_row(csv: Any, row: dict[str, Any], prefix: str = "") -> None:
