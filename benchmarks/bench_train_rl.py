@@ -7,7 +7,9 @@ waited for its collector workers and the time of its gradient updates. The varia
 after the other, so compare them as ratios within one run of the script (hosts of this class
 differ up to 2x in speed, and one host drifts between hours).
 
-`--updates N` times instead N of the trainer's gradient steps alone on one core (a batch of 64
+`--collect N` times instead N frames of one collector worker's env on one core (random actions
+held 10 decisions, the frozen features on ONNX Runtime and eager), and `--updates N` N of the
+trainer's gradient steps alone on one core (a batch of 64
 from a filled buffer, DQNLoss as `train-rl` builds it, the Adam step), with the grid encoder's
 channels-last fast path and with plain NCHW planes.
 
@@ -15,8 +17,9 @@ Usage:
   python benchmarks/bench_train_rl.py --scenarios runs/w22/minis/train/stuck_vehicle \\
       --il-checkpoint models/il/best.pt --frames 6400 [--variants shipped,sync,eager,...]
   taskset -c 1 python benchmarks/bench_train_rl.py --updates 300 --il-checkpoint models/il/best.pt
+  taskset -c 1 python benchmarks/bench_train_rl.py --collect 600 --scenarios DIR --il-checkpoint C
 
-Writes benchmarks/results/train_rl.json (or train_rl_updates.json with --updates; or --out).
+Writes benchmarks/results/train_rl.json (train_rl_collect.json, train_rl_updates.json; or --out).
 """
 
 from __future__ import annotations
@@ -82,6 +85,54 @@ def run_variant(
         "update_s": metrics.get("update_s"),
         "best_eval_success_rate": metrics["best_eval_success_rate"],
     }
+
+
+def time_collection(scenarios: str, il: str, frames: int) -> list[dict[str, object]]:
+    """Frames/s of one collector worker's env (``train_rl.make_env``) per feature runtime."""
+    import numpy as np
+    import torch
+
+    from defix_sumo.agents import dqn
+    from defix_sumo.agents.il_runtime import RUNTIME_ENV
+    from defix_sumo.stage2.train_rl import make_env
+
+    torch.set_num_threads(1)
+    cfg = TrainRLConfig.default()
+    minis = sorted(Path(scenarios).glob("*.rou.xml")) if Path(scenarios).is_dir() else [scenarios]
+    net = dqn.policy_from_il(il, cfg.hidden, cfg.dueling, cfg.vehicle_grid, cfg.grid_encoder)
+    il_state = {"kwargs": net.il_kwargs, "state_dict": net.features.net.state_dict()}
+    rows = []
+    for runtime in ("onnx", "eager"):
+        os.environ[RUNTIME_ENV] = runtime
+        env = make_env([Path(m) for m in minis], cfg, il_state)()
+        env.set_seed(0)
+        td = env.reset()
+        rng = np.random.default_rng(0)
+        resets, action = 0, 2
+        t0 = time.perf_counter()
+        for i in range(frames):
+            if i % 10 == 0:
+                action = int(rng.integers(dqn.N_ACTIONS))
+            td["action"] = torch.nn.functional.one_hot(torch.tensor(action), dqn.N_ACTIONS).bool()
+            td = env.step(td)
+            if bool(td["next", "done"]):
+                td, resets = env.reset(), resets + 1
+            else:
+                td = env.step_mdp(td)
+        elapsed = time.perf_counter() - t0
+        env.close()
+        row = {
+            "features": runtime,
+            "frames": frames,
+            "resets": resets,
+            "frames_per_s": frames / elapsed,
+        }
+        rows.append(row)
+        print(
+            f"{runtime:>6} features: {frames / elapsed:.1f} frames/s ({resets} resets)", flush=True
+        )
+    os.environ.pop(RUNTIME_ENV, None)
+    return rows
 
 
 def _ms_per_update(il: str, cfg: TrainRLConfig, updates: int) -> float:
@@ -155,6 +206,7 @@ def main() -> None:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--variants", default="shipped,sync,eager")
     ap.add_argument("--updates", type=int, default=0, help="time N gradient steps instead")
+    ap.add_argument("--collect", type=int, default=0, help="time N frames of one worker instead")
     ap.add_argument("--out", type=Path, default=None)
     args = ap.parse_args()
     if args.updates:
@@ -166,6 +218,13 @@ def main() -> None:
         return
     if not args.scenarios:
         ap.error("--scenarios is needed (or --updates N)")
+    if args.collect:
+        rows = time_collection(args.scenarios, args.il_checkpoint, args.collect)
+        out = args.out or Path("benchmarks/results/train_rl_collect.json")
+        record = {"date": time.strftime("%Y-%m-%d %H:%M"), "cpu": cpu_model(), "rows": rows}
+        out.parent.mkdir(parents=True, exist_ok=True)
+        out.write_text(json.dumps(record, indent=2) + "\n")
+        return
     names = [v for v in args.variants.split(",") if v]
     unknown = [v for v in names if v not in VARIANTS]
     if unknown:
