@@ -3,7 +3,8 @@
 Every episode (`runtime/episode.py`: `World.start`) starts SUMO afresh on the town's network
 with its own seed and route file: 50 of the 176 ms a training episode's reset takes
 (`bench_train_rl.py --collect`). This times that start (+ close), libsumo's
-`simulation.load` with new arguments in the running process, and `simulation.loadState` of a
+`simulation.load` with new arguments in the running process (both with the options
+`World.start` uses, `sim/world.sumo_command`), and `simulation.loadState` of a
 state saved right after the start — the cheaper way back to time 0, which keeps the seed and
 the routes it was saved with (the reason episodes do not use it).
 
@@ -17,7 +18,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 import tempfile
 import time
 from pathlib import Path
@@ -26,32 +26,7 @@ import libsumo
 
 from defix_sumo.provenance import cpu_model
 from defix_sumo.resources import resolve_network
-
-
-def sumo_args(net: Path, routes: Path, seed: int) -> list[str]:
-    """The options `World.start` starts SUMO with (the ones that shape what is loaded)."""
-    return [
-        "-n",
-        str(net),
-        "-r",
-        str(routes),
-        "--step-length",
-        "0.05",
-        "--seed",
-        str(seed),
-        "--no-step-log",
-        "true",
-        "--no-warnings",
-        "true",
-        "--time-to-teleport",
-        "-1",
-        "--collision.action",
-        "none",
-        "--pedestrian.model",
-        "striping",
-        "--log",
-        os.devnull,
-    ]
+from defix_sumo.sim.world import WorldConfig, sumo_command
 
 
 def main() -> None:
@@ -60,6 +35,7 @@ def main() -> None:
     ap.add_argument("--out", type=Path, default=Path("benchmarks/results/sumo_restart.json"))
     args = ap.parse_args()
     net = resolve_network(None)
+    config = WorldConfig()
     with tempfile.TemporaryDirectory(prefix="bench_restart_") as tmp:
         routes = Path(tmp) / "empty.rou.xml"
         routes.write_text("<routes/>\n")
@@ -67,14 +43,14 @@ def main() -> None:
         n = args.repeats
         t = time.perf_counter()
         for seed in range(n):
-            libsumo.start(["sumo", *sumo_args(net, routes, seed)])
+            libsumo.start(sumo_command(net, routes, seed, config))
             libsumo.close()
         start_ms = (time.perf_counter() - t) / n * 1e3
-        libsumo.start(["sumo", *sumo_args(net, routes, 0)])
+        libsumo.start(sumo_command(net, routes, 0, config))
         try:
             t = time.perf_counter()
             for seed in range(n):
-                libsumo.load(sumo_args(net, routes, seed))
+                libsumo.load(sumo_command(net, routes, seed, config)[1:])
             load_ms = (time.perf_counter() - t) / n * 1e3
             libsumo.simulation.saveState(str(state))
             t = time.perf_counter()

@@ -102,6 +102,43 @@ _TIMED_ATTRIBUTES = ("depart", "begin", "end")
 """Attributes of route-file elements that are SUMO times (vehicles, persons, trips, flows)."""
 
 
+def sumo_command(net_path: Path, route_file: Path, seed: int, config: WorldConfig) -> list[str]:
+    """The command line an episode starts SUMO with (``libsumo.start``; ``[1:]`` for a ``load``).
+
+    One place for the options, so that what a benchmark starts is what an episode starts.
+    """
+    return [
+        "sumo",
+        "-n",
+        str(net_path),
+        "-r",
+        str(route_file),
+        "--step-length",
+        str(config.step_length_s),
+        "--seed",
+        str(seed),
+        "--no-step-log",
+        "true",
+        "--no-warnings",
+        "true",
+        "--time-to-teleport",
+        "-1",
+        # the ego's contacts are found by our own box test (sim/infractions.py); SUMO's own
+        # check would only cost time, or teleport actors the ego was moved onto
+        "--collision.action",
+        "none",
+        "--default.action-step-length",
+        str(config.driver_action_step_s),
+        "--pedestrian.model",
+        "striping",
+        "--default.carfollowmodel",
+        "Krauss",
+        "--log",
+        os.devnull,
+        *config.extra_sumo_args,
+    ]
+
+
 def shift_departures(element_xml: str, offset_s: float) -> str:
     """``element_xml`` with each numeric depart/begin/end time ``offset_s`` later.
 
@@ -225,36 +262,7 @@ class World:
         self._tmpdir = tempfile.TemporaryDirectory(prefix="defix_sumo_")
         self._ego_time_s = float(ego_time_s)
         route_file = self._write_route_file(extra_xml)
-        cmd = [
-            "sumo",
-            "-n",
-            str(self.network.path),
-            "-r",
-            str(route_file),
-            "--step-length",
-            str(self.config.step_length_s),
-            "--seed",
-            str(self.seed),
-            "--no-step-log",
-            "true",
-            "--no-warnings",
-            "true",
-            "--time-to-teleport",
-            "-1",
-            # the ego's contacts are found by our own box test (sim/infractions.py); SUMO's own
-            # check would only cost time, or teleport actors the ego was moved onto
-            "--collision.action",
-            "none",
-            "--default.action-step-length",
-            str(self.config.driver_action_step_s),
-            "--pedestrian.model",
-            "striping",
-            "--default.carfollowmodel",
-            "Krauss",
-            "--log",
-            os.devnull,
-            *self.config.extra_sumo_args,
-        ]
+        cmd = sumo_command(self.network.path, route_file, self.seed, self.config)
         try:
             libsumo.start(cmd)
         except libsumo.TraCIException as exc:  # pragma: no cover - depends on SUMO install
