@@ -22,6 +22,7 @@ import cv2
 import numpy as np
 
 from defix_sumo.sensors.raster_config import CHANNELS, RasterConfig, channel_index
+from defix_sumo.sensors.route_projection import NearestSegment
 from defix_sumo.sensors.static_map import StaticMap, load_static_map
 from defix_sumo.sim.state import EgoState, PrivilegedState
 
@@ -102,6 +103,7 @@ class BevRasterizer:
         self._route_key: int | None = None
         self._route_xy = np.zeros((0, 2))
         self._route_cum = np.zeros(0)
+        self._route_nearest: NearestSegment | None = None
         self._view_radius_m = math.hypot(self._size, self._size) * config.m_per_px
 
     @property
@@ -270,6 +272,7 @@ class BevRasterizer:
             self._route_xy = xy
             self._route_cum = np.concatenate([[0.0], np.cumsum(seg)])
             self._route_key = id(route_xy)
+            self._route_nearest = None
         return self._route_xy, self._route_cum
 
     def _draw_route(
@@ -283,14 +286,11 @@ class BevRasterizer:
             i = int(np.clip(np.searchsorted(cum, s0, side="right") - 1, 0, len(xy) - 2))
             t = (s0 - cum[i]) / max(cum[i + 1] - cum[i], 1e-9)
         else:
-            a, b = xy[:-1], xy[1:]
-            d = b - a
-            dd = np.maximum(np.einsum("ij,ij->i", d, d), 1e-12)
-            p = np.array([ego.x, ego.y])
-            tt = np.clip(np.einsum("ij,ij->i", p - a, d) / dd, 0.0, 1.0)
-            proj = a + tt[:, None] * d
-            i = int(np.argmin(np.einsum("ij,ij->i", proj - p, proj - p)))
-            t = float(tt[i])
+            # the nearest point of the whole route (sensors/route_projection.py: searched near
+            # the ego, the full search's answer)
+            if self._route_nearest is None:
+                self._route_nearest = NearestSegment(xy)
+            i, t = self._route_nearest.project(ego.x, ego.y)
             s0 = cum[i] + t * (cum[i + 1] - cum[i])
         start = xy[i] + t * (xy[i + 1] - xy[i])
         # only the stretch that can still be in view (OpenCV clips the rest for free)
