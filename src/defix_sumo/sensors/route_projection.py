@@ -3,9 +3,9 @@
 The raster draws the route from the ego's projection on (``sensors/bev.py``). Where the sim's
 own progress cannot place that projection (the waypoints' length is not the route's: the
 interpolated waypoints cut corners by 1.3–8.5 m on all 9 ``long`` routes and 4 of the 32
-``short`` ones), it is the
-nearest point over every segment of the route, each step: 434–871 segments on ``long``, about
-0.13–0.2 ms of an IL agent's 1.7–1.9 ms step. :class:`NearestSegment` files the segments by the
+``short`` ones), it is the nearest point over every segment of the route, each step: 434–871
+segments on ``long``, 63–101 µs of an IL agent's 1.7–1.9 ms step
+(``benchmarks/bench_route_projection.py``). :class:`NearestSegment` files the segments by the
 grid cells their bounding boxes touch and searches only those in the 3 × 3 cells around the
 query, with the very arithmetic of the full search on each; whenever a segment outside them
 could be as near, it runs the full search. It returns the full search's segment and parameter,

@@ -14,7 +14,6 @@ selected checkpoint are the same as with in-process evaluations.
 from __future__ import annotations
 
 import concurrent.futures
-import hashlib
 import multiprocessing
 from collections import deque
 from collections.abc import Sequence
@@ -58,19 +57,16 @@ def _evaluate_snapshot(
 
 
 _FORWARDS: dict[str, Any] = {}
-"""The frozen IL net's compiled forward by a digest of its weights: every snapshot of a run
+"""The frozen IL net's compiled forward by its weights' fingerprint: every snapshot of a run
 shares one frozen net, and exporting it costs a few seconds."""
 
 
 def _features_forward(policy: DQNPolicyNet) -> Any:
+    from defix_sumo.agents.checkpoint import weights_fingerprint
     from defix_sumo.stage2.train_rl import inference_forward
 
     net = policy.features.net
-    digest = hashlib.sha1()
-    for name, tensor in net.state_dict().items():
-        digest.update(name.encode())
-        digest.update(tensor.detach().contiguous().numpy().tobytes())
-    key = digest.hexdigest()
+    key = weights_fingerprint(net)
     if key not in _FORWARDS:
         _FORWARDS.clear()  # one run's net at a time
         _FORWARDS[key] = inference_forward(net)
@@ -101,7 +97,7 @@ class CheckpointEvaluator:
         self._closed = False
         self._chunks = [self.seeds]
         if background:
-            parts = max(1, min(int(getattr(cfg, "eval_workers", 1)), len(self.seeds)))
+            parts = max(1, min(int(cfg.eval_workers), len(self.seeds)))
             self._chunks = [c for c in (self.seeds[i::parts] for i in range(parts)) if c]
             self._pool = concurrent.futures.ProcessPoolExecutor(
                 max_workers=len(self._chunks), mp_context=multiprocessing.get_context("spawn")
