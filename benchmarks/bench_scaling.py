@@ -13,7 +13,7 @@ Usage:
       [--limits 4,8,16] [--workers 1,2] [--max-steps 400] [--pin CORE] [--profile]
       [--skip-world] [--skip-evaluate]
 
-Writes benchmarks/results/scaling.json, scaling.png (copied to docs/figures/ for the docs site) and
+Writes benchmarks/results/scaling.json, docs/figures/scaling.png (the plot the docs show) and
 (with --profile) profile_control.txt.
 Run on a quiet machine; ``--pin 0`` keeps the world sweep (this process) on one core.
 """
@@ -28,7 +28,6 @@ import os
 import platform
 import pstats
 import resource
-import shutil
 import subprocess
 import sys
 import tempfile
@@ -340,11 +339,11 @@ def main() -> None:
         f"{doc['machine']['cpus']} CPUs, load average {doc['load_at_start'][0]} -> "
         f"{doc['load_at_end'][0]}, {doc['started']}"
     )
-    plot(world, evaluate, args.out.with_suffix(".png"), note)
+    # the plot goes where the docs show it: binaries live under docs/figures/ and models/ only
     figure = Path(__file__).resolve().parents[1] / "docs" / "figures" / "scaling.png"
-    shutil.copyfile(args.out.with_suffix(".png"), figure)  # what docs/benchmarks.md shows
+    plot(world, evaluate, figure, note)
     print("\n" + table(world, evaluate))
-    print(f"\nwrote {args.out} and {args.out.with_suffix('.png')}  (load {doc['load_at_end']})")
+    print(f"\nwrote {args.out} and {figure}  (load {doc['load_at_end']})")
 
 
 if __name__ == "__main__":
