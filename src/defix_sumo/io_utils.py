@@ -9,8 +9,32 @@ from pathlib import Path
 from typing import Any
 
 
+def _umask() -> int:
+    umask = os.umask(0)
+    os.umask(umask)
+    return umask
+
+
+FILE_MODE = 0o666 & ~_umask()
+"""The mode ``open`` gives a new file in this process (0644 under the usual umask 022), read
+once at import: ``os.umask`` can only be read by setting it, which no thread should race."""
+
+
+def publish(fd: int) -> None:
+    """Give a file written through a temporary one the mode a plain ``open`` would have.
+
+    ``tempfile.mkstemp`` makes its files 0600: moved into place as they are, results in a
+    shared folder would be unreadable to a colleague.
+    """
+    os.fchmod(fd, FILE_MODE)
+
+
 def atomic_write_bytes(path: Path, data: bytes) -> None:
-    """Write ``data`` to ``path`` so readers see the old file or the new one, never half."""
+    """Write ``data`` to ``path`` so readers see the old file or the new one, never half.
+
+    The file gets the mode a plain ``open`` would give it (0644 under the usual umask), not
+    the 0600 of the temporary file it is written through: result folders are shared.
+    """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
@@ -19,6 +43,7 @@ def atomic_write_bytes(path: Path, data: bytes) -> None:
             fh.write(data)
             fh.flush()
             os.fsync(fh.fileno())
+            publish(fh.fileno())
         os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)

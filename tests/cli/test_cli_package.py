@@ -88,3 +88,11 @@ def test_a_bad_seed_list_is_a_usage_error_naming_it(
         main(["evaluate", "--out", "unused", "--seeds", text])
     assert exc.value.code == 2
     assert f"got {text!r}" in capsys.readouterr().err
+
+
+def test_version_prints_the_package_version(capsys: pytest.CaptureFixture[str]) -> None:
+    from defix_sumo import __version__
+
+    for flag in ("--version", "-V"):
+        assert main([flag]) == 0
+        assert capsys.readouterr().out == f"defix_sumo {__version__}\n"

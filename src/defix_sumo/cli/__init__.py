@@ -48,8 +48,13 @@ def main(argv: list[str] | None = None) -> int:
     the finished routes are kept, because the verbs resume where they stopped.
     """
     argv = list(sys.argv[1:] if argv is None else argv)
+    if argv and argv[0] in ("-V", "--version"):
+        from defix_sumo import __version__
+
+        print(f"defix_sumo {__version__}")
+        return 0
     if not argv or argv[0] in ("-h", "--help"):
-        print("usage: python -m defix_sumo VERB [options]\n\nverbs:")
+        print("usage: python -m defix_sumo [--version] VERB [options]\n\nverbs:")
         for name, fn in VERBS.items():
             print(f"  {name:<12} {(fn.__doc__ or '').strip().splitlines()[0]}")
         return 0

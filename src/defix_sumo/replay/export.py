@@ -21,6 +21,7 @@ from pathlib import Path
 from typing import Any
 from xml.sax.saxutils import quoteattr
 
+from defix_sumo.io_utils import publish
 from defix_sumo.record.reader import EpisodeLog
 from defix_sumo.replay.load import (
     Replay,
@@ -383,6 +384,7 @@ def export_scenario(
             fh.write(text.encode())
             fh.flush()
             os.fsync(fh.fileno())
+            publish(fh.fileno())
         try:
             load_scenario(tmp, network)
         except ScenarioError as exc:

@@ -25,6 +25,7 @@ from typing import Any
 
 import numpy as np
 
+from defix_sumo.io_utils import publish
 from defix_sumo.record.reader import EpisodeLog
 from defix_sumo.replay.load import (
     EgoSample,
@@ -401,6 +402,7 @@ def render(
         fd, tmp_name = tempfile.mkstemp(
             prefix=f".{out.stem}.", suffix=".partial.mp4", dir=out.parent
         )
+        publish(fd)
         os.close(fd)
         tmp = Path(tmp_name)
         h, w = first[1].shape[:2]
