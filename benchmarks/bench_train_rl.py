@@ -29,6 +29,7 @@ Writes benchmarks/results/train_rl.json (train_rl_collect.json, train_rl_updates
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import os
 import platform
@@ -124,16 +125,17 @@ class _PartTimers:
         import libsumo
 
         from defix_sumo.runtime.episode import Episode
+        from defix_sumo.runtime.warm_start import WarmStarts
         from defix_sumo.sensors.bev import BevRasterizer
         from defix_sumo.sim.traffic import BackgroundTraffic
         from defix_sumo.stage2.train_rl import FrozenILFeatures
 
         warm_up = BackgroundTraffic.warm_up
 
-        def warm(traffic: object) -> None:
+        def warm(traffic: object, *args: object) -> None:
             self._in_warm_up = True
             try:
-                warm_up(traffic)  # type: ignore[arg-type]
+                warm_up(traffic, *args)  # type: ignore[arg-type]
             finally:
                 self._in_warm_up = False
 
@@ -143,6 +145,7 @@ class _PartTimers:
         self.wrap(libsumo, "start", "reset: SUMO start (network + routes)")
         self.wrap(BackgroundTraffic, "populate", "reset: background traffic inserted")
         self.wrap(BackgroundTraffic, "warm_up", "reset: 20 s traffic warm-up")
+        self.wrap(WarmStarts, "save", "reset: warm-up saved (--warm-pool)")
         self.wrap(
             libsumo,
             "simulationStep",
@@ -178,12 +181,17 @@ class _PartTimers:
 
 
 def time_collection(
-    scenarios: str, il: str, frames: int, runtimes: Sequence[str] = ("onnx", "eager")
+    scenarios: str,
+    il: str,
+    frames: int,
+    runtimes: Sequence[str] = ("onnx", "eager"),
+    warm_pool: int | None = None,
 ) -> list[dict[str, object]]:
     """Frames/s of one collector worker's env (``train_rl.make_env``) per feature runtime.
 
     Each row also holds the budget of a frame: milliseconds by part (the episode's resets,
     its SUMO steps, the raster, the frozen features, ...), the resets spread over the frames.
+    ``warm_pool``: the env's ``warm_pool`` (``None`` = ``configs/rl.yaml``'s).
     """
     import numpy as np
     import torch
@@ -194,6 +202,8 @@ def time_collection(
 
     torch.set_num_threads(1)
     cfg = TrainRLConfig.default()
+    if warm_pool is not None:
+        cfg = dataclasses.replace(cfg, warm_pool=warm_pool)
     minis = sorted(Path(scenarios).glob("*.rou.xml")) if Path(scenarios).is_dir() else [scenarios]
     net = dqn.policy_from_il(il, cfg.hidden, cfg.dueling, cfg.vehicle_grid, cfg.grid_encoder)
     il_state = {"kwargs": net.il_kwargs, "state_dict": net.features.net.state_dict()}
@@ -226,6 +236,7 @@ def time_collection(
         budget = timers.budget(elapsed, frames)
         row = {
             "features": runtime,
+            "warm_pool": cfg.warm_pool,
             "frames": frames,
             "resets": resets,
             "frames_per_s": frames / elapsed,
@@ -340,6 +351,9 @@ def main() -> None:
     ap.add_argument("--updates", type=int, default=0, help="time N gradient steps instead")
     ap.add_argument("--collect", type=int, default=0, help="time N frames of one worker instead")
     ap.add_argument("--runtimes", default="onnx,eager", help="--collect: feature runtimes")
+    ap.add_argument(
+        "--warm-pool", type=int, default=None, help="--collect: the env's warm_pool (rl.yaml's)"
+    )
     ap.add_argument("--out", type=Path, default=None)
     args = ap.parse_args()
     if args.updates:
@@ -353,7 +367,9 @@ def main() -> None:
         ap.error("--scenarios is needed (or --updates N)")
     if args.collect:
         runtimes = [r for r in args.runtimes.split(",") if r]
-        rows = time_collection(args.scenarios, args.il_checkpoint, args.collect, runtimes)
+        rows = time_collection(
+            args.scenarios, args.il_checkpoint, args.collect, runtimes, args.warm_pool
+        )
         out = args.out or Path("benchmarks/results/train_rl_collect.json")
         record = {"date": time.strftime("%Y-%m-%d %H:%M"), "cpu": cpu_model(), "rows": rows}
         out.parent.mkdir(parents=True, exist_ok=True)

@@ -9,11 +9,13 @@ import sim_kit as kit
 
 from defix_sumo.agents.autopilot import hazard_flags
 from defix_sumo.agents.baselines import CruiseAgent
+from defix_sumo.config import from_dict
 from defix_sumo.metrics.leaderboard import BLOCKED_SPEED_MPS, BLOCKED_TIME_S
+from defix_sumo.runtime.episode import EpisodeConfig
 from defix_sumo.runtime.state_sampler import LABEL_HAZARD_RULES, scenario_hazard
 from defix_sumo.sim.infractions import COLLISION_TYPE_BY_KIND
 from defix_sumo.sim.network import NetworkMap
-from defix_sumo.sim.reward import RED_LIGHT_PENALTY, REWARD_TERMS, reward_terms
+from defix_sumo.sim.reward import RED_LIGHT_PENALTY, REWARD_TERMS, RewardWeights, reward_terms
 
 COLLISIONS = set(COLLISION_TYPE_BY_KIND.values())
 
@@ -211,6 +213,17 @@ def test_a_stuck_car_at_a_red_light_does_not_pay_speed() -> None:
     assert stuck["speed_stuck"] == 5.0 and stuck["speed_hazard"] == 0.0
     assert at_red["speed_stuck"] == 0.0 and at_red["speed_hazard"] == -5.0
     assert tuple(at_red) == REWARD_TERMS
+
+
+def test_the_reward_weights_come_from_the_episode_config() -> None:
+    """Weights live in ``EpisodeConfig.reward``; the defaults are the formula's numbers."""
+    cfg = from_dict(EpisodeConfig, {"reward": {"collision": 10.0, "brake_hazard": 2.0}})
+    common = dict(progress_m=0.0, speed_mps=0.0, stopped_60s=False, collided=True, hazard=True)
+    hit = reward_terms(brake=True, stuck_hazard=False, weights=cfg.reward, **common)
+    assert hit["collision"] == -10.0 and hit["brake_hazard"] == 2.0
+    plain = reward_terms(brake=True, stuck_hazard=False, **common)
+    assert plain["collision"] == -1500.0 and plain["brake_hazard"] == 50.0
+    assert reward_terms(weights=RewardWeights(), brake=True, stuck_hazard=False, **common) == plain
 
 
 # ---------------------------------------------------------------------- labels of every kind

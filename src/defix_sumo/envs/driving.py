@@ -32,6 +32,7 @@ from gymnasium import spaces
 
 from defix_sumo.agents.base import ACTION_DECISIONS, Decision, SensorObservation
 from defix_sumo.runtime.episode import SPEED_HISTORY_LEN, EgoStart, Episode, EpisodeConfig
+from defix_sumo.runtime.warm_start import WarmStarts
 from defix_sumo.sensors.raster_config import RasterConfig
 from defix_sumo.sim.mini_scenario import MiniSpec, mini_spec
 from defix_sumo.sim.network import NetworkMap
@@ -84,6 +85,12 @@ class EnvConfig:
     """Range of approach starts before the failure spot [m]."""
     approach_speed_mps: float = 7.0
     """Speed of an approach start [m/s] (the controllers' cruise speed)."""
+    warm_pool: int = 0
+    """> 0: each reset draws its SUMO seed from a pool of this many, drawn once from the env's
+    seed, and the town's warm-up of each (scenario, seed) is saved at its first reset and
+    restored at every later one (``runtime/warm_start.py``: 40-70 ms a reset instead of ~180).
+    The start, and everything the agent does, stay drawn per reset. 0: a new seed every reset,
+    warmed up afresh (the greedy evaluations keep this)."""
 
 
 def observation_space(raster_shape: tuple[int, int, int]) -> spaces.Dict:
@@ -140,6 +147,10 @@ class DrivingEnv(gym.Env[dict[str, Any], int]):
         self.action_space: spaces.Discrete = spaces.Discrete(len(ACTION_DECISIONS))  # type: ignore[assignment]
         self._episode: Episode | None = None
         self._last_raster: np.ndarray | None = None
+        if self.config.warm_pool < 0:
+            raise ValueError(f"warm_pool must be >= 0, got {self.config.warm_pool}")
+        self._warm = WarmStarts() if self.config.warm_pool > 0 else None
+        self._seed_pool: list[int] = []
 
     # ------------------------------------------------------------------ gymnasium API
     def reset(
@@ -151,6 +162,9 @@ class DrivingEnv(gym.Env[dict[str, Any], int]):
         arc length [m].
         """
         super().reset(seed=seed)
+        pool = self.config.warm_pool
+        if pool and (seed is not None or not self._seed_pool):
+            self._seed_pool = [int(x) for x in self.np_random.integers(0, 2**31 - 1, size=pool)]
         options = options or {}
         index = self._scenario_index(options.get("scenario"))
         scenario, spec = self.scenarios[index], self.specs[index]
@@ -159,7 +173,10 @@ class DrivingEnv(gym.Env[dict[str, Any], int]):
         # same RNG, so a seed still fixes the episode
         for _ in range(RESET_ATTEMPTS):
             start = self._draw_start(spec, options.get("start_m"))
-            sumo_seed = int(self.np_random.integers(0, 2**31 - 1))
+            if pool:
+                sumo_seed = self._seed_pool[int(self.np_random.integers(pool))]
+            else:
+                sumo_seed = int(self.np_random.integers(0, 2**31 - 1))
             if self._episode is not None:
                 self._episode.close()
             episode = Episode(
@@ -171,6 +188,7 @@ class DrivingEnv(gym.Env[dict[str, Any], int]):
                 driver=self.config.policy_name,
                 start=start,
                 mini=spec,
+                warm_starts=self._warm,
             )
             self._episode = episode
             obs = episode.reset()
@@ -268,6 +286,8 @@ class DrivingEnv(gym.Env[dict[str, Any], int]):
         if self._episode is not None:
             self._episode.close()
             self._episode = None
+        if self._warm is not None:
+            self._warm.close()
 
     # ------------------------------------------------------------------ rules
     def _scenario_index(self, pinned: Any) -> int:

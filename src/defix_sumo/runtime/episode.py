@@ -13,7 +13,7 @@ import logging
 import time
 from collections import deque
 from collections.abc import Callable
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -38,12 +38,14 @@ from defix_sumo.metrics.leaderboard import (
     infraction_score,
     route_completion,
 )
+from defix_sumo.runtime.warm_start import SUMO_ARGS as WARM_SUMO_ARGS
+from defix_sumo.runtime.warm_start import WarmStarts, WarmTown
 from defix_sumo.sim.contact import resolve_move
 from defix_sumo.sim.director import ScenarioDirector
 from defix_sumo.sim.infractions import InfractionMonitor
 from defix_sumo.sim.mini_scenario import MiniSpec, mini_outcome, seeded_start
 from defix_sumo.sim.network import NetworkMap
-from defix_sumo.sim.reward import reward_terms, total_reward
+from defix_sumo.sim.reward import RewardWeights, reward_terms, total_reward
 from defix_sumo.sim.scenario_file import Scenario
 from defix_sumo.sim.state import ActorState, Infraction, PrivilegedState
 from defix_sumo.sim.surroundings import (
@@ -81,6 +83,8 @@ class EpisodeConfig:
     """The ego cannot move into a vehicle or static obstacle: it stops at its last free pose
     (:mod:`defix_sumo.sim.contact`). ``False`` = the ego passes through whatever it hits (the
     behaviour before contact physics; a collision then costs IS but not RC)."""
+    reward: RewardWeights = field(default_factory=RewardWeights)
+    """The reward's weights (``sim/reward.py``, beside the formula)."""
     observer_raster_every_n: int = 0
     """Render the raster every N steps for observers even if the agent needs none (dataset
     collection samples every 10 steps) [steps]; 0 = only when the agent or the log needs it."""
@@ -299,6 +303,10 @@ class Episode:
         mini: play ``scenario`` as this mini-scenario: its step limit, and its end rules
             (``success`` once past the failure, any collision or forbidden infraction ends it;
             :func:`~defix_sumo.sim.mini_scenario.mini_outcome`). The start is ``start``'s.
+        warm_starts: restore the town's warm-up from this cache when it holds one for this
+            scenario, seed and options, and save it there when not
+            (:mod:`~defix_sumo.runtime.warm_start`: the same episode, without the warm-up's
+            cost); ``None`` = warm up every time.
     """
 
     def __init__(
@@ -318,8 +326,12 @@ class Episode:
         route_set: str = "",
         sumo_drives_ego: bool = False,
         mini: MiniSpec | None = None,
+        warm_starts: WarmStarts | None = None,
     ) -> None:
         self.network = network
+        self.warm_starts = warm_starts
+        self._key: str | None = None
+        self._town: WarmTown | None = None
         self.sumo_drives_ego = sumo_drives_ego
         self.mini = mini
         self.scenario = scenario
@@ -366,7 +378,12 @@ class Episode:
         self._warnings: list[str] = list(self.scenario.warnings)
         self._monitor: InfractionMonitor | None = None
         self._director: ScenarioDirector | None = None
-        world = self._world = World(self.network, self.scenario, self.seed, cfg.world)
+        world_cfg = cfg.world
+        if self.warm_starts is not None:
+            world_cfg = replace(
+                world_cfg, extra_sumo_args=[*world_cfg.extra_sumo_args, *WARM_SUMO_ARGS]
+            )
+        world = self._world = World(self.network, self.scenario, self.seed, world_cfg)
         self._camera = self.log_path is not None and cfg.camera_every_n > 0
         wants_raster = self.needs_raster or self._camera or cfg.observer_raster_every_n > 0
         self._rasterizer = (
@@ -390,10 +407,13 @@ class Episode:
             self._planner = RoutePlanner(world.route.xy)
             ego_time_s = self._traffic.warmup_end_s(cfg.world.step_length_s)
             around = self.scenario.surroundings if self.mini is not None else None
+            warm = self.warm_starts
+            self._town = warm.get(self._warm_key()) if warm is not None else None
             world.start(
                 before_ego=self._before_ego,
                 make_room=self._make_room,
                 ego_time_s=ego_time_s,
+                state_file=self._town.state_file if self._town is not None else None,
                 extra_xml=vehicles_route_xml(around, ego_time_s, self.network)
                 if around is not None
                 else (),
@@ -441,9 +461,27 @@ class Episode:
     def _before_ego(self) -> None:
         """Standing actors, then the town warmed up, and the ego's start cleared (SUMO is up)."""
         assert self._director is not None and self._world is not None
-        self._director.update(0.0, 0.0)  # stuck vehicles etc. exist before traffic
-        self._traffic.populate()
-        self._traffic.warm_up()
+        warm, town = self.warm_starts, self._town
+        if warm is None:
+            self._director.update(0.0, 0.0)  # stuck vehicles etc. exist before traffic
+            self._traffic.populate()
+            self._traffic.warm_up()
+        else:
+            if town is None:
+                warm.mark_start()
+                self._director.update(0.0, 0.0)
+                self._traffic.populate()
+                # saved one step short, then started again from the saved state: the first
+                # episode of a key is every later one (SUMO draws otherwise after a restore
+                # than in the simulation that warmed up)
+                self._traffic.warm_up(self._traffic.warmup_steps() - 1)
+                town = warm.save(self._warm_key(), self._world, self._director, self._traffic)
+                self._world.restart_from_state(town.state_file)
+            warm.restore(town, self._world, self._director, self._traffic)
+            # the last warm-up step in the restored simulation: SUMO's per-step bookkeeping
+            # (who approaches which junction link) is rebuilt before anything is removed;
+            # removing a car straight after --load-state crashed SUMO 1.28
+            self._traffic.warm_up(1)
         keep = set(self._world.roles)
         starts = [self._depart_progress_m()]
         if self.start is not None:
@@ -458,6 +496,17 @@ class Episode:
             self._rebuild = rebuild(around, self.network)
             ids = [v.id for v in around.vehicles] + [w.id for w in around.walkers]
             self._snapshot_ids = {SNAPSHOT_PREFIX + i for i in ids}
+
+    def _warm_key(self) -> str:
+        """The key of this episode's warm-up in :attr:`warm_starts` ("" without one)."""
+        if self.warm_starts is None:
+            return ""
+        if self._key is None:
+            cfg = self.config
+            self._key = self.warm_starts.key(
+                self.scenario, self.seed, (cfg.world, cfg.traffic), self.network.path
+            )
+        return self._key
 
     def _make_room(self) -> None:
         """Clear a wide disc around the depart position when SUMO refused to insert the ego."""
@@ -690,6 +739,7 @@ class Episode:
             left_road=self._left_road,
             red_light_hazard=bool(hazard["red_light"]),
             ran_red_light=self._ran_red_light,
+            weights=self.config.reward,
         )
 
     def _fail(self, exc: Exception) -> None:

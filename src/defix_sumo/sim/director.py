@@ -73,6 +73,15 @@ class ActorDirector(abc.ABC):
         """Per-step behaviour once released (default: nothing)."""
         self.done = True
 
+    def reassert(self, world: World) -> None:
+        """Put TraCI's hold on the released actor back, after SUMO's ``loadState``.
+
+        A saved SUMO state keeps each vehicle's position, speed and route but not what TraCI
+        imposed on it (speed and lane-change modes, a set speed): without this a restored stuck
+        car drives off (``runtime/warm_start.py``). Default: nothing was imposed.
+        """
+        return None  # an override point (B027: not every kind imposes anything)
+
     def _add_vehicle(self, world: World, depart_pos: float, lane: int | None, speed: float) -> None:
         spec = self.spec
         route_id = f"__route_{spec.actor_id}"
@@ -100,6 +109,10 @@ class StuckVehicle(ActorDirector):
     def release(self, world: World, remaining_m: float, ego_speed: float) -> None:
         """Spawn the actor."""
         self._add_vehicle(world, self.spec.depart_pos_m, self.spec.depart_lane, 0.0)
+        self.reassert(world)
+
+    def reassert(self, world: World) -> None:
+        """Stopped for good: no speed or lane-change model of its own."""
         libsumo.vehicle.setSpeedMode(self.spec.actor_id, 0)
         libsumo.vehicle.setLaneChangeMode(self.spec.actor_id, 0)
         libsumo.vehicle.setSpeed(self.spec.actor_id, 0.0)
@@ -111,9 +124,13 @@ class StaticObstacle(StuckVehicle):
     def release(self, world: World, remaining_m: float, ego_speed: float) -> None:
         """Spawn the actor."""
         super().release(world, remaining_m, ego_speed)
+        world.static_ids.add(self.spec.actor_id)
+
+    def reassert(self, world: World) -> None:
+        """Stopped for good, with the obstacle's own footprint."""
+        super().reassert(world)
         libsumo.vehicle.setLength(self.spec.actor_id, self.spec.numeric["length_m"])
         libsumo.vehicle.setWidth(self.spec.actor_id, self.spec.numeric["width_m"])
-        world.static_ids.add(self.spec.actor_id)
 
 
 class RedLightRunner(ActorDirector):
@@ -142,8 +159,12 @@ class RedLightRunner(ActorDirector):
         self._add_vehicle(world, pos, self.spec.depart_lane, speed)
         if self.force_ego_green:
             _give_ego_green(world, self.spec)
+        self.reassert(world)
+
+    def reassert(self, world: World) -> None:
+        """Through the junction at its speed, whatever the signal and the right of way."""
         libsumo.vehicle.setSpeedMode(self.spec.actor_id, _IGNORE_LIGHTS_AND_PRIORITY)
-        libsumo.vehicle.setSpeed(self.spec.actor_id, speed)
+        libsumo.vehicle.setSpeed(self.spec.actor_id, self.spec.numeric["speed_mps"])
         libsumo.vehicle.setLaneChangeMode(self.spec.actor_id, 0)
 
 
@@ -186,6 +207,10 @@ class LeadingBrake(ActorDirector):
     def release(self, world: World, remaining_m: float, ego_speed: float) -> None:
         """Spawn the actor."""
         self._add_vehicle(world, self.spec.depart_pos_m, self.spec.depart_lane, 0.0)
+        self.reassert(world)
+
+    def reassert(self, world: World) -> None:
+        """It keeps its lane (its braking has not begun at a warm-up's end)."""
         libsumo.vehicle.setLaneChangeMode(self.spec.actor_id, 0)
 
     def after_release(self, world: World, ego_progress_m: float) -> None:
@@ -257,8 +282,12 @@ class Jaywalker(ActorDirector):
                 libsumo.person.appendStage(spec.actor_id, stage)
         else:
             libsumo.person.appendWalkingStage(spec.actor_id, list(spec.edges), -1)
-        libsumo.person.setSpeed(spec.actor_id, spec.numeric["speed_mps"])
         world.roles[spec.actor_id] = spec.kind
+        self.reassert(world)
+
+    def reassert(self, world: World) -> None:
+        """It walks at its own speed."""
+        libsumo.person.setSpeed(self.spec.actor_id, self.spec.numeric["speed_mps"])
 
 
 DIRECTORS: dict[str, type[ActorDirector]] = {
@@ -293,6 +322,15 @@ class ScenarioDirector:
                 logger.warning("%s", message)
                 self.warnings.append(message)
                 actor.done = True
+
+    def reassert(self) -> None:
+        """After a restored state: each released actor's TraCI hold again (its ``reassert``)."""
+        for actor in self.actors:
+            if actor.released and not actor.done:
+                try:
+                    actor.reassert(self.world)
+                except libsumo.TraCIException:
+                    pass  # gone during the warm-up: its next update finds it gone, as unrestored
 
     def specs_by_id(self) -> dict[str, ActorSpec]:
         """Actor id → its spec (for infraction details)."""

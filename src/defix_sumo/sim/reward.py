@@ -33,6 +33,8 @@ a reward was negative.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 REWARD_TERMS = (
     "progress",
     "speed_free",
@@ -61,6 +63,31 @@ OFF_ROUTE_PENALTY_PER_M = 0.5
 """Weight of the off-route term [reward per m per step]."""
 
 
+@dataclass(frozen=True, slots=True)
+class RewardWeights:
+    """The reward's weights (``EpisodeConfig.reward``), as HighwayEnv keeps them in its config.
+
+    The paper's are ``brake_hazard`` (50·φ·β), ``blocked`` (100·τ) and ``collision`` (1500·ζ);
+    the others weigh our terms (module docstring). Each is a magnitude: a penalty's sign is the
+    formula's.
+    """
+
+    brake_hazard: float = 50.0
+    """Reward for braking while a hazard the expert reacts to is ahead [per step] (paper)."""
+    blocked: float = 100.0
+    """Penalty once the ego stood still 60 s [per step] (paper)."""
+    collision: float = 1500.0
+    """Penalty on a step with a collision (paper)."""
+    off_road: float = OFF_ROAD_PENALTY
+    """Penalty on the step the ego's centre leaves the road (ours)."""
+    red_light: float = RED_LIGHT_PENALTY
+    """Penalty on the step the ego runs a red light (ours)."""
+    off_route_per_m: float = OFF_ROUTE_PENALTY_PER_M
+    """Penalty per metre off the route beyond ``off_route_free_m`` [per m per step] (ours)."""
+    off_route_free_m: float = OFF_ROUTE_FREE_M
+    """Distance from the route the reward tolerates [m]."""
+
+
 def reward_terms(
     *,
     progress_m: float,
@@ -74,12 +101,15 @@ def reward_terms(
     left_road: bool = False,
     red_light_hazard: bool = False,
     ran_red_light: bool = False,
+    weights: RewardWeights | None = None,
 ) -> dict[str, float]:
     """Every term of the reward for one step; the reward is their sum.
 
     ``red_light_hazard``: the expert's red-light rule fires (it also counts in ``hazard``);
-    ``ran_red_light``: the leaderboard's red-light infraction happened this step.
+    ``ran_red_light``: the leaderboard's red-light infraction happened this step; ``weights``:
+    the terms' weights (``None`` = :class:`RewardWeights`'s defaults).
     """
+    w = weights if weights is not None else _DEFAULT_WEIGHTS
     xi = 1.0 if stuck_hazard and not red_light_hazard else 0.0
     phi = 1.0 if hazard else 0.0
     beta = 1.0 if brake else 0.0
@@ -87,15 +117,18 @@ def reward_terms(
     return {
         "progress": float(progress_m),
         "speed_free": (1.0 - xi) * (1.0 - phi) * v,
-        "brake_hazard": (1.0 - xi) * 50.0 * phi * beta,
+        "brake_hazard": (1.0 - xi) * w.brake_hazard * phi * beta,
         "speed_hazard": -(1.0 - xi) * phi * v,
         "speed_stuck": xi * v,
-        "blocked": -100.0 if stopped_60s else 0.0,
-        "collision": -1500.0 if collided else 0.0,
-        "off_route": -OFF_ROUTE_PENALTY_PER_M * max(0.0, float(off_route_m) - OFF_ROUTE_FREE_M),
-        "off_road": -OFF_ROAD_PENALTY if left_road else 0.0,
-        "red_light": -RED_LIGHT_PENALTY if ran_red_light else 0.0,
+        "blocked": -w.blocked if stopped_60s else 0.0,
+        "collision": -w.collision if collided else 0.0,
+        "off_route": -w.off_route_per_m * max(0.0, float(off_route_m) - w.off_route_free_m),
+        "off_road": -w.off_road if left_road else 0.0,
+        "red_light": -w.red_light if ran_red_light else 0.0,
     }
+
+
+_DEFAULT_WEIGHTS = RewardWeights()
 
 
 def total_reward(terms: dict[str, float]) -> float:

@@ -11,16 +11,18 @@ and the town then drives :attr:`TrafficConfig.warmup_s` on its own before the eg
 as SUMO's drivers form them. Inserted at rest all at once, the town started as one standing queue
 and drove off together while the ego's first frames (a mini-scenario's whole story) were taken:
 1.1 m/s mean background speed near the ego in its first second against 5.9 m/s a minute on.
-A saved simulation state per seed would cost less per route, but a cache of state files keyed by
-network, traffic options and seed is one more thing to go stale; the warm-up costs a few per cent
-of a route (docs/benchmarks.md) and needs nothing on disk.
+On a whole route the warm-up costs a few per cent (docs/benchmarks.md). A training run resets a
+mini-scenario a thousand times, where it is half of what a frame costs: there the warmed town is
+saved once per mini and seed and restored (``runtime/warm_start.py``, :meth:`snapshot`).
 """
 
 from __future__ import annotations
 
+import copy
 import logging
 import math
 from dataclasses import dataclass
+from typing import Any
 
 import libsumo
 import numpy as np
@@ -140,12 +142,46 @@ class BackgroundTraffic:
         """SUMO's time when :meth:`warm_up` is done [s] (whole steps of ``step_length_s``)."""
         return round(self.config.warmup_s / step_length_s) * step_length_s
 
-    def warm_up(self) -> None:
-        """Let the town drive :attr:`TrafficConfig.warmup_s` before the ego is inserted."""
-        steps = round(self.config.warmup_s / libsumo.simulation.getDeltaT())
+    def warm_up(self, steps: int | None = None) -> None:
+        """Let the town drive :attr:`TrafficConfig.warmup_s` before the ego is inserted.
+
+        ``steps``: only this many of the warm-up's steps (a saved warm-up stops one short,
+        ``runtime/warm_start.py``).
+        """
+        if steps is None:
+            steps = self.warmup_steps()
         for _ in range(steps):
             libsumo.simulationStep()
             self.top_up()
+
+    def snapshot(self) -> dict[str, Any]:
+        """What this manager knows beyond SUMO's own state: its RNG, counters and live ids.
+
+        Saved beside a SUMO state file (``runtime/warm_start.py``) and handed back to
+        :meth:`restore` after ``loadState``, so that the restored town tops itself up with the
+        very trips the fresh one would have drawn.
+        """
+        return {
+            "rng": copy.deepcopy(self.rng.bit_generator.state),
+            "veh_count": self._veh_count,
+            "ped_count": self._ped_count,
+            "alive_veh": set(self._alive_veh),
+            "alive_ped": set(self._alive_ped),
+            "calls": self._calls,
+        }
+
+    def restore(self, snapshot: dict[str, Any]) -> None:
+        """Take the state :meth:`snapshot` returned (the SUMO state it goes with is loaded)."""
+        self.rng.bit_generator.state = copy.deepcopy(snapshot["rng"])
+        self._veh_count = int(snapshot["veh_count"])
+        self._ped_count = int(snapshot["ped_count"])
+        self._alive_veh = set(snapshot["alive_veh"])
+        self._alive_ped = set(snapshot["alive_ped"])
+        self._calls = int(snapshot["calls"])
+
+    def warmup_steps(self) -> int:
+        """The warm-up's length [steps of SUMO's running step length]."""
+        return round(self.config.warmup_s / libsumo.simulation.getDeltaT())
 
     def clear_start(self, x: float, y: float, yaw: float, keep: set[str]) -> list[str]:
         """Remove background vehicles from the lane around an ego about to start at (x, y).
@@ -176,6 +212,30 @@ class BackgroundTraffic:
                 removed.append(vid)
         self._remove_and_replace(removed, [], x, y, self.config.clear_behind_m)
         return removed
+
+    def replace_unrestorable(self) -> list[str]:
+        """Replace elsewhere every background car that a saved SUMO state cannot bring back.
+
+        Each kind was found by a crash of SUMO 1.28 in the steps after restoring one
+        (``runtime/warm_start.py``, bisected to the one car of the state): a car inside a
+        junction (on an internal lane), a car whose back is still on the lane before its own
+        (lane position < its length), and a car on a lane of an edge not on its route (a SUMO
+        driver overtaking over the opposite lane). A warm-up is saved without them: of the
+        town's 60 cars, those few are put elsewhere at its last step.
+        """
+        gone = []
+        for vid in sorted(self._alive_veh):
+            road = libsumo.vehicle.getRoadID(vid)
+            if not road:
+                continue  # not inserted yet
+            in_junction = road.startswith(":")
+            straddles = libsumo.vehicle.getLanePosition(vid) < libsumo.vehicle.getLength(vid)
+            against = not in_junction and road not in libsumo.vehicle.getRoute(vid)
+            if in_junction or straddles or against:
+                gone.append(vid)
+        if gone:
+            self._remove_and_replace(gone, [], 0.0, 0.0, 0.0)
+        return gone
 
     def ids(self) -> set[str]:
         """The background vehicles and walkers alive now."""

@@ -135,6 +135,14 @@ def sumo_command(net_path: Path, route_file: Path, seed: int, config: WorldConfi
         "Krauss",
         "--log",
         os.devnull,
+        # what a saved warm-up needs to restore the very simulation (runtime/warm_start.py);
+        # they change nothing until a state is saved
+        "--save-state.rng",
+        "true",
+        "--save-state.transportables",
+        "true",
+        "--save-state.precision",  # SUMO's default, 2 decimals, rounds a departing car's speed
+        "8",
         *config.extra_sumo_args,
     ]
 
@@ -233,6 +241,7 @@ class World:
         make_room: Callable[[], None] | None = None,
         ego_time_s: float = 0.0,
         extra_xml: tuple[str, ...] = (),
+        state_file: Path | None = None,
     ) -> PrivilegedState:
         """Start SUMO, insert the ego at its depart position and return the first state.
 
@@ -244,7 +253,10 @@ class World:
         scenario file's own traffic departs that much later than its file says, and
         :attr:`time_s` counts from it, so the file's times and every log stay relative to the
         ego's start. ``extra_xml``: more route-file elements, in SUMO's own time (a mini's
-        re-inserted vehicles).
+        re-inserted vehicles). ``state_file``: SUMO starts from this saved state
+        (``--load-state``: its vehicles, walkers, signals, RNGs and time; the route file then
+        holds nothing, the state brings it all) and ``before_ego`` finds the town warmed up
+        (``runtime/warm_start.py``).
         """
         if self._running:
             self.close()
@@ -261,13 +273,11 @@ class World:
         self._replaced = False
         self._tmpdir = tempfile.TemporaryDirectory(prefix="defix_sumo_")
         self._ego_time_s = float(ego_time_s)
-        route_file = self._write_route_file(extra_xml)
-        cmd = sumo_command(self.network.path, route_file, self.seed, self.config)
-        try:
-            libsumo.start(cmd)
-        except libsumo.TraCIException as exc:  # pragma: no cover - depends on SUMO install
-            raise SimulationError(f"SUMO failed to start for {self.scenario.path}: {exc}") from exc
-        self._running = True
+        if state_file is None:
+            route_file = self._write_route_file(extra_xml)
+            self._launch(sumo_command(self.network.path, route_file, self.seed, self.config))
+        else:
+            self.restart_from_state(state_file)
         self._step = 0
         self._repaired_on = ""
         self._sumo_drives_ego = False
@@ -316,6 +326,31 @@ class World:
         self._setup_signals()
         self._read_ego_subscription()
         return self.state()
+
+    def _launch(self, cmd: list[str]) -> None:
+        try:
+            libsumo.start(cmd)
+        except libsumo.TraCIException as exc:  # pragma: no cover - depends on SUMO install
+            raise SimulationError(f"SUMO failed to start for {self.scenario.path}: {exc}") from exc
+        self._running = True
+
+    def restart_from_state(self, state_file: Path) -> None:
+        """(Re)start SUMO from a saved state (``--load-state``), before the ego exists.
+
+        The state brings its vehicle types, vehicles, walkers, signals, random streams and
+        time, so the route file holds nothing (``runtime/warm_start.py``). A fresh start
+        rather than libsumo's ``simulation.loadState`` into a simulation that ran on past the
+        state's time: there, cars that departed after the load stood frozen on their lanes
+        (SUMO 1.28).
+        """
+        assert self._tmpdir is not None
+        if self._running:
+            libsumo.close()
+            self._running = False
+        route_file = Path(self._tmpdir.name) / "empty.rou.xml"
+        route_file.write_text("<routes/>\n")
+        cmd = sumo_command(self.network.path, route_file, self.seed, self.config)
+        self._launch([*cmd, "--load-state", str(state_file)])
 
     def _setup_signals(self) -> None:
         self._tls_ids = tuple(libsumo.trafficlight.getIDList())

@@ -122,6 +122,10 @@ class TrainRLConfig:
     approach_share: float = 0.0
     """Share of training resets that start on the approach, moving (``envs.driving.EnvConfig``);
     the greedy evaluations keep the minis' own starts."""
+    warm_pool: int = 0
+    """> 0: each collector's resets draw their traffic seed from a pool of this many and restore
+    the saved warm-up of each (``envs.driving.EnvConfig.warm_pool``); the greedy evaluations
+    always warm up afresh on their own seeds. 0: a new seed, warmed up afresh, every reset."""
     prioritized_replay: bool = False
     """Sample transitions by TD error (``stage2/prioritized_replay.py``; ``DQNLoss`` weights
     each by its importance weight). The question it answers: the starts that need a
@@ -151,7 +155,12 @@ def _env_config(cfg: TrainRLConfig, *, training: bool = False) -> Any:
     if cfg.traffic_pedestrians is not None:
         episode.traffic.pedestrians = cfg.traffic_pedestrians
     share = cfg.approach_share if training else 0.0
-    return EnvConfig(decision_period=cfg.decision_period, episode=episode, approach_share=share)
+    return EnvConfig(
+        decision_period=cfg.decision_period,
+        episode=episode,
+        approach_share=share,
+        warm_pool=cfg.warm_pool if training else 0,
+    )
 
 
 class FrozenILFeatures(Transform):
