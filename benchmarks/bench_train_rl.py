@@ -11,17 +11,18 @@ differ up to 2x in speed, and one host drifts between hours).
 held 10 decisions, the frozen features on ONNX Runtime and eager), with the budget of a frame:
 milliseconds in the episode's resets (SUMO's start, the background traffic's insertion, the
 20 s warm-up), its SUMO steps, the raster, the rest of the world's step, the frozen features and
-TorchRL's env wrapper. `--updates N` times N of the trainer's gradient steps alone on one core
-(a batch of 64 from a filled buffer, DQNLoss as `train-rl` builds it, the Adam step), split into
-the replay sample, the loss's forward, the backward and the clip + Adam step, with the grid
-encoder's channels-last fast path and with plain NCHW planes.
+TorchRL's env wrapper; `--warm-pool K` sets the env's `warm_pool` (warm resets; run K = 0 and
+K = 8 at once, one per core, to compare them). `--updates N` times N of the trainer's gradient
+steps alone on one core (a batch of 64 from a filled buffer, DQNLoss as `train-rl` builds it,
+the Adam step), split into the replay sample, the loss's forward, the backward and the clip +
+Adam step, with the grid encoder's channels-last fast path and with plain NCHW planes.
 
 Usage:
   python benchmarks/bench_train_rl.py --scenarios runs/w22/minis/train/stuck_vehicle \\
       --il-checkpoint models/il/best.pt --frames 6400 [--variants shipped,sync,eager,...]
   taskset -c 1 python benchmarks/bench_train_rl.py --updates 300 --il-checkpoint models/il/best.pt
   taskset -c 1 python benchmarks/bench_train_rl.py --collect 1200 --runtimes onnx \\
-      --scenarios DIR --il-checkpoint C
+      --scenarios DIR --il-checkpoint C [--warm-pool 8]
 
 Writes benchmarks/results/train_rl.json (train_rl_collect.json, train_rl_updates.json; or --out).
 """

@@ -34,6 +34,7 @@ workers: 2                  # collector processes: a sync collector leaves the t
 traffic_vehicles: null      # null = the episode default
 traffic_pedestrians: null
 torch_threads: 1
+warm_pool: 0                # > 0: traffic seeds from a pool of N, each (mini, seed)'s warm-up saved and restored (runtime/warm_start.py); 8: the same held-out success over 3 seeds, 5-11 % less CPU a run (docs/results.md, "Warm resets")
 approach_share: 0.0          # share of training resets started on the approach at 7 m/s, 15-25 m before the spot (0 = the minis own starts at rest)
 prioritized_replay: false   # sample by TD error (stage2/prioritized_replay.py); 3 seeds: 82.7 / 76.9 % held out, the same as uniform (docs/results.md)
 priority_alpha: 0.6

@@ -1,23 +1,27 @@
-"""Warm towns saved once and restored at every reset: a training reset at about a step's cost.
+"""Warm towns saved once and restored at every reset: a training reset for less than a fresh one.
 
 A ``train-rl`` run resets its mini-scenarios about a thousand times. A fresh reset starts SUMO,
-inserts the background traffic and lets the town drive its 20 s warm-up (``sim/traffic.py``):
-176 ms, half of what a collector's frame costs (docs/benchmarks.md, "Where a run's CPU goes").
-What the warm-up produces depends on the scenario, the episode's options and the seed, and not
-on where the ego starts or what it does next. So :class:`WarmStarts` saves it once per
-(scenario, options, seed) with SUMO's ``saveState`` — its random number generators and walkers
-included (``--save-state.rng``, ``--save-state.transportables``, ``sim/world.sumo_command``) —
-beside the Python state that goes with it (the background manager's RNG, counters and ids, the
-director's actors), and a later reset with the same key restores it with ``loadState``.
+inserts the background traffic and lets the town drive its 20 s warm-up (``sim/traffic.py``),
+about half of a collector's frame (docs/benchmarks.md, "Where a run's CPU goes"). What the
+warm-up produces depends on the scenario, the episode's options and the seed, not on where the
+ego starts or what it does next. So :class:`WarmStarts` saves it once per key with SUMO's
+``saveState`` — its random streams and walkers included (``--save-state.rng``,
+``--save-state.transportables``, ``sim/world.sumo_command``) — beside the Python state that
+goes with it (the background manager's RNG, counters and ids, the director's actors), and every
+reset with that key starts SUMO from the saved state (``World.restart_from_state``).
 
-A restored reset *is* the fresh one: the same scenario, seed, start and actions give the same
-trajectory, step for step (``tests/runtime/test_warm_start.py``). What a trainer changes by
-using it is only how it draws seeds: a fixed pool of them per environment instead of a new one
-at every reset (``envs/driving.EnvConfig.warm_pool``).
+Every episode of a key — the first too, which is itself restarted from the state it saved — is
+the same episode for the same start and actions, step for step, whatever ran before in the
+process (``tests/runtime/test_warm_start.py``). It is not the episode a plain fresh reset of
+that seed gives (what SUMO draws after a restore differs from what it draws in the simulation
+that warmed up, :data:`SUMO_ARGS`), so a trainer that uses it changes how it draws its episodes:
+a fixed pool of seeds per environment (``envs/driving.EnvConfig.warm_pool``).
 
-The cache lives in one process (libsumo runs one simulation per process), in a temporary
-directory of its own, and is keyed by a digest of everything that decides the warm-up; nothing
-is kept on disk past the process, so no state file can go stale across code or config changes.
+SUMO 1.28 restores some cars wrongly and then crashes: the saved warm-up holds none of them
+(``BackgroundTraffic.replace_unrestorable``). The cache lives in one process (libsumo runs one
+simulation per process), in a temporary directory of its own, keyed by a digest of everything
+that decides the warm-up; nothing outlives the process, so no state file can go stale across
+code or config changes.
 """
 
 from __future__ import annotations
@@ -44,13 +48,13 @@ logger = logging.getLogger(__name__)
 SUMO_ARGS = ("--route-steps", "0")
 """What a warm episode adds to SUMO's command line: the scenario's route file read whole at the
 start. SUMO reads it ahead one departure at a time, so a mini's re-inserted vehicles, which all
-depart at the ego's start, are partly still in the file when the warm-up is saved; a restored
-state would lack them. Reading the file whole changes the draw of their speed factors, so a warm
-episode is the fresh one *with these options* (the plain fresh episode keeps SUMO's default)."""
+depart at the ego's start, are partly still in the file when the warm-up is saved, and a
+restored state would lack them. (Reading it whole changes the draw of their speed factors: the
+plain fresh episode keeps SUMO's default.)"""
 
 MAX_WARM_TOWNS = 512
 """Warm towns one process keeps [count] (the oldest file goes first). A state file of the town
-with its 60 vehicles and 30 walkers is ~0.2 MB; 19 minis × a pool of 16 seeds is 304."""
+with its 60 vehicles and 30 walkers is ~60 kB; 19 minis × a pool of 8 seeds is 152."""
 
 
 @dataclass(slots=True)
