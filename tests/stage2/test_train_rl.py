@@ -353,3 +353,27 @@ def test_pipelined_batches_are_collected_exactly_one_update_round_behind(pipelin
         batches.trained()
     batches.close()
     assert seen == ([0, 0, 1, 2, 3] if pipelined else [0, 1, 2, 3, 4])
+
+
+def test_a_run_with_warm_resets_is_the_same_run_again(il_ckpt: Path, tmp_path: Path) -> None:
+    """``warm_pool``: the collectors restore saved warm-ups (``runtime/warm_start.py``), and a
+    seed still fixes the run: same history, same best weights."""
+    from defix_sumo.agents.checkpoint import load_checkpoint
+    from defix_sumo.agents.dqn import KIND
+
+    runs = []
+    for name in ("warm", "warm_again"):
+        (tmp_path / name).mkdir()
+        cfg = _config(tmp_path / name, warm_pool=2, traffic_vehicles=12, traffic_pedestrians=4)
+        out = tmp_path / name / "lib" / "stuck"
+        argv = ["train-rl", "--scenarios", str(MINI), "--out", str(out), "--config", str(cfg)]
+        assert main([*argv, "--il-checkpoint", str(il_ckpt)]) == 0
+        history = [
+            {k: v for k, v in row.items() if not k.startswith("time/")}
+            for row in json.loads((out / "history.json").read_text())
+        ]
+        runs.append((history, load_checkpoint(out / "best.pt", KIND)))
+    (first, best), (again, best_again) = runs
+    assert again == first and len(first) > 1
+    for key, value in best.state_dict.items():
+        assert torch.equal(best_again.state_dict[key], value), key
