@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
+from typing import Any
 
 import pytest
 import torch
@@ -253,6 +254,21 @@ def test_a_short_training_run_learns_to_pass_the_stuck_car(tmp_path: Path) -> No
     assert metrics["best_eval_success_rate"] >= 0.5, metrics
 
 
+def _train_and_load(run_dir: Path, cfg: Path, il_ckpt: Path) -> tuple[list[dict], Any]:
+    """``train-rl`` on :data:`MINI` into ``run_dir``: its history (timings dropped) and best.pt."""
+    from defix_sumo.agents.checkpoint import load_checkpoint
+    from defix_sumo.agents.dqn import KIND
+
+    out = run_dir / "lib" / "stuck"
+    argv = ["train-rl", "--scenarios", str(MINI), "--out", str(out), "--config", str(cfg)]
+    assert main([*argv, "--il-checkpoint", str(il_ckpt)]) == 0
+    history = [
+        {k: v for k, v in row.items() if not k.startswith("time/")}
+        for row in json.loads((out / "history.json").read_text())
+    ]
+    return history, load_checkpoint(out / "best.pt", KIND)
+
+
 def test_background_evaluations_select_what_in_process_ones_would(
     il_ckpt: Path, tmp_path: Path
 ) -> None:
@@ -261,8 +277,6 @@ def test_background_evaluations_select_what_in_process_ones_would(
     checkpoint as when the trainer runs them itself
     (and a second run of the same seed is the same run: train-rl is deterministic). None
     before ``eval_from_frames``."""
-    from defix_sumo.agents.checkpoint import load_checkpoint
-    from defix_sumo.agents.dqn import KIND
 
     runs = []
     for name, background in (("bg", True), ("fg", False), ("bg_again", True)):
@@ -276,14 +290,7 @@ def test_background_evaluations_select_what_in_process_ones_would(
             eval_workers=2,
             eval_in_background=background,
         )
-        out = tmp_path / name / "lib" / "stuck"
-        argv = ["train-rl", "--scenarios", str(MINI), "--out", str(out), "--config", str(cfg)]
-        assert main([*argv, "--il-checkpoint", str(il_ckpt)]) == 0
-        history = [
-            {k: v for k, v in row.items() if not k.startswith("time/")}
-            for row in json.loads((out / "history.json").read_text())
-        ]
-        runs.append((history, load_checkpoint(out / "best.pt", KIND)))
+        runs.append(_train_and_load(tmp_path / name, cfg, il_ckpt))
     (h_bg, best_bg), *others = runs
     assert [h["frames"] for h in h_bg if "eval/return" in h] == [64, 96]
     for history, best in others:
@@ -358,21 +365,12 @@ def test_pipelined_batches_are_collected_exactly_one_update_round_behind(pipelin
 def test_a_run_with_warm_resets_is_the_same_run_again(il_ckpt: Path, tmp_path: Path) -> None:
     """``warm_pool``: the collectors restore saved warm-ups (``runtime/warm_start.py``), and a
     seed still fixes the run: same history, same best weights."""
-    from defix_sumo.agents.checkpoint import load_checkpoint
-    from defix_sumo.agents.dqn import KIND
 
     runs = []
     for name in ("warm", "warm_again"):
         (tmp_path / name).mkdir()
         cfg = _config(tmp_path / name, warm_pool=2, traffic_vehicles=12, traffic_pedestrians=4)
-        out = tmp_path / name / "lib" / "stuck"
-        argv = ["train-rl", "--scenarios", str(MINI), "--out", str(out), "--config", str(cfg)]
-        assert main([*argv, "--il-checkpoint", str(il_ckpt)]) == 0
-        history = [
-            {k: v for k, v in row.items() if not k.startswith("time/")}
-            for row in json.loads((out / "history.json").read_text())
-        ]
-        runs.append((history, load_checkpoint(out / "best.pt", KIND)))
+        runs.append(_train_and_load(tmp_path / name, cfg, il_ckpt))
     (first, best), (again, best_again) = runs
     assert again == first and len(first) > 1
     for key, value in best.state_dict.items():

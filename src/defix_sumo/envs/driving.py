@@ -88,7 +88,8 @@ class EnvConfig:
     warm_pool: int = 0
     """> 0: each reset draws its SUMO seed from a pool of this many, drawn once from the env's
     seed, and the town's warm-up of each (scenario, seed) is saved at its first reset and
-    restored at every later one (``runtime/warm_start.py``: 40-70 ms a reset instead of ~180).
+    restored at every later one (``runtime/warm_start.py``: ~60 ms a warm reset against
+    ~110 ms a fresh one, docs/benchmarks.md).
     The start, and everything the agent does, stay drawn per reset. 0: a new seed every reset,
     warmed up afresh (the greedy evaluations keep this)."""
 

@@ -28,7 +28,6 @@ from __future__ import annotations
 
 import copy
 import hashlib
-import logging
 import re
 import tempfile
 from collections import OrderedDict
@@ -42,8 +41,6 @@ from defix_sumo.sim.director import ScenarioDirector
 from defix_sumo.sim.scenario_file import Scenario
 from defix_sumo.sim.traffic import BackgroundTraffic
 from defix_sumo.sim.world import World
-
-logger = logging.getLogger(__name__)
 
 SUMO_ARGS = ("--route-steps", "0")
 """What a warm episode adds to SUMO's command line: the scenario's route file read whole at the
