@@ -24,7 +24,8 @@ def main() -> None:
 
     from defix_sumo.agents.dqn import policy_from_il
     from defix_sumo.resources import project_root
-    from defix_sumo.stage2.train_rl import TrainRLConfig, make_env
+    from defix_sumo.stage2.rl_config import TrainRLConfig
+    from defix_sumo.stage2.rl_env import make_env
 
     p = argparse.ArgumentParser(description=__doc__)
     p.add_argument("--capacity", type=int, default=TrainRLConfig.default().buffer_size)

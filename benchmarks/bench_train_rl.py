@@ -45,7 +45,7 @@ import yaml
 
 from defix_sumo.config import to_dict
 from defix_sumo.provenance import cpu_model
-from defix_sumo.stage2.train_rl import TrainRLConfig
+from defix_sumo.stage2.rl_config import TrainRLConfig
 
 VARIANTS: dict[str, tuple[dict[str, object], dict[str, str]]] = {
     # name: (configs/rl.yaml overrides, environment)
@@ -129,7 +129,7 @@ class _PartTimers:
         from defix_sumo.runtime.warm_start import WarmStarts
         from defix_sumo.sensors.bev import BevRasterizer
         from defix_sumo.sim.traffic import BackgroundTraffic
-        from defix_sumo.stage2.train_rl import FrozenILFeatures
+        from defix_sumo.stage2.rl_env import FrozenILFeatures
 
         warm_up = BackgroundTraffic.warm_up
 
@@ -199,7 +199,7 @@ def time_collection(
 
     from defix_sumo.agents import dqn
     from defix_sumo.agents.il_runtime import RUNTIME_ENV
-    from defix_sumo.stage2.train_rl import make_env
+    from defix_sumo.stage2.rl_env import make_env
 
     torch.set_num_threads(1)
     cfg = TrainRLConfig.default()
@@ -268,7 +268,7 @@ def _ms_per_update(il: str, cfg: TrainRLConfig, updates: int) -> tuple[float, di
     from torchrl.objectives import DQNLoss
 
     from defix_sumo.agents import dqn
-    from defix_sumo.stage2.train_rl import make_replay_buffer
+    from defix_sumo.stage2.rl_model import make_replay_buffer
 
     torch.manual_seed(0)
     net = dqn.policy_from_il(il, cfg.hidden, cfg.dueling, cfg.vehicle_grid, cfg.grid_encoder)

@@ -12,10 +12,12 @@ from typing import Any, TypeVar, get_type_hints
 
 import yaml
 
+from defix_sumo.errors import UserError
+
 T = TypeVar("T")
 
 
-class ConfigError(ValueError):
+class ConfigError(UserError, ValueError):
     """A config file has an unknown key or a value of the wrong type."""
 
 

@@ -1,14 +1,19 @@
-"""The errors a user can cause with bad input; the CLI prints them without a traceback."""
+"""The errors a user can cause with bad input; the CLI prints them without a traceback.
+
+One base class, :class:`UserError`, at the bottom of the package: each reader that can be handed
+a bad file or option (config, resources, network, scenario, log, dataset, checkpoint) raises a
+subclass of it, so the CLI turns every one of them into one ``error:`` line and exit status 2
+without knowing the readers, and without importing torch or libsumo to catch them.
+"""
 
 from __future__ import annotations
 
-from defix_sumo.config import ConfigError
-from defix_sumo.resources import ResourceError
-from defix_sumo.sim.network import NetworkError
-from defix_sumo.sim.scenario_file import ScenarioError
+
+class UserError(Exception):
+    """Bad input the user can fix; the message names the file or option and what was expected."""
 
 
-class CheckpointError(RuntimeError):
+class CheckpointError(UserError, RuntimeError):
     """A checkpoint file is missing, unreadable, of the wrong kind or does not fit.
 
     Defined here, not in ``agents/checkpoint.py``, so the CLI can catch it without importing
@@ -16,22 +21,5 @@ class CheckpointError(RuntimeError):
     """
 
 
-def _optional_errors() -> tuple[type[Exception], ...]:
-    found: list[type[Exception]] = []
-    try:
-        from defix_sumo.record.reader import LogReadError
-
-        found.append(LogReadError)
-    except ImportError:
-        pass
-    return tuple(found)
-
-
-USER_ERRORS: tuple[type[Exception], ...] = (
-    CheckpointError,
-    ScenarioError,
-    NetworkError,
-    ResourceError,
-    ConfigError,
-    *_optional_errors(),
-)
+USER_ERRORS: tuple[type[Exception], ...] = (UserError,)
+"""What the CLI catches: every subclass of :class:`UserError`."""

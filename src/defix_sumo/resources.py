@@ -10,6 +10,8 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
+from defix_sumo.errors import UserError
+
 DEFAULT_NETWORK = "town05"
 ROUTE_SETS = ("train", "short", "long", "mini", "val", "train-fit")
 
@@ -25,7 +27,7 @@ _SPLITS = {"val": True, "train-fit": False}
 """Derived set → whether it holds the validation routes of ``train``."""
 
 
-class ResourceError(FileNotFoundError):
+class ResourceError(UserError, FileNotFoundError):
     """A named network or route set cannot be found."""
 
 

@@ -187,9 +187,9 @@ def test_a_warm_pool_env_draws_its_seeds_from_the_pool_and_repeats_with_its_seed
 
 
 def test_greedy_evaluations_never_use_the_pool() -> None:
-    from defix_sumo.stage2.train_rl import TrainRLConfig, _env_config
+    from defix_sumo.stage2.rl_config import TrainRLConfig, env_config
 
     cfg = TrainRLConfig(warm_pool=8)
-    assert _env_config(cfg, training=True).warm_pool == 8
-    assert _env_config(cfg).warm_pool == 0
+    assert env_config(cfg, training=True).warm_pool == 8
+    assert env_config(cfg).warm_pool == 0
     assert np.isfinite(cfg.warm_pool)

@@ -111,7 +111,8 @@ def test_the_prioritized_buffer_samples_large_td_errors_more_often() -> None:
 
     from tensordict import TensorDict
 
-    from defix_sumo.stage2.train_rl import TrainRLConfig, make_replay_buffer
+    from defix_sumo.stage2.rl_config import TrainRLConfig
+    from defix_sumo.stage2.rl_model import make_replay_buffer
 
     cfg = replace(TrainRLConfig(), buffer_size=64, batch_size=32, prioritized_replay=True)
     buffer = make_replay_buffer(cfg)
@@ -309,7 +310,8 @@ def test_an_evaluation_cut_off_by_a_kill_is_kept_and_gives_the_same_result_on_re
 
     from defix_sumo.agents.dqn import policy_from_il
     from defix_sumo.stage2.background_eval import CheckpointEvaluator
-    from defix_sumo.stage2.train_rl import TrainRLConfig, evaluate_greedy
+    from defix_sumo.stage2.greedy_eval import evaluate_greedy
+    from defix_sumo.stage2.rl_config import TrainRLConfig
 
     cfg = replace(TrainRLConfig(), eval_episodes=1, traffic_vehicles=0, traffic_pedestrians=0)
     policy = policy_from_il(il_ckpt, cfg.hidden, False, 0, 0)
@@ -346,12 +348,12 @@ def test_pipelined_batches_are_collected_exactly_one_update_round_behind(pipelin
     """Batch k+1 is collected by the weights after batch k−1's updates when pipelined (the
     workers collect while the trainer updates), after batch k's when not — never by weights
     that depend on how fast the trainer was."""
-    from defix_sumo.stage2.train_rl import _Batches
+    from defix_sumo.stage2.rl_loop import Batches
 
     policy = {"version": 0}
     collector = _CountingCollector(policy, batches=5)
     collector.update_policy_weights_()
-    batches = _Batches(collector, pipelined=pipelined)
+    batches = Batches(collector, pipelined=pipelined)
     seen = []
     while (batch := batches.take()) is not None:
         seen.append(batch)

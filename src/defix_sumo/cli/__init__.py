@@ -8,6 +8,12 @@ Layout: one module per group of verbs (:mod:`~defix_sumo.cli.evaluate`,
 each importing only :mod:`~defix_sumo.cli.common` for the options they share, never another verb
 module. A new verb is therefore one new module plus one line in :data:`VERBS`, and no verb
 module can pull in another's dependencies or form an import cycle.
+
+Owns: one module per group of verbs, :mod:`.common` for the options they share.
+
+May import: ``stage1``, ``stage2``, ``replay``, ``envs``, ``runtime``, ``authoring``, ``control``,
+``agents``, ``data``, ``record``, ``sensors``, ``sim``, ``metrics`` and the foundation modules:
+it is the top (``tests/test_layers.py``).
 """
 
 from __future__ import annotations

@@ -42,6 +42,7 @@ from typing import Any
 
 import numpy as np
 
+from defix_sumo.errors import UserError
 from defix_sumo.sensors.raster_config import CHANNELS
 
 logger = logging.getLogger(__name__)
@@ -63,7 +64,7 @@ REQUIRED_FIELDS = ("raster", "target", "speed_hist", "brake")
 _SHARD_RE = re.compile(r"^shard_(\d{5})$")
 
 
-class DatasetError(RuntimeError):
+class DatasetError(UserError, RuntimeError):
     """The dataset on disk or a sample handed to the writer is inconsistent."""
 
 

@@ -1,4 +1,12 @@
-"""metrics layer of defix_sumo: CARLA leaderboard-1.0 scores as pure functions."""
+"""metrics layer of defix_sumo: CARLA leaderboard-1.0 scores as pure functions.
+
+Owns: :mod:`.events` (the infraction types and the ``Infraction`` record), :mod:`.leaderboard`
+(RC, IS, DS and the route-ending rules), :mod:`.aggregate` (over routes and seeds) and
+:mod:`.brake_agreement` (the agent's brakes against the autopilot's rules).
+
+May import: the foundation modules. Never ``sim`` or anything above it: the scores must be
+testable and re-runnable on a log without a simulator (``tests/test_layers.py``).
+"""
 
 from defix_sumo.metrics.aggregate import (
     count_infractions,

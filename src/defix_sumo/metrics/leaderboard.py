@@ -25,7 +25,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from defix_sumo.sim.state import INFRACTION_TYPES, Infraction
+from defix_sumo.metrics.events import INFRACTION_TYPES, Infraction
 
 PENALTIES: dict[str, float] = {
     "collision_pedestrian": 0.50,

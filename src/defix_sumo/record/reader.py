@@ -20,13 +20,15 @@ from mcap.reader import SeekingReader
 from mcap.records import Channel, Footer, Message, Schema
 from mcap.stream_reader import StreamReader
 
+from defix_sumo.errors import UserError
+
 logger = logging.getLogger(__name__)
 
 MCAP_MAGIC = b"\x89MCAP0\r\n"
 _MAX_DECODE_NOTES = 20
 
 
-class LogReadError(Exception):
+class LogReadError(UserError):
     """Nothing could be read from ``path`` (missing, not MCAP, or broken before any record)."""
 
     def __init__(self, path: Path | str, reason: str) -> None:

@@ -29,6 +29,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from defix_sumo.errors import UserError
 from defix_sumo.record.reader import EpisodeLog, read_log
 from defix_sumo.sim.state import ActorState
 
@@ -41,7 +42,7 @@ _MAX_JUMP_M = 50.0
 """A jump between consecutive ego samples larger than this is not counted as driven distance."""
 
 
-class ReplayError(ValueError):
+class ReplayError(UserError, ValueError):
     """A replay request cannot be served (nothing in the asked range, missing network, ...)."""
 
 

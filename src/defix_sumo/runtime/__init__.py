@@ -7,6 +7,6 @@ libsumo simulation per process), :mod:`.step_timer` (wall time per pipeline step
 :mod:`.state_sampler` (a drive's states kept for the policy classifier).
 
 May import: the world and its drivers (``sim``, ``control``, ``sensors``, ``record``,
-``metrics``, ``agents``, ``config``). Never ``envs``, ``stage1``, ``stage2``, ``replay`` or
-``cli``: those are built on top of it (``tests/test_layers.py``).
+``metrics``, ``agents``) and the foundation modules. Never ``envs``, ``stage1``, ``stage2``,
+``replay`` or ``cli``: those are built on top of it (``tests/test_layers.py``).
 """

@@ -33,7 +33,9 @@ import math
 from dataclasses import dataclass, field, fields
 from pathlib import Path
 
-from defix_sumo.sim.scenario_file import Scenario, ScenarioError
+from defix_sumo.sim.scenario_model import Scenario
+from defix_sumo.sim.scenario_xml import ScenarioError
+from defix_sumo.sim.state import INFRACTION_TYPES
 
 MINI_PREFIX = "defix.mini."
 DEFAULT_MAX_STEPS = 250
@@ -144,8 +146,6 @@ class MiniSpec:
             raise ScenarioError(
                 path, where, f"{MINI_PREFIX}back_on_route_m > 0, got {spec.back_on_route_m}"
             )
-        from defix_sumo.sim.state import INFRACTION_TYPES
-
         unknown = [t for t in (spec.failure, *spec.forbid) if t not in INFRACTION_TYPES]
         if unknown:
             raise ScenarioError(

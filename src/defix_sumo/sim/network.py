@@ -17,10 +17,12 @@ import numpy as np
 import sumolib
 from sumolib import geomhelper
 
+from defix_sumo.errors import UserError
+
 logger = logging.getLogger(__name__)
 
 
-class NetworkError(ValueError):
+class NetworkError(UserError, ValueError):
     """A network file cannot be used; the message names the file."""
 
 

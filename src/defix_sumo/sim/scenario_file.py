@@ -9,98 +9,21 @@ from __future__ import annotations
 
 import logging
 import math
-import xml.parsers.expat
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import TYPE_CHECKING
 
 from defix_sumo.sim import surroundings_file
+from defix_sumo.sim.mini_scenario import MiniSpec, check_against_route
+from defix_sumo.sim.scenario_model import ActorSpec, EgoSpec, Scenario
+from defix_sumo.sim.scenario_xml import ScenarioError, XmlNode, parse_xml
 from defix_sumo.sim.surroundings_file import SURROUNDING_ROLE
 
 if TYPE_CHECKING:
     from defix_sumo.sim.network import NetworkMap
-    from defix_sumo.sim.surroundings import Surroundings
 
 
 logger = logging.getLogger(__name__)
-
-
-class ScenarioError(ValueError):
-    """A scenario file is malformed; the message names file, element and expectation."""
-
-    def __init__(self, path: Path | str, element: str, expected: str) -> None:
-        self.path = str(path)
-        self.element = element
-        self.expected = expected
-        super().__init__(f"{path}: {element}: {expected}")
-
-
-@dataclass(slots=True)
-class XmlNode:
-    """A parsed XML element that remembers its source line (ElementTree does not)."""
-
-    tag: str
-    attrib: dict[str, str]
-    line: int
-    children: list[XmlNode] = field(default_factory=list)
-
-    def describe(self) -> str:
-        """``<vehicle id="x"> (line 12)`` — how errors point at an element."""
-        ident = self.attrib.get("id")
-        ident_text = f' id="{ident}"' if ident is not None else ""
-        return f"<{self.tag}{ident_text}> (line {self.line})"
-
-    def params(self) -> dict[str, str]:
-        """The element's ``<param key=... value=...>`` children."""
-        return {
-            c.attrib.get("key", ""): c.attrib.get("value", "")
-            for c in self.children
-            if c.tag == "param"
-        }
-
-    def to_xml(self, indent: str = "    ") -> str:
-        """Serialise back to XML (used to hand non-scenario elements to SUMO unchanged)."""
-        from xml.sax.saxutils import quoteattr
-
-        attrs = "".join(f" {k}={quoteattr(v)}" for k, v in self.attrib.items())
-        if not self.children:
-            return f"{indent}<{self.tag}{attrs}/>"
-        inner = "\n".join(c.to_xml(indent + "    ") for c in self.children)
-        return f"{indent}<{self.tag}{attrs}>\n{inner}\n{indent}</{self.tag}>"
-
-
-def parse_xml(path: Path) -> XmlNode:
-    """Parse ``path`` into an :class:`XmlNode` tree, or raise :class:`ScenarioError`."""
-    try:
-        data = path.read_bytes()
-    except OSError as exc:
-        raise ScenarioError(path, "file", f"a readable route file ({exc.strerror})") from exc
-    parser = xml.parsers.expat.ParserCreate()
-    stack: list[XmlNode] = []
-    root: list[XmlNode] = []
-
-    def start(tag: str, attrib: dict[str, str]) -> None:
-        node = XmlNode(tag, dict(attrib), parser.CurrentLineNumber)
-        if stack:
-            stack[-1].children.append(node)
-        else:
-            root.append(node)
-        stack.append(node)
-
-    def end(_tag: str) -> None:
-        stack.pop()
-
-    parser.StartElementHandler = start
-    parser.EndElementHandler = end
-    try:
-        parser.Parse(data, True)
-    except xml.parsers.expat.ExpatError as exc:
-        raise ScenarioError(
-            path, f"XML (line {exc.lineno}, column {exc.offset})", f"well-formed XML ({exc})"
-        ) from exc
-    if not root:
-        raise ScenarioError(path, "document", "a <routes> root element")
-    return root[0]
 
 
 @dataclass(frozen=True, slots=True)
@@ -170,68 +93,6 @@ SUMO_DEFAULT_TYPES = frozenset(
     )
 )
 """vType ids SUMO defines itself; ``type=`` may name them without a <vType> in the file."""
-
-
-@dataclass(frozen=True, slots=True)
-class EgoSpec:
-    """The ego's route as the scenario file gives it."""
-
-    edges: tuple[str, ...]
-    depart_pos_m: float
-    depart_lane: int | None
-    vtype: str
-    length_m: float
-    width_m: float
-
-
-@dataclass(frozen=True, slots=True)
-class ActorSpec:
-    """One adversarial actor; the scenario director spawns it when its trigger fires."""
-
-    actor_id: str
-    kind: str
-    tag: str
-    edges: tuple[str, ...]
-    depart_pos_m: float
-    depart_lane: int | None
-    vtype: str
-    numeric: dict[str, float]
-    text: dict[str, str]
-    line: int
-
-    def describe(self) -> dict[str, object]:
-        """The actor as logged (route info, infractions): enough to rebuild it later."""
-        return {
-            "id": self.actor_id,
-            "kind": self.kind,
-            "edges": list(self.edges),
-            "depart_pos_m": self.depart_pos_m,
-            "params": {**self.numeric, **self.text},
-        }
-
-
-@dataclass(frozen=True, slots=True)
-class Scenario:
-    """A validated scenario file."""
-
-    path: Path
-    route_id: str
-    description: str
-    ego: EgoSpec
-    actors: tuple[ActorSpec, ...]
-    vtypes: dict[str, dict[str, str]]
-    """vType id → its attributes (ids of the file)."""
-    vtype_xml: tuple[str, ...]
-    traffic_xml: tuple[str, ...]
-    """Elements SUMO drives on its own (plain vehicles, flows, persons)."""
-    ego_params: dict[str, str] = field(default_factory=dict)
-    """The ego's ``<param>`` key → value (``defix.role``, ``defix.route_id``, and the
-    ``defix.mini.*`` params of a mini-scenario, :mod:`defix_sumo.sim.mini_scenario`)."""
-    surroundings: Surroundings | None = None
-    """A mini-scenario's re-inserted actors and signals (``None``: fresh traffic only),
-    :mod:`defix_sumo.sim.surroundings_file`."""
-    warnings: tuple[str, ...] = ()
-    """What reading the file dropped (surrounding actors that no longer fit the network)."""
 
 
 def _float_attr(path: Path, node: XmlNode, name: str, default: float) -> float:
@@ -501,8 +362,6 @@ def load_scenario(path: Path | str, network: NetworkMap | None = None) -> Scenar
     if network is not None:
         validate_against_network(scenario, network, ego_node)
         if any(k.startswith("defix.mini.") for k in ego_params):
-            from defix_sumo.sim.mini_scenario import MiniSpec, check_against_route
-
             spec = MiniSpec.from_params(path, ego_params)
             check_against_route(spec, scenario, network.route_length(scenario.ego.edges))
         if scenario.surroundings is not None:

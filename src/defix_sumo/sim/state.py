@@ -1,6 +1,6 @@
 """Plain data describing one world step: the privileged state every other layer consumes.
 
-Only ``sim/`` talks to SUMO; everything above it (control, sensors, agents, metrics, record) sees
+Only ``sim/`` talks to SUMO; everything above it (control, sensors, agents, record) sees
 these dataclasses. They are read-only by convention, not ``frozen``: a frozen dataclass costs
 ~3 µs to build against ~0.6 µs, and the world builds about eight a step (a layer that alters a
 state, like sensor degradation, builds a new one). Conventions, fixed here once so no layer
@@ -16,6 +16,10 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+
+# the event vocabulary is owned by metrics (the scoring rules are defined over it)
+from defix_sumo.metrics.events import INFRACTION_TYPES as INFRACTION_TYPES
+from defix_sumo.metrics.events import Infraction as Infraction
 
 
 def sumo_angle_to_yaw(angle_deg: float) -> float:
@@ -106,34 +110,3 @@ class PrivilegedState:
     """Lateral distance of the ego from the route polyline [m]."""
     on_route_lanes: bool = True
     """Whether the ego's footprint centre lies on a lane of a route edge in its direction."""
-
-
-INFRACTION_TYPES = (
-    "collision_vehicle",
-    "collision_pedestrian",
-    "collision_static",
-    "red_light",
-    "outside_lanes",
-    "route_deviation",
-    "agent_blocked",
-    "route_timeout",
-)
-"""Infraction types, as written in ``summary.json`` and the ``/infractions`` MCAP channel."""
-
-
-@dataclass(frozen=True, slots=True)
-class Infraction:
-    """One infraction event of the ego.
-
-    ``details`` carries whatever is needed to rebuild the situation later (the other actor's
-    state, the scenario actors involved, the ego's state, SUMO time): it is logged to MCAP and
-    seeds Stage 2's mini-scenarios.
-    """
-
-    type: str
-    time_s: float
-    x: float
-    y: float
-    other: str = ""
-    """Id of the other actor (collisions), the traffic light (red_light), or ``""``."""
-    details: dict = field(default_factory=dict)

@@ -20,6 +20,7 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from defix_sumo.sim.scenario_xml import ScenarioError, XmlNode
 from defix_sumo.sim.surroundings import (
     SignalSnapshot,
     Surroundings,
@@ -29,7 +30,6 @@ from defix_sumo.sim.surroundings import (
 
 if TYPE_CHECKING:
     from defix_sumo.sim.network import NetworkMap
-    from defix_sumo.sim.scenario_file import XmlNode
 
 SURROUNDING_ROLE = "surrounding"
 SIGNAL_PARAM_PREFIX = "defix.signal."
@@ -97,7 +97,6 @@ def to_elements(s: Surroundings) -> list[ET.Element]:
 
 
 def _num(path: Path, node: XmlNode, what: str, raw: str | None) -> float:
-    from defix_sumo.sim.scenario_file import ScenarioError
 
     try:
         value = float(raw if raw is not None else "")
@@ -109,7 +108,6 @@ def _num(path: Path, node: XmlNode, what: str, raw: str | None) -> float:
 
 
 def _pose(path: Path, node: XmlNode, params: dict[str, str]) -> tuple[float, float, float]:
-    from defix_sumo.sim.scenario_file import ScenarioError
 
     parts = params.get(POSE_PARAM, "nan nan nan").split()
     if len(parts) != 3:
@@ -124,8 +122,6 @@ def _child(node: XmlNode, tag: str) -> XmlNode | None:
 
 def from_nodes(path: Path, nodes: list[XmlNode], top_params: dict[str, str]) -> Surroundings | None:
     """Read the surrounding actors and signals of a route file (``None``: it has none)."""
-    from defix_sumo.sim.scenario_file import ScenarioError
-
     has_meta = any(k.startswith((META_PREFIX, SIGNAL_PARAM_PREFIX)) for k in top_params)
     if not nodes and not has_meta:
         return None

@@ -5,6 +5,7 @@ labels), :mod:`.train_il` (the 704-feature brake net), :mod:`.dagger` (the IL ag
 the autopilot labels, the parts aggregate) and :mod:`.run` (``stage1``: the rounds, their
 closed-loop evaluation, Table I and the round chosen on validation routes).
 
-May import: ``runtime`` and everything below it. Never ``envs``, ``stage2``, ``replay`` or
-``cli`` (``tests/test_layers.py``).
+May import: ``runtime``, ``control``, ``agents``, ``data``, ``record``, ``sensors``, ``sim``,
+``metrics`` and the foundation modules. Never ``envs``, ``stage2``, ``replay`` or ``cli``
+(``tests/test_layers.py``).
 """

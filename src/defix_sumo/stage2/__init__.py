@@ -8,6 +8,7 @@ policy, from sensor inputs only), :mod:`.loop` (evaluate → mine → train → 
 iteration after iteration, resumable) and :mod:`.report` (Table II). The policy library itself
 is :mod:`defix_sumo.agents.policy_library`, since the DeFIX agent reads it.
 
-May import: ``runtime``, ``envs`` and everything below them. Never ``stage1``, ``replay`` or
-``cli`` (``tests/test_layers.py``).
+May import: ``envs``, ``runtime``, ``control``, ``agents``, ``data``, ``record``, ``sensors``,
+``sim``, ``metrics`` and the foundation modules. Never ``stage1``, ``replay`` or ``cli``
+(``tests/test_layers.py``).
 """

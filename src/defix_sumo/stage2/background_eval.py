@@ -24,6 +24,8 @@ from typing import Any
 import torch
 
 from defix_sumo.agents.dqn import DQNPolicyNet
+from defix_sumo.stage2.greedy_eval import greedy_episodes, summarise_episodes
+from defix_sumo.stage2.rl_env import inference_forward
 
 Episodes = dict[str, list[float]]
 """One evaluation's episodes: ``success``, ``return``, ``length`` lists in seed order."""
@@ -45,8 +47,6 @@ def _evaluate_snapshot(
     cfg: Any,
     seeds: list[int],
 ) -> Episodes:
-    from defix_sumo.stage2.train_rl import greedy_episodes
-
     torch.set_num_threads(cfg.torch_threads)
     with torch.random.fork_rng(devices=[]):  # building the net draws initial weights
         policy = DQNPolicyNet(**init_kwargs)
@@ -63,7 +63,6 @@ shares one frozen net, and exporting it costs a few seconds."""
 
 def _features_forward(policy: DQNPolicyNet) -> Any:
     from defix_sumo.agents.checkpoint import weights_fingerprint
-    from defix_sumo.stage2.train_rl import inference_forward
 
     net = policy.features.net
     key = weights_fingerprint(net)
@@ -128,8 +127,6 @@ class CheckpointEvaluator:
         worker fails its future with ``BrokenProcessPool`` a moment later) and stay in
         :meth:`pending` for the resume to evaluate again.
         """
-        from defix_sumo.stage2.train_rl import summarise_episodes
-
         if self._closed:
             return []
         out = []
