@@ -22,7 +22,8 @@ from hypothesis import strategies as st
 
 from defix_sumo.resources import project_root
 from defix_sumo.sim.network import NetworkError, NetworkMap
-from defix_sumo.sim.scenario_file import SCENARIO_KINDS, ScenarioError, load_scenario
+from defix_sumo.sim.scenario_file import ScenarioError, load_scenario
+from defix_sumo.sim.scenario_kinds import SCENARIO_KINDS
 
 ROOT = project_root()
 

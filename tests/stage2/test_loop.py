@@ -409,7 +409,7 @@ def test_route_sets_given_as_paths_are_filed_under_their_names_inside_the_run() 
 
 def test_every_kind_the_loop_fixes_is_one_the_labels_can_name() -> None:
     """Red-light runners and jaywalkers too: the loop is not stopped by a kind without labels."""
-    from defix_sumo.sim.scenario_file import SCENARIO_KINDS
+    from defix_sumo.sim.scenario_kinds import SCENARIO_KINDS
     from defix_sumo.stage2.classifier_data import LABELLED_KINDS
     from defix_sumo.stage2.loop import FIXABLE_KINDS
 

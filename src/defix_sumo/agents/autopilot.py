@@ -35,7 +35,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from defix_sumo.agents.base import Decision, PrivilegedInputs
-from defix_sumo.sim.scenario_file import STUCK_KINDS
+from defix_sumo.sim.scenario_kinds import STUCK_KINDS
 from defix_sumo.sim.state import ActorState, PrivilegedState
 
 STUCK_ROLES = STUCK_KINDS

@@ -16,7 +16,8 @@ import os
 import re
 import tempfile
 import warnings
-from dataclasses import dataclass
+from collections.abc import Callable
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 from xml.sax.saxutils import quoteattr
@@ -33,22 +34,13 @@ from defix_sumo.replay.load import (
     _str,
     load_replay,
 )
+from defix_sumo.sim.scenario_kinds import SCENARIO_KINDS, vtype_elements
 
 NEAR_M = 50.0
 """Actors within this distance of the ego are considered by the scenario export [m]."""
 STOPPED_MPS = 0.3
 """An actor slower than this (over the last second before ``T``) counts as stopped [m/s]."""
 _STOPPED_WINDOW_S = 1.0
-
-ACTOR_VTYPES = {
-    "stuck_vehicle": "adversary_car",
-    "leading_brake": "adversary_car",
-    "oncoming_left_turn": "adversary_car",
-    "red_light_runner": "runner_car",
-    "static_obstacle": "obstacle_box",
-    "jaywalker": "jaywalker_ped",
-}
-"""Bundled vType of each scenario kind (used when the log's route file is not available)."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -176,11 +168,90 @@ def export_scenario(
         ReplayError: ``at_s`` outside the log, the network or route edges missing, or the
             result does not validate.
     """
-    from defix_sumo.authoring.route_sets import VTYPES
-    from defix_sumo.sim.scenario_file import ScenarioError, load_scenario, parse_xml
+    from defix_sumo.sim.scenario_file import load_scenario
 
     rep = log_or_path if isinstance(log_or_path, Replay) else load_replay(log_or_path)
+    network, all_edges, geo = _route_of(rep, at_s, net)
+    ego = rep.ego_at(at_s)
+    assert ego is not None
+    start = _ego_start(network, all_edges, geo, ego)
+    original, extra_types, ego_type = _route_file_elements(rep.route_info)
+    actors = _ActorsOut()
+    _keep_scenario_actors(rep.route_info, start, original, actors)
+    _stopped_as_stuck(rep, at_s, ego, start, network, near_m, actors)
+    rid = _str(rep.route_info.get("route_id"), "replay") or "replay"
+    route_id = _safe_id(f"{rid}_t{at_s:.1f}s")
+    desc = (
+        f"exported by replay from {rep.log.path.name} at t={at_s:.2f} s (ego was at "
+        f"{ego.speed:.1f} m/s); {len(actors.kept)} scenario actor(s) kept, "
+        f"{len(actors.stuck)} stopped actor(s) as stuck_vehicle"
+    )
+    text = "\n".join(
+        [
+            '<?xml version="1.0" encoding="UTF-8"?>',
+            f"<!-- exported by defix_sumo replay from {_comment(str(rep.log.path))} "
+            f"at t={at_s:.2f} s -->",
+            "<routes>",
+            *(f"    {v}" for v in vtype_elements()),
+            *extra_types,
+            f'    <vehicle id="ego" type={quoteattr(ego_type)} depart="0" '
+            f'departPos="{_fmt(start.depart_pos)}" departLane="{start.depart_lane}">',
+            f"        <route edges={quoteattr(' '.join(start.edges))}/>",
+            '        <param key="defix.role" value="ego"/>',
+            f'        <param key="defix.route_id" value={quoteattr(route_id)}/>',
+            f'        <param key="defix.description" value={quoteattr(desc)}/>',
+            "    </vehicle>",
+            *actors.xml,
+            "</routes>",
+            "",
+        ]
+    )
     out = Path(out)
+    _write_validated(text, out, lambda tmp: load_scenario(tmp, network))
+    return ExportResult(
+        path=out,
+        route_id=route_id,
+        time_s=at_s,
+        edges=start.edges,
+        depart_pos_m=start.depart_pos,
+        depart_lane=start.depart_lane,
+        kept=tuple(actors.kept),
+        stuck=tuple(actors.stuck),
+        dropped=tuple(actors.dropped),
+    )
+
+
+@dataclass(frozen=True, slots=True)
+class _Start:
+    """Where the exported ego starts: the rest of its route from the edge it is on."""
+
+    edges: tuple[str, ...]
+    depart_pos: float
+    depart_lane: int
+    junctions: frozenset[str]
+    """Junctions of the new route."""
+
+    def ahead_on(self, edge_id: str, at_m: float) -> bool:
+        """Whether the point ``at_m`` along ``edge_id`` lies ahead of the new start."""
+        if edge_id not in self.edges:
+            return False
+        first = self.edges[0]
+        return edge_id != first or self.edges.count(edge_id) > 1 or at_m > self.depart_pos + 0.5
+
+
+@dataclass(slots=True)
+class _ActorsOut:
+    """The actors' elements written, and what was kept, made stuck or dropped."""
+
+    xml: list[str] = field(default_factory=list)
+    kept: list[str] = field(default_factory=list)
+    stuck: list[str] = field(default_factory=list)
+    dropped: list[str] = field(default_factory=list)
+    used_ids: set[str] = field(default_factory=lambda: {"ego"})
+
+
+def _route_of(rep: Replay, at_s: float, net: Path | str | None) -> tuple[Any, tuple[str, ...], Any]:
+    """The network, the logged ego route and its geometry; :class:`ReplayError` if unusable."""
     ri = rep.route_info
     if not rep.ego:
         raise ReplayError(f"{rep.log.path}: no /ego messages, nothing to export")
@@ -204,11 +275,14 @@ def export_scenario(
         geo = network.route_geometry(all_edges)
     except Exception as exc:  # noqa: BLE001 - log data that does not fit this network
         raise ReplayError(f"the log's route does not fit the network {net_path}: {exc}") from exc
-    snet = network.sumolib_net
-    ego = rep.ego_at(at_s)
-    assert ego is not None
+    return network, all_edges, geo
 
-    # ---- which edge the ego is on, and where
+
+def _ego_start(network: Any, all_edges: tuple[str, ...], geo: Any, ego: Any) -> _Start:
+    """Where the ego starts: the edge it is on at the export time, and its lane position there.
+
+    A junction counts as the next edge.
+    """
     runs = _edge_runs(geo, len(all_edges))
     s = min(max(ego.progress_m, 0.0), float(geo.s[-1]))
     k = len(runs) - 1
@@ -224,7 +298,7 @@ def export_scenario(
     lane_index: int | None = None
     if ego.lane_id and not ego.lane_id.startswith(":") and ego.lane_id.rsplit("_", 1)[0] == edge:
         try:
-            lane = snet.getLane(ego.lane_id)
+            lane = network.sumolib_net.getLane(ego.lane_id)
             pos = float(lane.getClosestLanePosAndDist((ego.x, ego.y))[0])
             lane_index = int(lane.getIndex())
         except Exception:  # noqa: BLE001 - keep the progress-based position
@@ -234,39 +308,44 @@ def export_scenario(
     new_edges = all_edges[k:]
     new_geo = network.route_geometry(new_edges, lane_index)
     depart_lane = int(new_geo.lanes[0].rsplit("_", 1)[1])
-    new_junctions = set(new_geo.junction_s)
+    return _Start(new_edges, depart_pos, depart_lane, frozenset(new_geo.junction_s))
 
-    # ---- scenario actors still ahead
+
+def _route_file_elements(ri: dict[str, Any]) -> tuple[dict[str, str], list[str], str]:
+    """What the log's route file, when it is here, gives the export.
+
+    Each actor's element by id, the user's own vTypes (for the copied actors) and the ego's
+    vType (``ego_car`` otherwise).
+    """
+    from defix_sumo.sim.scenario_file import ScenarioError, parse_xml
+
     original: dict[str, str] = {}
-    bundled_types = {v.split('"')[1] for v in VTYPES}  # each starts <vType id="...
+    bundled_types = {v.split('"')[1] for v in vtype_elements()}  # each starts <vType id="...
     extra_types: list[str] = []
     ego_type = "ego_car"
     route_file = _resolve_file(_str(ri.get("route_file")))
-    if route_file is not None:
-        try:
-            root = parse_xml(route_file)
-        except ScenarioError:
-            root = None
-        for n in root.children if root is not None else []:
-            if n.tag in ("vehicle", "person"):
-                original[n.attrib.get("id", "")] = n.to_xml()
-                if n.params().get("defix.role") == "ego" and n.attrib.get("type"):
-                    ego_type = n.attrib["type"]
-            elif n.tag == "vType" and n.attrib.get("id", "") not in bundled_types:
-                extra_types.append(n.to_xml())  # the user's own types, for the copied actors
-        if ego_type not in bundled_types and not any(f'id="{ego_type}"' in v for v in extra_types):
-            ego_type = "ego_car"
-    first_edge = new_edges[0]
-    kept: list[str] = []
-    dropped: list[str] = []
-    actor_xml: list[str] = []
-    used_ids = {"ego"}
+    if route_file is None:
+        return original, extra_types, ego_type
+    try:
+        root = parse_xml(route_file)
+    except ScenarioError:
+        root = None
+    for n in root.children if root is not None else []:
+        if n.tag in ("vehicle", "person"):
+            original[n.attrib.get("id", "")] = n.to_xml()
+            if n.params().get("defix.role") == "ego" and n.attrib.get("type"):
+                ego_type = n.attrib["type"]
+        elif n.tag == "vType" and n.attrib.get("id", "") not in bundled_types:
+            extra_types.append(n.to_xml())
+    if ego_type not in bundled_types and not any(f'id="{ego_type}"' in v for v in extra_types):
+        ego_type = "ego_car"
+    return original, extra_types, ego_type
 
-    def ahead_on(edge_id: str, at_m: float) -> bool:
-        if edge_id not in new_edges:
-            return False
-        return edge_id != first_edge or new_edges.count(edge_id) > 1 or at_m > depart_pos + 0.5
 
+def _keep_scenario_actors(
+    ri: dict[str, Any], start: _Start, original: dict[str, str], out: _ActorsOut
+) -> None:
+    """The log's scenario actors whose conflict point (their kind's anchor) is still ahead."""
     raw_specs = ri.get("scenario_actors")
     specs: list[Any] = raw_specs if isinstance(raw_specs, list) else []
     for spec in specs:
@@ -280,62 +359,71 @@ def export_scenario(
         )
         params = _dict(spec.get("params"))
         dpos = _num(spec.get("depart_pos_m"), 0.0)
-        if not aid or kind not in ACTOR_VTYPES or not a_edges:
-            dropped.append(f"{aid or '?'}: incomplete scenario actor in /route_info")
+        if not aid or kind not in SCENARIO_KINDS or not a_edges:
+            out.dropped.append(f"{aid or '?'}: incomplete scenario actor in /route_info")
             continue
-        if kind in ("red_light_runner", "oncoming_left_turn"):
-            ok = _str(params.get("junction")) in new_junctions
-        elif kind == "jaywalker":
-            cross = _str(params.get("cross_edge"))
+        anchor = SCENARIO_KINDS[kind].anchor
+        if anchor == "junction":
+            ok = _str(params.get("junction")) in start.junctions
+        elif anchor == "crosswalk":
             cpos = _num(params.get("cross_pos_m"), -1.0)
-            ok = ahead_on(cross, dpos if cpos < 0 else cpos)
+            ok = start.ahead_on(_str(params.get("cross_edge")), dpos if cpos < 0 else cpos)
         else:
-            ok = ahead_on(a_edges[0], dpos)
+            ok = start.ahead_on(a_edges[0], dpos)
         if not ok:
-            dropped.append(f"{aid}: {kind} already passed")
+            out.dropped.append(f"{aid}: {kind} already passed")
             continue
-        xml = original.get(aid) or _actor_xml(aid, kind, a_edges, dpos, params)
-        actor_xml.append(xml)
-        kept.append(aid)
-        used_ids.add(aid)
+        out.xml.append(original.get(aid) or _actor_xml(aid, kind, a_edges, dpos, params))
+        out.kept.append(aid)
+        out.used_ids.add(aid)
 
-    # ---- other stopped actors near the ego
+
+def _stopped_as_stuck(
+    rep: Replay, at_s: float, ego: Any, start: _Start, network: Any, near_m: float, out: _ActorsOut
+) -> None:
+    """Other stopped actors near the ego, as stuck vehicles.
+
+    Those within ``near_m`` that stand still at ``at_s`` on the new route's edges; every other
+    one is dropped, with why.
+    """
     stopped = _stopped_ids(rep, at_s)
     scene = min(rep.scenes, key=lambda sc: abs(sc[0] - at_s))[1] if rep.scenes else []
-    stuck: list[str] = []
     for a in scene:
-        if a.actor_id in used_ids or a.actor_id in kept:
+        if a.actor_id in out.used_ids or a.actor_id in out.kept:
             continue
         if math.hypot(a.x - ego.x, a.y - ego.y) > near_m:
             continue
         if a.kind == "pedestrian":
-            dropped.append(f"{a.actor_id}: pedestrian")
+            out.dropped.append(f"{a.actor_id}: pedestrian")
             continue
         if a.actor_id not in stopped:
-            dropped.append(f"{a.actor_id}: moving")
+            out.dropped.append(f"{a.actor_id}: moving")
             continue
-        hit = _lane_of(snet, a.x, a.y, a.yaw)
+        hit = _lane_of(network.sumolib_net, a.x, a.y, a.yaw)
         if hit is None:
-            dropped.append(f"{a.actor_id}: not on a driving lane")
+            out.dropped.append(f"{a.actor_id}: not on a driving lane")
             continue
         lane, lpos = hit
         a_edge = lane.getEdge().getID()
         front = min(max(lpos + 0.5 * a.length, 0.0), network.edge_length(a_edge))
-        if a_edge not in new_edges:
-            dropped.append(f"{a.actor_id}: stopped off the ego's route")
+        if a_edge not in start.edges:
+            out.dropped.append(f"{a.actor_id}: stopped off the ego's route")
             continue
-        if a_edge == first_edge and new_edges.count(a_edge) == 1:
-            if front - a.length <= depart_pos + 1.0 and front + 1.0 >= depart_pos - ego.length:
-                dropped.append(f"{a.actor_id}: overlaps the ego's start")
+        if a_edge == start.edges[0] and start.edges.count(a_edge) == 1:
+            if (
+                front - a.length <= start.depart_pos + 1.0
+                and front + 1.0 >= start.depart_pos - ego.length
+            ):
+                out.dropped.append(f"{a.actor_id}: overlaps the ego's start")
                 continue
-            if front < depart_pos:
-                dropped.append(f"{a.actor_id}: behind the ego")
+            if front < start.depart_pos:
+                out.dropped.append(f"{a.actor_id}: behind the ego")
                 continue
         new_id = _safe_id(f"stuck_{a.actor_id}")
-        while new_id in used_ids:
+        while new_id in out.used_ids:
             new_id += "_"
-        used_ids.add(new_id)
-        actor_xml.append(
+        out.used_ids.add(new_id)
+        out.xml.append(
             "\n".join(
                 [
                     f'    <vehicle id={quoteattr(new_id)} type="adversary_car" depart="0" '
@@ -346,36 +434,13 @@ def export_scenario(
                 ]
             )
         )
-        stuck.append(new_id)
+        out.stuck.append(new_id)
 
-    rid = _str(ri.get("route_id"), "replay") or "replay"
-    route_id = _safe_id(f"{rid}_t{at_s:.1f}s")
-    desc = (
-        f"exported by replay from {rep.log.path.name} at t={at_s:.2f} s (ego was at "
-        f"{ego.speed:.1f} m/s); {len(kept)} scenario actor(s) kept, "
-        f"{len(stuck)} stopped actor(s) as stuck_vehicle"
-    )
-    text = "\n".join(
-        [
-            '<?xml version="1.0" encoding="UTF-8"?>',
-            f"<!-- exported by defix_sumo replay from {_comment(str(rep.log.path))} "
-            f"at t={at_s:.2f} s -->",
-            "<routes>",
-            *(f"    {v}" for v in VTYPES),
-            *extra_types,
-            f'    <vehicle id="ego" type={quoteattr(ego_type)} depart="0" '
-            f'departPos="{_fmt(depart_pos)}" '
-            f'departLane="{depart_lane}">',
-            f"        <route edges={quoteattr(' '.join(new_edges))}/>",
-            '        <param key="defix.role" value="ego"/>',
-            f'        <param key="defix.route_id" value={quoteattr(route_id)}/>',
-            f'        <param key="defix.description" value={quoteattr(desc)}/>',
-            "    </vehicle>",
-            *actor_xml,
-            "</routes>",
-            "",
-        ]
-    )
+
+def _write_validated(text: str, out: Path, validate: Callable[[Path], object]) -> None:
+    """Write ``text`` to ``out`` atomically, only once ``validate`` accepted it in place."""
+    from defix_sumo.sim.scenario_file import ScenarioError
+
     out.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp_name = tempfile.mkstemp(prefix=f".{out.name}.", suffix=".tmp.rou.xml", dir=out.parent)
     tmp = Path(tmp_name)
@@ -386,7 +451,7 @@ def export_scenario(
             os.fsync(fh.fileno())
             publish(fh.fileno())
         try:
-            load_scenario(tmp, network)
+            validate(tmp)
         except ScenarioError as exc:
             raise ReplayError(
                 f"the exported scenario does not validate ({exc}); nothing written"
@@ -394,17 +459,6 @@ def export_scenario(
         os.replace(tmp, out)
     finally:
         tmp.unlink(missing_ok=True)
-    return ExportResult(
-        path=out,
-        route_id=route_id,
-        time_s=at_s,
-        edges=new_edges,
-        depart_pos_m=depart_pos,
-        depart_lane=depart_lane,
-        kept=tuple(kept),
-        stuck=tuple(stuck),
-        dropped=tuple(dropped),
-    )
 
 
 def _comment(text: str) -> str:
@@ -415,8 +469,9 @@ def _actor_xml(
     aid: str, kind: str, edges: list[str], depart_pos: float, params: dict[str, Any]
 ) -> str:
     """Rebuild a scenario actor's element from the log (when its route file is not here)."""
-    vtype = ACTOR_VTYPES[kind]
-    tag, child = ("person", "walk") if kind == "jaywalker" else ("vehicle", "route")
+    entry = SCENARIO_KINDS[kind]
+    tag, child = ("person", "walk") if entry.tag == "person" else ("vehicle", "route")
+    vtype = entry.vtype
     lines = [
         f'    <{tag} id={quoteattr(aid)} type={quoteattr(vtype)} depart="0" '
         f'departPos="{_fmt(depart_pos)}">',

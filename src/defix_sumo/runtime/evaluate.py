@@ -27,7 +27,8 @@ from defix_sumo.runtime.state_sampler import StateSampler
 from defix_sumo.runtime.workers import run_jobs
 from defix_sumo.sim.mini_scenario import mini_spec
 from defix_sumo.sim.network import NetworkMap
-from defix_sumo.sim.scenario_file import STUCK_KINDS, Scenario, load_scenario
+from defix_sumo.sim.scenario_file import Scenario, load_scenario
+from defix_sumo.sim.scenario_kinds import STUCK_KINDS
 
 logger = logging.getLogger(__name__)
 

@@ -21,7 +21,7 @@ from defix_sumo.metrics.leaderboard import (
     ROUTE_DEVIATION_M,
     route_timeout_s,
 )
-from defix_sumo.sim.scenario_file import STUCK_KINDS
+from defix_sumo.sim.scenario_kinds import STUCK_KINDS
 from defix_sumo.sim.state import ActorState, EgoState, Infraction, PrivilegedState
 
 CONTACT_RELEASE_MARGIN_M = 0.5

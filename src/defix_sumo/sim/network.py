@@ -158,6 +158,10 @@ class NetworkMap:
         """The junction an edge ends at."""
         return str(self._net.getEdge(edge_id).getToNode().getID())
 
+    def is_signalised(self, node_id: str) -> bool:
+        """Whether a junction has a traffic light."""
+        return bool(self._net.getNode(node_id).getType() == "traffic_light")
+
     def lane_shape(self, lane_id: str) -> np.ndarray:
         """(N, 2) centre line of a lane [m]."""
         return np.asarray(self._net.getLane(lane_id).getShape(), dtype=np.float64)

@@ -9,12 +9,13 @@ from __future__ import annotations
 
 import logging
 import math
-from dataclasses import dataclass, replace
+from dataclasses import replace
 from pathlib import Path
 from typing import TYPE_CHECKING
 
 from defix_sumo.sim import surroundings_file
 from defix_sumo.sim.mini_scenario import MiniSpec, check_against_route
+from defix_sumo.sim.scenario_kinds import SCENARIO_KINDS, ScenarioKind
 from defix_sumo.sim.scenario_model import ActorSpec, EgoSpec, Scenario
 from defix_sumo.sim.scenario_xml import ScenarioError, XmlNode, parse_xml
 from defix_sumo.sim.surroundings_file import SURROUNDING_ROLE
@@ -24,62 +25,6 @@ if TYPE_CHECKING:
 
 
 logger = logging.getLogger(__name__)
-
-
-@dataclass(frozen=True, slots=True)
-class ParamSpec:
-    """One ``defix.*`` param of a scenario kind."""
-
-    default: float | None
-    """None = required."""
-    minimum: float = 0.0
-
-
-@dataclass(frozen=True, slots=True)
-class KindSpec:
-    """What a scenario kind needs from its element."""
-
-    tag: str
-    numeric: dict[str, ParamSpec]
-    text: tuple[str, ...] = ()
-    """Required string params (node or edge ids)."""
-
-
-SCENARIO_KINDS: dict[str, KindSpec] = {
-    "stuck_vehicle": KindSpec("vehicle", {}),
-    "static_obstacle": KindSpec(
-        "vehicle", {"length_m": ParamSpec(2.0, 0.1), "width_m": ParamSpec(1.5, 0.1)}
-    ),
-    "red_light_runner": KindSpec(
-        "vehicle",
-        {"trigger_m": ParamSpec(45.0, 1.0), "speed_mps": ParamSpec(12.0, 0.5)},
-        ("junction",),
-    ),
-    "jaywalker": KindSpec(
-        "person",
-        {
-            "trigger_m": ParamSpec(25.0, 1.0),
-            "speed_mps": ParamSpec(1.6, 0.1),
-            "cross_pos_m": ParamSpec(-1.0, -1.0),
-            "lead_time_s": ParamSpec(4.0, 0.0),
-        },
-        ("cross_edge",),
-    ),
-    "leading_brake": KindSpec(
-        "vehicle", {"trigger_m": ParamSpec(20.0, 1.0), "decel_mps2": ParamSpec(7.0, 0.5)}
-    ),
-    "oncoming_left_turn": KindSpec(
-        "vehicle",
-        {"trigger_m": ParamSpec(40.0, 1.0), "speed_mps": ParamSpec(11.0, 0.5)},
-        ("junction",),
-    ),
-}
-"""Registry of scenario kinds: the element they use and their params."""
-
-STUCK_KINDS = frozenset({"stuck_vehicle", "static_obstacle"})
-"""Scenario kinds that block the ego's lane for good: the expert waits behind them until the
-leaderboard's blocked timer ends the route (the reward's ξ term, the blocked attribution and
-job scheduling all key on these)."""
 
 
 SUMO_DEFAULT_TYPES = frozenset(
@@ -412,27 +357,44 @@ def validate_against_network(
                     raise ScenarioError(
                         path, desc, f"a connected route: no connection {a!r} → {b!r}"
                     )
-        if "junction" in actor.text and not network.has_junction(actor.text["junction"]):
-            raise ScenarioError(
-                path,
-                desc,
-                f"defix.junction naming a network junction, {actor.text['junction']!r} is not one",
+        problem = anchor_problem(SCENARIO_KINDS[actor.kind], actor, scenario, network)
+        if problem:
+            raise ScenarioError(path, desc, problem)
+
+
+def anchor_problem(
+    kind: ScenarioKind, actor: ActorSpec, scenario: Scenario, network: NetworkMap
+) -> str:
+    """What the actor's place breaks of its kind's anchor (``""``: nothing), as an expectation.
+
+    ``lane``: it stands on an edge of the ego's route, within the edge; ``junction``: its route
+    enters ``defix.junction``, a junction the ego passes (signalised where the kind says so);
+    ``crosswalk``: it walks ``defix.cross_edge``, an edge of the ego's route.
+    """
+    ego_edges = scenario.ego.edges
+    if kind.anchor == "lane":
+        if actor.edges[0] not in ego_edges:
+            return f"an edge of the ego route, {actor.edges[0]!r} is not"
+        length = network.edge_length(actor.edges[0])
+        if not 0.0 <= actor.depart_pos_m <= length:
+            return f"departPos within [0, {length:.1f}] m of its edge"
+    elif kind.anchor == "junction":
+        junction = actor.text["junction"]
+        if not network.has_junction(junction):
+            return f"defix.junction naming a network junction, {junction!r} is not one"
+        passed = {network.edge_to_node(e) for e in ego_edges[:-1]}
+        if junction not in passed or network.edge_to_node(actor.edges[0]) != junction:
+            return (
+                f"defix.junction naming a junction the ego passes and this actor's route "
+                f"enters from its first edge, {junction!r} is not"
             )
-        if "cross_edge" in actor.text and actor.text["cross_edge"] not in scenario.ego.edges:
-            raise ScenarioError(
-                path,
-                desc,
-                "defix.cross_edge naming an edge of the ego route, "
-                f"{actor.text['cross_edge']!r} is not",
-            )
-        if actor.kind in ("stuck_vehicle", "static_obstacle", "leading_brake"):
-            if actor.edges[0] not in scenario.ego.edges:
-                raise ScenarioError(
-                    path, desc, f"an edge of the ego route, {actor.edges[0]!r} is not"
-                )
-            length = network.edge_length(actor.edges[0])
-            if not 0.0 <= actor.depart_pos_m <= length:
-                raise ScenarioError(path, desc, f"departPos within [0, {length:.1f}] m of its edge")
+        if kind.signalised and not network.is_signalised(junction):
+            return f"defix.junction naming a signalised junction, {junction!r} has no signal"
+    elif kind.anchor == "crosswalk":
+        cross = actor.text["cross_edge"]
+        if cross not in ego_edges or cross not in actor.edges:
+            return f"defix.cross_edge naming an edge of the ego route it walks, {cross!r} is not"
+    return ""
 
 
 def _check_lane(path: Path, desc: str, network: NetworkMap, edge: str, lane: int | None) -> None:

@@ -34,7 +34,7 @@ import numpy as np
 from libsumo import constants as tc
 
 from defix_sumo.sim.network import NetworkMap, RouteGeometry
-from defix_sumo.sim.scenario_file import Scenario
+from defix_sumo.sim.scenario_model import Scenario
 from defix_sumo.sim.state import (
     ActorState,
     EgoState,

@@ -47,7 +47,8 @@ from defix_sumo.runtime.state_sampler import (  # noqa: F401 - re-exported: the 
 )
 from defix_sumo.runtime.workers import run_jobs
 from defix_sumo.sim.mini_scenario import mini_spec
-from defix_sumo.sim.scenario_file import SCENARIO_KINDS, load_scenario
+from defix_sumo.sim.scenario_file import load_scenario
+from defix_sumo.sim.scenario_kinds import SCENARIO_KINDS
 
 if TYPE_CHECKING:
     from defix_sumo.agents.policy_library import PolicyEntry

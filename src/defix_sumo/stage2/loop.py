@@ -57,7 +57,7 @@ from defix_sumo.config import ConfigError, dump_yaml, load_yaml, refuse_reported
 from defix_sumo.io_utils import atomic_write_json, read_json
 from defix_sumo.runtime.episode import EpisodeConfig
 from defix_sumo.runtime.step_timer import StepTimer
-from defix_sumo.sim.scenario_file import SCENARIO_KINDS
+from defix_sumo.sim.scenario_kinds import SCENARIO_KINDS
 
 logger = logging.getLogger(__name__)
 
@@ -315,16 +315,7 @@ def run_loop(
     say: Callable[[str], None] | None = None,
 ) -> dict[str, Any]:
     """Run (or resume) the loop; returns ``{"iterations": [...], "stopped": why}``."""
-    from defix_sumo.agents.policy_library import PolicyEntry, PolicyLibrary
-    from defix_sumo.stage2.acceptance import accept_policy
-    from defix_sumo.stage2.classifier_data import LABELLED_KINDS
-    from defix_sumo.stage2.mine import mine
-    from defix_sumo.stage2.train_classifier import (
-        TrainClassifierConfig,
-        library_classes,
-        train_classifier,
-    )
-    from defix_sumo.stage2.train_rl import TrainRLConfig, train_rl
+    from defix_sumo.agents.policy_library import PolicyLibrary
 
     say = say or (lambda msg: logger.info("%s", msg))
     cfg.validate()
@@ -333,176 +324,308 @@ def run_loop(
     il = str(_project_path(cfg.il_checkpoint))
     if not Path(il).is_file():
         raise FileNotFoundError(f"{il}: the IL checkpoint the loop starts from is missing")
-    lib_dir = run_dir / "lib"
-    library = PolicyLibrary(lib_dir)
+    library = PolicyLibrary(run_dir / "lib")
     _record_il(library, il)
+    ctx = _LoopRun(cfg, run_dir, il, library, say)
+    state = _LoopState(AgentSpec("il", il), run_dir / "eval_val_il")
     n_iter = cfg.iterations if iterations is None else iterations
-    agent = AgentSpec("il", il)
-    reference = run_dir / "eval_val_il"
+    stopped = f"{n_iter} iterations done"
+    for k in range(n_iter):
+        why = _iteration(ctx, state, k)
+        if why:
+            stopped = why
+            break
+    if state.done:
+        _baselines(cfg, run_dir, il, ctx.lib_dir, say)
+    out = {"iterations": state.done, "stopped": stopped, "config": to_dict(cfg)}
+    atomic_write_json(run_dir / "loop.json", out)
+    return out
+
+
+@dataclass(frozen=True)
+class _LoopRun:
+    """What every iteration of one loop run shares."""
+
+    cfg: LoopConfig
+    run_dir: Path
+    il: str
+    library: Any
+    say: Callable[[str], None]
+
+    @property
+    def lib_dir(self) -> Path:
+        return self.run_dir / "lib"
+
+
+@dataclass
+class _LoopState:
+    """Where the loop stands between iterations."""
+
+    agent: AgentSpec
+    reference: Path
     """Where the current agent's validation drives are (the accept/reject reference)."""
-    tried: list[str] = []
+    tried: list[str] = field(default_factory=list)
     """Kinds whose policy was rejected on the validation routes: not picked again."""
     agent_drives: Path | None = None
     """The current agent's drives of the training routes, once made: an iteration whose policy
     was rejected leaves the agent as it was, and the next one mines the same drives again
     instead of repeating them (same agent and seeds, same drives)."""
-    done: list[dict[str, Any]] = []
-    stopped = f"{n_iter} iterations done"
-    for k in range(n_iter):
-        it = run_dir / f"iter_{k}"
-        finished = read_json(it / "scores.json")
-        if isinstance(finished, dict):
-            done.append(finished)
-            if finished.get("accepted", True):
-                agent = _defix_spec(il, lib_dir, it)
-                reference = it / "eval_val"
-                agent_drives = None
-            else:
-                tried.append(str(finished["tried"]))
-                if (it / "eval_train" / "summary.json").is_file():
-                    agent_drives = it / "eval_train"
-            continue
-        t0 = time.perf_counter()
-        timer = StepTimer(it / "timings.json", say)
-        if agent_drives is None:
-            agent_drives = it / "eval_train"
-            say(f"iteration {k}: evaluate {agent.kind} on {cfg.train_routes}")
-            with timer.step("evaluate_train"):
-                _evaluate(
-                    cfg,
-                    agent,
-                    cfg.train_routes,
-                    cfg.train_seeds,
-                    cfg.train_limit,
-                    agent_drives,
-                    record=True,
-                    samples_dir=_shared_samples(cfg, agent, il, run_dir, cfg.train_routes, "train"),
-                )
-        else:
-            say(f"iteration {k}: the agent is unchanged: its drives in {agent_drives.parent.name}")
-        say(f"iteration {k}: mine")
-        with timer.step("mine"):
-            result = mine([agent_drives], it / "mined", source_root=run_dir)
-        pick = read_json(it / "pick.json")
-        if not isinstance(pick, dict):
-            covered = {e.scenario_kind for e in library.entries()}
-            groups = [g.to_json() for g in result.groups]
-            pick = pick_failure(groups, covered | set(tried), cfg.fixable_kinds, LABELLED_KINDS)
-            pick["covered"], pick["tried"] = sorted(covered), list(tried)
-            atomic_write_json(it / "pick.json", pick)
-        kind = pick.get("kind")
-        if not kind:
-            stopped = f"iteration {k}: {pick['why']}"
-            say(stopped)
-            break
-        say(f"iteration {k}: fix {kind} ({pick['occurrences']} occurrences)")
-        with timer.step("mine"):
-            minis = mine([agent_drives], it / "minis", scenario_kinds=[kind], source_root=run_dir)
-        # groups that share a situation share a file: train on each drive once
-        files = list(
-            dict.fromkeys(it / "minis" / g.mini_scenario for g in minis.groups if g.mini_scenario)
+    done: list[dict[str, Any]] = field(default_factory=list)
+
+
+def _iteration(ctx: _LoopRun, state: _LoopState, k: int) -> str:
+    """Run (or take the finished result of) iteration ``k``; why the loop stops, or ``""``."""
+    from defix_sumo.stage2.mine import mine
+
+    cfg, it = ctx.cfg, ctx.run_dir / f"iter_{k}"
+    finished = read_json(it / "scores.json")
+    if isinstance(finished, dict):
+        _take_finished(ctx, state, it, finished)
+        return ""
+    t0 = time.perf_counter()
+    timer = StepTimer(it / "timings.json", ctx.say)
+    drives = _drive_training_routes(ctx, state, k, it, timer)
+    ctx.say(f"iteration {k}: mine")
+    with timer.step("mine"):
+        result = mine([drives], it / "mined", source_root=ctx.run_dir)
+    pick = _pick(ctx, state, it, result)
+    kind = pick.get("kind")
+    if not kind:
+        ctx.say(f"iteration {k}: {pick['why']}")
+        return f"iteration {k}: {pick['why']}"
+    ctx.say(f"iteration {k}: fix {kind} ({pick['occurrences']} occurrences)")
+    with timer.step("mine"):
+        minis = mine([drives], it / "minis", scenario_kinds=[kind], source_root=ctx.run_dir)
+    name = f"{kind}_iter{k}"
+    decision = read_json(it / "accept.json")
+    if not (isinstance(decision, dict) and not decision["accepted"]):
+        # (resumed after a rejection: nothing to train; the policy leaves the library below)
+        _train_policy_and_classifier(ctx, state, k, it, kind, name, minis, timer)
+    new_agent = _defix_spec(ctx.il, ctx.lib_dir, it)
+    if cfg.accept_routes is not None and not isinstance(decision, dict):
+        decision = _judge(ctx, state, k, it, kind, name, new_agent, timer)
+    if isinstance(decision, dict) and not decision["accepted"]:
+        _reject(ctx, state, k, it, name, decision, t0, timer)
+        return ""
+    state.agent, state.agent_drives = new_agent, None
+    if cfg.accept_routes is not None:
+        state.reference = it / "eval_val"
+    _evaluate_accepted(ctx, state, k, it, kind, name, t0, timer)
+    return ""
+
+
+def _take_finished(ctx: _LoopRun, state: _LoopState, it: Path, finished: dict[str, Any]) -> None:
+    """A finished iteration, on resume: its agent and drives become the current ones."""
+    state.done.append(finished)
+    if finished.get("accepted", True):
+        state.agent = _defix_spec(ctx.il, ctx.lib_dir, it)
+        state.reference = it / "eval_val"
+        state.agent_drives = None
+    else:
+        state.tried.append(str(finished["tried"]))
+        if (it / "eval_train" / "summary.json").is_file():
+            state.agent_drives = it / "eval_train"
+
+
+def _drive_training_routes(
+    ctx: _LoopRun, state: _LoopState, k: int, it: Path, timer: StepTimer
+) -> Path:
+    """The current agent's drives of the training routes (driven now unless they are there)."""
+    cfg = ctx.cfg
+    if state.agent_drives is not None:
+        where = state.agent_drives.parent.name
+        ctx.say(f"iteration {k}: the agent is unchanged: its drives in {where}")
+        return state.agent_drives
+    drives = state.agent_drives = it / "eval_train"
+    ctx.say(f"iteration {k}: evaluate {state.agent.kind} on {cfg.train_routes}")
+    samples = _shared_samples(cfg, state.agent, ctx.il, ctx.run_dir, cfg.train_routes, "train")
+    with timer.step("evaluate_train"):
+        _evaluate(
+            cfg,
+            state.agent,
+            cfg.train_routes,
+            cfg.train_seeds,
+            cfg.train_limit,
+            drives,
+            record=True,
+            samples_dir=samples,
         )
-        name = f"{kind}_iter{k}"
-        decision = read_json(it / "accept.json")
-        rejected = isinstance(decision, dict) and not decision["accepted"]
-        if not rejected:  # resumed after a rejection: nothing to train; it leaves the library below
-            rl_cfg = replace(
-                TrainRLConfig.default(),
-                **cfg.rl,
-                workers=cfg.workers,
-                net_file=str(_network(cfg)) if cfg.net_file else None,
+    return drives
+
+
+def _pick(ctx: _LoopRun, state: _LoopState, it: Path, result: Any) -> dict[str, Any]:
+    """The failure kind this iteration fixes (``pick.json``, kept for a resume)."""
+    from defix_sumo.stage2.classifier_data import LABELLED_KINDS
+
+    pick = read_json(it / "pick.json")
+    if isinstance(pick, dict):
+        return pick
+    covered = {e.scenario_kind for e in ctx.library.entries()}
+    groups = [g.to_json() for g in result.groups]
+    pick = pick_failure(groups, covered | set(state.tried), ctx.cfg.fixable_kinds, LABELLED_KINDS)
+    pick["covered"], pick["tried"] = sorted(covered), list(state.tried)
+    atomic_write_json(it / "pick.json", pick)
+    return pick
+
+
+def _train_policy_and_classifier(
+    ctx: _LoopRun,
+    state: _LoopState,
+    k: int,
+    it: Path,
+    kind: str,
+    name: str,
+    minis: Any,
+    timer: StepTimer,
+) -> None:
+    """Train the kind's RL policy on its minis, add it to the library, retrain the switch."""
+    from defix_sumo.agents.policy_library import PolicyEntry
+    from defix_sumo.stage2.train_classifier import (
+        TrainClassifierConfig,
+        library_classes,
+        train_classifier,
+    )
+    from defix_sumo.stage2.train_rl import TrainRLConfig, train_rl
+
+    cfg, lib_dir = ctx.cfg, ctx.lib_dir
+    # groups that share a situation share a file: train on each drive once
+    files = list(
+        dict.fromkeys(it / "minis" / g.mini_scenario for g in minis.groups if g.mini_scenario)
+    )
+    rl_cfg = replace(
+        TrainRLConfig.default(),
+        **cfg.rl,
+        workers=cfg.workers,
+        net_file=str(_network(cfg)) if cfg.net_file else None,
+    )
+    failure = minis.groups[0].type
+    with timer.step("train_rl"):
+        summary = train_rl(
+            files,
+            Path(ctx.il),
+            lib_dir / name,
+            rl_cfg,
+            meta={"failure_kind": failure, "scenario_kind": kind},
+        )
+    ctx.library.add(PolicyEntry.from_training(name, failure, kind, list(files), summary))
+    ctx.say(f"iteration {k}: policy classifier")
+    clf_dir = it / "classifier"
+    if read_json(clf_dir / "metrics.json") is not None:
+        return
+    held_out = _shared_samples(cfg, state.agent, ctx.il, ctx.run_dir, cfg.accept_routes, "held_out")
+    if held_out is not None:  # the verdict's reference drives, done now and shared
+        with timer.step("evaluate_val"):
+            _validate(cfg, state.agent, state.reference, samples_dir=held_out)
+    names, class_of_kind = library_classes(lib_dir)
+    ccfg = replace(TrainClassifierConfig.default(), **cfg.classifier)
+    with timer.step("classifier_data"):
+        data = _classifier_data(cfg, ctx.run_dir, ctx.il, lib_dir, class_of_kind, ccfg.label_rule)
+    with timer.step("train_classifier"):
+        train_classifier(
+            data["train"],
+            data["held_out"],
+            names,
+            clf_dir,
+            ccfg,
+            meta={"iteration": k},
+            il_checkpoint=ctx.il,
+        )
+
+
+def _judge(
+    ctx: _LoopRun,
+    state: _LoopState,
+    k: int,
+    it: Path,
+    kind: str,
+    name: str,
+    new_agent: AgentSpec,
+    timer: StepTimer,
+) -> dict[str, Any]:
+    """Accept or reject the new policy on the validation routes (``accept.json``)."""
+    from defix_sumo.stage2.acceptance import accept_policy
+
+    cfg = ctx.cfg
+    ctx.say(f"iteration {k}: accept or reject {name} on {cfg.accept_routes}")
+    with timer.step("evaluate_val"):
+        before = _validate(cfg, state.agent, state.reference)
+        after = _validate(cfg, new_agent, it / "eval_val")
+    verdict = accept_policy(before, after, cfg.accept_margin_se, cfg.accept_min_gain)
+    decision = {"kind": kind, "policy": name, **verdict}
+    atomic_write_json(it / "accept.json", decision)
+    ctx.say(f"iteration {k}: {name} {decision['why']}")
+    return decision
+
+
+def _reject(
+    ctx: _LoopRun,
+    state: _LoopState,
+    k: int,
+    it: Path,
+    name: str,
+    decision: dict[str, Any],
+    t0: float,
+    timer: StepTimer,
+) -> None:
+    """The policy leaves the library and its kind is not picked again."""
+    ctx.library.remove(name)
+    kind = str(decision["kind"])
+    state.tried.append(kind)
+    scores = {
+        "iteration": k,
+        "fixed": None,
+        "tried": kind,
+        "policy": name,
+        "accepted": False,
+        "why": decision["why"],
+        "sets": {},
+        "wall_s": time.perf_counter() - t0,
+        "timings_s": dict(timer.seconds),
+    }
+    atomic_write_json(it / "scores.json", scores)
+    state.done.append(scores)
+
+
+def _evaluate_accepted(
+    ctx: _LoopRun,
+    state: _LoopState,
+    k: int,
+    it: Path,
+    kind: str,
+    name: str,
+    t0: float,
+    timer: StepTimer,
+) -> None:
+    """The new DeFIX agent on the reported sets (``scores.json``)."""
+    cfg = ctx.cfg
+    scores: dict[str, Any] = {
+        "iteration": k,
+        "fixed": kind,
+        "policy": name,
+        "accepted": True,
+        "sets": {},
+    }
+    for set_name in cfg.eval_sets:
+        ctx.say(f"iteration {k}: evaluate DeFIX on {set_name}")
+        with timer.step(f"evaluate_{set_label(set_name)}"):
+            s = _evaluate(
+                cfg,
+                state.agent,
+                set_name,
+                cfg.eval_seeds,
+                _eval_limit(cfg, set_name),
+                it / f"eval_{set_label(set_name)}",
+                record=False,
             )
-            with timer.step("train_rl"):
-                summary = train_rl(
-                    files,
-                    Path(il),
-                    lib_dir / name,
-                    rl_cfg,
-                    meta={"failure_kind": minis.groups[0].type, "scenario_kind": kind},
-                )
-            library.add(
-                PolicyEntry.from_training(name, minis.groups[0].type, kind, list(files), summary)
-            )
-            say(f"iteration {k}: policy classifier")
-            clf_dir = it / "classifier"
-            if read_json(clf_dir / "metrics.json") is None:
-                held_out = _shared_samples(cfg, agent, il, run_dir, cfg.accept_routes, "held_out")
-                if held_out is not None:  # the verdict's reference drives, done now and shared
-                    with timer.step("evaluate_val"):
-                        _validate(cfg, agent, reference, samples_dir=held_out)
-                names, class_of_kind = library_classes(lib_dir)
-                ccfg = replace(TrainClassifierConfig.default(), **cfg.classifier)
-                with timer.step("classifier_data"):
-                    data = _classifier_data(
-                        cfg, run_dir, il, lib_dir, class_of_kind, ccfg.label_rule
-                    )
-                with timer.step("train_classifier"):
-                    train_classifier(
-                        data["train"],
-                        data["held_out"],
-                        names,
-                        clf_dir,
-                        ccfg,
-                        meta={"iteration": k},
-                        il_checkpoint=il,
-                    )
-        new_agent = _defix_spec(il, lib_dir, it)
-        if cfg.accept_routes is not None and not isinstance(decision, dict):
-            say(f"iteration {k}: accept or reject {name} on {cfg.accept_routes}")
-            with timer.step("evaluate_val"):
-                before = _validate(cfg, agent, reference)
-                after = _validate(cfg, new_agent, it / "eval_val")
-            verdict = accept_policy(before, after, cfg.accept_margin_se, cfg.accept_min_gain)
-            decision = {"kind": kind, "policy": name, **verdict}
-            atomic_write_json(it / "accept.json", decision)
-            say(f"iteration {k}: {name} {decision['why']}")
-        if isinstance(decision, dict) and not decision["accepted"]:
-            library.remove(name)
-            tried.append(kind)
-            scores = {
-                "iteration": k,
-                "fixed": None,
-                "tried": kind,
-                "policy": name,
-                "accepted": False,
-                "why": decision["why"],
-                "sets": {},
-                "wall_s": time.perf_counter() - t0,
-                "timings_s": dict(timer.seconds),
-            }
-            atomic_write_json(it / "scores.json", scores)
-            done.append(scores)
-            continue
-        agent, agent_drives = new_agent, None
-        if cfg.accept_routes is not None:
-            reference = it / "eval_val"
-        scores = {"iteration": k, "fixed": kind, "policy": name, "accepted": True, "sets": {}}
-        for set_name in cfg.eval_sets:
-            say(f"iteration {k}: evaluate DeFIX on {set_name}")
-            with timer.step(f"evaluate_{set_label(set_name)}"):
-                s = _evaluate(
-                    cfg,
-                    agent,
-                    set_name,
-                    cfg.eval_seeds,
-                    _eval_limit(cfg, set_name),
-                    it / f"eval_{set_label(set_name)}",
-                    record=False,
-                )
-            scores["sets"][set_label(set_name)] = {
-                "mean": s["mean"],
-                "std": s["std"],
-                "per_seed_mean": s["per_seed_mean"],
-            }
-        scores["wall_s"] = time.perf_counter() - t0
-        scores["timings_s"] = dict(timer.seconds)
-        atomic_write_json(it / "scores.json", scores)
-        done.append(scores)
-    if done:
-        _baselines(cfg, run_dir, il, lib_dir, say)
-    out = {"iterations": done, "stopped": stopped, "config": to_dict(cfg)}
-    atomic_write_json(run_dir / "loop.json", out)
-    return out
+        scores["sets"][set_label(set_name)] = {
+            "mean": s["mean"],
+            "std": s["std"],
+            "per_seed_mean": s["per_seed_mean"],
+        }
+    scores["wall_s"] = time.perf_counter() - t0
+    scores["timings_s"] = dict(timer.seconds)
+    atomic_write_json(it / "scores.json", scores)
+    state.done.append(scores)
 
 
 def _classifier_data(

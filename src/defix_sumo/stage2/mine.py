@@ -36,7 +36,7 @@ from typing import TYPE_CHECKING, Any
 
 from defix_sumo.io_utils import atomic_write_bytes, atomic_write_json, relative_within
 from defix_sumo.sim.mini_scenario import DEFAULT_MAX_STEPS, MINI_PREFIX, MiniSpec
-from defix_sumo.sim.scenario_file import STUCK_KINDS
+from defix_sumo.sim.scenario_kinds import SCENARIO_KINDS
 from defix_sumo.sim.surroundings import Surroundings
 from defix_sumo.sim.surroundings_file import (
     META_PREFIX,
@@ -67,13 +67,10 @@ SPOT_RADIUS_M = 5.0
 PASS_MARGIN_M = 15.0
 """Success: the ego's centre this far past the failure (past the stuck actor's front) [m]."""
 TRIGGER_DEFAULTS_M = {
-    "red_light_runner": 45.0,
-    "jaywalker": 25.0,
-    "leading_brake": 20.0,
-    "oncoming_left_turn": 40.0,
+    k.name: k.trigger_default_m for k in SCENARIO_KINDS.values() if k.trigger_default_m is not None
 }
-"""Default trigger distances of the triggered kinds (docs/scenarios.md), when a log's actor
-description carries none [m]."""
+"""Default trigger distances of the triggered kinds (their registry entries), when a log's
+actor description carries none [m]."""
 TRIGGER_LEAD_M = (10.0, 20.0)
 """A triggered actor's mini-scenario starts this much farther than its trigger distance before
 the spot [m] (min, max): the trigger fires on the way, as it did."""
@@ -173,7 +170,7 @@ def _cause(inf: dict[str, Any]) -> tuple[str, str, dict[str, Any] | None]:
     """(actor id, scenario kind, actor state) of the scenario actor behind an infraction."""
     details = inf.get("details") or {}
     root = details.get("root_cause")
-    if isinstance(root, dict) and root.get("role") in (*STUCK_KINDS, *TRIGGER_DEFAULTS_M):
+    if isinstance(root, dict) and root.get("role") in SCENARIO_KINDS:
         return str(root.get("id", "")), str(root.get("role")), root
     actor = details.get("scenario_actor")
     kind = str(details.get("scenario_kind") or "background")

@@ -14,6 +14,7 @@ from typing import Any
 import numpy as np
 
 from defix_sumo.io_utils import read_json
+from defix_sumo.sim.scenario_kinds import SCENARIO_KINDS
 from defix_sumo.stage2.loop import set_label
 
 LABELS = {
@@ -176,17 +177,13 @@ def _last_kept(run: Path) -> Path | None:
 
 AGAINST = ("il", "autopilot")
 """Baselines the last DeFIX agent is paired against: the agent it fixes, the one it must beat."""
-FAILURE_COLUMNS = (
-    ("stuck_vehicle", None),
-    ("static_obstacle", None),
-    ("red_light_runner", None),
-    ("jaywalker", None),
-    ("oncoming_left_turn", None),
-    ("leading_brake", None),
-    ("own red light", "red_light"),
+FAILURE_COLUMNS: tuple[tuple[str, str | None, str | None], ...] = (
+    *((k.column, k.name, None) for k in SCENARIO_KINDS.values()),
+    ("own red light", None, "red_light"),
 )
-"""Failures per run, by scenario kind (any infraction with that actor), and the ego's own red
-lights (``red_light`` infractions, which have no actor)."""
+"""(column, scenario kind, infraction type): failures per run by scenario kind in registry
+order (any infraction with that actor), and the ego's own red lights (``red_light``
+infractions, which have no actor)."""
 
 
 def failures_per_run(summary: dict[str, Any]) -> dict[str, float]:
@@ -200,10 +197,10 @@ def failures_per_run(summary: dict[str, Any]) -> dict[str, float]:
         column: (
             counts["by_type"].get(infraction_type, 0)
             if infraction_type is not None
-            else sum(counts["by_kind"].get(column, {}).values())
+            else sum(counts["by_kind"].get(kind, {}).values())
         )
         / n
-        for column, infraction_type in FAILURE_COLUMNS
+        for column, kind, infraction_type in FAILURE_COLUMNS
     }
 
 
@@ -229,7 +226,7 @@ def _against(run: Path, sets: list[str]) -> list[str]:
         "|---|---|---|---|---|---|---|",
     ]
     failures = [
-        "| set | agent | " + " | ".join(c for c, _ in FAILURE_COLUMNS) + " |",
+        "| set | agent | " + " | ".join(c for c, _, _ in FAILURE_COLUMNS) + " |",
         "|---|---|" + "---|" * len(FAILURE_COLUMNS),
     ]
     header = len(lines)
@@ -250,13 +247,13 @@ def _against(run: Path, sets: list[str]) -> list[str]:
             per_run = failures_per_run(theirs)
             failures.append(
                 f"| {s} | {LABELS.get(name, name)} | "
-                + " | ".join(f"{per_run[c]:.2f}" for c, _ in FAILURE_COLUMNS)
+                + " | ".join(f"{per_run[c]:.2f}" for c, _, _ in FAILURE_COLUMNS)
                 + " |"
             )
         per_run = failures_per_run(mine)
         failures.append(
             f"| {s} | DeFIX ({last.name}) | "
-            + " | ".join(f"{per_run[c]:.2f}" for c, _ in FAILURE_COLUMNS)
+            + " | ".join(f"{per_run[c]:.2f}" for c, _, _ in FAILURE_COLUMNS)
             + " |"
         )
     if len(lines) == header:  # no baseline to pair against
