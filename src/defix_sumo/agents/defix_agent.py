@@ -18,9 +18,9 @@ states in the middle of an overtake (its data are the IL agent's drives), so han
 IL there would steer back into the car being passed. "Changing lanes" is the RL policy's own
 last action being *lane left* or *lane right*, for at most ``MAX_MANOEUVRE_STEPS`` steps in a
 row. Braking is not a manoeuvre: a policy that brakes behind a stuck car hands back as soon as
-the classifier votes for IL (it used to keep the wheel whenever its last action was anything but
-*keep lane*, and in 5 of 14 logged routes a stuck-car policy braked behind its car for the rest
-of the route). And no policy keeps the wheel forever: one that has held the ego at a standstill
+the classifier votes for IL (a policy that kept the wheel whenever its last action was anything
+but *keep lane* could brake behind its car for the rest of the route). And no policy keeps the
+wheel forever: one that has held the ego at a standstill
 for ``SwitchConfig.standstill_limit_steps`` hands back to IL, and votes for it count as IL votes
 until the ego moves again (faster than ``MOVING_AGAIN_MPS``).
 """

@@ -14,11 +14,10 @@ makes those rules explicit and testable:
 * after the hold, back to IL after ``votes_to_return`` consecutive IL votes.
 
 Why RL → RL during the hold: the hold keeps control from flickering back to IL mid-manoeuvre,
-but the classifier's first votes for an actor seen from afar can name the wrong failure kind.
-In iteration 1 of the full loop (``runs/full``, route ``short_16``) a stuck car 20 m ahead drew
-two votes for the static-obstacle policy before a steady run of stuck-vehicle votes; the hold
-locked the static policy onto the car, it drove into it, and the agent's ``short`` DS fell from
-55.0 to 43.9 between iterations (stuck-vehicle failures 5 → 61 of 96 runs).
+but the classifier's first votes for an actor seen from afar can name the wrong failure kind
+(a stuck car 20 m ahead can draw a few votes for the static-obstacle policy before a steady run
+for the stuck-vehicle one). Without the swap the hold would lock the wrong policy onto the
+actor for its whole length; with it, a steady run for the right policy takes over.
 """
 
 from __future__ import annotations

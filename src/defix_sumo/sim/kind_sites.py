@@ -206,6 +206,21 @@ def _passes(route: Route) -> Iterator[tuple[Any, Any, Any, set[str], float]]:
         yield inc, out, node, dirs, s
 
 
+def _through_junction(
+    kind: str, vtype: str, node: Any, s: float, into: Any, out: Any, speed_mps: str
+) -> Site:
+    """An actor driving straight ``into`` → ``out`` through a junction the ego passes.
+
+    The ego reaches ``node`` at route distance ``s``; the actor departs ``RUNNER_LEAD`` before
+    its stop line.
+    """
+    lane = ego_lane(into, out)
+    pos = max(0.0, into.getLane(lane).getLength() - RUNNER_LEAD)
+    params = {"defix.kind": kind, "defix.junction": node.getID(), "defix.speed_mps": speed_mps}
+    xml = actor_vehicle("{id}", vtype, [into.getID(), out.getID()], pos, lane, params)
+    return Site(kind, s, node.getID(), xml)
+
+
 def crossing_traffic_sites(
     town: Town, route: Route, kind: str, vtype: str, *, speed_mps: str = "12"
 ) -> list[Site]:
@@ -224,16 +239,7 @@ def crossing_traffic_sites(
             cross_out = straight_out(cross)
             if cross_out is None or cross_out in (out, reverse_edge(inc)):
                 continue
-            lane = ego_lane(cross, cross_out)
-            pos = max(0.0, cross.getLane(lane).getLength() - RUNNER_LEAD)
-            params = {
-                "defix.kind": kind,
-                "defix.junction": node.getID(),
-                "defix.speed_mps": speed_mps,
-            }
-            edges = [cross.getID(), cross_out.getID()]
-            xml = actor_vehicle("{id}", vtype, edges, pos, lane, params)
-            sites.append(Site(kind, s, node.getID(), xml))
+            sites.append(_through_junction(kind, vtype, node, s, cross, cross_out, speed_mps))
     return sites
 
 
@@ -249,16 +255,7 @@ def oncoming_sites(
             continue
         onc_out = straight_out(oncoming_in)
         if onc_out is not None and onc_out == reverse_edge(inc):
-            lane = ego_lane(oncoming_in, onc_out)
-            pos = max(0.0, oncoming_in.getLane(lane).getLength() - RUNNER_LEAD)
-            params = {
-                "defix.kind": kind,
-                "defix.junction": node.getID(),
-                "defix.speed_mps": speed_mps,
-            }
-            edges = [oncoming_in.getID(), onc_out.getID()]
-            xml = actor_vehicle("{id}", vtype, edges, pos, lane, params)
-            sites.append(Site(kind, s, node.getID(), xml))
+            sites.append(_through_junction(kind, vtype, node, s, oncoming_in, onc_out, speed_mps))
     return sites
 
 

@@ -254,11 +254,10 @@ def collect_policy_mini_data(
 
     The paper collects the classifier's data "while evaluating the policies". The IL agent's
     drives alone miss the states a policy itself brings about: the IL agent drives into most
-    stuck cars, a policy stops a few metres behind one and waits for a gap. In the full loop's
-    iteration 1 (``runs/full``, route ``short_30``) the classifier had seen that view only
-    behind boxes and voted for the static-obstacle policy for a minute behind a stuck car,
-    which neither policy then passed (docs/defix.md, "Data"). Labels are the same rule
-    as every drive's (the hazard ahead, from ground truth).
+    stuck cars, a policy stops a few metres behind one and waits for a gap. A classifier that
+    never saw that view behind a car can name the wrong policy there, and keep naming it
+    (docs/defix.md, "Data"). Labels are the same rule as every drive's (the hazard ahead,
+    from ground truth).
     """
     from defix_sumo.agents.policy_library import PolicyLibrary
 

@@ -579,11 +579,8 @@ def _reject(
         "accepted": False,
         "why": decision["why"],
         "sets": {},
-        "wall_s": time.perf_counter() - t0,
-        "timings_s": dict(timer.seconds),
     }
-    atomic_write_json(it / "scores.json", scores)
-    state.done.append(scores)
+    _finish(state, it, scores, t0, timer)
 
 
 def _evaluate_accepted(
@@ -622,6 +619,13 @@ def _evaluate_accepted(
             "std": s["std"],
             "per_seed_mean": s["per_seed_mean"],
         }
+    _finish(state, it, scores, t0, timer)
+
+
+def _finish(
+    state: _LoopState, it: Path, scores: dict[str, Any], t0: float, timer: StepTimer
+) -> None:
+    """Write an iteration's ``scores.json`` (with its times): it is done, also on resume."""
     scores["wall_s"] = time.perf_counter() - t0
     scores["timings_s"] = dict(timer.seconds)
     atomic_write_json(it / "scores.json", scores)
