@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import os
 import tempfile
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -29,11 +30,15 @@ def publish(fd: int) -> None:
     os.fchmod(fd, FILE_MODE)
 
 
-def atomic_write_bytes(path: Path, data: bytes) -> None:
+def atomic_write_bytes(
+    path: Path, data: bytes, check: Callable[[Path], object] | None = None
+) -> None:
     """Write ``data`` to ``path`` so readers see the old file or the new one, never half.
 
     The file gets the mode a plain ``open`` would give it (0644 under the usual umask), not
-    the 0600 of the temporary file it is written through: result folders are shared.
+    the 0600 of the temporary file it is written through: result folders are shared. With
+    ``check``, the complete temporary file is handed to it first, and an exception it raises
+    leaves ``path`` as it was.
     """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -44,6 +49,8 @@ def atomic_write_bytes(path: Path, data: bytes) -> None:
             fh.flush()
             os.fsync(fh.fileno())
             publish(fh.fileno())
+        if check is not None:
+            check(Path(tmp))
         os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)

@@ -98,6 +98,13 @@ def test_a_kind_registered_in_a_test_runs_authoring_evaluate_mine_and_export(
     assert exported.kept == (actor.actor_id,)
     assert [a.kind for a in load_scenario(exported.path, network).actors] == ["parked_van"]
 
+    # the mined mini and the exported situation come from one writer: they read alike
+    for written in (tmp_path / "mined" / group.mini_scenario, exported.path):
+        head = written.read_text().splitlines()
+        assert head[0] == '<?xml version="1.0" encoding="UTF-8"?>'
+        assert head[1].startswith("<!-- ") and head[1].endswith(" -->") and head[2] == "<routes>"
+        assert written.stat().st_mode & 0o044  # readable by others
+
 
 def test_a_kind_is_registered_once_and_the_bundled_ones_stay() -> None:
     with pytest.raises(ValueError, match="registered already"):

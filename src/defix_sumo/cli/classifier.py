@@ -3,20 +3,9 @@
 from __future__ import annotations
 
 import argparse
-from collections.abc import Callable
 from pathlib import Path
-from typing import Any
 
 from defix_sumo.cli.common import _progress, _seeds
-
-
-def _tick(bar: Any) -> Callable[[int, Any], None]:
-    """A job callback that advances ``bar`` by one."""
-
-    def tick(_index: int, _result: Any) -> None:
-        bar.update(1)
-
-    return tick
 
 
 def cmd_train_classifier(argv: list[str]) -> int:
@@ -75,13 +64,9 @@ def cmd_train_classifier(argv: list[str]) -> int:
     from defix_sumo.config import load_yaml
     from defix_sumo.resources import project_root, resolve_network, resolve_routes
     from defix_sumo.stage2.classifier_data import (
-        collect_classifier_data,
-        collect_library_mini_data,
-        collect_policy_mini_data,
+        ClassifierDrives,
+        collect_labelled,
         labels_report,
-        library_minis,
-        load_labelled,
-        policy_drive_count,
     )
     from defix_sumo.stage2.train_classifier import (
         TrainClassifierConfig,
@@ -95,55 +80,31 @@ def cmd_train_classifier(argv: list[str]) -> int:
     )
     names, class_of_kind = library_classes(args.library, args.policies)
     il = args.checkpoint or str(project_root() / "models" / "il_d2" / "best.pt")
-    agent = AgentSpec("il", il)
-    net = resolve_network(None)
-    data = {}
-    for split, routes in (("train", args.routes), ("held_out", args.held_out_routes)):
-        _, files = resolve_routes(routes)
-        files = files[: args.limit] if args.limit else files
-        bar = _progress(len(files) * len(args.seeds), f"classifier data ({split})")
-        try:
-            npz = collect_classifier_data(
-                files,
-                args.seeds,
-                agent,
-                args.data / split,
-                net_file=net,
-                workers=args.workers,
-                on_result=_tick(bar),
-            )
-        finally:
-            bar.close()
-        if split == "train" and not args.no_minis:
-            n_minis = len(library_minis(args.library))
-            bar = _progress(n_minis * len(args.mini_seeds), "classifier data (minis)")
-            try:
-                npz += collect_library_mini_data(
-                    args.library,
-                    args.mini_seeds,
-                    agent,
-                    args.data / "minis",
-                    net_file=net,
-                    workers=args.workers,
-                    on_result=_tick(bar),
-                )
-            finally:
-                bar.close()
-        if split == "train" and not args.no_policy_drives:
-            n_drives = policy_drive_count(args.library)
-            bar = _progress(n_drives * len(args.mini_seeds), "classifier data (policy drives)")
-            try:
-                npz += collect_policy_mini_data(
-                    args.library,
-                    args.mini_seeds,
-                    args.data / "policies",
-                    net_file=net,
-                    workers=args.workers,
-                    on_result=_tick(bar),
-                )
-            finally:
-                bar.close()
-        data[split] = load_labelled(npz, class_of_kind, cfg.label_rule)
+
+    def files(routes: str) -> list[Path]:
+        found = resolve_routes(routes)[1]
+        return found[: args.limit] if args.limit else found
+
+    drives = ClassifierDrives(
+        train_routes=files(args.routes),
+        held_out_routes=files(args.held_out_routes),
+        seeds=args.seeds,
+        mini_seeds=args.mini_seeds,
+        library_minis=not args.no_minis,
+        policy_drives=not args.no_policy_drives,
+    )
+    data = collect_labelled(
+        drives,
+        AgentSpec("il", il),
+        args.library,
+        args.data,
+        class_of_kind,
+        cfg.label_rule,
+        net_file=resolve_network(None),
+        workers=args.workers,
+        progress=_progress,
+    )
+    for split in ("train", "held_out"):
         print(f"{split}: {labels_report(data[split], names)}")
     out = args.out or args.library / "classifier"
     summary = train_classifier(

@@ -12,17 +12,14 @@ The log is read by :mod:`defix_sumo.replay.load`; this module only turns a
 from __future__ import annotations
 
 import math
-import os
 import re
-import tempfile
 import warnings
-from collections.abc import Callable
+import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 from xml.sax.saxutils import quoteattr
 
-from defix_sumo.io_utils import publish
 from defix_sumo.record.reader import EpisodeLog
 from defix_sumo.replay.load import (
     Replay,
@@ -169,6 +166,7 @@ def export_scenario(
             result does not validate.
     """
     from defix_sumo.sim.scenario_file import load_scenario
+    from defix_sumo.sim.scenario_xml import ScenarioError, write_scenario_file
 
     rep = log_or_path if isinstance(log_or_path, Replay) else load_replay(log_or_path)
     network, all_edges, geo = _route_of(rep, at_s, net)
@@ -186,28 +184,27 @@ def export_scenario(
         f"{ego.speed:.1f} m/s); {len(actors.kept)} scenario actor(s) kept, "
         f"{len(actors.stuck)} stopped actor(s) as stuck_vehicle"
     )
-    text = "\n".join(
-        [
-            '<?xml version="1.0" encoding="UTF-8"?>',
-            f"<!-- exported by defix_sumo replay from {_comment(str(rep.log.path))} "
-            f"at t={at_s:.2f} s -->",
-            "<routes>",
-            *(f"    {v}" for v in vtype_elements()),
-            *extra_types,
-            f'    <vehicle id="ego" type={quoteattr(ego_type)} depart="0" '
-            f'departPos="{_fmt(start.depart_pos)}" departLane="{start.depart_lane}">',
-            f"        <route edges={quoteattr(' '.join(start.edges))}/>",
-            '        <param key="defix.role" value="ego"/>',
-            f'        <param key="defix.route_id" value={quoteattr(route_id)}/>',
-            f'        <param key="defix.description" value={quoteattr(desc)}/>',
-            "    </vehicle>",
-            *actors.xml,
-            "</routes>",
-            "",
-        ]
-    )
+    elements = [
+        *vtype_elements(),
+        *extra_types,
+        f'<vehicle id="ego" type={quoteattr(ego_type)} depart="0" '
+        f'departPos="{_fmt(start.depart_pos)}" departLane="{start.depart_lane}">'
+        f"<route edges={quoteattr(' '.join(start.edges))}/>"
+        '<param key="defix.role" value="ego"/>'
+        f'<param key="defix.route_id" value={quoteattr(route_id)}/>'
+        f'<param key="defix.description" value={quoteattr(desc)}/>'
+        "</vehicle>",
+        *actors.xml,
+    ]
+    root = ET.fromstring("<routes>" + "".join(elements) + "</routes>")
     out = Path(out)
-    _write_validated(text, out, lambda tmp: load_scenario(tmp, network))
+    comment = f"exported by defix_sumo replay from {rep.log.path} at t={at_s:.2f} s"
+    try:
+        write_scenario_file(out, root, comment, check=lambda tmp: load_scenario(tmp, network))
+    except ScenarioError as exc:
+        raise ReplayError(
+            f"the exported scenario does not validate ({exc}); nothing written"
+        ) from exc
     return ExportResult(
         path=out,
         route_id=route_id,
@@ -435,34 +432,6 @@ def _stopped_as_stuck(
             )
         )
         out.stuck.append(new_id)
-
-
-def _write_validated(text: str, out: Path, validate: Callable[[Path], object]) -> None:
-    """Write ``text`` to ``out`` atomically, only once ``validate`` accepted it in place."""
-    from defix_sumo.sim.scenario_file import ScenarioError
-
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp_name = tempfile.mkstemp(prefix=f".{out.name}.", suffix=".tmp.rou.xml", dir=out.parent)
-    tmp = Path(tmp_name)
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(text.encode())
-            fh.flush()
-            os.fsync(fh.fileno())
-            publish(fh.fileno())
-        try:
-            validate(tmp)
-        except ScenarioError as exc:
-            raise ReplayError(
-                f"the exported scenario does not validate ({exc}); nothing written"
-            ) from exc
-        os.replace(tmp, out)
-    finally:
-        tmp.unlink(missing_ok=True)
-
-
-def _comment(text: str) -> str:
-    return text.replace("--", "- -")
 
 
 def _actor_xml(

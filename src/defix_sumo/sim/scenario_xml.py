@@ -8,12 +8,15 @@ expected.
 
 from __future__ import annotations
 
+import xml.etree.ElementTree as ET
 import xml.parsers.expat
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
 from defix_sumo.errors import UserError
+from defix_sumo.io_utils import atomic_write_bytes
 
 
 class ScenarioError(UserError, ValueError):
@@ -90,3 +93,22 @@ def parse_xml(path: Path) -> XmlNode:
     if not root:
         raise ScenarioError(path, "document", "a <routes> root element")
     return root[0]
+
+
+def write_scenario_file(
+    out: Path, root: ET.Element, comment: str, check: Callable[[Path], object] | None = None
+) -> Path:
+    """Write a scenario file (``<routes>`` tree) atomically: the one writer of the format.
+
+    Mined mini-scenarios and exported situations both go through it, so they read the same:
+    the XML declaration, one comment saying where the file came from, the tree indented by
+    four spaces. With ``check`` (e.g. :func:`~defix_sumo.sim.scenario_file.load_scenario`
+    against the network), the written file is checked before it replaces ``out``; what it
+    raises leaves ``out`` as it was.
+    """
+    ET.indent(root, space="    ")
+    body = ET.tostring(root, encoding="unicode")
+    safe = comment.replace("--", "- -")  # "--" may not appear inside an XML comment
+    text = f'<?xml version="1.0" encoding="UTF-8"?>\n<!-- {safe} -->\n{body}\n'
+    atomic_write_bytes(out, text.encode(), check=check)
+    return out

@@ -342,3 +342,99 @@ def labels_report(data: Mapping[str, np.ndarray], class_names: Sequence[str]) ->
     """Counts per class (how imbalanced the data are)."""
     counts = np.bincount(data["label"], minlength=len(class_names))
     return {name: int(c) for name, c in zip(class_names, counts, strict=True)}
+
+
+@dataclass(frozen=True)
+class ClassifierDrives:
+    """Which drives the policy classifier's data are made of (the loop's and the verb's)."""
+
+    train_routes: Sequence[Path]
+    """Route files of the training drives."""
+    held_out_routes: Sequence[Path]
+    """Route files of the held-out drives, which pick the checkpoint."""
+    seeds: Sequence[int]
+    mini_seeds: Sequence[int]
+    """Seeds of the drives through the library's training minis."""
+    library_minis: bool = True
+    """The IL agent also drives every library policy's training minis (``DATA/minis``)."""
+    policy_drives: bool = True
+    """Each library policy also drives its own training minis (``DATA/policies``)."""
+
+
+ProgressFactory = Callable[[int, str], Any]
+"""(jobs, description) → a bar with ``update(n)`` and ``close()``."""
+
+
+def collect_labelled(
+    drives: ClassifierDrives,
+    il_agent: AgentSpec,
+    library: Path,
+    data_dir: Path,
+    class_of_kind: Mapping[str, int],
+    label_rule: str,
+    *,
+    net_file: Path,
+    episode: EpisodeConfig | None = None,
+    workers: int = 1,
+    backend: str = "process",
+    address: str | None = None,
+    progress: ProgressFactory | None = None,
+) -> dict[str, dict[str, np.ndarray]]:
+    """The classifier's labelled ``train`` and ``held_out`` samples, driving what is missing.
+
+    The IL agent drives the train and held-out routes (``DATA/train``, ``DATA/held_out``);
+    for ``train`` also every library policy's minis (``DATA/minis``) and each policy its own
+    (``DATA/policies``). Each drive resumes on its own, so a rerun drives only what is missing.
+    """
+    where: dict[str, Any] = {
+        "net_file": net_file,
+        "episode": episode,
+        "workers": workers,
+        "backend": backend,
+        "address": address,
+    }
+
+    def drive(jobs: int, desc: str, collect: Callable[..., list[Path]], *args: Any) -> list[Path]:
+        bar = progress(jobs, desc) if progress is not None else None
+        on_result = (lambda _i, _r: bar.update(1)) if bar is not None else None
+        try:
+            return collect(*args, on_result=on_result, **where)
+        finally:
+            if bar is not None:
+                bar.close()
+
+    data = {}
+    for split, routes in (("train", drives.train_routes), ("held_out", drives.held_out_routes)):
+        jobs = len(routes) * len(drives.seeds)
+        npz = drive(
+            jobs,
+            f"classifier data ({split})",
+            collect_classifier_data,
+            routes,
+            drives.seeds,
+            il_agent,
+            data_dir / split,
+        )
+        if split == "train" and drives.library_minis:
+            jobs = len(library_minis(library)) * len(drives.mini_seeds)
+            npz += drive(
+                jobs,
+                "classifier data (minis)",
+                collect_library_mini_data,
+                library,
+                drives.mini_seeds,
+                il_agent,
+                data_dir / "minis",
+            )
+        if split == "train" and drives.policy_drives:
+            jobs = policy_drive_count(library) * len(drives.mini_seeds)
+            npz += drive(
+                jobs,
+                "classifier data (policy drives)",
+                collect_policy_mini_data,
+                library,
+                drives.mini_seeds,
+                data_dir / "policies",
+            )
+        data[split] = load_labelled(npz, class_of_kind, label_rule)
+    return data

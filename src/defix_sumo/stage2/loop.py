@@ -373,6 +373,16 @@ class _LoopState:
     done: list[dict[str, Any]] = field(default_factory=list)
 
 
+@dataclass(frozen=True)
+class _Step:
+    """One iteration: its index, its folder, its step timer and when it started."""
+
+    k: int
+    it: Path
+    timer: StepTimer
+    t0: float
+
+
 def _iteration(ctx: _LoopRun, state: _LoopState, k: int) -> str:
     """Run (or take the finished result of) iteration ``k``; why the loop stops, or ``""``."""
     from defix_sumo.stage2.mine import mine
@@ -382,9 +392,9 @@ def _iteration(ctx: _LoopRun, state: _LoopState, k: int) -> str:
     if isinstance(finished, dict):
         _take_finished(ctx, state, it, finished)
         return ""
-    t0 = time.perf_counter()
-    timer = StepTimer(it / "timings.json", ctx.say)
-    drives = _drive_training_routes(ctx, state, k, it, timer)
+    step = _Step(k, it, StepTimer(it / "timings.json", ctx.say), time.perf_counter())
+    timer = step.timer
+    drives = _drive_training_routes(ctx, state, step)
     ctx.say(f"iteration {k}: mine")
     with timer.step("mine"):
         result = mine([drives], it / "mined", source_root=ctx.run_dir)
@@ -400,17 +410,17 @@ def _iteration(ctx: _LoopRun, state: _LoopState, k: int) -> str:
     decision = read_json(it / "accept.json")
     if not (isinstance(decision, dict) and not decision["accepted"]):
         # (resumed after a rejection: nothing to train; the policy leaves the library below)
-        _train_policy_and_classifier(ctx, state, k, it, kind, name, minis, timer)
+        _train_policy_and_classifier(ctx, state, step, kind, name, minis)
     new_agent = _defix_spec(ctx.il, ctx.lib_dir, it)
     if cfg.accept_routes is not None and not isinstance(decision, dict):
-        decision = _judge(ctx, state, k, it, kind, name, new_agent, timer)
+        decision = _judge(ctx, state, step, kind, name, new_agent)
     if isinstance(decision, dict) and not decision["accepted"]:
-        _reject(ctx, state, k, it, name, decision, t0, timer)
+        _reject(ctx, state, step, name, decision)
         return ""
     state.agent, state.agent_drives = new_agent, None
     if cfg.accept_routes is not None:
         state.reference = it / "eval_val"
-    _evaluate_accepted(ctx, state, k, it, kind, name, t0, timer)
+    _evaluate_accepted(ctx, state, step, kind, name)
     return ""
 
 
@@ -428,18 +438,20 @@ def _take_finished(ctx: _LoopRun, state: _LoopState, it: Path, finished: dict[st
 
 
 def _drive_training_routes(
-    ctx: _LoopRun, state: _LoopState, k: int, it: Path, timer: StepTimer
+    ctx: _LoopRun,
+    state: _LoopState,
+    step: _Step,
 ) -> Path:
     """The current agent's drives of the training routes (driven now unless they are there)."""
     cfg = ctx.cfg
     if state.agent_drives is not None:
         where = state.agent_drives.parent.name
-        ctx.say(f"iteration {k}: the agent is unchanged: its drives in {where}")
+        ctx.say(f"iteration {step.k}: the agent is unchanged: its drives in {where}")
         return state.agent_drives
-    drives = state.agent_drives = it / "eval_train"
-    ctx.say(f"iteration {k}: evaluate {state.agent.kind} on {cfg.train_routes}")
+    drives = state.agent_drives = step.it / "eval_train"
+    ctx.say(f"iteration {step.k}: evaluate {state.agent.kind} on {cfg.train_routes}")
     samples = _shared_samples(cfg, state.agent, ctx.il, ctx.run_dir, cfg.train_routes, "train")
-    with timer.step("evaluate_train"):
+    with step.timer.step("evaluate_train"):
         _evaluate(
             cfg,
             state.agent,
@@ -471,12 +483,10 @@ def _pick(ctx: _LoopRun, state: _LoopState, it: Path, result: Any) -> dict[str, 
 def _train_policy_and_classifier(
     ctx: _LoopRun,
     state: _LoopState,
-    k: int,
-    it: Path,
+    step: _Step,
     kind: str,
     name: str,
     minis: Any,
-    timer: StepTimer,
 ) -> None:
     """Train the kind's RL policy on its minis, add it to the library, retrain the switch."""
     from defix_sumo.agents.policy_library import PolicyEntry
@@ -490,7 +500,7 @@ def _train_policy_and_classifier(
     cfg, lib_dir = ctx.cfg, ctx.lib_dir
     # groups that share a situation share a file: train on each drive once
     files = list(
-        dict.fromkeys(it / "minis" / g.mini_scenario for g in minis.groups if g.mini_scenario)
+        dict.fromkeys(step.it / "minis" / g.mini_scenario for g in minis.groups if g.mini_scenario)
     )
     rl_cfg = replace(
         TrainRLConfig.default(),
@@ -499,7 +509,7 @@ def _train_policy_and_classifier(
         net_file=str(_network(cfg)) if cfg.net_file else None,
     )
     failure = minis.groups[0].type
-    with timer.step("train_rl"):
+    with step.timer.step("train_rl"):
         summary = train_rl(
             files,
             Path(ctx.il),
@@ -508,26 +518,26 @@ def _train_policy_and_classifier(
             meta={"failure_kind": failure, "scenario_kind": kind},
         )
     ctx.library.add(PolicyEntry.from_training(name, failure, kind, list(files), summary))
-    ctx.say(f"iteration {k}: policy classifier")
-    clf_dir = it / "classifier"
+    ctx.say(f"iteration {step.k}: policy classifier")
+    clf_dir = step.it / "classifier"
     if read_json(clf_dir / "metrics.json") is not None:
         return
     held_out = _shared_samples(cfg, state.agent, ctx.il, ctx.run_dir, cfg.accept_routes, "held_out")
     if held_out is not None:  # the verdict's reference drives, done now and shared
-        with timer.step("evaluate_val"):
+        with step.timer.step("evaluate_val"):
             _validate(cfg, state.agent, state.reference, samples_dir=held_out)
     names, class_of_kind = library_classes(lib_dir)
     ccfg = replace(TrainClassifierConfig.default(), **cfg.classifier)
-    with timer.step("classifier_data"):
+    with step.timer.step("classifier_data"):
         data = _classifier_data(cfg, ctx.run_dir, ctx.il, lib_dir, class_of_kind, ccfg.label_rule)
-    with timer.step("train_classifier"):
+    with step.timer.step("train_classifier"):
         train_classifier(
             data["train"],
             data["held_out"],
             names,
             clf_dir,
             ccfg,
-            meta={"iteration": k},
+            meta={"iteration": step.k},
             il_checkpoint=ctx.il,
         )
 
@@ -535,44 +545,39 @@ def _train_policy_and_classifier(
 def _judge(
     ctx: _LoopRun,
     state: _LoopState,
-    k: int,
-    it: Path,
+    step: _Step,
     kind: str,
     name: str,
     new_agent: AgentSpec,
-    timer: StepTimer,
 ) -> dict[str, Any]:
     """Accept or reject the new policy on the validation routes (``accept.json``)."""
     from defix_sumo.stage2.acceptance import accept_policy
 
     cfg = ctx.cfg
-    ctx.say(f"iteration {k}: accept or reject {name} on {cfg.accept_routes}")
-    with timer.step("evaluate_val"):
+    ctx.say(f"iteration {step.k}: accept or reject {name} on {cfg.accept_routes}")
+    with step.timer.step("evaluate_val"):
         before = _validate(cfg, state.agent, state.reference)
-        after = _validate(cfg, new_agent, it / "eval_val")
+        after = _validate(cfg, new_agent, step.it / "eval_val")
     verdict = accept_policy(before, after, cfg.accept_margin_se, cfg.accept_min_gain)
     decision = {"kind": kind, "policy": name, **verdict}
-    atomic_write_json(it / "accept.json", decision)
-    ctx.say(f"iteration {k}: {name} {decision['why']}")
+    atomic_write_json(step.it / "accept.json", decision)
+    ctx.say(f"iteration {step.k}: {name} {decision['why']}")
     return decision
 
 
 def _reject(
     ctx: _LoopRun,
     state: _LoopState,
-    k: int,
-    it: Path,
+    step: _Step,
     name: str,
     decision: dict[str, Any],
-    t0: float,
-    timer: StepTimer,
 ) -> None:
     """The policy leaves the library and its kind is not picked again."""
     ctx.library.remove(name)
     kind = str(decision["kind"])
     state.tried.append(kind)
     scores = {
-        "iteration": k,
+        "iteration": step.k,
         "fixed": None,
         "tried": kind,
         "policy": name,
@@ -580,38 +585,35 @@ def _reject(
         "why": decision["why"],
         "sets": {},
     }
-    _finish(state, it, scores, t0, timer)
+    _finish(state, step, scores)
 
 
 def _evaluate_accepted(
     ctx: _LoopRun,
     state: _LoopState,
-    k: int,
-    it: Path,
+    step: _Step,
     kind: str,
     name: str,
-    t0: float,
-    timer: StepTimer,
 ) -> None:
     """The new DeFIX agent on the reported sets (``scores.json``)."""
     cfg = ctx.cfg
     scores: dict[str, Any] = {
-        "iteration": k,
+        "iteration": step.k,
         "fixed": kind,
         "policy": name,
         "accepted": True,
         "sets": {},
     }
     for set_name in cfg.eval_sets:
-        ctx.say(f"iteration {k}: evaluate DeFIX on {set_name}")
-        with timer.step(f"evaluate_{set_label(set_name)}"):
+        ctx.say(f"iteration {step.k}: evaluate DeFIX on {set_name}")
+        with step.timer.step(f"evaluate_{set_label(set_name)}"):
             s = _evaluate(
                 cfg,
                 state.agent,
                 set_name,
                 cfg.eval_seeds,
                 _eval_limit(cfg, set_name),
-                it / f"eval_{set_label(set_name)}",
+                step.it / f"eval_{set_label(set_name)}",
                 record=False,
             )
         scores["sets"][set_label(set_name)] = {
@@ -619,16 +621,18 @@ def _evaluate_accepted(
             "std": s["std"],
             "per_seed_mean": s["per_seed_mean"],
         }
-    _finish(state, it, scores, t0, timer)
+    _finish(state, step, scores)
 
 
 def _finish(
-    state: _LoopState, it: Path, scores: dict[str, Any], t0: float, timer: StepTimer
+    state: _LoopState,
+    step: _Step,
+    scores: dict[str, Any],
 ) -> None:
     """Write an iteration's ``scores.json`` (with its times): it is done, also on resume."""
-    scores["wall_s"] = time.perf_counter() - t0
-    scores["timings_s"] = dict(timer.seconds)
-    atomic_write_json(it / "scores.json", scores)
+    scores["wall_s"] = time.perf_counter() - step.t0
+    scores["timings_s"] = dict(step.timer.seconds)
+    atomic_write_json(step.it / "scores.json", scores)
     state.done.append(scores)
 
 
@@ -642,52 +646,32 @@ def _classifier_data(
 ) -> dict[str, Any]:
     """The classifier's labelled train and held-out samples.
 
-    The IL agent on the routes and on every library policy's minis, and each policy on its own
-    minis (each drive resumes on its own).
+    The ``train-classifier`` verb's sequence, on the loop's routes, network and episode,
+    without camera frames.
     """
-    from defix_sumo.stage2.classifier_data import (
-        collect_classifier_data,
-        collect_library_mini_data,
-        collect_policy_mini_data,
-        load_labelled,
-    )
+    from defix_sumo.stage2.classifier_data import ClassifierDrives, collect_labelled
 
-    # every drive for the classifier: the loop's network and episode, no camera
-    net, drive_episode = _network(cfg), replace(cfg.episode, camera_every_n=0)
-    where: dict[str, Any] = {
-        "net_file": net,
-        "episode": drive_episode,
-        "workers": cfg.workers,
-        "backend": cfg.backend,
-        "address": cfg.ray_address,
-    }
-    data = {}
-    for split, routes in (("train", cfg.classifier_routes), ("held_out", cfg.classifier_held_out)):
-        _, rfiles = _routes(routes, cfg.classifier_limit)
-        npz = collect_classifier_data(
-            rfiles,
-            cfg.classifier_seeds,
-            AgentSpec("il", il),
-            run_dir / "classifier_data" / split,
-            **where,
-        )
-        if split == "train" and cfg.classifier_minis:
-            npz += collect_library_mini_data(
-                lib_dir,
-                cfg.classifier_mini_seeds,
-                AgentSpec("il", il),
-                run_dir / "classifier_data" / "minis",
-                **where,
-            )
-        if split == "train" and cfg.classifier_policy_drives:
-            npz += collect_policy_mini_data(
-                lib_dir,
-                cfg.classifier_mini_seeds,
-                run_dir / "classifier_data" / "policies",
-                **where,
-            )
-        data[split] = load_labelled(npz, class_of_kind, label_rule)
-    return data
+    drives = ClassifierDrives(
+        train_routes=_routes(cfg.classifier_routes, cfg.classifier_limit)[1],
+        held_out_routes=_routes(cfg.classifier_held_out, cfg.classifier_limit)[1],
+        seeds=cfg.classifier_seeds,
+        mini_seeds=cfg.classifier_mini_seeds,
+        library_minis=cfg.classifier_minis,
+        policy_drives=cfg.classifier_policy_drives,
+    )
+    return collect_labelled(
+        drives,
+        AgentSpec("il", il),
+        lib_dir,
+        run_dir / "classifier_data",
+        class_of_kind,
+        label_rule,
+        net_file=_network(cfg),
+        episode=replace(cfg.episode, camera_every_n=0),
+        workers=cfg.workers,
+        backend=cfg.backend,
+        address=cfg.ray_address,
+    )
 
 
 def _validate(

@@ -34,9 +34,10 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from defix_sumo.io_utils import atomic_write_bytes, atomic_write_json, relative_within
+from defix_sumo.io_utils import atomic_write_json, relative_within
 from defix_sumo.sim.mini_scenario import DEFAULT_MAX_STEPS, MINI_PREFIX, MiniSpec
 from defix_sumo.sim.scenario_kinds import SCENARIO_KINDS
+from defix_sumo.sim.scenario_xml import ScenarioError, write_scenario_file
 from defix_sumo.sim.surroundings import Surroundings
 from defix_sumo.sim.surroundings_file import (
     META_PREFIX,
@@ -371,8 +372,6 @@ def write_mini_scenario(
     ``surroundings``, the actors and signals around the ego when the mini starts are added
     (:mod:`defix_sumo.sim.surroundings_file`).
     """
-    from defix_sumo.sim.scenario_file import ScenarioError
-
     try:
         tree = ET.parse(route_file)
     except (OSError, ET.ParseError) as exc:
@@ -404,16 +403,12 @@ def write_mini_scenario(
             root.remove(el)
     if surroundings is not None:
         root.extend(to_elements(surroundings))
-    ET.indent(tree, space="    ")
-    body = ET.tostring(root, encoding="unicode")
-    header = (
-        '<?xml version="1.0" encoding="UTF-8"?>\n'
-        f"<!-- mini-scenario mined by defix_sumo.stage2.mine from {spec.source_log} "
+    comment = (
+        f"mini-scenario mined by defix_sumo.stage2.mine from {spec.source_log} "
         f"(t={spec.source_time_s} s): {spec.failure}"
-        f"{' at ' + spec.actor if spec.actor else ''}; edit freely (docs/scenarios.md) -->\n"
+        f"{' at ' + spec.actor if spec.actor else ''}; edit freely (docs/scenarios.md)"
     )
-    atomic_write_bytes(out, (header + body + "\n").encode())
-    return out
+    return write_scenario_file(out, root, comment)
 
 
 SAME_SITUATION_M = 1.0
@@ -512,7 +507,7 @@ def _success_line_on_route(spec: MiniSpec, route_file: Path, network: NetworkMap
     mini was refused (one of the 12 quick-loop training routes' five stuck cars, 2026-12-18):
     the route ends there, so reaching its end past the car is the pass.
     """
-    from defix_sumo.sim.scenario_file import ScenarioError, load_scenario
+    from defix_sumo.sim.scenario_file import load_scenario
 
     try:
         length = network.route_length(load_scenario(route_file, network).ego.edges)
@@ -526,7 +521,7 @@ def _success_line_on_route(spec: MiniSpec, route_file: Path, network: NetworkMap
 def _check_mini(path: Path, network: NetworkMap | None) -> str:
     """Why a written mini cannot run (``""``: it can), read as every consumer reads it."""
     from defix_sumo.sim.mini_scenario import mini_spec
-    from defix_sumo.sim.scenario_file import ScenarioError, load_scenario
+    from defix_sumo.sim.scenario_file import load_scenario
 
     try:
         mini_spec(load_scenario(path, network))
