@@ -16,6 +16,7 @@ nav:
   - The DeFIX agent: defix.md
   - Replay and MCAP logs: replay.md
   - Configuration: configuration.md
+  - When input is wrong: errors.md
   - Results: results.md
   - Benchmarks: benchmarks.md
   - Scaling out: scaling.md

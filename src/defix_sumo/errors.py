@@ -21,5 +21,17 @@ class CheckpointError(UserError, RuntimeError):
     """
 
 
+class AgentError(UserError, ValueError):
+    """An agent asked for by name that does not exist, or lacks the files it needs."""
+
+
+class LibraryError(UserError, ValueError):
+    """A policy library that holds no policy, or not the ones asked for."""
+
+
+class RunDirError(UserError, FileNotFoundError):
+    """A run or result directory is missing, or lacks what a verb reads from it."""
+
+
 USER_ERRORS: tuple[type[Exception], ...] = (UserError,)
 """What the CLI catches: every subclass of :class:`UserError`."""

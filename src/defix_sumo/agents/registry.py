@@ -8,6 +8,7 @@ from pathlib import Path
 from typing import Any
 
 from defix_sumo.agents.base import Agent
+from defix_sumo.errors import AgentError
 
 
 @dataclass(frozen=True, slots=True)
@@ -48,7 +49,7 @@ def _il(spec: AgentSpec) -> Agent:
     from defix_sumo.sensors.raster_config import CHANNELS, RasterConfig
 
     if not spec.checkpoint:
-        raise ValueError("--agent il needs --checkpoint CKPT")
+        raise AgentError("--agent il needs --checkpoint CKPT")
     # the checkpoint must fit the sensor the episode renders (checked at load, not mid-route)
     options: dict[str, Any] = {
         "raster_channels": CHANNELS,
@@ -66,7 +67,7 @@ def _rl(spec: AgentSpec) -> Agent:
     if spec.checkpoint:
         return RLAgent(Path(spec.checkpoint), name=str(policy or Path(spec.checkpoint).stem))
     if not (library and policy):
-        raise ValueError("--agent rl needs --library LIB_DIR --policy NAME (or --checkpoint)")
+        raise AgentError("--agent rl needs --library LIB_DIR --policy NAME (or --checkpoint)")
     from defix_sumo.agents.policy_library import PolicyLibrary
 
     path = PolicyLibrary(str(library)).checkpoint(str(policy))
@@ -79,7 +80,7 @@ def _defix(spec: AgentSpec) -> Agent:
     options = dict(spec.options)
     library = options.get("library")
     if not library:
-        raise ValueError("--agent defix needs --library LIB_DIR (with LIB_DIR/classifier/best.pt)")
+        raise AgentError("--agent defix needs --library LIB_DIR (with LIB_DIR/classifier/best.pt)")
     from defix_sumo.agents.switching import SwitchConfig
 
     switch_options = {
@@ -107,10 +108,41 @@ AGENTS: dict[str, Callable[[AgentSpec], Agent]] = {
 """Agent kind → factory."""
 
 
+def check_spec(spec: AgentSpec) -> None:
+    """Refuse a spec no worker could build, before any directory or simulation is started.
+
+    Raises:
+        AgentError: an unknown kind, or a kind without the option it needs.
+        CheckpointError: a checkpoint, library or classifier path that is not there.
+    """
+    from defix_sumo.errors import CheckpointError
+
+    if spec.kind not in AGENTS:
+        raise AgentError(
+            f"--agent {spec.kind!r}: not an agent; expected one of {', '.join(sorted(AGENTS))}"
+        )
+    options = dict(spec.options)
+    if spec.kind == "il" and not spec.checkpoint:
+        raise AgentError("--agent il needs --checkpoint CKPT")
+    if (
+        spec.kind == "rl"
+        and not spec.checkpoint
+        and not (options.get("library") and options.get("policy"))
+    ):
+        raise AgentError("--agent rl needs --library LIB_DIR --policy NAME (or --checkpoint)")
+    if spec.kind == "defix" and not options.get("library"):
+        raise AgentError("--agent defix needs --library LIB_DIR (with LIB_DIR/classifier/best.pt)")
+    for what, path, want in (
+        ("--checkpoint", spec.checkpoint, Path.is_file),
+        ("--library", options.get("library"), Path.is_dir),
+        ("--classifier", options.get("classifier"), Path.is_file),
+    ):
+        if path and not want(Path(str(path))):
+            kind = "file" if want is Path.is_file else "directory"
+            raise CheckpointError(f"{what} {path}: no such {kind}")
+
+
 def build_agent(spec: AgentSpec) -> Agent:
-    """Instantiate the agent a spec describes."""
-    try:
-        factory = AGENTS[spec.kind]
-    except KeyError as exc:
-        raise ValueError(f"unknown agent {spec.kind!r}; expected one of {sorted(AGENTS)}") from exc
-    return factory(spec)
+    """Instantiate the agent a spec describes (:func:`check_spec` says why one cannot be)."""
+    check_spec(spec)
+    return AGENTS[spec.kind](spec)

@@ -15,6 +15,8 @@ import shutil
 import subprocess
 from pathlib import Path
 
+from defix_sumo.resources import ResourceError
+
 logger = logging.getLogger(__name__)
 
 REPO_ROOT = Path(__file__).resolve().parents[3]
@@ -65,7 +67,9 @@ def build_town(source_dir: Path = DEFAULT_SOURCE_DIR, out_net: Path = DEFAULT_NE
     """
     config = Path(source_dir) / CONFIG_NAME
     if not config.is_file():
-        raise FileNotFoundError(f"no netconvert config at {config}")
+        raise ResourceError(
+            f"{source_dir}: no netconvert config {CONFIG_NAME} (--source: a town source folder)"
+        )
     netconvert = shutil.which("netconvert")
     if netconvert is None:
         raise FileNotFoundError("netconvert not found on PATH (pip install eclipse-sumo)")

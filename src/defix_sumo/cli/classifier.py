@@ -2,17 +2,14 @@
 
 from __future__ import annotations
 
-import argparse
 from pathlib import Path
 
-from defix_sumo.cli.common import _progress, _seeds
+from defix_sumo.cli.common import VerbParser, _progress, _seeds
 
 
 def cmd_train_classifier(argv: list[str]) -> int:
     """Collect labelled drives (IL's, each policy's on its own minis); train the classifier."""
-    p = argparse.ArgumentParser(
-        prog="defix_sumo train-classifier", description=cmd_train_classifier.__doc__
-    )
+    p = VerbParser(prog="defix_sumo train-classifier", description=cmd_train_classifier.__doc__)
     p.add_argument("--library", required=True, type=Path, help="policy library directory")
     p.add_argument(
         "--data",

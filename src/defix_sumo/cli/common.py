@@ -14,7 +14,7 @@ from __future__ import annotations
 import argparse
 import sys
 from pathlib import Path
-from typing import Any
+from typing import Any, NoReturn
 
 
 def _seeds(text: str) -> tuple[int, ...]:
@@ -36,7 +36,7 @@ def _seeds(text: str) -> tuple[int, ...]:
                 seeds.extend(range(int(first), int(last) + 1))
     except ValueError as exc:
         raise argparse.ArgumentTypeError(
-            f"--seeds: comma-separated integers or inclusive ranges A..B, got {text!r}"
+            f"comma-separated integers or inclusive ranges A..B, got {text!r}"
         ) from exc
     return tuple(seeds)
 
@@ -98,3 +98,19 @@ def _progress(total: int, desc: str) -> Any:
     from tqdm import tqdm
 
     return tqdm(total=total, desc=desc, unit="route", dynamic_ncols=True, file=sys.stderr)
+
+
+class VerbParser(argparse.ArgumentParser):
+    """A verb's argument parser whose bad-argument message is one ``error:`` line, exit 2.
+
+    argparse prints the whole usage before its message; every other bad input of a verb ends
+    in one ``error:`` line (``cli.main``), so this one does too, and says where the usage is.
+    """
+
+    def __init__(self, *args: Any, **kwargs: Any) -> None:
+        kwargs.setdefault("formatter_class", argparse.ArgumentDefaultsHelpFormatter)
+        super().__init__(*args, **kwargs)
+
+    def error(self, message: str) -> NoReturn:
+        """Print ``error: MESSAGE (see: PROG --help)`` on stderr and exit with status 2."""
+        self.exit(2, f"error: {message} (see: python -m {self.prog} --help)\n")

@@ -7,11 +7,16 @@ same numbers without the CLI.
 
 from __future__ import annotations
 
-import argparse
 from pathlib import Path
 from typing import Any
 
-from defix_sumo.cli.common import _add_run_args, _episode_config, _progress, _route_files
+from defix_sumo.cli.common import (
+    VerbParser,
+    _add_run_args,
+    _episode_config,
+    _progress,
+    _route_files,
+)
 
 
 def format_brake_agreement(brakes: dict[str, Any]) -> str:
@@ -80,7 +85,7 @@ def format_table(summary: dict[str, Any]) -> str:
 
 def cmd_evaluate(argv: list[str]) -> int:
     """Evaluate an agent on a route set and print the score table."""
-    p = argparse.ArgumentParser(prog="defix_sumo evaluate", description=cmd_evaluate.__doc__)
+    p = VerbParser(prog="defix_sumo evaluate", description=cmd_evaluate.__doc__)
     p.add_argument(
         "--agent",
         default="autopilot",
@@ -116,7 +121,7 @@ def cmd_evaluate(argv: list[str]) -> int:
     args = p.parse_args(argv)
     from defix_sumo.agents.registry import AgentSpec
     from defix_sumo.resources import resolve_network
-    from defix_sumo.runtime.evaluate import EvalRequest, evaluate
+    from defix_sumo.runtime.evaluate import EvalRequest, check_inputs, evaluate
 
     name, files = _route_files(args)
     options = tuple(
@@ -143,6 +148,7 @@ def cmd_evaluate(argv: list[str]) -> int:
         backend=args.backend,
         ray_address=args.address,
     )
+    check_inputs(req.agent, files, req.net_file)  # before the bar and the out directory
     bar = _progress(len(files) * len(args.seeds), f"evaluate {args.agent} on {name}")
     try:
         summary = evaluate(req, on_result=lambda _i, _r: bar.update(1))

@@ -12,7 +12,13 @@ import json
 from pathlib import Path
 from typing import Any
 
-from defix_sumo.cli.common import _add_run_args, _episode_config, _progress, _route_files
+from defix_sumo.cli.common import (
+    VerbParser,
+    _add_run_args,
+    _episode_config,
+    _progress,
+    _route_files,
+)
 
 
 def _train_config(args: argparse.Namespace) -> Any:
@@ -32,7 +38,7 @@ def _train_config(args: argparse.Namespace) -> Any:
 
 def cmd_collect(argv: list[str]) -> int:
     """Drive routes with the autopilot and store a dataset sample every 10 steps (D0)."""
-    p = argparse.ArgumentParser(prog="defix_sumo collect", description=cmd_collect.__doc__)
+    p = VerbParser(prog="defix_sumo collect", description=cmd_collect.__doc__)
     p.add_argument("--agent", default="autopilot")
     p.add_argument("--checkpoint", default=None)
     p.add_argument("--out", required=True, type=Path, help="dataset root")
@@ -88,6 +94,9 @@ def cmd_collect(argv: list[str]) -> int:
         backend=args.backend,
         ray_address=args.address,
     )
+    from defix_sumo.runtime.evaluate import check_inputs
+
+    check_inputs(req.agent, files, req.net_file)  # before the bar and the dataset
     bar = _progress(len(files) * len(args.seeds), f"collect {args.part}")
     try:
         stats = collect(req, on_result=lambda _i, _o: bar.update(1))
@@ -103,7 +112,7 @@ def cmd_collect(argv: list[str]) -> int:
 
 def cmd_train_il(argv: list[str]) -> int:
     """Train the IL brake classifier on a dataset (all parts) with validation on held-out routes."""
-    p = argparse.ArgumentParser(prog="defix_sumo train-il", description=cmd_train_il.__doc__)
+    p = VerbParser(prog="defix_sumo train-il", description=cmd_train_il.__doc__)
     p.add_argument("--data", required=True, type=Path)
     p.add_argument("--out", required=True, type=Path, help="checkpoint directory")
     p.add_argument("--config", default=None, help="YAML (default: configs/il.yaml)")
@@ -119,7 +128,7 @@ def cmd_train_il(argv: list[str]) -> int:
 
 def cmd_dagger(argv: list[str]) -> int:
     """DAgger: the IL agent drives, the autopilot corrects; append D1, D2 and retrain each round."""
-    p = argparse.ArgumentParser(prog="defix_sumo dagger", description=cmd_dagger.__doc__)
+    p = VerbParser(prog="defix_sumo dagger", description=cmd_dagger.__doc__)
     p.add_argument("--checkpoint", required=True, type=Path, help="IL checkpoint trained on D0")
     p.add_argument("--data", required=True, type=Path)
     p.add_argument("--out", required=True, type=Path)
@@ -167,7 +176,7 @@ def cmd_dagger(argv: list[str]) -> int:
 
 def cmd_stage1(argv: list[str]) -> int:
     """Stage 1 end to end: collect D0, train IL, DAgger ×2, evaluate all agents → Table I."""
-    p = argparse.ArgumentParser(prog="defix_sumo stage1", description=cmd_stage1.__doc__)
+    p = VerbParser(prog="defix_sumo stage1", description=cmd_stage1.__doc__)
     p.add_argument("--out", required=True, type=Path)
     p.add_argument("--report", type=Path, default=None, help="write the markdown table here")
     p.add_argument("--config", default=None, help="YAML Stage1Config (d0_samples, eval_seeds, ...)")
@@ -195,7 +204,7 @@ def cmd_stage1(argv: list[str]) -> int:
 
 def cmd_ship_il(argv: list[str]) -> int:
     """Ship a stage1 run's chosen IL round (weights, config, metrics) with its model card."""
-    p = argparse.ArgumentParser(prog="defix_sumo ship-il", description=cmd_ship_il.__doc__)
+    p = VerbParser(prog="defix_sumo ship-il", description=cmd_ship_il.__doc__)
     p.add_argument("run", type=Path, help="a stage1 run directory (with selection.json)")
     p.add_argument("--out", type=Path, required=True, help="destination, e.g. models/il")
     p.add_argument("--commit", default=None, help="the commit the run ran (default: git HEAD)")

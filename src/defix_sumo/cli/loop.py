@@ -2,15 +2,16 @@
 
 from __future__ import annotations
 
-import argparse
 from pathlib import Path
+
+from defix_sumo.cli.common import VerbParser
 
 
 def cmd_loop(argv: list[str]) -> int:
     """Run the DeFIX loop: evaluate, mine, fix with RL, retrain the classifier, evaluate."""
     from defix_sumo.runtime.workers import BACKENDS
 
-    p = argparse.ArgumentParser(prog="defix_sumo loop", description=cmd_loop.__doc__)
+    p = VerbParser(prog="defix_sumo loop", description=cmd_loop.__doc__)
     p.add_argument("--config", required=True, help="loop YAML (configs/tiny|quick|full.yaml)")
     p.add_argument("--run", required=True, type=Path, help="run directory (resumed when it exists)")
     p.add_argument("--iterations", type=int, default=None, help="override the config's")
@@ -30,11 +31,9 @@ def cmd_loop(argv: list[str]) -> int:
     from defix_sumo.stage2.report import render_report
 
     path = Path(args.config)
-    if (
-        not path.is_file()
-        and (project_root() / "src" / "defix_sumo" / "configs" / path.name).is_file()
-    ):
-        path = project_root() / "src" / "defix_sumo" / "configs" / path.name
+    bundled = project_root() / "src" / "defix_sumo" / "configs" / path.name
+    if not path.is_file() and path.parent == Path(".") and bundled.is_file():  # a bare name
+        path = bundled
     cfg = LoopConfig.load(path)
     if args.workers is not None:
         cfg = replace(cfg, workers=args.workers)
@@ -53,7 +52,7 @@ def cmd_loop(argv: list[str]) -> int:
 
 def cmd_report(argv: list[str]) -> int:
     """Render a loop run's Table II (markdown) and infractions chart."""
-    p = argparse.ArgumentParser(prog="defix_sumo report", description=cmd_report.__doc__)
+    p = VerbParser(prog="defix_sumo report", description=cmd_report.__doc__)
     p.add_argument("run", type=Path, help="a loop run directory")
     args = p.parse_args(argv)
     from defix_sumo.stage2.report import render_report
@@ -65,7 +64,7 @@ def cmd_report(argv: list[str]) -> int:
 
 def cmd_ship(argv: list[str]) -> int:
     """Ship a loop iteration's DeFIX agent (library, minis, classifier) with its model card."""
-    p = argparse.ArgumentParser(prog="defix_sumo ship", description=cmd_ship.__doc__)
+    p = VerbParser(prog="defix_sumo ship", description=cmd_ship.__doc__)
     p.add_argument("run", type=Path, help="a loop run directory")
     p.add_argument("--iteration", type=int, required=True, help="whose agent to ship (K)")
     p.add_argument("--out", type=Path, required=True, help="destination, e.g. models/defix")

@@ -2,13 +2,14 @@
 
 from __future__ import annotations
 
-import argparse
 from pathlib import Path
+
+from defix_sumo.cli.common import VerbParser
 
 
 def cmd_mine(argv: list[str]) -> int:
     """Extract, group and rebuild the failures of evaluation logs as mini-scenarios."""
-    p = argparse.ArgumentParser(prog="defix_sumo mine", description=cmd_mine.__doc__)
+    p = VerbParser(prog="defix_sumo mine", description=cmd_mine.__doc__)
     p.add_argument(
         "--runs",
         nargs="+",

@@ -17,6 +17,8 @@ import math
 import sys
 from pathlib import Path
 
+from defix_sumo.cli.common import VerbParser
+
 
 def _time(text: str) -> float:
     """An argparse type for times [s]: NaN or inf would silently select nothing, so refuse them."""
@@ -31,7 +33,7 @@ def _time(text: str) -> float:
 
 def cmd_replay(argv: list[str]) -> int:
     """Summarise an episode log; render its bird's-eye video; export a moment as a scenario."""
-    p = argparse.ArgumentParser(prog="defix_sumo replay", description=cmd_replay.__doc__)
+    p = VerbParser(prog="defix_sumo replay", description=cmd_replay.__doc__)
     p.add_argument("log", type=Path, help="an episode log written by evaluate (logs/*.mcap)")
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
     p.add_argument("--net", default=None, help="network file (default: the log's net_file)")

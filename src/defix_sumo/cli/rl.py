@@ -2,14 +2,15 @@
 
 from __future__ import annotations
 
-import argparse
 from collections import Counter
 from pathlib import Path
+
+from defix_sumo.cli.common import VerbParser
 
 
 def cmd_train_rl(argv: list[str]) -> int:
     """Train one DQN policy on mini-scenarios and add it to the policy library."""
-    p = argparse.ArgumentParser(prog="defix_sumo train-rl", description=cmd_train_rl.__doc__)
+    p = VerbParser(prog="defix_sumo train-rl", description=cmd_train_rl.__doc__)
     p.add_argument("--scenarios", required=True, help="a mini-scenario file or a directory of them")
     p.add_argument(
         "--out", required=True, type=Path, help="LIB_DIR/NAME: the policy's folder in a library"

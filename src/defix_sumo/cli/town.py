@@ -7,13 +7,14 @@ project root) rather than results, so they take none of the run options of
 
 from __future__ import annotations
 
-import argparse
 from pathlib import Path
+
+from defix_sumo.cli.common import VerbParser
 
 
 def cmd_build_town(argv: list[str]) -> int:
     """Rebuild networks/town05.net.xml from the plain sources in networks/town05/."""
-    p = argparse.ArgumentParser(prog="defix_sumo build-town", description=cmd_build_town.__doc__)
+    p = VerbParser(prog="defix_sumo build-town", description=cmd_build_town.__doc__)
     p.add_argument("--source", type=Path, default=None)
     p.add_argument("--out", type=Path, default=None)
     args = p.parse_args(argv)
@@ -31,7 +32,7 @@ def cmd_build_town(argv: list[str]) -> int:
 
 def cmd_make_routes(argv: list[str]) -> int:
     """Regenerate the bundled route sets (train/short/long) from the town."""
-    p = argparse.ArgumentParser(prog="defix_sumo make-routes", description=cmd_make_routes.__doc__)
+    p = VerbParser(prog="defix_sumo make-routes", description=cmd_make_routes.__doc__)
     p.add_argument("--net", default=None)
     p.add_argument("--out", type=Path, default=None)
     p.add_argument("--seed", type=int, default=0)

@@ -8,12 +8,12 @@ the same arguments continues where it stopped.
 from __future__ import annotations
 
 import logging
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
-from defix_sumo.agents.registry import AgentSpec, build_agent
+from defix_sumo.agents.registry import AgentSpec, build_agent, check_spec
 from defix_sumo.config import ConfigError, to_dict
 from defix_sumo.io_utils import atomic_write_json, read_json
 from defix_sumo.metrics.aggregate import (
@@ -169,12 +169,29 @@ def plan_jobs(req: EvalRequest) -> tuple[list[EvalJob], list[dict[str, Any]]]:
     return todo, done
 
 
+def check_inputs(agent: AgentSpec, route_files: Sequence[Path], net_file: Path) -> None:
+    """Refuse a bad agent or scenario file before a verb writes or shows anything.
+
+    Raises:
+        AgentError, CheckpointError: :func:`~defix_sumo.agents.registry.check_spec`.
+        ScenarioError: a route file that does not read, or does not fit the network.
+    """
+    check_spec(agent)
+    network = network_for(str(net_file))
+    for route_file in route_files:
+        load_scenario(route_file, network)
+
+
 def evaluate(
     req: EvalRequest, on_result: Callable[[int, dict[str, Any]], None] | None = None
 ) -> dict[str, Any]:
-    """Run (or resume) an evaluation and write ``summary.json``; returns the summary."""
+    """Run (or resume) an evaluation and write ``summary.json``; returns the summary.
+
+    The agent and every scenario file are checked before anything is written.
+    """
+    check_spec(req.agent)
+    todo, done = plan_jobs(req)  # bad input stops here, before the out directory exists
     req.out_dir.mkdir(parents=True, exist_ok=True)
-    todo, done = plan_jobs(req)
     identity = {
         "agent": {"kind": req.agent.kind, "checkpoint": req.agent.checkpoint},
         "net_file": str(req.net_file),

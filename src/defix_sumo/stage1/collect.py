@@ -16,7 +16,7 @@ from typing import Any
 import numpy as np
 
 from defix_sumo.agents.base import Agent, Decision, PrivilegedInputs
-from defix_sumo.agents.registry import AgentSpec, build_agent
+from defix_sumo.agents.registry import AgentSpec, build_agent, check_spec
 from defix_sumo.config import to_dict
 from defix_sumo.metrics.brake_agreement import MOVING_SPEED_MPS
 from defix_sumo.runtime.episode import EpisodeConfig, StepRecord, run_route
@@ -338,6 +338,7 @@ def collect(
     if req.mode not in COLLECT_MODES:
         raise ValueError(f"collect mode must be one of {COLLECT_MODES}, got {req.mode!r}")
     network = network_for(str(req.net_file))
+    check_spec(req.agent)  # a bad agent or scenario stops before the dataset is touched
     scenarios = [load_scenario(p, network) for p in req.route_files]
     route_ids = [s.route_id for s in scenarios]
     raster_cfg = RasterConfig()

@@ -16,7 +16,8 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
-from defix_sumo.agents.registry import AgentSpec
+from defix_sumo.agents.registry import AgentSpec, check_spec
+from defix_sumo.data.dataset_store import DatasetStore
 from defix_sumo.io_utils import atomic_write_json, read_json
 from defix_sumo.runtime.episode import EpisodeConfig
 from defix_sumo.stage1.collect import CollectRequest, collect
@@ -63,6 +64,9 @@ def dagger(req: DaggerRequest) -> dict[str, Any]:
     if req.mode not in DAGGER_MODES:
         raise ValueError(f"DAgger mode must be one of {sorted(DAGGER_MODES)}, got {req.mode!r}")
     base_cfg = req.train_config if req.train_config is not None else TrainILConfig.default()
+    # bad input stops before the dataset or the out directory is touched
+    check_spec(AgentSpec("il", str(req.checkpoint)))
+    DatasetStore(req.data_root)  # DAgger adds parts to an existing dataset (its D0)
     req.out_dir.mkdir(parents=True, exist_ok=True)
     checkpoint = Path(req.checkpoint)
     rounds: list[dict[str, Any]] = []

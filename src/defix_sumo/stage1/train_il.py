@@ -45,6 +45,7 @@ from defix_sumo.agents.conv_layout import channels_last
 from defix_sumo.agents.il_net import KIND, BrakeNet
 from defix_sumo.config import ConfigError
 from defix_sumo.data.brake_dataset import split_by_route
+from defix_sumo.data.dataset_store import DatasetError, DatasetStore
 
 logger = logging.getLogger(__name__)
 
@@ -273,6 +274,7 @@ def train_il(
     else:
         cfg = TrainILConfig.from_yaml(config)
     out = Path(out_dir)
+    DatasetStore(data_root)  # a bad dataset root stops here, before the out directory exists
     out.mkdir(parents=True, exist_ok=True)
     device = torch.device(cfg.device)
     prev_threads = torch.get_num_threads()
@@ -292,7 +294,7 @@ def _train(data_root: Path, out: Path, cfg: TrainILConfig, device: torch.device)
         parts=cfg.parts,
     )
     if len(train_set) == 0:
-        raise ValueError(f"{data_root}: no training samples (parts={cfg.parts})")
+        raise DatasetError(f"{data_root}: no training samples (parts={cfg.parts})")
     if cfg.in_memory:
         train_set.preload()
         val_set.preload()

@@ -36,6 +36,8 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from defix_sumo.agents.registry import AgentSpec, build_agent
+from defix_sumo.config import ConfigError
+from defix_sumo.errors import RunDirError
 from defix_sumo.metrics.leaderboard import BLOCKED_SPEED_MPS as STANDSTILL_MPS
 from defix_sumo.runtime.episode import EgoStart, EpisodeConfig, run_route
 from defix_sumo.runtime.evaluate import job_key, network_for
@@ -89,7 +91,7 @@ def label_states(
         rule: ``"window"`` or ``"paper"``.
     """
     if rule not in LABEL_RULES:
-        raise ValueError(f"label rule {rule!r}: expected one of {LABEL_RULES}")
+        raise ConfigError(f"label rule {rule!r}: expected one of {LABEL_RULES}")
     roles = samples["hazard_role"]
     n = len(roles)
     labels = np.zeros(n, dtype=np.int64)
@@ -223,7 +225,7 @@ def _entry_minis(library: Path, entry: PolicyEntry) -> list[Path]:
         if not path.is_absolute() and not path.is_file():
             path = Path(library) / s  # a shipped library names its minis from its folder
         if not path.is_file():
-            raise FileNotFoundError(
+            raise RunDirError(
                 f"{library / 'manifest.json'}: policy {entry.name!r} lists the "
                 f"mini-scenario {s}, which does not exist"
             )

@@ -54,6 +54,7 @@ from typing import Any
 
 from defix_sumo.agents.registry import AgentSpec
 from defix_sumo.config import ConfigError, dump_yaml, load_yaml, refuse_reported_set, to_dict
+from defix_sumo.errors import CheckpointError
 from defix_sumo.io_utils import atomic_write_json, read_json
 from defix_sumo.runtime.episode import EpisodeConfig
 from defix_sumo.runtime.step_timer import StepTimer
@@ -323,7 +324,7 @@ def run_loop(
     dump_yaml(cfg, run_dir / "config.yaml")
     il = str(_project_path(cfg.il_checkpoint))
     if not Path(il).is_file():
-        raise FileNotFoundError(f"{il}: the IL checkpoint the loop starts from is missing")
+        raise CheckpointError(f"{il}: the IL checkpoint the loop starts from is missing")
     library = PolicyLibrary(run_dir / "lib")
     _record_il(library, il)
     ctx = _LoopRun(cfg, run_dir, il, library, say)

@@ -577,11 +577,11 @@ def mine(
     carry the directory layout of the machine that mined it).
     """
     out_dir = Path(out_dir)
-    out_dir.mkdir(parents=True, exist_ok=True)
     runs = [Path(r) for r in runs]
     occurrences: list[Occurrence] = []
     skipped: list[str] = []
-    logs = _logs(runs)
+    logs = _logs(runs)  # a missing run stops here, before the out directory exists
+    out_dir.mkdir(parents=True, exist_ok=True)
     for path in logs:
         found, notes = read_failures(path)
         occurrences.extend(found)

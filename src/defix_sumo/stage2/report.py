@@ -13,6 +13,7 @@ from typing import Any
 
 import numpy as np
 
+from defix_sumo.errors import RunDirError
 from defix_sumo.io_utils import read_json
 from defix_sumo.sim.scenario_kinds import SCENARIO_KINDS
 from defix_sumo.stage2.loop import set_label
@@ -65,7 +66,7 @@ def render_report(run: Path) -> str:
     """Table II as markdown; also writes ``report.md`` and ``infractions.png`` into ``run``."""
     rows = _rows(run)
     if not rows:
-        raise FileNotFoundError(f"{run}: no evaluation summaries (run `loop` first)")
+        raise RunDirError(f"{run}: no evaluation summaries (run `loop` first)")
     sets = sorted(
         {s for _, r in rows for s in r},
         key=lambda s: ["short", "long"].index(s) if s in ("short", "long") else 9,

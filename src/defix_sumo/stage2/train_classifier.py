@@ -28,7 +28,8 @@ import torch
 from torch import nn
 
 from defix_sumo.agents.il_net import BrakeNet
-from defix_sumo.config import to_dict
+from defix_sumo.config import ConfigError, to_dict
+from defix_sumo.errors import LibraryError
 from defix_sumo.io_utils import atomic_write_json
 
 logger = logging.getLogger(__name__)
@@ -62,7 +63,7 @@ class TrainClassifierConfig:
 
     def __post_init__(self) -> None:
         if self.trunk not in TRUNKS:
-            raise ValueError(f"classifier trunk must be one of {TRUNKS}, got {self.trunk!r}")
+            raise ConfigError(f"classifier trunk must be one of {TRUNKS}, got {self.trunk!r}")
 
     @classmethod
     def default(cls) -> TrainClassifierConfig:
@@ -82,12 +83,14 @@ def library_classes(
     """
     from defix_sumo.agents.policy_library import PolicyLibrary
 
+    if not Path(library).is_dir():
+        raise LibraryError(f"{library}: no such policy library directory")
     entries = PolicyLibrary(library).entries()
     if policies:
         by_name = {e.name: e for e in entries}
         missing = [p for p in policies if p not in by_name]
         if missing:
-            raise ValueError(f"{library}: no policies {missing}; it has {sorted(by_name)}")
+            raise LibraryError(f"{library}: no policies {missing}; it has {sorted(by_name)}")
         chosen = [by_name[p] for p in policies]
     else:
         best: dict[str, Any] = {}
@@ -96,10 +99,10 @@ def library_classes(
                 best[e.scenario_kind] = e
         chosen = sorted(best.values(), key=lambda e: entries.index(e))
     if not chosen:
-        raise ValueError(f"{library}: the library holds no policy")
+        raise LibraryError(f"{library}: the library holds no policy")
     kinds = [e.scenario_kind for e in chosen]
     if len(set(kinds)) != len(kinds):
-        raise ValueError(f"two chosen policies share a scenario kind: {kinds}")
+        raise LibraryError(f"two chosen policies share a scenario kind: {kinds}")
     return ["il", *(e.name for e in chosen)], {e.scenario_kind: i + 1 for i, e in enumerate(chosen)}
 
 
@@ -238,7 +241,7 @@ def train_classifier(
         from defix_sumo.agents.il_net import KIND as IL_KIND
 
         if il_checkpoint is None:
-            raise ValueError("trunk il_features needs the IL checkpoint whose features it reads")
+            raise ConfigError("trunk il_features needs the IL checkpoint whose features it reads")
         il, il_ckpt = load_model(il_checkpoint, IL_KIND)
         assert isinstance(il, BrakeNet)
         il_fingerprint = weights_fingerprint(il_ckpt.state_dict)
