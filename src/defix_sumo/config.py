@@ -1,12 +1,18 @@
-"""Typed run configuration: dataclasses in, YAML in and out, unknown keys rejected.
+"""Typed run configuration: dataclasses in, YAML in and out, checked on the way in.
 
-Every run saves its resolved config beside its outputs so a number can be traced to the exact
-settings that produced it.
+Every value read from a file is checked against its field's type (``camera_every_n: "ten"`` is
+refused, not carried to the first step that divides by it) and, where the class declares one in
+``BOUNDS``, against its range (``max_steps: -5``); unknown keys are refused. Every run saves its
+resolved config beside its outputs so a number can be traced to the exact settings that produced
+it.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import types
+import typing
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Any, TypeVar, get_type_hints
 
@@ -38,8 +44,110 @@ def refuse_reported_set(where: str, key: str, value: str, eval_sets: tuple[str, 
         )
 
 
+@dataclasses.dataclass(frozen=True, slots=True)
+class Bound:
+    """The range a numeric config value must lie in (``None``: unbounded on that side)."""
+
+    lo: float | None = None
+    hi: float | None = None
+    lo_open: bool = False
+    """``lo`` itself is out (a rate or a length that must be positive)."""
+
+    def holds(self, value: float) -> bool:
+        """Whether ``value`` lies in the range."""
+        if self.lo is not None and (value <= self.lo if self.lo_open else value < self.lo):
+            return False
+        return self.hi is None or value <= self.hi
+
+    def describe(self) -> str:
+        """``>= 0``, ``> 0``, ``in [0, 1]``: how an error says the range."""
+        if self.lo is not None and self.hi is not None:
+            return f"in {'(' if self.lo_open else '['}{self.lo:g}, {self.hi:g}]"
+        if self.lo is not None:
+            return f"{'>' if self.lo_open else '>='} {self.lo:g}"
+        return f"<= {self.hi:g}"
+
+
+AT_LEAST_0 = Bound(0)
+AT_LEAST_1 = Bound(1)
+POSITIVE = Bound(0, lo_open=True)
+SHARE = Bound(0, 1)
+"""The usual ranges: counts and distances (>= 0), sizes (>= 1), rates (> 0), shares ([0, 1])."""
+
+
+def _type_name(hint: Any) -> str:
+    return getattr(hint, "__name__", None) or str(hint).replace("typing.", "")
+
+
+def _fits(value: Any, hint: Any) -> bool:
+    """Whether a value read from YAML fits a field's annotation (nested dataclasses: a mapping)."""
+    if hint is Any:
+        return True
+    origin, args = typing.get_origin(hint), typing.get_args(hint)
+    if origin in (typing.Union, types.UnionType):
+        return any(_fits(value, a) for a in args)
+    if origin is typing.Literal:
+        return value in args
+    if hint is type(None):
+        return value is None
+    if hint is bool:
+        return isinstance(value, bool)
+    if hint is int:
+        return isinstance(value, int) and not isinstance(value, bool)
+    if hint is float:
+        return isinstance(value, (int, float)) and not isinstance(value, bool)
+    if hint is str:
+        return isinstance(value, str)
+    if hint is Path:
+        return isinstance(value, (str, Path))
+    if dataclasses.is_dataclass(hint):
+        return isinstance(value, dict) or isinstance(value, hint)  # type: ignore[arg-type]
+    if origin in (list, tuple) or hint in (list, tuple):
+        if not isinstance(value, (list, tuple)):
+            return False
+        if origin is tuple and args and args[-1] is not Ellipsis:
+            pairs = zip(value, args, strict=False)
+            return len(value) == len(args) and all(_fits(v, a) for v, a in pairs)
+        return not args or all(_fits(v, args[0]) for v in value)
+    if origin in (dict, Mapping) or hint is dict:
+        if not isinstance(value, dict):
+            return False
+        return len(args) < 2 or all(
+            _fits(k, args[0]) and _fits(v, args[1]) for k, v in value.items()
+        )
+    return True  # a type this reader does not check (a callable, a class of the project)
+
+
+def check_values(cls: type, data: Mapping[str, Any], where: str) -> None:
+    """Refuse a value of the wrong type or outside the range ``cls.BOUNDS`` gives its field.
+
+    Raises:
+        ConfigError: naming ``where.key``, what was expected and what was given.
+    """
+    hints = get_type_hints(cls)
+    bounds: Mapping[str, Bound] = getattr(cls, "BOUNDS", {})
+    for name, value in data.items():
+        hint = hints.get(name, Any)
+        if not _fits(value, hint):
+            raise ConfigError(f"{where}.{name}: expected {_type_name(hint)}, got {value!r}")
+        bound = bounds.get(name)
+        if bound is None or value is None:
+            continue
+        numbers = value if isinstance(value, (list, tuple)) else [value]
+        for number in numbers:
+            if isinstance(number, (int, float)) and not bound.holds(number):
+                raise ConfigError(
+                    f"{where}.{name}: expected a value {bound.describe()}, got {value!r}"
+                )
+
+
 def from_dict(cls: type[T], data: dict[str, Any] | None, where: str = "config") -> T:
-    """Build dataclass ``cls`` from a (nested) mapping; unknown keys raise :class:`ConfigError`."""
+    """Build dataclass ``cls`` from a (nested) mapping, checking keys, types and ranges.
+
+    Raises:
+        ConfigError: an unknown key, a value of the wrong type, or one outside its range
+            (``cls.BOUNDS``); and whatever the class's own ``validate()`` refuses.
+    """
     data = dict(data or {})
     if not dataclasses.is_dataclass(cls):
         raise TypeError(f"{cls} is not a dataclass")
@@ -48,6 +156,7 @@ def from_dict(cls: type[T], data: dict[str, Any] | None, where: str = "config") 
     unknown = sorted(set(data) - set(fields))
     if unknown:
         raise ConfigError(f"{where}: unknown key(s) {unknown}; expected some of {sorted(fields)}")
+    check_values(cls, data, where)
     kwargs: dict[str, Any] = {}
     for name, value in data.items():
         hint = hints[name]

@@ -23,6 +23,9 @@ actor for its whole length; with it, a steady run for the right policy takes ove
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import ClassVar
+
+from defix_sumo.config import AT_LEAST_0, AT_LEAST_1, Bound
 
 IL_CLASS = 0
 """Class index of the IL agent; RL policies are 1..N in library order."""
@@ -31,6 +34,16 @@ IL_CLASS = 0
 @dataclass(frozen=True, slots=True)
 class SwitchConfig:
     """Thresholds of the hysteresis (steps are simulation steps, 20 Hz)."""
+
+    BOUNDS: ClassVar[dict[str, Bound]] = {
+        "votes_to_switch": AT_LEAST_1,
+        "hold_steps": AT_LEAST_1,
+        "votes_to_return": AT_LEAST_1,
+        "votes_to_swap": AT_LEAST_1,
+        "vote_every": AT_LEAST_1,
+        "standstill_limit_steps": AT_LEAST_0,
+    }
+    """The range each numeric field must lie in (checked on load, :mod:`defix_sumo.config`)."""
 
     votes_to_switch: int = 3
     """Consecutive votes for one RL policy that hand it control [steps]."""

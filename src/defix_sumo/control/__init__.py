@@ -7,8 +7,8 @@ Owns: :mod:`.planner` (4 m waypoints, progress, ±3.5 m shifts), :mod:`.pid`,
 :mod:`.low_level` (a ``Decision`` → steer/throttle/brake, the authors' gains) and
 :mod:`.vehicle_model` (the kinematic bicycle).
 
-May import: ``agents`` (the ``Decision`` and ``Control`` it executes) and ``sim``. Never
-``runtime`` or above (``tests/test_layers.py``).
+May import: ``agents`` (the ``Decision`` and ``Control`` it executes), ``sim`` and the
+foundation modules. Never ``runtime`` or above (``tests/test_layers.py``).
 """
 
 from defix_sumo.control.low_level import ControlConfig, LowLevelController, angle_to_deg

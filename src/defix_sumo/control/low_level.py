@@ -11,10 +11,12 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import ClassVar
 
 import numpy as np
 
 from defix_sumo.agents.base import Control, Decision
+from defix_sumo.config import AT_LEAST_1, POSITIVE, SHARE, Bound
 from defix_sumo.control.pid import PIDController
 from defix_sumo.control.planner import LANE_WIDTH_M, RoutePlanner
 from defix_sumo.sim.state import EgoState
@@ -23,6 +25,14 @@ from defix_sumo.sim.state import EgoState
 @dataclass(frozen=True, slots=True)
 class ControlConfig:
     """Gains, limits and speeds of the low-level controller (defaults = the authors' code)."""
+
+    BOUNDS: ClassVar[dict[str, Bound]] = {
+        "steer_window": AT_LEAST_1,
+        "speed_window": AT_LEAST_1,
+        "max_throttle": SHARE,
+        "cruise_speed_mps": POSITIVE,
+    }
+    """The range each numeric field must lie in (checked on load, :mod:`defix_sumo.config`)."""
 
     steer_kp: float = 1.25
     steer_ki: float = 0.75

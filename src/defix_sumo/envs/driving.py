@@ -24,13 +24,14 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Any
+from typing import Any, ClassVar
 
 import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
 from defix_sumo.agents.base import ACTION_DECISIONS, Decision, SensorObservation
+from defix_sumo.config import AT_LEAST_0, AT_LEAST_1, SHARE, Bound
 from defix_sumo.runtime.episode import SPEED_HISTORY_LEN, EgoStart, Episode, EpisodeConfig
 from defix_sumo.runtime.warm_start import WarmStarts
 from defix_sumo.sensors.raster_config import RasterConfig
@@ -61,6 +62,16 @@ def action_decision(action: int, policy: str = "rl") -> Decision:
 @dataclass(slots=True)
 class EnvConfig:
     """Options of both environments."""
+
+    BOUNDS: ClassVar[dict[str, Bound]] = {
+        "decision_period": AT_LEAST_1,
+        "success_bonus": AT_LEAST_0,
+        "approach_share": SHARE,
+        "approach_start_m": AT_LEAST_0,
+        "approach_speed_mps": AT_LEAST_0,
+        "warm_pool": AT_LEAST_0,
+    }
+    """The range each numeric field must lie in (checked on load, :mod:`defix_sumo.config`)."""
 
     decision_period: int = 5
     """Simulation steps an action is held [steps] (5 = 4 Hz decisions at 20 Hz). Deciding

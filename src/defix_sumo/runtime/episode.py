@@ -15,7 +15,7 @@ from collections import deque
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
-from typing import Any
+from typing import Any, ClassVar
 
 import libsumo
 import numpy as np
@@ -28,6 +28,7 @@ from defix_sumo.agents.base import (
     PrivilegedInputs,
     SensorObservation,
 )
+from defix_sumo.config import AT_LEAST_0, AT_LEAST_1, Bound
 from defix_sumo.control.low_level import ControlConfig, LowLevelController
 from defix_sumo.control.planner import RoutePlanner, point_to_ego_frame
 from defix_sumo.control.vehicle_model import KinematicBicycle
@@ -69,6 +70,13 @@ SPEED_HISTORY_LEN = 120
 @dataclass(slots=True)
 class EpisodeConfig:
     """Everything that shapes one route run besides the agent and the seed."""
+
+    BOUNDS: ClassVar[dict[str, Bound]] = {
+        "camera_every_n": AT_LEAST_0,
+        "max_steps": AT_LEAST_1,
+        "observer_raster_every_n": AT_LEAST_0,
+    }
+    """The range each numeric field must lie in (checked on load, :mod:`defix_sumo.config`)."""
 
     world: WorldConfig = field(default_factory=WorldConfig)
     traffic: TrafficConfig = field(default_factory=TrafficConfig)

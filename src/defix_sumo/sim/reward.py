@@ -34,6 +34,9 @@ a reward was negative.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import ClassVar
+
+from defix_sumo.config import AT_LEAST_0, Bound
 
 REWARD_TERMS = (
     "progress",
@@ -71,6 +74,20 @@ class RewardWeights:
     the others weigh our terms (module docstring). Each is a magnitude: a penalty's sign is the
     formula's.
     """
+
+    BOUNDS: ClassVar[dict[str, Bound]] = {
+        name: AT_LEAST_0
+        for name in (
+            "brake_hazard",
+            "blocked",
+            "collision",
+            "off_road",
+            "red_light",
+            "off_route_per_m",
+            "off_route_free_m",
+        )
+    }
+    """The range each numeric field must lie in (checked on load, :mod:`defix_sumo.config`)."""
 
     brake_hazard: float = 50.0
     """Reward for braking while a hazard the expert reacts to is ahead [per step] (paper)."""

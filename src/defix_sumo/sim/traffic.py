@@ -22,11 +22,12 @@ import copy
 import logging
 import math
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, ClassVar
 
 import libsumo
 import numpy as np
 
+from defix_sumo.config import AT_LEAST_0, POSITIVE, Bound
 from defix_sumo.sim.network import NetworkMap
 from defix_sumo.sim.state import sumo_angle_to_yaw
 
@@ -41,6 +42,17 @@ logger = logging.getLogger(__name__)
 @dataclass(slots=True)
 class TrafficConfig:
     """Background traffic density."""
+
+    BOUNDS: ClassVar[dict[str, Bound]] = {
+        "vehicles": AT_LEAST_0,
+        "pedestrians": AT_LEAST_0,
+        "vehicle_speed_factor": POSITIVE,
+        "warmup_s": AT_LEAST_0,
+        "clear_behind_m": AT_LEAST_0,
+        "clear_ahead_m": AT_LEAST_0,
+        "clear_radius_m": AT_LEAST_0,
+    }
+    """The range each numeric field must lie in (checked on load, :mod:`defix_sumo.config`)."""
 
     vehicles: int = 60
     """Background vehicles kept alive [count]."""

@@ -28,11 +28,13 @@ import tempfile
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import ClassVar
 
 import libsumo
 import numpy as np
 from libsumo import constants as tc
 
+from defix_sumo.config import POSITIVE, Bound
 from defix_sumo.sim.network import NetworkMap, RouteGeometry
 from defix_sumo.sim.scenario_model import Scenario
 from defix_sumo.sim.state import (
@@ -73,6 +75,15 @@ class SimulationError(RuntimeError):
 @dataclass(slots=True)
 class WorldConfig:
     """How a simulation is started."""
+
+    BOUNDS: ClassVar[dict[str, Bound]] = {
+        "step_length_s": POSITIVE,
+        "context_radius_m": POSITIVE,
+        "signal_radius_m": POSITIVE,
+        "ego_match_radius_m": POSITIVE,
+        "driver_action_step_s": POSITIVE,
+    }
+    """The range each numeric field must lie in (checked on load, :mod:`defix_sumo.config`)."""
 
     step_length_s: float = STEP_LENGTH_S
     """Simulation step [s]."""

@@ -16,10 +16,17 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Any
+from typing import Any, ClassVar
 
 from defix_sumo.agents.registry import AgentSpec
-from defix_sumo.config import ConfigError, refuse_reported_set, to_dict
+from defix_sumo.config import (
+    AT_LEAST_0,
+    AT_LEAST_1,
+    Bound,
+    ConfigError,
+    refuse_reported_set,
+    to_dict,
+)
 from defix_sumo.io_utils import atomic_write_bytes, read_json
 from defix_sumo.resources import resolve_network, resolve_routes
 from defix_sumo.runtime.episode import EpisodeConfig
@@ -39,6 +46,21 @@ autopilot that also passes stuck actors (agents/overtaker.py)."""
 @dataclass(slots=True)
 class Stage1Config:
     """Scale of a Stage 1 run (defaults: the paper's scale, shrunk to fit 2 CPU cores)."""
+
+    BOUNDS: ClassVar[dict[str, Bound]] = {
+        "validation_seeds": AT_LEAST_0,
+        "collect_seeds": AT_LEAST_0,
+        "moving_brake_every_n": AT_LEAST_0,
+        "dagger_rounds": AT_LEAST_0,
+        "dagger_samples": AT_LEAST_1,
+        "dagger_seeds": AT_LEAST_0,
+        "train_seeds": AT_LEAST_0,
+        "epochs": AT_LEAST_0,
+        "eval_seeds": AT_LEAST_0,
+        "eval_limit": AT_LEAST_1,
+        "workers": AT_LEAST_1,
+    }
+    """The range each numeric field must lie in (checked on load, :mod:`defix_sumo.config`)."""
 
     d0_samples: int = 20000
     """Samples of D0 [count] (the paper: ~22k)."""

@@ -31,7 +31,7 @@ import time
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
-from typing import Any
+from typing import Any, ClassVar
 
 import numpy as np
 import torch
@@ -43,7 +43,15 @@ from tqdm import tqdm
 from defix_sumo.agents.checkpoint import load_checkpoint, save_checkpoint
 from defix_sumo.agents.conv_layout import channels_last
 from defix_sumo.agents.il_net import KIND, BrakeNet
-from defix_sumo.config import ConfigError
+from defix_sumo.config import (
+    AT_LEAST_0,
+    AT_LEAST_1,
+    POSITIVE,
+    SHARE,
+    Bound,
+    ConfigError,
+    check_values,
+)
 from defix_sumo.data.brake_dataset import split_by_route
 from defix_sumo.data.dataset_store import DatasetError, DatasetStore
 
@@ -60,6 +68,27 @@ def _f(section: str, default: Any = dataclasses.MISSING, **kw: Any) -> Any:
 @dataclass
 class TrainILConfig:
     """Hyper-parameters of IL training; YAML groups them as data/model/optim/run."""
+
+    BOUNDS: ClassVar[dict[str, Bound]] = {
+        "val_fraction": Bound(0, 1),
+        "pool_grid": AT_LEAST_1,
+        "speed_chunk": AT_LEAST_1,
+        "speed_window": AT_LEAST_1,
+        "speed_dropout": SHARE,
+        "lr": POSITIVE,
+        "momentum": AT_LEAST_0,
+        "weight_decay": AT_LEAST_0,
+        "batch_size": AT_LEAST_1,
+        "epochs": AT_LEAST_0,
+        "lr_gamma": POSITIVE,
+        "pos_weight_cap": POSITIVE,
+        "grad_clip": POSITIVE,
+        "moving_brake_weight": AT_LEAST_0,
+        "num_workers": AT_LEAST_0,
+        "torch_threads": AT_LEAST_0,
+        "threshold": SHARE,
+    }
+    """The range each numeric field must lie in (checked on load, :mod:`defix_sumo.config`)."""
 
     parts: list[str | int] | None = _f("data", None)
     """Dataset parts to train on (None = all)."""
@@ -158,6 +187,7 @@ class TrainILConfig:
                 raise ConfigError(
                     f"unknown TrainILConfig key {key!r}; expected some of {sorted(fields)}"
                 )
+        check_values(cls, flat, "TrainILConfig")
         cfg = cls(**flat)
         cfg.validate()
         return cfg

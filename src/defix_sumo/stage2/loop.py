@@ -50,10 +50,19 @@ from collections import Counter
 from collections.abc import Callable, Collection
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Any
+from typing import Any, ClassVar
 
 from defix_sumo.agents.registry import AgentSpec
-from defix_sumo.config import ConfigError, dump_yaml, load_yaml, refuse_reported_set, to_dict
+from defix_sumo.config import (
+    AT_LEAST_0,
+    AT_LEAST_1,
+    Bound,
+    ConfigError,
+    dump_yaml,
+    load_yaml,
+    refuse_reported_set,
+    to_dict,
+)
 from defix_sumo.errors import CheckpointError
 from defix_sumo.io_utils import atomic_write_json, read_json
 from defix_sumo.runtime.episode import EpisodeConfig
@@ -72,6 +81,22 @@ mini-scenario around (module docs)."""
 @dataclass(slots=True)
 class LoopConfig:
     """Scale and parts of a DeFIX run (``configs/tiny.yaml``, ``quick.yaml``, ``full.yaml``)."""
+
+    BOUNDS: ClassVar[dict[str, Bound]] = {
+        "iterations": AT_LEAST_0,
+        "train_seeds": AT_LEAST_0,
+        "train_limit": AT_LEAST_1,
+        "eval_seeds": AT_LEAST_0,
+        "eval_limit": AT_LEAST_1,
+        "classifier_limit": AT_LEAST_1,
+        "classifier_seeds": AT_LEAST_0,
+        "classifier_mini_seeds": AT_LEAST_0,
+        "accept_seeds": AT_LEAST_0,
+        "accept_limit": AT_LEAST_1,
+        "accept_margin_se": AT_LEAST_0,
+        "workers": AT_LEAST_1,
+    }
+    """The range each numeric field must lie in (checked on load, :mod:`defix_sumo.config`)."""
 
     iterations: int = 2
     il_checkpoint: str = "models/il_d2/best.pt"

@@ -9,7 +9,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, ClassVar
+
+from defix_sumo.config import AT_LEAST_0, AT_LEAST_1, POSITIVE, SHARE, Bound
 
 OBS_KEYS = ("raster", "target", "speed_history")
 """The sensor observation's keys, in the order the frozen IL features take them."""
@@ -18,6 +20,42 @@ OBS_KEYS = ("raster", "target", "speed_history")
 @dataclass(slots=True)
 class TrainRLConfig:
     """Hyper-parameters of one DQN training run (``configs/rl.yaml``)."""
+
+    BOUNDS: ClassVar[dict[str, Bound]] = {
+        "frames": AT_LEAST_1,
+        "decision_period": AT_LEAST_1,
+        "frames_per_batch": AT_LEAST_1,
+        "init_random_frames": AT_LEAST_0,
+        "buffer_size": AT_LEAST_1,
+        "batch_size": AT_LEAST_1,
+        "updates_per_batch": AT_LEAST_1,
+        "lr": POSITIVE,
+        "reward_scale": POSITIVE,
+        "gamma": SHARE,
+        "n_steps": AT_LEAST_1,
+        "vehicle_grid": AT_LEAST_0,
+        "grid_encoder": AT_LEAST_0,
+        "hidden": AT_LEAST_1,
+        "target_update_every": AT_LEAST_1,
+        "eps_init": SHARE,
+        "eps_end": SHARE,
+        "eps_anneal_frames": AT_LEAST_1,
+        "explore_hold_max": AT_LEAST_1,
+        "eval_every_frames": AT_LEAST_1,
+        "eval_episodes": AT_LEAST_1,
+        "eval_from_frames": AT_LEAST_0,
+        "eval_workers": AT_LEAST_1,
+        "workers": AT_LEAST_1,
+        "checkpoint_every_s": AT_LEAST_0,
+        "traffic_vehicles": AT_LEAST_0,
+        "traffic_pedestrians": AT_LEAST_0,
+        "torch_threads": AT_LEAST_1,
+        "approach_share": SHARE,
+        "warm_pool": AT_LEAST_0,
+        "priority_alpha": AT_LEAST_0,
+        "priority_beta": SHARE,
+    }
+    """The range each numeric field must lie in (checked on load, :mod:`defix_sumo.config`)."""
 
     frames: int = 30000
     """Environment decisions to collect [count] (one frame = one held action)."""

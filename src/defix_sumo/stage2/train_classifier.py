@@ -21,14 +21,14 @@ import time
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, ClassVar
 
 import numpy as np
 import torch
 from torch import nn
 
 from defix_sumo.agents.il_net import BrakeNet
-from defix_sumo.config import ConfigError, to_dict
+from defix_sumo.config import AT_LEAST_0, AT_LEAST_1, POSITIVE, Bound, ConfigError, to_dict
 from defix_sumo.errors import LibraryError
 from defix_sumo.io_utils import atomic_write_json
 
@@ -43,6 +43,17 @@ FEATURE_BATCH = 256
 @dataclass(slots=True)
 class TrainClassifierConfig:
     """Hyper-parameters (``configs/classifier.yaml``)."""
+
+    BOUNDS: ClassVar[dict[str, Bound]] = {
+        "epochs": AT_LEAST_1,
+        "batch_size": AT_LEAST_1,
+        "lr": POSITIVE,
+        "weight_decay": AT_LEAST_0,
+        "widths": AT_LEAST_1,
+        "speed_chunk": AT_LEAST_1,
+        "torch_threads": AT_LEAST_1,
+    }
+    """The range each numeric field must lie in (checked on load, :mod:`defix_sumo.config`)."""
 
     trunk: str = "own"
     """``own``: a CNN of its own, trained from scratch; ``il_features``: a head on the frozen

@@ -1,0 +1,69 @@
+"""Every config class refuses, on load, a value of the wrong type, one out of range and an
+unknown key, each with one message naming the key (``docs/configuration.md``)."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import pytest
+
+from defix_sumo.agents.switching import SwitchConfig
+from defix_sumo.config import ConfigError, from_dict
+from defix_sumo.control.low_level import ControlConfig
+from defix_sumo.envs.driving import EnvConfig
+from defix_sumo.runtime.episode import EpisodeConfig
+from defix_sumo.sim.reward import RewardWeights
+from defix_sumo.sim.traffic import TrafficConfig
+from defix_sumo.sim.world import WorldConfig
+from defix_sumo.stage1.run import Stage1Config
+from defix_sumo.stage1.train_il import TrainILConfig
+from defix_sumo.stage2.loop import LoopConfig
+from defix_sumo.stage2.rl_config import TrainRLConfig
+from defix_sumo.stage2.train_classifier import TrainClassifierConfig
+
+CASES: list[tuple[type, dict[str, Any], dict[str, Any], str]] = [
+    # class, a wrong type, a value out of range, the key both name
+    (EpisodeConfig, {"camera_every_n": "ten"}, {"max_steps": -5}, "max_steps"),
+    (WorldConfig, {"step_length_s": "fast"}, {"step_length_s": 0.0}, "step_length_s"),
+    (TrafficConfig, {"vehicles": "many"}, {"vehicles": -1}, "vehicles"),
+    (RewardWeights, {"collision": "a lot"}, {"collision": -1500.0}, "collision"),
+    (ControlConfig, {"steer_kp": [1]}, {"max_throttle": 2.0}, "max_throttle"),
+    (EnvConfig, {"decision_period": 2.5}, {"approach_share": 1.5}, "approach_share"),
+    (SwitchConfig, {"vote_every": "5"}, {"vote_every": 0}, "vote_every"),
+    (TrainRLConfig, {"frames": "30k"}, {"lr": 0.0}, "lr"),
+    (TrainClassifierConfig, {"epochs": True}, {"lr": -1e-3}, "lr"),
+    (LoopConfig, {"iterations": "two"}, {"workers": 0}, "workers"),
+    (Stage1Config, {"dagger_rounds": "2"}, {"workers": 0}, "workers"),
+    (TrainILConfig, {"lr": "1e-3"}, {"batch_size": 0}, "batch_size"),
+]
+
+
+def _load(cls: type, data: dict[str, Any]) -> object:
+    return cls.from_dict(data) if cls is TrainILConfig else from_dict(cls, data)
+
+
+@pytest.mark.parametrize(("cls", "wrong", "out", "key"), CASES, ids=[c[0].__name__ for c in CASES])
+def test_a_config_refuses_a_wrong_type_a_value_out_of_range_and_an_unknown_key(
+    cls: type, wrong: dict[str, Any], out: dict[str, Any], key: str
+) -> None:
+    (name,) = wrong
+    with pytest.raises(ConfigError, match=rf"{name}: expected .*, got "):
+        _load(cls, wrong)
+    with pytest.raises(ConfigError, match=rf"{key}: expected a value (>=? |in ).*, got "):
+        _load(cls, out)
+    with pytest.raises(ConfigError, match="unknown .*bogus"):
+        _load(cls, {"bogus": 1})
+    _load(cls, {})  # the defaults pass their own checks
+
+
+def test_nested_sections_name_their_path() -> None:
+    with pytest.raises(ConfigError, match=r"config\.traffic\.vehicles: expected int, got 'many'"):
+        from_dict(EpisodeConfig, {"traffic": {"vehicles": "many"}})
+    with pytest.raises(ConfigError, match=r"config\.episode\.max_steps: expected a value >= 1"):
+        from_dict(LoopConfig, {"episode": {"max_steps": 0}})
+
+
+def test_an_int_is_a_float_but_a_bool_is_not_an_int() -> None:
+    assert from_dict(TrafficConfig, {"warmup_s": 20}).warmup_s == 20
+    with pytest.raises(ConfigError, match="vehicles: expected int, got True"):
+        from_dict(TrafficConfig, {"vehicles": True})
