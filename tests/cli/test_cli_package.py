@@ -46,6 +46,7 @@ def test_registry_lists_every_verb_in_help_order(capsys: pytest.CaptureFixture[s
         "evaluate",
         "build-town",
         "make-routes",
+        "validate",
         "replay",
         "stage1",
         "collect",

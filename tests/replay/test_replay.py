@@ -492,10 +492,13 @@ def test_export_keeps_the_users_own_vtypes(tmp_path: Path, town: NetworkMap) -> 
     custom = tmp_path / "mine.rou.xml"
     text = ROUTE.read_text().replace('type="ego_car"', 'type="my_car"')
     text = text.replace('type="adversary_car"', 'type="my_truck"', 1)
-    text = text.replace(
-        "<routes>",
-        '<routes>\n    <vType id="my_car" length="4.0" width="1.8"/>'
-        '\n    <vType id="my_truck" length="9.0" width="2.5"/>',
+    head, _, body = text.partition("\n    <vType ")  # the user's types before the bundled ones
+    text = (
+        head
+        + '\n    <vType id="my_car" length="4.0" width="1.8"/>'
+        + '\n    <vType id="my_truck" length="9.0" width="2.5"/>'
+        + "\n    <vType "
+        + body
     )
     custom.write_text(text)
     log = write_synthetic_log(tmp_path / "c.mcap", town, steps=30, camera_every=0, route=custom)

@@ -276,3 +276,51 @@ def test_cli_evaluate_stops_before_any_simulation(
     rc = main(["evaluate", "--routes", str(tmp_path / "nope"), "--out", str(out)])
     captured = capsys.readouterr()
     _assert_clean_failure(rc, captured.out, captured.err, out, "nope")
+
+
+@pytest.mark.parametrize("name", sorted(CASES))
+def test_validate_finds_what_evaluate_finds_without_simulating(
+    name: str, town: NetworkMap, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """``validate FILE`` reports the reader's error as FILE:LINE, exits 2, in well under 1 s."""
+    import time
+
+    from defix_sumo.cli import main
+
+    case = CASES[name]
+    path = tmp_path / f"{name}.rou.xml"
+    path.write_text(case.text)
+    with pytest.raises(ScenarioError) as info:
+        load_scenario(path, town)
+    t0 = time.perf_counter()
+    rc = main(["validate", str(path)])
+    elapsed = time.perf_counter() - t0
+    err = capsys.readouterr().err.splitlines()
+    assert rc == 2
+    (line,) = [e for e in err if e.startswith(f"{path}:")]
+    where, _, what = line.partition(": ")
+    assert where.split(":")[-1].isdigit()  # FILE:LINE
+    assert what == str(info.value)[len(f"{path}: ") :]
+    assert elapsed < 1.0  # the network included
+
+
+def test_validate_warns_of_what_the_format_does_not_honour(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from defix_sumo.cli import main
+
+    ego = EGO.replace('depart="0"', 'depart="30" departSpeed="5"')
+    stuck = STUCK.replace('depart="0"', 'depart="abc"')
+    path = kit.write_scenario(tmp_path, "late", ego, stuck)
+    assert main(["validate", str(path)]) == 0
+    err = capsys.readouterr().err
+    assert "depart='30' is not honoured (the ego starts at t = 0)" in err
+    assert "attribute departSpeed='5' is not honoured" in err
+    assert "depart='abc' is not honoured (a scenario actor starts by its trigger" in err
+
+
+def test_a_scenario_vehicle_nine_metres_wide_is_refused(town: NetworkMap, tmp_path: Path) -> None:
+    wide = '    <vType id="wide" vClass="passenger" length="4.6" width="9"/>\n'
+    path = kit.write_scenario(tmp_path, "wide", wide, EGO, STUCK.replace("adversary_car", "wide"))
+    with pytest.raises(ScenarioError, match=r"width within \[0.5, 3.5\] m .*got 9"):
+        load_scenario(path, town)

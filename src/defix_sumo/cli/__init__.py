@@ -22,7 +22,17 @@ import logging
 import sys
 from collections.abc import Callable
 
-from defix_sumo.cli import classifier, evaluate, learning, loop, mine, replay, rl, town
+from defix_sumo.cli import (
+    classifier,
+    evaluate,
+    learning,
+    loop,
+    mine,
+    replay,
+    rl,
+    town,
+    validate,
+)
 
 logger = logging.getLogger("defix_sumo")
 
@@ -30,6 +40,7 @@ VERBS: dict[str, Callable[[list[str]], int]] = {
     "evaluate": evaluate.cmd_evaluate,
     "build-town": town.cmd_build_town,
     "make-routes": town.cmd_make_routes,
+    "validate": validate.cmd_validate,
     "replay": replay.cmd_replay,
     "stage1": learning.cmd_stage1,
     "collect": learning.cmd_collect,

@@ -135,6 +135,52 @@ def _route_edges(
     raise ScenarioError(path, node.describe(), f"{what} with at least one edge")
 
 
+PLACED_ATTRIBUTES = frozenset(("id", "type", "depart", "departPos", "departLane", "route"))
+"""What the format reads of the ego's and a scenario actor's element; SUMO never sees the rest
+(the ego is placed by the episode, an actor by its director), so any other attribute is
+reported as not honoured rather than silently dropped."""
+
+ACTOR_LENGTH_RANGE_M = (0.5, 20.0)
+ACTOR_WIDTH_RANGE_M = (0.5, 3.5)
+"""Plausible footprints of a scenario vehicle [m]: a 9 m wide "car" spans three lanes and would
+block any road, which no scenario kind means."""
+
+
+def _unhonoured(path: Path, node: XmlNode, who: str) -> list[str]:
+    """Warnings for the attributes of the ego's or an actor's element the format ignores."""
+    notes = [
+        f"{path}: {node.describe()}: attribute {name}={value!r} is not honoured ({who} is "
+        "placed by the format, docs/scenarios.md)"
+        for name, value in node.attrib.items()
+        if name not in PLACED_ATTRIBUTES
+    ]
+    depart = node.attrib.get("depart", "0")
+    try:
+        at_start = float(depart) == 0.0
+    except ValueError:
+        at_start = False
+    if not at_start:
+        when = "at t = 0" if who == "the ego" else "by its trigger (defix.trigger_m)"
+        notes.append(
+            f"{path}: {node.describe()}: depart={depart!r} is not honoured ({who} starts {when})"
+        )
+    return notes
+
+
+def _check_actor_size(path: Path, actor: ActorSpec, vtypes: dict[str, dict[str, str]]) -> None:
+    attrs = vtypes.get(actor.vtype, {})
+    for name, (lo, hi) in (("length", ACTOR_LENGTH_RANGE_M), ("width", ACTOR_WIDTH_RANGE_M)):
+        if name not in attrs:
+            continue
+        value = _size_attr(path, actor.vtype, attrs, name, 0.0)
+        if not lo <= value <= hi:
+            raise ScenarioError(
+                path,
+                f'<vType id="{actor.vtype}"> (used by actor {actor.actor_id!r})',
+                f"attribute {name} within [{lo}, {hi}] m for a scenario vehicle, got {value:g}",
+            )
+
+
 def _parse_actor(
     path: Path, node: XmlNode, kind: str, named_routes: dict[str, tuple[str, ...]]
 ) -> ActorSpec:
@@ -214,6 +260,7 @@ def load_scenario(path: Path | str, network: NetworkMap | None = None) -> Scenar
     traffic_xml: list[str] = []
     ego_nodes: list[XmlNode] = []
     actors: list[ActorSpec] = []
+    actor_nodes: list[XmlNode] = []
     seen_ids: set[str] = set()
     typed_nodes: list[XmlNode] = []
     surrounding_nodes: list[XmlNode] = []
@@ -255,6 +302,7 @@ def load_scenario(path: Path | str, network: NetworkMap | None = None) -> Scenar
             continue
         elif "defix.kind" in params:
             actors.append(_parse_actor(path, node, params["defix.kind"], named_routes))
+            actor_nodes.append(node)
         else:
             traffic_xml.append(node.to_xml())
         if "defix.kind" not in params:
@@ -291,6 +339,13 @@ def load_scenario(path: Path | str, network: NetworkMap | None = None) -> Scenar
                 f'<{actor.tag} id="{actor.actor_id}"> (line {actor.line})',
                 f'type="{actor.vtype}" to name a <vType> of this file',
             )
+        if actor.tag == "vehicle":
+            _check_actor_size(path, actor, vtypes)
+    notes = _unhonoured(path, ego_node, "the ego")
+    for node in actor_nodes:
+        notes.extend(_unhonoured(path, node, "a scenario actor"))
+    for message in notes:
+        logger.warning("%s", message)
     ego_params = ego_node.params()
     scenario = Scenario(
         path=path,
@@ -303,6 +358,7 @@ def load_scenario(path: Path | str, network: NetworkMap | None = None) -> Scenar
         traffic_xml=tuple(traffic_xml),
         ego_params=dict(ego_params),
         surroundings=surroundings_file.from_nodes(path, surrounding_nodes, top_params),
+        warnings=tuple(notes),
     )
     if network is not None:
         validate_against_network(scenario, network, ego_node)
@@ -315,7 +371,9 @@ def load_scenario(path: Path | str, network: NetworkMap | None = None) -> Scenar
             )
             for message in warnings:
                 logger.warning("%s", message)
-            scenario = replace(scenario, surroundings=kept, warnings=tuple(warnings))
+            scenario = replace(
+                scenario, surroundings=kept, warnings=(*scenario.warnings, *warnings)
+            )
     return scenario
 
 

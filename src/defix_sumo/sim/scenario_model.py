@@ -74,4 +74,5 @@ class Scenario:
     """A mini-scenario's re-inserted actors and signals (``None``: fresh traffic only),
     :mod:`defix_sumo.sim.surroundings_file`."""
     warnings: tuple[str, ...] = ()
-    """What reading the file dropped (surrounding actors that no longer fit the network)."""
+    """What reading the file ignored or dropped: attributes the format does not honour, and
+    surrounding actors that no longer fit the network."""

@@ -403,6 +403,8 @@ def write_mini_scenario(
             root.remove(el)
     if surroundings is not None:
         root.extend(to_elements(surroundings))
+    for key in [k for k in root.attrib if k.startswith(XSI)]:
+        del root.attrib[key]  # a mini's top-level surroundings params are beyond SUMO's schema
     comment = (
         f"mini-scenario mined by defix_sumo.stage2.mine from {spec.source_log} "
         f"(t={spec.source_time_s} s): {spec.failure}"
@@ -410,6 +412,9 @@ def write_mini_scenario(
     )
     return write_scenario_file(out, root, comment)
 
+
+XSI = "{http://www.w3.org/2001/XMLSchema-instance}"
+"""The schema-instance namespace, as ElementTree spells its attributes."""
 
 SAME_SITUATION_M = 1.0
 """Two groups' mini-scenarios whose start ranges and success lines lie this close along the
