@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import base64
+import functools
 import json
 import math
 import os
@@ -25,7 +26,9 @@ from defix_sumo.record import (
     iter_messages,
     read_log,
 )
+from defix_sumo.record.reader import recorded_path
 from defix_sumo.record.schemas import DEFIX_SCHEMAS, foxglove_schema_bytes, schema_dict
+from defix_sumo.sim.network import NetworkMap
 from defix_sumo.sim.state import (
     ActorState,
     EgoState,
@@ -131,10 +134,15 @@ def surroundings_message(st: PrivilegedState) -> dict[str, object]:
     ).to_json()
 
 
+@functools.cache
+def _town() -> NetworkMap:
+    return NetworkMap(Path(__file__).resolve().parents[2] / "networks" / "town05.net.xml")
+
+
 def write_episode(path: Path, n_steps: int = 20, **kwargs: object) -> list[PrivilegedState]:
     states = [make_state(i) for i in range(n_steps)]
     with EpisodeRecorder(path, **kwargs) as rec:
-        rec.route_info(ROUTE_INFO)
+        rec.route_info(ROUTE_INFO, network=_town())
         for st in states:
             rec.step(
                 st,
@@ -167,7 +175,13 @@ def test_round_trip(episode: tuple[Path, list[PrivilegedState]]) -> None:
     log = read_log(path)
     assert log.complete
     assert log.skipped == []
-    assert log.route_info == ROUTE_INFO
+    files = ("net_file", "route_file")
+    assert {k: v for k, v in log.route_info.items() if k not in files} == {
+        k: v for k, v in ROUTE_INFO.items() if k not in files
+    }
+    for key in files:  # recorded relative to the log's folder, naming the same file
+        assert not Path(log.route_info[key]).is_absolute()
+        assert recorded_path(log.route_info[key], path) == os.path.abspath(ROUTE_INFO[key])
     assert log.result == {"time_s": states[-1].time_s, **RESULT}
 
     ego = log.topic("/ego")

@@ -422,8 +422,10 @@ def test_export_without_the_route_file_rebuilds_actors(
     log = write_synthetic_log(tmp_path / "a.mcap", town, steps=40, camera_every=0)
     from defix_sumo.replay import export as replay_export
 
-    monkeypatch.setattr(
-        replay_export, "_resolve_file", lambda raw: NET if str(raw).endswith(".net.xml") else None
+    monkeypatch.setattr(  # the network is here; the route file neither here nor attached
+        replay_export,
+        "input_file",
+        lambda rep, key, given=None: NET if key == "net_file" else None,
     )
     export_scenario(log, tmp_path / "r.rou.xml", 1.0)
     sc = load_scenario(tmp_path / "r.rou.xml", town)

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import json
 import logging
+import os
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -268,3 +269,42 @@ def iter_messages(path: Path | str, topics: Iterable[str] | None = None) -> Iter
             yield from _iter_stream(f, wanted, _Decoder(skipped), skipped)
     if skipped:
         logger.warning("read %s partially: %s", path, "; ".join(skipped))
+
+
+def read_attachments(path: Path | str) -> dict[str, bytes]:
+    """The attachments of an episode file by name (``network/NAME.net.xml.gz``, ``route/...``).
+
+    Read through the summary index when the file was finished, else by streaming up to the
+    first break; an unreadable file has none.
+    """
+    from mcap.records import Attachment
+
+    found: dict[str, bytes] = {}
+    try:
+        with Path(path).open("rb") as f:
+            try:
+                for attachment in SeekingReader(f).iter_attachments():
+                    found[attachment.name] = bytes(attachment.data)
+                return found
+            except Exception:  # noqa: BLE001 - no index: stream what is there
+                f.seek(0)
+                for record in StreamReader(f, skip_magic=False).records:
+                    if isinstance(record, Attachment):
+                        found[record.name] = bytes(record.data)
+    except Exception:  # noqa: BLE001 - a damaged tail keeps what came before it
+        pass
+    return found
+
+
+def recorded_path(value: Any, log_path: Path | str) -> str:
+    """A file path ``/route_info`` recorded, as a path to open (``""``: none recorded).
+
+    Logs record their network and route file relative to the log's own folder, so a run folder
+    moved as a whole still finds them; older logs recorded absolute paths, kept as they are.
+    """
+    if not value:
+        return ""
+    path = Path(str(value))
+    if path.is_absolute():
+        return str(path)
+    return os.path.normpath(Path(log_path).parent / path)

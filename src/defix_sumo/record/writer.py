@@ -20,18 +20,22 @@ from __future__ import annotations
 
 import base64
 import dataclasses
+import functools
 import json
 import logging
 import math
 import os
 from pathlib import Path
 from types import TracebackType
-from typing import IO, Any, cast
+from typing import IO, TYPE_CHECKING, Any, cast
 
 from mcap.writer import CompressionType, Writer
 
 from defix_sumo.record.schemas import schema_bytes
 from defix_sumo.sim.state import ActorState, EgoState, Infraction, PrivilegedState
+
+if TYPE_CHECKING:
+    from defix_sumo.sim.network import NetworkMap
 
 logger = logging.getLogger(__name__)
 
@@ -56,6 +60,7 @@ KIND_HEIGHTS = {"ego": 1.5, "vehicle": 1.5, "pedestrian": 1.8, "static": 1.0}
 
 TOPICS: dict[str, str] = {
     "/route_info": "defix.RouteInfo",
+    "/map": "foxglove.SceneUpdate",
     "/ego": "defix.EgoState",
     "/reward": "defix.Reward",
     "/policy": "defix.Policy",
@@ -298,15 +303,50 @@ class EpisodeRecorder:
 
     # ------------------------------------------------------------------ channels
 
-    def route_info(self, info: dict[str, Any]) -> None:
+    def route_info(self, info: dict[str, Any], network: NetworkMap | None = None) -> None:
         """Write ``/route_info`` (defix.RouteInfo) once, and keep it for infraction details.
 
         Args:
             info: route_id, route_set, agent, seed, net_file, route_file, waypoints ([x, y]
                 pairs), length_m, plus anything else worth keeping.
+            network: the drive's network; with it ``/map`` draws the road around the route.
         """
         self._route_info = dict(info)
-        self._write_obj("/route_info", self._now_ns, info)
+        recorded = {
+            **info,
+            **{
+                key: os.path.relpath(str(info[key]), self.path.parent)
+                for key in ("net_file", "route_file")
+                if info.get(key)
+            },
+        }
+        self._write_obj("/route_info", self._now_ns, recorded)
+        if network is not None:
+            self._write("/map", self._now_ns, map_scene(network, info.get("waypoints") or []))
+        self._attach_inputs(info)
+
+    def _attach_inputs(self, info: dict[str, Any]) -> None:
+        """The network and the route file as attachments, the run's identity as metadata.
+
+        So a log copied to another machine replays, and can be re-exported, without the
+        checkout that drove it (``replay`` falls back to the attached network).
+        """
+        from defix_sumo import __version__
+
+        net_file, route_file = info.get("net_file"), info.get("route_file")
+        if net_file and Path(str(net_file)).is_file():
+            name = f"network/{Path(str(net_file)).name}.gz"
+            data = _gzipped(str(net_file))
+            self._writer.add_attachment(0, self._now_ns, name, "application/gzip", data)
+        if route_file and Path(str(route_file)).is_file():
+            name = f"route/{Path(str(route_file)).name}"
+            data = Path(str(route_file)).read_bytes()
+            self._writer.add_attachment(0, self._now_ns, name, "application/xml", data)
+        meta: dict[str, str] = {
+            "version": __version__,
+            **{k: str(info[k]) for k in ("route_id", "route_set", "agent", "seed") if k in info},
+        }
+        self._writer.add_metadata("defix_sumo", meta)
 
     def step(
         self,
@@ -573,3 +613,73 @@ def _fin(v: float) -> float:
     """``float(v)``, or 0 when non-finite (``%r`` would write an invalid ``nan`` literal)."""
     f = float(v)
     return f if math.isfinite(f) else 0.0
+
+
+MAP_CORRIDOR_M = 60.0
+"""Lanes and crossings with a point this close to the route go into ``/map`` [m]: the part of
+the town the 3-D panel shows around the drive, a few kB instead of the whole network."""
+MAP_COLORS = {
+    "lane": (0.55, 0.55, 0.55, 1.0),
+    "crossing": (0.95, 0.95, 0.95, 1.0),
+    "route": (0.1, 0.8, 0.2, 1.0),
+}
+
+
+def map_scene(network: NetworkMap, waypoints: list[list[float]]) -> str:
+    """``/map``: one static ``foxglove.SceneUpdate`` of the road around the route.
+
+    The lanes near it, the crossings and the ego's route line, so Foxglove's 3-D panel draws
+    the road under the cubes.
+    """
+    import numpy as np
+
+    route = np.asarray(waypoints, dtype=float).reshape(-1, 2)
+    lines = []
+    for lane_id, kind in network.lane_ids_near(route, MAP_CORRIDOR_M):
+        shape = network.lane_shape(lane_id)
+        lines.append(_line(shape, MAP_COLORS[kind], 0.15 if kind == "lane" else 0.5))
+    if len(route) >= 2:
+        lines.append(_line(route, MAP_COLORS["route"], 0.4, z=0.05))
+    entity = {
+        "timestamp": _stamp(0),
+        "frame_id": WORLD_FRAME,
+        "id": "map",
+        "lifetime": {"sec": 0, "nsec": 0},
+        "frame_locked": True,
+        "metadata": [{"key": "kind", "value": "map"}],
+        "arrows": [],
+        "cubes": [],
+        "spheres": [],
+        "cylinders": [],
+        "lines": lines,
+        "triangles": [],
+        "texts": [],
+        "models": [],
+    }
+    return json.dumps({"deletions": [], "entities": [entity]}, separators=(",", ":"))
+
+
+def _line(points: Any, rgba: tuple[float, float, float, float], thickness: float, z: float = 0.0):
+    """A ``foxglove.LinePrimitive`` strip through ``points`` ([x, y] rows)."""
+    r, g, b, a = rgba
+    return {
+        "type": 0,
+        "pose": {
+            "position": {"x": 0, "y": 0, "z": z},
+            "orientation": {"x": 0, "y": 0, "z": 0, "w": 1},
+        },
+        "thickness": thickness,
+        "scale_invariant": False,
+        "points": [{"x": round(float(x), 2), "y": round(float(y), 2), "z": 0} for x, y in points],
+        "color": {"r": r, "g": g, "b": b, "a": a},
+        "colors": [],
+        "indices": [],
+    }
+
+
+@functools.lru_cache(maxsize=4)
+def _gzipped(path: str) -> bytes:
+    """A file's bytes, gzip-compressed once per process (every log of a run attaches it)."""
+    import gzip
+
+    return gzip.compress(Path(path).read_bytes(), compresslevel=6, mtime=0)

@@ -27,8 +27,8 @@ from defix_sumo.replay.load import (
     _dict,
     _network,
     _num,
-    _resolve_file,
     _str,
+    input_file,
     load_replay,
 )
 from defix_sumo.sim.scenario_kinds import SCENARIO_KINDS, vtype_elements
@@ -173,7 +173,7 @@ def export_scenario(
     ego = rep.ego_at(at_s)
     assert ego is not None
     start = _ego_start(network, all_edges, geo, ego)
-    original, extra_types, ego_type = _route_file_elements(rep.route_info)
+    original, extra_types, ego_type = _route_file_elements(rep)
     actors = _ActorsOut()
     _keep_scenario_actors(rep.route_info, start, original, actors)
     _stopped_as_stuck(rep, at_s, ego, start, network, near_m, actors)
@@ -255,7 +255,7 @@ def _route_of(rep: Replay, at_s: float, net: Path | str | None) -> tuple[Any, tu
     t_first, t_last = rep.ego[0].time_s, rep.ego[-1].time_s
     if not (math.isfinite(at_s) and t_first - 1e-6 <= at_s <= t_last + 1e-6):
         raise ReplayError(f"--at {at_s}: the log covers {t_first:.2f} .. {t_last:.2f} s")
-    net_path = _resolve_file(net if net is not None else _str(ri.get("net_file")))
+    net_path = input_file(rep, "net_file", net)
     if net_path is None:
         raise ReplayError(
             f"network {net or ri.get('net_file') or '?'} not found: "
@@ -308,7 +308,7 @@ def _ego_start(network: Any, all_edges: tuple[str, ...], geo: Any, ego: Any) -> 
     return _Start(new_edges, depart_pos, depart_lane, frozenset(new_geo.junction_s))
 
 
-def _route_file_elements(ri: dict[str, Any]) -> tuple[dict[str, str], list[str], str]:
+def _route_file_elements(rep: Replay) -> tuple[dict[str, str], list[str], str]:
     """What the log's route file, when it is here, gives the export.
 
     Each actor's element by id, the user's own vTypes (for the copied actors) and the ego's
@@ -320,7 +320,7 @@ def _route_file_elements(ri: dict[str, Any]) -> tuple[dict[str, str], list[str],
     bundled_types = {v.split('"')[1] for v in vtype_elements()}  # each starts <vType id="...
     extra_types: list[str] = []
     ego_type = "ego_car"
-    route_file = _resolve_file(_str(ri.get("route_file")))
+    route_file = input_file(rep, "route_file")
     if route_file is None:
         return original, extra_types, ego_type
     try:

@@ -30,7 +30,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from defix_sumo.errors import UserError
-from defix_sumo.record.reader import EpisodeLog, read_log
+from defix_sumo.record.reader import EpisodeLog, read_log, recorded_path
 from defix_sumo.sim.state import ActorState
 
 if TYPE_CHECKING:
@@ -437,3 +437,44 @@ def _resolve_file(raw: str | Path | None) -> Path | None:
         except Exception:  # noqa: BLE001 - no project root: the path is simply not here
             pass
     return None
+
+
+def attached_file(log_path: Path, prefix: str) -> Path | None:
+    """An input the log carries as an attachment (``network/`` or ``route/``), unpacked once.
+
+    Unpacked beside other unpacked attachments in the temporary folder, under the digest of its
+    bytes, so every replay of every copy of the log shares one file. ``None``: not attached.
+    """
+    import gzip
+    import hashlib
+    import tempfile
+
+    from defix_sumo.io_utils import atomic_write_bytes
+    from defix_sumo.record.reader import read_attachments
+
+    for name, data in sorted(read_attachments(log_path).items()):
+        if not name.startswith(prefix + "/"):
+            continue
+        filename = Path(name).name
+        if filename.endswith(".gz"):
+            data, filename = gzip.decompress(data), filename[: -len(".gz")]
+        digest = hashlib.sha256(data).hexdigest()[:16]
+        out = Path(tempfile.gettempdir()) / "defix_sumo_attachments" / digest / filename
+        if not out.is_file():
+            atomic_write_bytes(out, data)
+        return out
+    return None
+
+
+def input_file(rep: Replay, key: str, given: str | Path | None = None) -> Path | None:
+    """The network (``key="net_file"``) or route file (``"route_file"``) a replay uses.
+
+    ``given`` (an option) if any, else the path the log recorded when it is here, else the copy
+    attached to the log.
+    """
+    if given is not None:
+        return _resolve_file(given)
+    found = _resolve_file(recorded_path(rep.route_info.get(key), rep.log.path))
+    if found is None:
+        found = attached_file(rep.log.path, "network" if key == "net_file" else "route")
+    return found

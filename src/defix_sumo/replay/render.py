@@ -35,8 +35,8 @@ from defix_sumo.replay.load import (
     _fmt_num,
     _network,
     _num,
-    _resolve_file,
     _str,
+    input_file,
     load_replay,
 )
 from defix_sumo.sim.state import ActorState, EgoState, PrivilegedState
@@ -358,7 +358,7 @@ def render(
     scale = max(1, int(scale))
     out = Path(out)
     notes: list[str] = []
-    net_path = _resolve_file(net if net is not None else _str(rep.route_info.get("net_file")))
+    net_path = input_file(rep, "net_file", net)
     if net is not None and net_path is None:
         raise ReplayError(f"--net {net}: network file not found")
     source = "raster"

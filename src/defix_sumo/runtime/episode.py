@@ -460,7 +460,7 @@ class Episode:
             self._left_road = False
             self._ran_red_light = False
             if self._recorder is not None:
-                self._recorder.route_info(self._route_info())
+                self._recorder.route_info(self._route_info(), network=self.network)
             self._observe()
         except (SimulationError, libsumo.TraCIException) as exc:
             self._fail(exc)

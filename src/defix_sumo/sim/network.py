@@ -166,6 +166,28 @@ class NetworkMap:
         """(N, 2) centre line of a lane [m]."""
         return np.asarray(self._net.getLane(lane_id).getShape(), dtype=np.float64)
 
+    def lane_ids_near(self, points: np.ndarray, radius_m: float) -> list[tuple[str, str]]:
+        """The lanes and pedestrian crossings a drive along ``points`` ((N, 2) [m]) passes.
+
+        (lane id, ``"lane"`` or ``"crossing"``) of every normal lane and crossing with a shape
+        point within ``radius_m`` of one of ``points``, in network order.
+        """
+        pts = np.asarray(points, dtype=np.float64).reshape(-1, 2)
+        if not len(pts):
+            return []
+        found = []
+        for edge in self._net.getEdges(withInternal=True):
+            function = edge.getFunction()
+            if function not in ("", "normal", "crossing"):
+                continue
+            kind = "crossing" if function == "crossing" else "lane"
+            for lane in edge.getLanes():
+                shape = np.asarray(lane.getShape(), dtype=np.float64)
+                gap = np.min(np.linalg.norm(shape[:, None, :] - pts[None, :, :], axis=-1))
+                if gap <= radius_m:
+                    found.append((lane.getID(), kind))
+        return found
+
     def lane_line(self, lane_id: str) -> LaneLine:
         """A lane's centre line and width, built once per lane and kept."""
         line = self._lane_lines.get(lane_id)

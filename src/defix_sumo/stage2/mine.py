@@ -183,7 +183,7 @@ def _cause(inf: dict[str, Any]) -> tuple[str, str, dict[str, Any] | None]:
 
 def read_failures(log_path: Path) -> tuple[list[Occurrence], list[str]]:
     """The failures of one log, and notes on what could not be read."""
-    from defix_sumo.record.reader import LogReadError, read_log
+    from defix_sumo.record.reader import LogReadError, read_log, recorded_path
 
     notes: list[str] = []
     try:
@@ -212,8 +212,8 @@ def read_failures(log_path: Path) -> tuple[list[Occurrence], list[str]]:
             log=name,
             time_s=_num(inf.get("time_s"), 0.0),
             route_id=str(info.get("route_id", "")),
-            route_file=str(info.get("route_file", "")),
-            net_file=str(info.get("net_file", "")),
+            route_file=recorded_path(info.get("route_file"), log_path),
+            net_file=recorded_path(info.get("net_file"), log_path),
             route_set=str(info.get("route_set", "")),
             agent=str(info.get("agent", "")),
             seed=int(_num(info.get("seed"), 0.0)),
