@@ -79,7 +79,14 @@ def relative_within(path: str | Path, root: Path | None) -> str:
     """
     given = Path(path)
     base = Path.cwd() if root is None else Path(root)
-    try:
-        return given.resolve().relative_to(base.resolve()).as_posix()
-    except ValueError:
-        return given.as_posix()
+    # lexically first: a path through a link inside root (routes/ -> src/defix_sumo/assets/)
+    # keeps the name it was given; then with links resolved
+    for a, b in (
+        (os.path.abspath(given), os.path.abspath(base)),
+        (given.resolve(), base.resolve()),
+    ):
+        try:
+            return Path(a).relative_to(b).as_posix()
+        except ValueError:
+            continue
+    return given.as_posix()

@@ -1,13 +1,17 @@
 """Where the bundled town and route sets live, and how names on the command line resolve.
 
-The bundled ``networks/`` and ``routes/`` sit at the repository root (the design card's layout).
-They are found from ``$DEFIX_SUMO_ROOT``, the current directory, or the source checkout this
-package was installed from, in that order.
+The bundled ``networks/`` and ``routes/`` are package data (``defix_sumo/assets``, read with
+``importlib.resources``), so an installed wheel finds them; the repository's top-level
+``networks/`` and ``routes/`` are links to them (the design card's layout). A folder named by
+``$DEFIX_SUMO_ROOT``, or the current directory, that has its own ``networks/town05.net.xml``
+takes precedence: that is how a checkout with edited route sets is used. ``models/`` is not
+package data (``fetch-models`` copies it); it is looked up in the same places.
 """
 
 from __future__ import annotations
 
 import os
+from importlib import resources
 from pathlib import Path
 
 from defix_sumo.errors import UserError
@@ -31,20 +35,36 @@ class ResourceError(UserError, FileNotFoundError):
     """A named network or route set cannot be found."""
 
 
-def project_root() -> Path:
-    """The directory holding ``networks/`` and ``routes/``."""
-    candidates = []
+def package_assets() -> Path:
+    """The ``networks/`` and ``routes/`` shipped inside the package."""
+    return Path(str(resources.files("defix_sumo").joinpath("assets")))
+
+
+def configs_dir() -> Path:
+    """The shipped YAML configs (``configs/*.yaml``, package data)."""
+    return Path(str(resources.files("defix_sumo").joinpath("configs")))
+
+
+def _roots() -> list[Path]:
+    roots = []
     if os.environ.get("DEFIX_SUMO_ROOT"):
-        candidates.append(Path(os.environ["DEFIX_SUMO_ROOT"]))
-    candidates.append(Path.cwd())
-    candidates.append(Path(__file__).resolve().parents[2])
-    for root in candidates:
+        roots.append(Path(os.environ["DEFIX_SUMO_ROOT"]))
+    roots.append(Path.cwd())
+    roots.append(Path(__file__).resolve().parents[2])  # the source checkout, when there is one
+    return roots
+
+
+def project_root() -> Path:
+    """The folder whose ``networks/``, ``routes/`` and ``models/`` are used.
+
+    ``$DEFIX_SUMO_ROOT``, the current directory or the source checkout, the first that holds a
+    ``networks/town05.net.xml``; else the package's own assets (an installed wheel, run
+    anywhere), which hold no ``models/``.
+    """
+    for root in _roots():
         if (root / "networks" / f"{DEFAULT_NETWORK}.net.xml").is_file():
             return root
-    raise ResourceError(
-        "cannot find the bundled networks/ and routes/: run from the repository root or set "
-        "DEFIX_SUMO_ROOT (looked in: " + ", ".join(str(c) for c in candidates) + ")"
-    )
+    return package_assets()
 
 
 def resolve_network(name_or_path: str | None) -> Path:

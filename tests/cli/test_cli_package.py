@@ -59,6 +59,7 @@ def test_registry_lists_every_verb_in_help_order(capsys: pytest.CaptureFixture[s
         "loop",
         "report",
         "ship",
+        "fetch-models",
     ]
     assert {fn.__module__.rsplit(".", 1)[1] for fn in VERBS.values()} == set(VERB_MODULES)
     assert main([]) == 0

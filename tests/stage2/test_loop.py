@@ -147,8 +147,8 @@ def test_tiny_loop_killed_then_resumed_then_reported(tmp_path: Path) -> None:
     from defix_sumo.agents.policy_library import PolicyLibrary
 
     # the run's library and the shipped one name the IL net their policies read
-    assert PolicyLibrary(run / "lib").il_checkpoint == "models/il_d2/best.pt"
-    assert PolicyLibrary(shipped).il_checkpoint == "models/il_d2/best.pt"
+    assert PolicyLibrary(run / "lib").il_checkpoint == "models/il/best.pt"
+    assert PolicyLibrary(shipped).il_checkpoint == "models/il/best.pt"
     assert card["evaluation"]["short"]["mean"] == scores["sets"]["short"]["mean"]
     assert set(card["sha256"]) == {"classifier/best.pt", "stuck_vehicle_iter0/best.pt"}
     for path in shipped.rglob("*"):

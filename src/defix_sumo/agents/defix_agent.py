@@ -237,7 +237,10 @@ def defix_from_library(
     from defix_sumo.resources import project_root
 
     lib = Path(library)
-    recorded = PolicyLibrary(lib).il_checkpoint
-    il = il_checkpoint or project_root() / (recorded or DEFAULT_IL)
+    recorded = Path(PolicyLibrary(lib).il_checkpoint or DEFAULT_IL)
+    # a recorded path is the project's (models/il/best.pt): in this project, or beside the
+    # library in a fetched models/ folder (DIR/models/defix beside DIR/models/il)
+    candidates = [project_root() / recorded, lib.resolve().parent.parent / recorded]
+    il = il_checkpoint or next((c for c in candidates if c.is_file()), candidates[0])
     clf = classifier_checkpoint or lib / "classifier" / "best.pt"
     return DefixAgent(il, clf, lib, switch)

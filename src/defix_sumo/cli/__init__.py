@@ -28,6 +28,7 @@ from defix_sumo.cli import (
     learning,
     loop,
     mine,
+    models,
     replay,
     rl,
     town,
@@ -53,6 +54,7 @@ VERBS: dict[str, Callable[[list[str]], int]] = {
     "loop": loop.cmd_loop,
     "report": loop.cmd_report,
     "ship": loop.cmd_ship,
+    "fetch-models": models.cmd_fetch_models,
 }
 """Verb → handler, in the order ``--help`` lists them; later stages register theirs here."""
 

@@ -47,7 +47,7 @@ def cmd_train_classifier(argv: list[str]) -> int:
         "(DATA/policies, --mini-seeds)",
     )
     p.add_argument(
-        "--checkpoint", default=None, help="IL agent that drives (default: models/il_d2/best.pt)"
+        "--checkpoint", default=None, help="IL agent that drives (default: models/il/best.pt)"
     )
     args = p.parse_args(argv)
     from defix_sumo.config import ConfigError, refuse_reported_set
@@ -59,7 +59,7 @@ def cmd_train_classifier(argv: list[str]) -> int:
         p.error(str(exc))
     from defix_sumo.agents.registry import AgentSpec
     from defix_sumo.config import load_yaml
-    from defix_sumo.resources import project_root, resolve_network, resolve_routes
+    from defix_sumo.resources import configs_dir, project_root, resolve_network, resolve_routes
     from defix_sumo.stage2.classifier_data import (
         ClassifierDrives,
         collect_labelled,
@@ -73,10 +73,10 @@ def cmd_train_classifier(argv: list[str]) -> int:
 
     cfg = load_yaml(
         TrainClassifierConfig,
-        args.config or project_root() / "src" / "defix_sumo" / "configs" / "classifier.yaml",
+        args.config or configs_dir() / "classifier.yaml",
     )
     names, class_of_kind = library_classes(args.library, args.policies)
-    il = args.checkpoint or str(project_root() / "models" / "il_d2" / "best.pt")
+    il = args.checkpoint or str(project_root() / "models" / "il" / "best.pt")
 
     def files(routes: str) -> list[Path]:
         found = resolve_routes(routes)[1]

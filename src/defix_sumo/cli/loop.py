@@ -26,12 +26,12 @@ def cmd_loop(argv: list[str]) -> int:
     args = p.parse_args(argv)
     from dataclasses import replace
 
-    from defix_sumo.resources import project_root
+    from defix_sumo.resources import configs_dir
     from defix_sumo.stage2.loop import LoopConfig, run_loop
     from defix_sumo.stage2.report import render_report
 
     path = Path(args.config)
-    bundled = project_root() / "src" / "defix_sumo" / "configs" / path.name
+    bundled = configs_dir() / path.name
     if not path.is_file() and path.parent == Path(".") and bundled.is_file():  # a bare name
         path = bundled
     cfg = LoopConfig.load(path)

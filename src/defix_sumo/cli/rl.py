@@ -23,7 +23,7 @@ def cmd_train_rl(argv: list[str]) -> int:
     p.add_argument(
         "--il-checkpoint",
         default=None,
-        help="IL net whose frozen features are the state (default: models/il_d2/best.pt)",
+        help="IL net whose frozen features are the state (default: models/il/best.pt)",
     )
     args = p.parse_args(argv)
     from dataclasses import replace
@@ -49,7 +49,7 @@ def cmd_train_rl(argv: list[str]) -> int:
         from defix_sumo.resources import ResourceError
 
         raise ResourceError(f"not mini-scenarios (no defix.mini.* params): {', '.join(plain[:3])}")
-    il = Path(args.il_checkpoint or project_root() / "models" / "il_d2" / "best.pt")
+    il = Path(args.il_checkpoint or project_root() / "models" / "il" / "best.pt")
     failure = Counter(s.failure for s in specs if s).most_common(1)[0][0]
     scenario_kind = Counter(s.scenario_kind for s in specs if s).most_common(1)[0][0]
     out: Path = args.out

@@ -1,7 +1,7 @@
 # The smallest loop that runs every step (the smoke tests, ~2 min on 2 cores): one iteration, the
 # first `train` route (a stuck car the IL agent waits behind), one short route to evaluate on.
 iterations: 1
-il_checkpoint: models/il_d2/best.pt
+il_checkpoint: models/il/best.pt
 train_routes: train-fit  # train less its validation routes
 train_limit: 1
 train_seeds: [0]

@@ -99,7 +99,7 @@ class LoopConfig:
     """The range each numeric field must lie in (checked on load, :mod:`defix_sumo.config`)."""
 
     iterations: int = 2
-    il_checkpoint: str = "models/il_d2/best.pt"
+    il_checkpoint: str = "models/il/best.pt"
     """The IL agent DeFIX starts from (relative paths: to the project root)."""
     net_file: str | None = None
     """The SUMO network every drive runs on (``None`` = the bundled town). With your own
