@@ -47,6 +47,7 @@ def test_registry_lists_every_verb_in_help_order(capsys: pytest.CaptureFixture[s
         "build-town",
         "make-routes",
         "validate",
+        "town-map",
         "replay",
         "stage1",
         "collect",

@@ -263,13 +263,17 @@ def test_render_pngs_around_an_infraction_with_markers(synth_log: Path, tmp_path
     assert len(list(out.glob("frame_*.png"))) == res2.frames == 10
 
 
-def test_render_a_png_strip_of_evenly_spaced_frames(synth_log: Path, tmp_path: Path) -> None:
+def test_render_a_png_strip_of_its_key_moments(synth_log: Path, tmp_path: Path) -> None:
+    from defix_sumo.replay.render import key_moments
+
     out = tmp_path / "fig" / "strip.png"
     res = render(synth_log, out, t_from=2.0, t_to=4.0, scale=1, strip=3)
     img = cv2.imread(str(out))
     single = cv2.imread(str(next(iter(_single_frame(synth_log, tmp_path)))))
     h, w = single.shape[:2]
-    assert res.frames == 41 and img.shape[:2] == (h, 3 * w + 2 * STRIP_GAP_PX)
+    tiles = len(key_moments(load_replay(synth_log), 2.0, 4.0, 3))
+    assert tiles >= 3
+    assert res.frames == 41 and img.shape[:2] == (h, tiles * w + (tiles - 1) * STRIP_GAP_PX)
     # the gaps are white, the tiles are not
     assert (img[:, w : w + STRIP_GAP_PX] == 255).all() and not (img[:, :w] == 255).all()
 
@@ -508,3 +512,18 @@ def test_export_keeps_the_users_own_vtypes(tmp_path: Path, town: NetworkMap) -> 
     sc = load_scenario(tmp_path / "out.rou.xml", town)
     assert sc.ego.vtype == "my_car" and sc.ego.length_m == 4.0
     assert {a.actor_id: a.vtype for a in sc.actors}["stuck_vehicle_0"] == "my_truck"
+
+
+def test_a_strip_shows_start_each_infraction_the_policy_switches_and_end() -> None:
+    from defix_sumo.record.reader import EpisodeLog
+    from defix_sumo.replay.load import Replay
+    from defix_sumo.replay.render import key_moments
+
+    policy = [(t / 10, {"name": "il" if t < 50 or t >= 80 else "rl:stuck"}) for t in range(100)]
+    infractions = [{"time_s": 6.0}, {"time_s": 6.2}, {"time_s": 20.0}]  # the last is outside
+    rep = Replay(log=EpisodeLog(path=Path("x.mcap")), policy=policy, infractions=infractions)
+    # start, both infractions (0.2 s apart: each keeps its frame), the two switches, end
+    assert key_moments(rep, 0.0, 9.9, 4) == [0.0, 5.0, 6.0, 6.2, 8.0, 9.9]
+    # a standing drive with nothing in it: evenly spaced, as many as asked
+    quiet = Replay(log=EpisodeLog(path=Path("y.mcap")), policy=[(0.0, {"name": "il"})])
+    assert key_moments(quiet, 0.0, 9.0, 4) == [0.0, 3.0, 6.0, 9.0]

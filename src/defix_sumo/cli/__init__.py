@@ -42,6 +42,7 @@ VERBS: dict[str, Callable[[list[str]], int]] = {
     "build-town": town.cmd_build_town,
     "make-routes": town.cmd_make_routes,
     "validate": validate.cmd_validate,
+    "town-map": town.cmd_town_map,
     "replay": replay.cmd_replay,
     "stage1": learning.cmd_stage1,
     "collect": learning.cmd_collect,

@@ -55,7 +55,12 @@ def _add_run_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--limit", type=int, default=None, help="use only the first N routes")
     p.add_argument("--seeds", type=_seeds, default=(0,), help="seeds, e.g. 0,1,2 or 0..19")
     p.add_argument("--workers", type=int, default=1, help="parallel SUMO processes")
-    p.add_argument("--backend", choices=tuple(BACKENDS), default="process")
+    p.add_argument(
+        "--backend",
+        choices=tuple(BACKENDS),
+        default="process",
+        help="where route jobs run: local processes, or a Ray cluster (--address)",
+    )
     p.add_argument("--address", default=None, help="Ray cluster address (with --backend ray)")
     p.add_argument("--config", default=None, help="YAML episode config (see docs/configuration.md)")
     p.add_argument("--vehicles", type=int, default=None, help="background vehicles [count]")

@@ -39,8 +39,8 @@ def _train_config(args: argparse.Namespace) -> Any:
 def cmd_collect(argv: list[str]) -> int:
     """Drive routes with the autopilot and store a dataset sample every 10 steps (D0)."""
     p = VerbParser(prog="defix_sumo collect", description=cmd_collect.__doc__)
-    p.add_argument("--agent", default="autopilot")
-    p.add_argument("--checkpoint", default=None)
+    p.add_argument("--agent", default="autopilot", help="the expert that drives and labels")
+    p.add_argument("--checkpoint", default=None, help="checkpoint of a learned --agent")
     p.add_argument("--out", required=True, type=Path, help="dataset root")
     p.add_argument("--part", default="d0", help="dataset part name")
     p.add_argument("--samples", type=int, default=None, help="stop once the part has N samples")
@@ -113,10 +113,10 @@ def cmd_collect(argv: list[str]) -> int:
 def cmd_train_il(argv: list[str]) -> int:
     """Train the IL brake classifier on a dataset (all parts) with validation on held-out routes."""
     p = VerbParser(prog="defix_sumo train-il", description=cmd_train_il.__doc__)
-    p.add_argument("--data", required=True, type=Path)
+    p.add_argument("--data", required=True, type=Path, help="dataset root (collect --out)")
     p.add_argument("--out", required=True, type=Path, help="checkpoint directory")
     p.add_argument("--config", default=None, help="YAML (default: configs/il.yaml)")
-    p.add_argument("--epochs", type=int, default=None)
+    p.add_argument("--epochs", type=int, default=None, help="override the config's epochs")
     args = p.parse_args(argv)
     from defix_sumo.stage1.train_il import train_il
 
@@ -130,12 +130,14 @@ def cmd_dagger(argv: list[str]) -> int:
     """DAgger: the IL agent drives, the autopilot corrects; append D1, D2 and retrain each round."""
     p = VerbParser(prog="defix_sumo dagger", description=cmd_dagger.__doc__)
     p.add_argument("--checkpoint", required=True, type=Path, help="IL checkpoint trained on D0")
-    p.add_argument("--data", required=True, type=Path)
-    p.add_argument("--out", required=True, type=Path)
-    p.add_argument("--rounds", type=int, default=2)
+    p.add_argument(
+        "--data", required=True, type=Path, help="dataset root with D0; rounds add D1, D2, ..."
+    )
+    p.add_argument("--out", required=True, type=Path, help="one folder per round")
+    p.add_argument("--rounds", type=int, default=2, help="DAgger rounds")
     p.add_argument("--samples", type=int, default=None, help="samples budget per round")
     p.add_argument("--train-config", dest="train_config", default=None, help="train-il YAML")
-    p.add_argument("--epochs", type=int, default=None)
+    p.add_argument("--epochs", type=int, default=None, help="override the config's epochs")
     p.add_argument(
         "--mode",
         choices=("takeover", "label"),
@@ -177,11 +179,11 @@ def cmd_dagger(argv: list[str]) -> int:
 def cmd_stage1(argv: list[str]) -> int:
     """Stage 1 end to end: collect D0, train IL, DAgger ×2, evaluate all agents → Table I."""
     p = VerbParser(prog="defix_sumo stage1", description=cmd_stage1.__doc__)
-    p.add_argument("--out", required=True, type=Path)
+    p.add_argument("--out", required=True, type=Path, help="the run folder (resumed)")
     p.add_argument("--report", type=Path, default=None, help="write the markdown table here")
     p.add_argument("--config", default=None, help="YAML Stage1Config (d0_samples, eval_seeds, ...)")
     p.add_argument("--train-config", default=None, help="train-il YAML")
-    p.add_argument("--workers", type=int, default=None)
+    p.add_argument("--workers", type=int, default=None, help="parallel SUMO processes")
     args = p.parse_args(argv)
     from dataclasses import replace
 

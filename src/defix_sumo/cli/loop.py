@@ -53,8 +53,14 @@ def cmd_loop(argv: list[str]) -> int:
 def cmd_report(argv: list[str]) -> int:
     """Render a loop run's Table II (markdown) and infractions chart."""
     p = VerbParser(prog="defix_sumo report", description=cmd_report.__doc__)
-    p.add_argument("run", type=Path, help="a loop run directory")
+    p.add_argument("run", type=Path, nargs="?", default=None, help="a loop run directory")
+    p.add_argument(
+        "--run", dest="run_option", type=Path, default=None, help="the same, as loop names it"
+    )
     args = p.parse_args(argv)
+    args.run = args.run or args.run_option
+    if args.run is None:
+        p.error("give the loop run directory: report RUN (or --run RUN)")
     from defix_sumo.stage2.report import render_report
 
     print(render_report(args.run))

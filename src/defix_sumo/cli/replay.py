@@ -76,7 +76,10 @@ def cmd_replay(argv: list[str]) -> int:
         "--scale", type=int, default=4, help="upscaling of the 128 px raster (default 4)"
     )
     g.add_argument(
-        "--strip", type=int, default=4, help="frames side by side in an OUT.png (default 4)"
+        "--strip",
+        type=int,
+        default=4,
+        help="frames of an OUT.png: start, each infraction, policy switches, end (then evenly)",
     )
     e = p.add_argument_group("scenario export")
     e.add_argument(

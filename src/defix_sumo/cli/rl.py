@@ -11,19 +11,28 @@ from defix_sumo.cli.common import VerbParser
 def cmd_train_rl(argv: list[str]) -> int:
     """Train one DQN policy on mini-scenarios and add it to the policy library."""
     p = VerbParser(prog="defix_sumo train-rl", description=cmd_train_rl.__doc__)
-    p.add_argument("--scenarios", required=True, help="a mini-scenario file or a directory of them")
+    p.add_argument(
+        "--routes",
+        "--scenarios",
+        dest="scenarios",
+        required=True,
+        help="a mini-scenario file or a directory of them (--scenarios: the older name)",
+    )
     p.add_argument(
         "--out", required=True, type=Path, help="LIB_DIR/NAME: the policy's folder in a library"
     )
     p.add_argument("--config", default=None, help="YAML (default: configs/rl.yaml)")
     p.add_argument("--frames", type=int, default=None, help="decisions to collect")
     p.add_argument("--workers", type=int, default=None, help="collector processes")
-    p.add_argument("--seed", type=int, default=None)
+    p.add_argument("--seed", type=int, default=None, help="the run's seed (default: the config's)")
     p.add_argument("--net", default=None, help="the minis' SUMO network (default: the town)")
     p.add_argument(
+        "--checkpoint",
         "--il-checkpoint",
+        dest="il_checkpoint",
         default=None,
-        help="IL net whose frozen features are the state (default: models/il/best.pt)",
+        help="IL net whose frozen features are the state (default: models/il/best.pt; "
+        "--il-checkpoint: the older name)",
     )
     args = p.parse_args(argv)
     from dataclasses import replace

@@ -448,6 +448,7 @@ def attached_file(log_path: Path, prefix: str) -> Path | None:
     import gzip
     import hashlib
     import tempfile
+    import zlib
 
     from defix_sumo.io_utils import atomic_write_bytes
     from defix_sumo.record.reader import read_attachments
@@ -457,7 +458,10 @@ def attached_file(log_path: Path, prefix: str) -> Path | None:
             continue
         filename = Path(name).name
         if filename.endswith(".gz"):
-            data, filename = gzip.decompress(data), filename[: -len(".gz")]
+            try:
+                data, filename = gzip.decompress(data), filename[: -len(".gz")]
+            except (OSError, EOFError, zlib.error):  # a damaged log's attachment: not usable
+                continue
         digest = hashlib.sha256(data).hexdigest()[:16]
         out = Path(tempfile.gettempdir()) / "defix_sumo_attachments" / digest / filename
         if not out.is_file():

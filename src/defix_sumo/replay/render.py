@@ -38,6 +38,7 @@ from defix_sumo.replay.load import (
     _str,
     input_file,
     load_replay,
+    policy_segments,
 )
 from defix_sumo.sim.state import ActorState, EgoState, PrivilegedState
 
@@ -426,9 +427,9 @@ def render(
     elif out.suffix.lower() == ".png":
         from defix_sumo.io_utils import atomic_write_bytes
 
-        # keep only the frame nearest each of `strip` evenly spaced times, not the whole range
+        # keep only the frame nearest each key moment, not the whole range
         last = max(t for t in times if first[0] - 1e-9 <= t <= hi + 1e-9)
-        targets = np.linspace(first[0], last, max(1, int(strip)))
+        targets = np.asarray(key_moments(rep, first[0], last, strip))
         nearest: list[tuple[float, np.ndarray] | None] = [None] * len(targets)
         for t, img in _chain(first, iter_frames):
             n += 1
@@ -463,6 +464,38 @@ def render(
             n += 1
             end_s = t
     return RenderResult(out, n, source, start_s, end_s, fps, tuple(notes))
+
+
+KEY_MOMENT_MIN_GAP_S = 0.5
+"""Two key moments closer than this are one frame of a strip [s] (infractions always keep
+theirs)."""
+MAX_STRIP_SWITCHES = 8
+"""Most policy switches a strip shows, when ``--strip`` asks for fewer frames than that."""
+
+
+def key_moments(rep: Replay, start_s: float, end_s: float, strip: int) -> list[float]:
+    """The times a ``*.png`` strip shows: start, each infraction, the policy switches, end.
+
+    Every infraction in ``[start_s, end_s]`` gets its frame, and so does every policy switch
+    (at most ``max(strip, MAX_STRIP_SWITCHES)`` of them, evenly chosen); when the key moments
+    are fewer than ``strip``, evenly spaced times fill the rest. A standing ego makes evenly
+    spaced frames alike; the moments where something happens do not.
+    """
+    inside = [t for t in (_num(i.get("time_s")) for i in rep.infractions) if start_s <= t <= end_s]
+    switches = [seg["start_s"] for seg in policy_segments(rep)[1:]]
+    switches = [t for t in switches if start_s < t < end_s]
+    room = max(int(strip), MAX_STRIP_SWITCHES)
+    if len(switches) > room:
+        switches = [switches[int(i)] for i in np.linspace(0, len(switches) - 1, room)]
+    moments = sorted({start_s, end_s, *inside, *switches})
+    if len(moments) < strip:
+        fill = np.linspace(start_s, end_s, int(strip) - len(moments) + 2)[1:-1]
+        moments = sorted({*moments, *(float(t) for t in fill)})
+    kept: list[float] = []
+    for t in moments:
+        if not kept or t - kept[-1] >= KEY_MOMENT_MIN_GAP_S or t in inside:
+            kept.append(t)
+    return kept
 
 
 def _chain(
