@@ -7,11 +7,14 @@ from typing import Any
 
 import pytest
 
+from defix_sumo.agents.autopilot import AutopilotConfig
+from defix_sumo.agents.overtaker import OvertakerConfig
 from defix_sumo.agents.switching import SwitchConfig
 from defix_sumo.config import ConfigError, from_dict
 from defix_sumo.control.low_level import ControlConfig
 from defix_sumo.envs.driving import EnvConfig
 from defix_sumo.runtime.episode import EpisodeConfig
+from defix_sumo.sensors.raster_config import RasterConfig
 from defix_sumo.sim.reward import RewardWeights
 from defix_sumo.sim.traffic import TrafficConfig
 from defix_sumo.sim.world import WorldConfig
@@ -30,6 +33,9 @@ CASES: list[tuple[type, dict[str, Any], dict[str, Any], str]] = [
     (ControlConfig, {"steer_kp": [1]}, {"max_throttle": 2.0}, "max_throttle"),
     (EnvConfig, {"decision_period": 2.5}, {"approach_share": 1.5}, "approach_share"),
     (SwitchConfig, {"vote_every": "5"}, {"vote_every": 0}, "vote_every"),
+    (AutopilotConfig, {"ego_ray_m": "far"}, {"ego_ray_m": -1.0}, "ego_ray_m"),
+    (OvertakerConfig, {"wait_s": None}, {"give_up_s": 0.0}, "give_up_s"),
+    (RasterConfig, {"size_px": 128.0}, {"ego_row_frac": 1.2}, "ego_row_frac"),
     (TrainRLConfig, {"frames": "30k"}, {"lr": 0.0}, "lr"),
     (TrainClassifierConfig, {"epochs": True}, {"lr": -1e-3}, "lr"),
     (LoopConfig, {"iterations": "two"}, {"workers": 0}, "workers"),

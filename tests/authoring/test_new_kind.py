@@ -106,6 +106,20 @@ def test_a_kind_registered_in_a_test_runs_authoring_evaluate_mine_and_export(
         assert written.stat().st_mode & 0o044  # readable by others
 
 
+def test_a_registered_kind_that_blocks_the_lane_counts_as_stuck() -> None:
+    from dataclasses import replace
+
+    from defix_sumo.sim.scenario_kinds import stuck_kinds
+
+    assert stuck_kinds() == {"stuck_vehicle", "static_obstacle"}
+    register_kind(replace(PARKED_VAN, name="parked_truck", blocks_lane=True))
+    try:
+        assert "parked_truck" in stuck_kinds()
+    finally:
+        unregister_kind("parked_truck")
+    assert "parked_truck" not in stuck_kinds()
+
+
 def test_a_kind_is_registered_once_and_the_bundled_ones_stay() -> None:
     with pytest.raises(ValueError, match="registered already"):
         register_kind(SCENARIO_KINDS["stuck_vehicle"])

@@ -32,19 +32,37 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, ClassVar
 
 from defix_sumo.agents.base import Decision, PrivilegedInputs
-from defix_sumo.sim.scenario_kinds import STUCK_KINDS
+from defix_sumo.config import AT_LEAST_0, Bound
+from defix_sumo.sim.scenario_kinds import stuck_kinds
 from defix_sumo.sim.state import ActorState, PrivilegedState
-
-STUCK_ROLES = STUCK_KINDS
-"""Actor roles whose blocking counts as a stuck-vehicle hazard (the ξ term of the reward)."""
 
 
 @dataclass(frozen=True, slots=True)
 class AutopilotConfig:
     """Thresholds of the brake rules (defaults = the authors' autopilot, see module docs)."""
+
+    BOUNDS: ClassVar[dict[str, Bound]] = {
+        name: AT_LEAST_0
+        for name in (
+            "light_min_stop_m",
+            "light_margin_m",
+            "light_past_tolerance_m",
+            "walker_behind_m",
+            "walker_ahead_m",
+            "walker_moving_mps",
+            "walker_disc_radius_m",
+            "ego_ray_m",
+            "vehicle_min_range_m",
+            "vehicle_headway_s",
+            "vehicle_max_bearing_deg",
+            "vehicle_max_heading_diff_deg",
+            "vehicle_max_lateral_m",
+        )
+    }
+    """The range each numeric field must lie in (checked on load, :mod:`defix_sumo.config`)."""
 
     light_min_stop_m: float = 6.0
     """Minimum trigger distance before a red/yellow stop line [m]."""
@@ -91,7 +109,8 @@ def hazard_flags(state: PrivilegedState, config: AutopilotConfig | None = None) 
         ``red_light_id`` (tls id), ``pedestrian_id``, ``vehicle_id`` (the nearest actor that
         triggered the rule, ``""`` if none), ``pedestrian_role``, ``vehicle_role`` (their roles) and
         ``is_stuck_vehicle_hazard`` (the vehicle rule fired for an actor whose role is in
-        :data:`STUCK_ROLES`; a background car queued behind a stuck one does not count).
+        :func:`~defix_sumo.sim.scenario_kinds.stuck_kinds`; a background car queued behind a
+        stuck one does not count).
     """
     c = config or AutopilotConfig()
     ego = state.ego
@@ -174,7 +193,7 @@ def hazard_flags(state: PrivilegedState, config: AutopilotConfig | None = None) 
         "pedestrian_role": walker.role if walker is not None else "",
         "vehicle_id": veh_id,
         "vehicle_role": veh_role,
-        "is_stuck_vehicle_hazard": bool(veh_id) and veh_role in STUCK_ROLES,
+        "is_stuck_vehicle_hazard": bool(veh_id) and veh_role in stuck_kinds(),
     }
 
 

@@ -19,16 +19,25 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
-from typing import Any
+from typing import Any, ClassVar
 
 from defix_sumo.agents.autopilot import AutopilotConfig, hazard_flags
 from defix_sumo.agents.base import Decision, PrivilegedInputs
+from defix_sumo.config import AT_LEAST_0, POSITIVE, Bound
 from defix_sumo.metrics.leaderboard import BLOCKED_SPEED_MPS as STANDSTILL_MPS
 
 
 @dataclass(frozen=True, slots=True)
 class OvertakerConfig:
     """When to pass and when the pass is over."""
+
+    BOUNDS: ClassVar[dict[str, Bound]] = {
+        "wait_s": AT_LEAST_0,
+        "clear_behind_m": AT_LEAST_0,
+        "give_up_s": POSITIVE,
+        "step_s": POSITIVE,
+    }
+    """The range each numeric field must lie in (checked on load, :mod:`defix_sumo.config`)."""
 
     wait_s: float = 2.0
     """Standing time behind a stuck actor before the pass starts [s]."""

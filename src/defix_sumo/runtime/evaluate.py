@@ -28,7 +28,7 @@ from defix_sumo.runtime.workers import run_jobs
 from defix_sumo.sim.mini_scenario import mini_spec
 from defix_sumo.sim.network import NetworkMap
 from defix_sumo.sim.scenario_file import Scenario, load_scenario
-from defix_sumo.sim.scenario_kinds import STUCK_KINDS
+from defix_sumo.sim.scenario_kinds import stuck_kinds
 
 logger = logging.getLogger(__name__)
 
@@ -65,7 +65,7 @@ def estimated_steps(scenario: Scenario, network: NetworkMap, episode: EpisodeCon
     length_m = sum(network.edge_length(e) for e in scenario.ego.edges)
     dt = episode.world.step_length_s
     steps = length_m / max(episode.control.cruise_speed_mps, 0.1) / dt
-    if any(a.kind in STUCK_KINDS for a in scenario.actors):
+    if any(a.kind in stuck_kinds() for a in scenario.actors):
         steps += BLOCKED_TIME_S / dt
     return steps
 

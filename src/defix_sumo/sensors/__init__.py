@@ -15,8 +15,8 @@ Pure numpy/OpenCV: nothing here imports torch.
 Owns: :mod:`.bev`, :mod:`.static_map`, :mod:`.route_projection`, :mod:`.raster_config`,
 :mod:`.degradation` and :mod:`.render`.
 
-May import: ``sim`` (the state it draws). Never ``agents`` or above: a sensor is the same for
-every agent (``tests/test_layers.py``).
+May import: ``sim`` (the state it draws) and the foundation modules. Never ``agents`` or above:
+a sensor is the same for every agent (``tests/test_layers.py``).
 """
 
 from defix_sumo.sensors.bev import SIGNAL_CHANNELS, BevRasterizer

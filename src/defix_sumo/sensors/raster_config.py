@@ -9,6 +9,9 @@ front camera would show) and the few rows below the ego show what is right behin
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import ClassVar
+
+from defix_sumo.config import AT_LEAST_0, AT_LEAST_1, POSITIVE, SHARE, Bound
 
 CHANNELS: tuple[str, ...] = (
     "road",
@@ -48,6 +51,16 @@ class RasterConfig:
             person would be about one pixel and vanish under any degradation.
         stop_line_thickness_px: Thickness of the stop lines in the light channels [px].
     """
+
+    BOUNDS: ClassVar[dict[str, Bound]] = {
+        "size_px": AT_LEAST_1,
+        "m_per_px": POSITIVE,
+        "ego_row_frac": SHARE,
+        "route_width_m": POSITIVE,
+        "pedestrian_min_size_m": AT_LEAST_0,
+        "stop_line_thickness_px": AT_LEAST_1,
+    }
+    """The range each numeric field must lie in (checked on load, :mod:`defix_sumo.config`)."""
 
     size_px: int = 128
     m_per_px: float = 0.4

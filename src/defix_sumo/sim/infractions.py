@@ -21,7 +21,7 @@ from defix_sumo.metrics.leaderboard import (
     ROUTE_DEVIATION_M,
     route_timeout_s,
 )
-from defix_sumo.sim.scenario_kinds import STUCK_KINDS
+from defix_sumo.sim.scenario_kinds import stuck_kinds
 from defix_sumo.sim.state import ActorState, EgoState, Infraction, PrivilegedState
 
 CONTACT_RELEASE_MARGIN_M = 0.5
@@ -312,7 +312,7 @@ def _held_up(kind: str, t: float, ego: EgoState, actors: tuple[ActorState, ...])
     doing.
     """
     blocker = _closest_ahead(ego, actors)
-    root = _closest_ahead(ego, actors, max_ahead_m=60.0, roles=STUCK_KINDS)
+    root = _closest_ahead(ego, actors, max_ahead_m=60.0, roles=stuck_kinds())
     cause = root or blocker
     return Infraction(
         kind,

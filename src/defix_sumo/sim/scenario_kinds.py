@@ -173,23 +173,36 @@ SCENARIO_KINDS: dict[str, ScenarioKind] = {
 }
 """Kind name → its entry, in the order the loop breaks ties between kinds."""
 
-STUCK_KINDS = frozenset(k.name for k in SCENARIO_KINDS.values() if k.blocks_lane)
-"""The kinds that block the ego's lane for good (``blocks_lane``), as the bundled registry has
-them."""
+_stuck_kinds: frozenset[str] | None = None
+
+
+def stuck_kinds() -> frozenset[str]:
+    """The kinds that block the ego's lane for good (``blocks_lane``), registered ones included.
+
+    Kept between registry changes: the autopilot asks every step.
+    """
+    global _stuck_kinds
+    if _stuck_kinds is None:
+        _stuck_kinds = frozenset(k.name for k in SCENARIO_KINDS.values() if k.blocks_lane)
+    return _stuck_kinds
 
 
 def register_kind(kind: ScenarioKind) -> None:
     """Add ``kind`` to the registry (a new kind, or one a test or a plug-in defines)."""
+    global _stuck_kinds
     if kind.name in SCENARIO_KINDS:
         raise ValueError(f"scenario kind {kind.name!r} is registered already")
     SCENARIO_KINDS[kind.name] = kind
+    _stuck_kinds = None
 
 
 def unregister_kind(name: str) -> None:
     """Remove a kind :func:`register_kind` added (the bundled ones stay)."""
+    global _stuck_kinds
     if name in _BUNDLED:
         raise ValueError(f"scenario kind {name!r} is bundled")
     SCENARIO_KINDS.pop(name, None)
+    _stuck_kinds = None
 
 
 def vtype_elements() -> tuple[str, ...]:
