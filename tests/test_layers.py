@@ -24,6 +24,7 @@ from pathlib import Path
 import defix_sumo
 
 PACKAGE_ROOT = Path(defix_sumo.__file__).parent
+PREFIX = "defix_sumo."
 
 ORDER = (
     "errors",
@@ -72,11 +73,16 @@ def _source_imports() -> dict[str, list[tuple[int, str]]]:
                 base = node.module
                 for alias in node.names:  # ``from defix_sumo.sim import world`` is sim.world
                     sub = f"{base}.{alias.name}"
-                    edges.append((node.lineno, sub if sub[11:] in modules else base))
+                    inner = sub.removeprefix(PREFIX)
+                    edges.append((node.lineno, sub if inner in modules else base))
             elif isinstance(node, ast.Import):
                 edges.extend((node.lineno, alias.name) for alias in node.names)
     return {
-        name: [(line, m[11:]) for line, m in edges if m.startswith("defix_sumo.")]
+        name: [
+            (line, m.removeprefix("defix_sumo."))
+            for line, m in edges
+            if m.startswith("defix_sumo.")
+        ]
         for name, edges in found.items()
     }
 

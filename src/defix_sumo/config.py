@@ -118,13 +118,15 @@ def _fits(value: Any, hint: Any) -> bool:
     return True  # a type this reader does not check (a callable, a class of the project)
 
 
-def check_values(cls: type, data: Mapping[str, Any], where: str) -> None:
+def check_values(
+    cls: type, data: Mapping[str, Any], where: str, hints: Mapping[str, Any] | None = None
+) -> None:
     """Refuse a value of the wrong type or outside the range ``cls.BOUNDS`` gives its field.
 
     Raises:
         ConfigError: naming ``where.key``, what was expected and what was given.
     """
-    hints = get_type_hints(cls)
+    hints = get_type_hints(cls) if hints is None else hints
     bounds: Mapping[str, Bound] = getattr(cls, "BOUNDS", {})
     for name, value in data.items():
         hint = hints.get(name, Any)
@@ -156,7 +158,7 @@ def from_dict(cls: type[T], data: dict[str, Any] | None, where: str = "config") 
     unknown = sorted(set(data) - set(fields))
     if unknown:
         raise ConfigError(f"{where}: unknown key(s) {unknown}; expected some of {sorted(fields)}")
-    check_values(cls, data, where)
+    check_values(cls, data, where, hints)
     kwargs: dict[str, Any] = {}
     for name, value in data.items():
         hint = hints[name]
