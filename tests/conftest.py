@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -10,6 +11,11 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 EVAL_ROUTE = ROOT / "routes" / "short" / "short_00.rou.xml"
+
+
+# A test drives what it tests: runs stored by an earlier session (or by a user's main job) in the
+# default evaluation cache must not stand in for it. Tests of the cache name their own folder.
+os.environ["DEFIX_SUMO_EVAL_CACHE"] = "off"
 
 
 def pytest_addoption(parser: pytest.Parser) -> None:

@@ -17,7 +17,7 @@ from pathlib import Path
 from defix_sumo.errors import UserError
 
 DEFAULT_NETWORK = "town05"
-ROUTE_SETS = ("train", "short", "long", "mini", "val", "train-fit")
+ROUTE_SETS = ("train", "short", "long", "mini", "val", "train-fit", "val-long")
 
 VALIDATION_EVERY_N = 6
 """Every 6th route of ``train`` (``train_05``, ``train_11``, ..., ``train_47``: 8 of 48) is a

@@ -16,6 +16,7 @@ from defix_sumo.authoring.route_sets import (
     MIN_SPACING,
     REPO_ROOT,
     SET_NAMES,
+    VALIDATION_SETS,
     Town,
     generate_route_sets,
     load_town,
@@ -37,7 +38,9 @@ EXPECTED = {  # set -> (min count, length range [m], scenarios per route)
     "train": (40, (300.0, 1500.0), (1, 4)),
     "short": (32, (300.0, 800.0), (1, 3)),
     "long": (9, (1500.0, 4000.0), (3, 12)),
+    "val-long": (9, (1500.0, 4000.0), (3, 12)),
 }
+ALL_SETS = (*SET_NAMES, *VALIDATION_SETS)
 
 
 @pytest.fixture(scope="module")
@@ -68,7 +71,7 @@ def _actors(root: ET.Element) -> list[ET.Element]:
 
 def test_regenerating_equals_the_committed_files(tmp_path: Path) -> None:
     written = generate_route_sets(DEFAULT_NET, tmp_path, seed=0)
-    for name in SET_NAMES:
+    for name in ALL_SETS:
         assert [p.name for p in written[name]] == [p.name for p in _files(name)]
         for new in written[name]:
             assert new.read_text() == (ROUTES / name / new.name).read_text(), new.name
@@ -101,7 +104,22 @@ def test_no_evaluation_route_repeats_a_train_route() -> None:
             assert edges[0] not in train_starts, path.name
 
 
-@pytest.mark.parametrize("name", SET_NAMES)
+def test_no_route_lies_in_two_sets_and_validation_starts_away_from_evaluation() -> None:
+    """``val-long`` is drawn on the training side: never one of ``long``'s (or any set's)
+    routes, and no route of it starts where an evaluation route does."""
+    where: dict[tuple[str, ...], str] = {}
+    for name in ALL_SETS:
+        for path in _files(name):
+            edges = _ego_edges(path)
+            assert edges not in where, f"{path.name} repeats a route of {where.get(edges)}"
+            where[edges] = name
+    evaluation_starts = {e[0] for e, name in where.items() if name in ("short", "long")}
+    for path in _files("val-long"):
+        assert _ego_edges(path)[0] not in evaluation_starts, path.name
+    assert len(_files("val-long")) == len(_files("long"))
+
+
+@pytest.mark.parametrize("name", ALL_SETS)
 def test_every_file_is_valid_for_the_network(name: str, town: Town) -> None:
     for path in _files(name):
         assert validate_route_file(path, town) == [], path.name
@@ -131,7 +149,7 @@ def _conflict_distance(actor: ET.Element, route, town: Town) -> float:
     return route.starts[i] + float(actor.get("departPos"))
 
 
-@pytest.mark.parametrize("name", SET_NAMES)
+@pytest.mark.parametrize("name", ALL_SETS)
 def test_scenarios_start_late_enough_and_keep_apart(name: str, town: Town) -> None:
     for path in _files(name):
         root = ET.parse(path).getroot()
@@ -162,7 +180,7 @@ def _heading(edge) -> float:
 def test_red_light_runner_crosses_a_signalised_junction_of_the_ego_route(town: Town) -> None:
     net = town.net
     seen = 0
-    for name in SET_NAMES:
+    for name in ALL_SETS:
         for path in _files(name):
             root = ET.parse(path).getroot()
             ego = [net.getEdge(e) for e in _ego_edges(path)]
@@ -187,7 +205,7 @@ def test_red_light_runner_crosses_a_signalised_junction_of_the_ego_route(town: T
 
 def test_sumo_walks_every_jaywalker_over_a_crossing_of_its_edge(tmp_path: Path, town: Town) -> None:
     people, expected = [], {}
-    for name in SET_NAMES:
+    for name in ALL_SETS:
         for path in _files(name):
             for actor in _actors(ET.parse(path).getroot()):
                 if actor.tag != "person":

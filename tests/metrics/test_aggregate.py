@@ -110,3 +110,37 @@ def test_infractions_per_km_are_split_by_the_policy_that_drove() -> None:
     assert parts["il"] == {"km": 2.0, "steps": 1000, "per_km": {"collision_vehicle": 1.0}}
     assert parts["rl:a"] == {"km": 0.5, "steps": 300, "per_km": {"red_light": 2.0}}
     assert infractions_per_km_by_policy([{"infractions": []}]) == {}
+
+
+def test_misplaced_driving_is_summed_per_policy_and_as_a_share_of_all_km() -> None:
+    from defix_sumo.metrics.aggregate import infractions_per_km_by_policy, misplaced_driving
+
+    routes = [
+        {
+            "driven_by_policy": {
+                "il": {"m": 3000.0, "steps": 900},
+                "rl:a": {"m": 600.0, "steps": 300},
+                "rl:b": {"m": 400.0, "steps": 50},
+            },
+            "misplaced_by_policy": {
+                "rl:a": {"m": 150.0, "steps": 60},
+                "rl:b": {"m": 0.0, "steps": 0},
+            },
+            "infractions": [],
+        },
+        {
+            "driven_by_policy": {"rl:a": {"m": 1000.0, "steps": 200}},
+            "misplaced_by_policy": {"rl:a": {"m": 250.0, "steps": 40}},
+            "infractions": [],
+        },
+    ]
+    parts = infractions_per_km_by_policy(routes)
+    assert "misplaced_km" not in parts["il"]
+    assert (parts["rl:a"]["misplaced_km"], parts["rl:a"]["misplaced_steps"]) == (0.4, 100)
+    assert (parts["rl:b"]["misplaced_km"], parts["rl:b"]["misplaced_steps"]) == (0.0, 0)
+    total = misplaced_driving(parts)
+    assert total is not None
+    assert total["km"] == pytest.approx(0.4) and total["steps"] == 100
+    assert total["share_of_km"] == pytest.approx(0.4 / 5.0)
+    assert total["share_of_policy_km"] == pytest.approx(0.4 / 2.0)
+    assert misplaced_driving({"il": parts["il"]}) is None

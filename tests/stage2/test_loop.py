@@ -417,3 +417,115 @@ def test_every_kind_the_loop_fixes_is_one_the_labels_can_name() -> None:
     assert set(FIXABLE_KINDS) == set(SCENARIO_KINDS)  # every kind with an actor
     first = ("stuck_vehicle", "static_obstacle", "red_light_runner", "jaywalker")
     assert FIXABLE_KINDS[:4] == first  # the tie-break order
+
+
+def test_a_second_loop_run_drives_no_unchanged_baseline_again(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Baseline rows whose inputs did not change come from the evaluation cache, and say so."""
+    from defix_sumo.runtime import evaluate
+    from defix_sumo.runtime.episode import EpisodeConfig
+    from defix_sumo.stage2 import loop
+    from defix_sumo.stage2.report import _route_runs
+
+    cfg = loop.LoopConfig(
+        baselines=["autopilot", "cruise"],
+        eval_sets=["short"],
+        eval_seeds=[0],
+        eval_limit=1,
+        workers=1,
+        episode=EpisodeConfig(max_steps=120, camera_every_n=0),
+        eval_cache=str(tmp_path / "cache"),
+    )
+    il = str(Path(__file__).parents[2] / "models" / "il" / "best.pt")
+    said: list[str] = []
+    loop._baselines(cfg, tmp_path / "first", il, tmp_path / "first" / "lib", said.append)
+    assert not [s for s in said if "reused" in s]
+
+    def no_driving(job: object) -> None:
+        raise AssertionError("a baseline was driven again")
+
+    monkeypatch.setattr(evaluate, "run_eval_job", no_driving)
+    said.clear()
+    loop._baselines(cfg, tmp_path / "second", il, tmp_path / "second" / "lib", said.append)
+    assert [s for s in said if "reused" in s] == [
+        "baseline autopilot on short: 1 of 1 runs reused from the evaluation cache",
+        "baseline cruise on short: 1 of 1 runs reused from the evaluation cache",
+    ]
+    for name in ("autopilot", "cruise"):
+        first, second = (
+            json.loads((tmp_path / run / "baselines" / name / "short" / "summary.json").read_text())
+            for run in ("first", "second")
+        )
+        assert first["routes"] == second["routes"]
+    assert _route_runs(tmp_path / "second") == [
+        "Route runs: 0 driven, 2 reused from the evaluation cache, 0 resumed from this run folder.",
+        "",
+    ]
+
+
+@pytest.mark.parametrize(
+    ("val_ds", "val_long_ds", "kept"),
+    [(60.0, 55.0, True), (60.0, 30.0, False), (30.0, 60.0, False), (60.0, None, True)],
+)
+def test_a_policy_is_kept_only_if_it_loses_on_neither_validation_shape(
+    tmp_path: Path,
+    monkeypatch: pytest.MonkeyPatch,
+    val_ds: float,
+    val_long_ds: float | None,
+    kept: bool,
+) -> None:
+    """``accept_long_routes`` adds ``long``-shaped validation routes to the judge: a policy that
+    gains on ``val`` but costs DS on ``val-long`` is rejected (and the other way round)."""
+    from types import SimpleNamespace
+
+    from defix_sumo.agents.registry import AgentSpec
+    from defix_sumo.io_utils import atomic_write_json
+    from defix_sumo.runtime.step_timer import StepTimer
+    from defix_sumo.stage2 import loop
+
+    driven: list[tuple[str, str, tuple[int, ...]]] = []
+
+    def fake_evaluate(cfg, agent, routes, seeds, limit, out, record, samples_dir=None):  # noqa: ANN001
+        driven.append((str(out.relative_to(tmp_path)), routes, tuple(seeds)))
+        new = out.parent.name == "iter_0"
+        ds = {"val": val_ds, "val-long": val_long_ds}[routes] if new else 50.0
+        summary = {"routes": [{"route_id": f"r{i}", "seed": 0, "ds": ds + i} for i in range(4)]}
+        atomic_write_json(out / "summary.json", summary)
+        return summary
+
+    monkeypatch.setattr(loop, "_evaluate", fake_evaluate)
+    cfg = loop.LoopConfig(
+        accept_long_routes="val-long" if val_long_ds is not None else None,
+        accept_long_seeds=[0, 1, 2],
+    )
+    ctx = SimpleNamespace(cfg=cfg, say=lambda msg: None)
+    it = tmp_path / "iter_0"
+    state = SimpleNamespace(agent=AgentSpec("il", "x"), reference=tmp_path / "eval_val_il")
+    step = SimpleNamespace(k=0, it=it, timer=StepTimer(it / "timings.json", lambda m: None))
+    decision = loop._judge(ctx, state, step, "jaywalker", "jaywalker_iter0", AgentSpec("defix"))
+    assert decision["accepted"] is kept
+    assert json.loads((it / "accept.json").read_text())["accepted"] is kept
+    if val_long_ds is None:
+        assert [d[1] for d in driven] == ["val", "val"] and "sets" not in decision
+        return
+    assert driven == [
+        ("eval_val_il", "val", (0,)),
+        ("iter_0/eval_val", "val", (0,)),
+        ("eval_val_il_long", "val-long", (0, 1, 2)),
+        ("iter_0/eval_val_long", "val-long", (0, 1, 2)),
+    ]
+    assert set(decision["sets"]) == {"val", "val-long"}
+    assert decision["why"].startswith("val: ") and "; val-long: " in decision["why"]
+    if not kept:
+        worse = "val-long" if val_long_ds < 50.0 else "val"
+        assert decision["mean_delta_ds"] == decision["sets"][worse]["mean_delta_ds"]
+
+
+def test_val_long_is_refused_nowhere_but_long_is_refused_as_a_long_judge() -> None:
+    from defix_sumo.config import ConfigError
+    from defix_sumo.stage2.loop import LoopConfig
+
+    LoopConfig(accept_long_routes="val-long").validate()
+    with pytest.raises(ConfigError, match="accept_long_routes = 'long'"):
+        LoopConfig(accept_long_routes="long").validate()

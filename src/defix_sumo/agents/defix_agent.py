@@ -122,7 +122,13 @@ class DefixAgent:
                 model.eval().for_inference(), RasterConfig().shape, torch.device("cpu")
             )
         self.class_names = list(model.class_names)
-        self.policies = [RLAgent(lib.checkpoint(n), name=n) for n in self.class_names[1:]]
+        self.policies = [
+            RLAgent(lib.checkpoint(n), name=n, kind=lib.get(n).scenario_kind)
+            for n in self.class_names[1:]
+        ]
+        self.policy_kinds = {p.name: str(p.kind) for p in self.policies}
+        """``Decision.policy`` label → the scenario kind each policy was trained for: where a
+        policy drives without one near is measured (``misplaced_by_policy``)."""
         self._policy_shares = [
             self.shared_features and p.reads_features_of(il_fingerprint) for p in self.policies
         ]

@@ -282,6 +282,8 @@ class RLAgent:
         checkpoint_path: a ``dqn_policy`` checkpoint (``train-rl``'s ``best.pt``).
         name: the policy's name (``/policy`` channel: ``rl:NAME``).
         decision_period: simulation steps an action is held (default: the checkpoint's).
+        kind: the scenario kind it was trained for (its library entry's), when known: the
+            episode then measures where it drives without one (``policy_kinds``).
     """
 
     needs_raster = True
@@ -292,6 +294,7 @@ class RLAgent:
         checkpoint_path: str | os.PathLike[str],
         name: str = "rl",
         decision_period: int | None = None,
+        kind: str | None = None,
     ) -> None:
         from defix_sumo.agents.base import ACTION_DECISIONS
         from defix_sumo.agents.checkpoint import load_model
@@ -302,6 +305,9 @@ class RLAgent:
         self.checkpoint = ckpt
         self.policy_name = name
         self.name = f"rl:{name}"
+        self.kind = kind
+        self.policy_kinds = {self.name: kind} if kind else {}
+        """``Decision.policy`` label → scenario kind (read by the episode)."""
         period = decision_period or int(ckpt.config.get("decision_period", 5))
         if period < 1:
             raise ValueError(f"decision_period must be >= 1, got {period}")

@@ -70,8 +70,9 @@ def _rl(spec: AgentSpec) -> Agent:
         raise AgentError("--agent rl needs --library LIB_DIR --policy NAME (or --checkpoint)")
     from defix_sumo.agents.policy_library import PolicyLibrary
 
-    path = PolicyLibrary(str(library)).checkpoint(str(policy))
-    return RLAgent(path, name=str(policy))
+    lib = PolicyLibrary(str(library))
+    kind = lib.get(str(policy)).scenario_kind
+    return RLAgent(lib.checkpoint(str(policy)), name=str(policy), kind=kind)
 
 
 def _defix(spec: AgentSpec) -> Agent:

@@ -1,4 +1,4 @@
-"""Generate the ``train``, ``short`` and ``long`` route sets of the bundled town.
+"""Generate the ``train``, ``short``, ``long`` and ``val-long`` route sets of the bundled town.
 
 Each route is one scenario file in the format of ``docs/scenarios.md``: an ego with its route and
 a few adversarial actors placed along it. Routes are chained shortest paths through random
@@ -48,6 +48,15 @@ logger = logging.getLogger(__name__)
 REPO_ROOT = Path(__file__).resolve().parents[3]
 SET_NAMES = ("short", "long", "train")
 """Evaluation sets first: the train set is then drawn away from their starts and placements."""
+EVALUATION_SETS = ("short", "long")
+"""Only ever scored; every other set is drawn on the training side, away from their starts,
+edge sequences and scenario placements."""
+
+VALIDATION_SETS: dict[str, tuple[str, int]] = {"val-long": ("long", 1)}
+"""Validation sets in an evaluation set's shape, drawn after the others on the training side:
+name → (the set whose :class:`SetSpec` it takes, the offset of its own seed). ``val-long`` has
+``long``'s length and scenario density, so a policy that costs DS on long routes is seen before
+``long`` is scored; its own seed leaves the other sets' draws as they were."""
 
 
 @dataclass(frozen=True)
@@ -239,11 +248,13 @@ def _next(edges: list, i: int) -> sumolib.net.edge.Edge | None:
 
 
 def generate_route_sets(net_file: Path, out_dir: Path, seed: int = 0) -> dict[str, list[Path]]:
-    """Write ``out_dir/{short,long,train}/*.rou.xml`` and return the files per set.
+    """Write ``out_dir/{short,long,train,val-long}/*.rou.xml`` and return the files per set.
 
     Evaluation sets come first; train routes then start elsewhere where possible, never repeat
     an evaluation edge sequence, and prefer scenario placements (kind at edge or junction) that
-    evaluation does not use. Stale ``*.rou.xml`` files in the set folders are removed.
+    evaluation does not use. The validation sets (:data:`VALIDATION_SETS`) follow, drawn the
+    same way with their own seeds. No edge sequence is in two sets. Stale ``*.rou.xml`` files
+    in the set folders are removed.
 
     Raises:
         RuntimeError: a set could not be filled, or a written file fails validation.
@@ -260,13 +271,16 @@ def generate_route_sets(net_file: Path, out_dir: Path, seed: int = 0) -> dict[st
     eval_starts: set[str] = set()
     eval_placements: set[tuple[str, str]] = set()
     written: dict[str, list[Path]] = {}
-    for name in SET_NAMES:
-        spec = SET_SPECS[name]
+    draws = [(name, SET_SPECS[name], rng) for name in SET_NAMES] + [
+        (name, SET_SPECS[shape], random.Random(seed + offset))
+        for name, (shape, offset) in VALIDATION_SETS.items()
+    ]
+    for name, spec, set_rng in draws:
         folder = Path(out_dir) / name
         folder.mkdir(parents=True, exist_ok=True)
         for stale in folder.glob("*.rou.xml"):
             stale.unlink()
-        is_train = name == "train"
+        is_train = name not in EVALUATION_SETS
         pool = [e for e in starts if not (is_train and e.getID() in eval_starts)] or starts
         files: list[Path] = []
         set_starts: set[str] = set()
@@ -274,18 +288,18 @@ def generate_route_sets(net_file: Path, out_dir: Path, seed: int = 0) -> dict[st
         for _attempt in range(spec.count * 200):
             if len(files) == spec.count:
                 break
-            start = rng.choice([e for e in pool if e.getID() not in set_starts] or pool)
-            route = _chain_route(net, rng, start, spec)
+            start = set_rng.choice([e for e in pool if e.getID() not in set_starts] or pool)
+            route = _chain_route(net, set_rng, start, spec)
             if route is None or route.ids in seen:
                 continue
             if spec.m_per_scenario:
                 want = round(route.length / spec.m_per_scenario)
                 count = min(max(want, spec.scenarios[0]), spec.scenarios[1])
             else:
-                count = rng.randint(*spec.scenarios)
+                count = set_rng.randint(*spec.scenarios)
             avoid = eval_placements if is_train else set()
             trial = Counter(kind_counts)
-            scenarios = _pick_scenarios(rng, town, route, count, avoid, trial)
+            scenarios = _pick_scenarios(set_rng, town, route, count, avoid, trial)
             if len(scenarios) < spec.scenarios[0]:
                 continue
             kind_counts = trial
@@ -294,14 +308,16 @@ def generate_route_sets(net_file: Path, out_dir: Path, seed: int = 0) -> dict[st
             if not is_train:
                 eval_starts.add(route.ids[0])
                 eval_placements.update((s.kind, s.key) for s in scenarios)
-            route_id = f"{name}_{len(files):02d}"
+            route_id = f"{name.replace('-', '_')}_{len(files):02d}"
             path = folder / f"{route_id}.rou.xml"
             path.write_text(render_route_file(route_id, route, scenarios, seed))
             problems = validate_route_file(path, town, network)
             if problems:
                 raise RuntimeError("; ".join(problems))
             files.append(path)
-        if len(files) < spec.count:
+        if len(files) < spec.count and name in VALIDATION_SETS:  # a small network: fewer
+            logger.warning("only %d of %d %s routes could be made", len(files), spec.count, name)
+        elif len(files) < spec.count:
             raise RuntimeError(f"only {len(files)} of {spec.count} {name} routes could be made")
         logger.info("%s: %d routes in %s", name, len(files), folder)
         written[name] = files

@@ -70,10 +70,22 @@ def format_table(summary: dict[str, Any]) -> str:
             rates = ", ".join(
                 f"{t} {r:.2f}" for t, r in part["per_km"].items() if t != "outside_lanes"
             )
+            away = (
+                f" ({part['misplaced_km']:.2f} km with no actor of its kind in reach)"
+                if "misplaced_km" in part
+                else ""
+            )
             rows.append(
-                f"while {name} drove: {part['km']:.2f} km, {part['steps']} steps; "
+                f"while {name} drove: {part['km']:.2f} km{away}, {part['steps']} steps; "
                 f"per km: {rates or 'no infraction'}"
             )
+    misplaced = summary.get("misplaced")
+    if misplaced:
+        rows.append(
+            f"policies drove {misplaced['km']:.2f} km where none belonged: "
+            f"{100.0 * misplaced['share_of_km']:.1f} % of all km, "
+            f"{100.0 * misplaced['share_of_policy_km']:.1f} % of the policies' km"
+        )
     mini = summary.get("mini_success")
     if mini:
         rows.append(
@@ -117,6 +129,14 @@ def cmd_evaluate(argv: list[str]) -> int:
     p.add_argument("--policy", default=None, help="policy name in the library (--agent rl)")
     p.add_argument("--out", required=True, type=Path, help="output directory")
     p.add_argument("--no-log", action="store_true", help="do not write MCAP logs")
+    p.add_argument(
+        "--cache",
+        type=Path,
+        default=None,
+        metavar="DIR",
+        help="reuse the runs stored in DIR whose inputs (agent files, config, route, network, "
+        "seed, code) are the same, and store the new ones there (docs/evaluation.md)",
+    )
     _add_run_args(p)
     args = p.parse_args(argv)
     from defix_sumo.agents.registry import AgentSpec
@@ -147,6 +167,7 @@ def cmd_evaluate(argv: list[str]) -> int:
         record=not args.no_log,
         backend=args.backend,
         ray_address=args.address,
+        cache_dir=args.cache,
     )
     check_inputs(req.agent, files, req.net_file)  # before the bar and the out directory
     bar = _progress(len(files) * len(args.seeds), f"evaluate {args.agent} on {name}")
@@ -155,5 +176,7 @@ def cmd_evaluate(argv: list[str]) -> int:
     finally:
         bar.close()
     print(format_table(summary))
+    if reused := summary["runs"]["reused"]:
+        print(f"reused {reused} of {len(summary['routes'])} runs stored in {args.cache}")
     print(f"wrote {args.out / 'summary.json'}")
     return 0

@@ -155,15 +155,22 @@ def infractions_per_km_by_policy(
 
     Returns:
         ``{policy: {"km": km, "steps": n, "per_km": {type: rate}}}``; the distance is floored
-        at :data:`MIN_KM_DRIVEN` for the rates. Empty when no entry names its policies.
+        at :data:`MIN_KM_DRIVEN` for the rates. A policy whose kind the agent named also gets
+        ``misplaced_km`` and ``misplaced_steps``: what it drove with no actor of its kind within
+        reach (each entry's ``misplaced_by_policy``). Empty when no entry names its policies.
     """
     km: dict[str, float] = {}
     steps: dict[str, int] = {}
     counts: dict[str, dict[str, int]] = {}
+    misplaced: dict[str, list[float]] = {}
     for route in route_results:
         for name, tally in (route.get("driven_by_policy") or {}).items():
             km[name] = km.get(name, 0.0) + float(tally.get("m", 0.0)) / 1000.0
             steps[name] = steps.get(name, 0) + int(tally.get("steps", 0))
+        for name, tally in (route.get("misplaced_by_policy") or {}).items():
+            entry = misplaced.setdefault(name, [0.0, 0])
+            entry[0] += float(tally.get("m", 0.0)) / 1000.0
+            entry[1] += int(tally.get("steps", 0))
         for ev in route.get("infractions", ()) or ():
             name = str(_field(ev, "policy", "") or "")
             if name:
@@ -178,6 +185,34 @@ def infractions_per_km_by_policy(
                 t: n / max(km.get(name, 0.0), MIN_KM_DRIVEN)
                 for t, n in sorted(counts.get(name, {}).items())
             },
+            **(
+                {
+                    "misplaced_km": round(misplaced[name][0], 3),
+                    "misplaced_steps": int(misplaced[name][1]),
+                }
+                if name in misplaced
+                else {}
+            ),
         }
         for name in sorted(set(km) | set(counts))
+    }
+
+
+def misplaced_driving(by_policy: Mapping[str, Mapping[str, Any]]) -> dict[str, float] | None:
+    """The km the policies drove where none belonged, and their share of all km driven.
+
+    From :func:`infractions_per_km_by_policy`'s result; ``None`` when no policy's kind is known
+    (an agent without policies, or one that does not name their kinds).
+    """
+    named = [v for v in by_policy.values() if "misplaced_km" in v]
+    if not named:
+        return None
+    total_km = sum(float(v.get("km", 0.0)) for v in by_policy.values())
+    policy_km = sum(float(v.get("km", 0.0)) for v in named)
+    km = sum(float(v["misplaced_km"]) for v in named)
+    return {
+        "km": round(km, 3),
+        "steps": int(sum(int(v["misplaced_steps"]) for v in named)),
+        "share_of_km": km / total_km if total_km > 0 else 0.0,
+        "share_of_policy_km": km / policy_km if policy_km > 0 else 0.0,
     }

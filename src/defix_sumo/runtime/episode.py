@@ -12,7 +12,7 @@ from __future__ import annotations
 import logging
 import time
 from collections import deque
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import Any, ClassVar
@@ -173,6 +173,11 @@ class RouteResult:
     """Per policy that made the decisions (``Decision.policy``: ``il``, ``rl:NAME``, …): metres
     driven and steps. With each infraction's ``policy``, what each part of a switching agent
     costs (:func:`defix_sumo.metrics.aggregate.infractions_per_km_by_policy`)."""
+    misplaced_by_policy: dict[str, dict[str, float]] = field(default_factory=dict)
+    """Per RL policy whose kind the agent names (``policy_kinds``): metres and steps it drove
+    while no actor of its kind was within reach (:data:`POLICY_REACH_AHEAD_M` ahead,
+    :data:`POLICY_REACH_BEHIND_M` behind): wheel a switch handed over where the policy does not
+    belong. Ground truth, for measurement only."""
 
     def to_json(self) -> dict[str, Any]:
         """The summary.json entry (``is`` is a Python keyword, hence ``is_`` here)."""
@@ -284,6 +289,14 @@ class StepOutcome:
     """Why the episode ended (``completed``, an infraction type, ``max_steps``, ...) or ``""``."""
 
 
+POLICY_REACH_AHEAD_M = 50.0
+"""An actor whose conflict point is this far ahead is one a policy of its kind may act on [m]:
+the raster's view ahead, and about twice the ego's stopping distance at the town's 50 km/h."""
+POLICY_REACH_BEHIND_M = 20.0
+"""...and this far behind the ego [m]: a policy passing a stuck car drives on beside it, then
+back into its lane."""
+
+
 class Episode:
     """One route × seed in SUMO, driven from outside one decision at a time.
 
@@ -315,6 +328,9 @@ class Episode:
             scenario, seed and options, and save it there when not
             (:mod:`~defix_sumo.runtime.warm_start`: the same episode, without the warm-up's
             cost); ``None`` = warm up every time.
+        policy_kinds: ``Decision.policy`` label → the scenario kind that policy was trained for
+            (an agent's ``policy_kinds``): the steps such a policy drives with no actor of its
+            kind within reach are tallied in :attr:`RouteResult.misplaced_by_policy`.
     """
 
     def __init__(
@@ -335,8 +351,10 @@ class Episode:
         sumo_drives_ego: bool = False,
         mini: MiniSpec | None = None,
         warm_starts: WarmStarts | None = None,
+        policy_kinds: Mapping[str, str] | None = None,
     ) -> None:
         self.network = network
+        self.policy_kinds = dict(policy_kinds or {})
         self.warm_starts = warm_starts
         self._key: str | None = None
         self._town: WarmTown | None = None
@@ -381,6 +399,8 @@ class Episode:
         self._brakes = BrakeTally()
         self._acting = self.driver
         self._driven_by: dict[str, list[float]] = {}
+        self._misplaced_by: dict[str, list[float]] = {}
+        self._progress_m = 0.0
         self._rebuild: Rebuild | None = None
         self._snapshot_ids: set[str] = set()
         self._warnings: list[str] = list(self.scenario.warnings)
@@ -592,6 +612,14 @@ class Episode:
                 name: {"m": round(m, 2), "steps": int(n)}
                 for name, (m, n) in sorted(self._driven_by.items())
             },
+            misplaced_by_policy={
+                name: {
+                    "m": round(self._misplaced_by.get(name, (0.0, 0))[0], 2),
+                    "steps": int(self._misplaced_by.get(name, (0.0, 0))[1]),
+                }
+                for name in sorted(self._driven_by)
+                if name in self.policy_kinds
+            },
         )
         self.done = True
         if self._recorder is not None:
@@ -704,13 +732,28 @@ class Episode:
             self._traffic.top_up()
             self.steps += 1
             self._acting = decision.policy or self.driver
+            metres = self._pose[3] * self.config.world.step_length_s
             tally = self._driven_by.setdefault(self._acting, [0.0, 0])
-            tally[0] += self._pose[3] * self.config.world.step_length_s
+            tally[0] += metres
             tally[1] += 1
+            if self._misplaced():
+                tally = self._misplaced_by.setdefault(self._acting, [0.0, 0])
+                tally[0] += metres
+                tally[1] += 1
             self._observe()
         except (SimulationError, libsumo.TraCIException) as exc:
             self._fail(exc)
         return self._outcome
+
+    def _misplaced(self) -> bool:
+        """Whether this step's policy is one of a kind with no actor of that kind in reach."""
+        kind = self.policy_kinds.get(self._acting)
+        if kind is None or self._director is None:
+            return False
+        near = self._director.kinds_within(
+            self._progress_m, POLICY_REACH_AHEAD_M, POLICY_REACH_BEHIND_M
+        )
+        return kind not in near
 
     def _move(self, state: PrivilegedState, control: Control) -> tuple[float, float, float, float]:
         """Integrate the ego one step; contact physics may stop it short (speed 0)."""
@@ -770,7 +813,7 @@ class Episode:
         cfg = self.config
         world, planner, steps = self._world, self._planner, self.steps
         x, y, yaw, v = self._pose
-        progress = planner.update(x, y)
+        progress = self._progress_m = planner.update(x, y)
         self._director.update(progress, v)
         self._camera_step = self._camera and steps % cfg.camera_every_n == 0
         observer_step = cfg.observer_raster_every_n > 0 and steps % cfg.observer_raster_every_n == 0
@@ -918,6 +961,7 @@ def run_route(
         route_set=route_set,
         sumo_drives_ego=bool(getattr(agent, "drives_in_sumo", False)),
         mini=mini,
+        policy_kinds=getattr(agent, "policy_kinds", None),
     )
     # an agent that reads the raster only on some steps (an RL policy holding its action, the
     # DeFIX agent between votes while a policy drives) says so: the raster is drawn for those

@@ -8,6 +8,7 @@ the same arguments continues where it stopped.
 from __future__ import annotations
 
 import logging
+import shutil
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
@@ -19,10 +20,12 @@ from defix_sumo.io_utils import atomic_write_json, read_json
 from defix_sumo.metrics.aggregate import (
     count_infractions,
     infractions_per_km_by_policy,
+    misplaced_driving,
     summarize,
 )
 from defix_sumo.metrics.brake_agreement import pooled_brake_agreement
 from defix_sumo.runtime.episode import EgoStart, EpisodeConfig, run_route
+from defix_sumo.runtime.eval_cache import EvalCache, RunInputs, agent_key, file_digest, job_digest
 from defix_sumo.runtime.state_sampler import StateSampler
 from defix_sumo.runtime.workers import run_jobs
 from defix_sumo.sim.mini_scenario import mini_spec
@@ -51,6 +54,21 @@ class EvalJob:
     """When set, the drive's classifier states also go to ``samples_dir/<route>_s<seed>.npz``
     (:class:`~defix_sumo.runtime.state_sampler.StateSampler`): the loop drives a route once
     where it needs it both scored and as classifier data."""
+    cache_dir: str = ""
+    """When set, the finished run is also stored there under :attr:`run_inputs`' digest
+    (:class:`~defix_sumo.runtime.eval_cache.EvalCache`)."""
+    run_inputs: RunInputs | None = None
+    route_id: str = ""
+    """The scenario's id (set by :func:`plan_jobs`; names the result and log files)."""
+
+    @property
+    def files(self) -> dict[str, Path]:
+        """The run's files besides its result, by :data:`~.eval_cache.ARTIFACTS` role."""
+        key = job_key(self.route_id, self.seed)
+        return {
+            "log": Path(self.out_dir) / "logs" / f"{key}.mcap",
+            "samples": Path(self.samples_dir) / f"{key}.npz",
+        }
 
 
 def estimated_steps(scenario: Scenario, network: NetworkMap, episode: EpisodeConfig) -> float:
@@ -118,6 +136,10 @@ def run_eval_job(job: EvalJob) -> dict[str, Any]:
         sampler.save(Path(job.samples_dir) / f"{key}.npz", scenario.route_id, job.seed)
     entry = result.to_json()
     atomic_write_json(out / "routes" / f"{key}.json", entry)
+    if job.cache_dir and job.run_inputs is not None and not entry.get("failed"):
+        EvalCache(Path(job.cache_dir)).store(
+            job_digest(job.run_inputs), job.run_inputs, entry, job.files
+        )
     return entry
 
 
@@ -138,6 +160,9 @@ class EvalRequest:
     ray_address: str | None = None
     samples_dir: Path | None = None
     """Also keep each drive's classifier states there (:attr:`EvalJob.samples_dir`)."""
+    cache_dir: Path | None = None
+    """Reuse the runs stored there whose inputs are the same, and store the new ones
+    (:mod:`~defix_sumo.runtime.eval_cache`); ``None`` drives every run."""
 
 
 def plan_jobs(req: EvalRequest) -> tuple[list[EvalJob], list[dict[str, Any]]]:
@@ -164,9 +189,57 @@ def plan_jobs(req: EvalRequest) -> tuple[list[EvalJob], list[dict[str, Any]]]:
                     record=req.record,
                     estimated_steps=estimated_steps(scenario, network, req.episode),
                     samples_dir=str(req.samples_dir or ""),
+                    route_id=scenario.route_id,
                 )
             )
     return todo, done
+
+
+def run_inputs(req: EvalRequest, job: EvalJob, agent: dict[str, Any]) -> RunInputs:
+    """What decides ``job``'s run (:func:`~.eval_cache.job_digest`).
+
+    ``agent`` is :func:`~.eval_cache.agent_key` of the request's agent, hashed once per request.
+    """
+    return RunInputs(
+        agent=agent,
+        episode=to_dict(job.episode),
+        route_file_sha256=file_digest(Path(job.route_file)),
+        network_sha256=file_digest(Path(job.net_file)),
+        route_set=job.route_set,
+        seed=job.seed,
+        keeps=tuple(role for role, on in (("log", job.record), ("samples", job.samples_dir)) if on),
+    )
+
+
+def reuse_stored(
+    req: EvalRequest, todo: list[EvalJob]
+) -> tuple[list[EvalJob], list[dict[str, Any]]]:
+    """Split ``todo`` into runs still to drive and results reused from ``req.cache_dir``.
+
+    A reused run's result and files are copied to where its drive would have left them; a run
+    still to drive is marked to be stored when it finishes.
+    """
+    if req.cache_dir is None or not todo:
+        return todo, []
+    cache = EvalCache(req.cache_dir)
+    agent = agent_key(req.agent)
+    drive: list[EvalJob] = []
+    reused: list[dict[str, Any]] = []
+    for job in todo:
+        inputs = run_inputs(req, job, agent)
+        hit = cache.lookup(job_digest(inputs))
+        if hit is None:
+            drive.append(replace(job, cache_dir=str(req.cache_dir), run_inputs=inputs))
+            continue
+        entry, files = hit
+        for role, src in files.items():
+            dst = job.files[role]
+            dst.parent.mkdir(parents=True, exist_ok=True)
+            shutil.copyfile(src, dst)
+        key = job_key(job.route_id, job.seed)
+        atomic_write_json(Path(job.out_dir) / "routes" / f"{key}.json", entry)
+        reused.append(entry)
+    return drive, reused
 
 
 def check_inputs(agent: AgentSpec, route_files: Sequence[Path], net_file: Path) -> None:
@@ -221,6 +294,17 @@ def evaluate(
             "seeds": list(req.seeds),
         },
     )
+    todo, reused = reuse_stored(req, todo)
+    if reused:
+        logger.info(
+            "reused %d of %d route runs stored in %s",
+            len(reused),
+            len(reused) + len(todo),
+            req.cache_dir,
+        )
+        if on_result is not None:
+            for entry in reused:
+                on_result(-1, entry)
     results = run_jobs(
         run_eval_job,
         todo,
@@ -230,8 +314,10 @@ def evaluate(
         on_result=on_result,
         cost=lambda job: job.estimated_steps,
     )
-    entries = sorted([*done, *results], key=lambda e: (str(e["route_id"]), int(e["seed"])))
+    entries = [*done, *reused, *results]
+    entries.sort(key=lambda e: (str(e["route_id"]), int(e["seed"])))
     summary = build_summary(req.agent.kind, req.route_set, list(req.seeds), entries)
+    summary["runs"] = {"resumed": len(done), "reused": len(reused), "driven": len(results)}
     atomic_write_json(req.out_dir / "summary.json", summary)
     return summary
 
@@ -248,6 +334,8 @@ def build_summary(
             per_seed[str(seed)] = summarize(rows)["mean"]
     km = sum(e["length_m"] * e["rc"] / 100.0 for e in entries) / 1000.0
     counts = count_infractions(entries)
+    by_policy = infractions_per_km_by_policy(entries)
+    misplaced = misplaced_driving(by_policy)
     return {
         "agent": agent,
         "route_set": route_set,
@@ -262,7 +350,8 @@ def build_summary(
         "infraction_counts": counts,
         "failed_routes": [job_key(e["route_id"], e["seed"]) for e in entries if e.get("failed")],
         "brake_agreement": pooled_brake_agreement(entries),
-        "by_policy": infractions_per_km_by_policy(entries),
+        "by_policy": by_policy,
+        **({"misplaced": misplaced} if misplaced is not None else {}),
         **mini_success(entries),
     }
 

@@ -52,6 +52,17 @@ class ScenarioDirector:
                 except libsumo.TraCIException:
                     pass  # gone during the warm-up: its next update finds it gone, as unrestored
 
+    def kinds_within(self, ego_progress_m: float, ahead_m: float, behind_m: float) -> set[str]:
+        """Kinds of the actors whose conflict point is near the ego's route position.
+
+        Near: from ``behind_m`` behind it to ``ahead_m`` ahead, released or not (ground truth).
+        """
+        return {
+            a.spec.kind
+            for a in self.actors
+            if -behind_m <= a.conflict_point_s(self.world) - ego_progress_m <= ahead_m
+        }
+
     def specs_by_id(self) -> dict[str, ActorSpec]:
         """Actor id → its spec (for infraction details)."""
         return {a.spec.actor_id: a.spec for a in self.actors}

@@ -93,6 +93,8 @@ class LoopConfig:
         "classifier_mini_seeds": AT_LEAST_0,
         "accept_seeds": AT_LEAST_0,
         "accept_limit": AT_LEAST_1,
+        "accept_long_seeds": AT_LEAST_0,
+        "accept_long_limit": AT_LEAST_1,
         "accept_margin_se": AT_LEAST_0,
         "workers": AT_LEAST_1,
     }
@@ -141,6 +143,12 @@ class LoopConfig:
     accept_seeds: list[int] = field(default_factory=lambda: [0])
     accept_limit: int | None = None
     """Judge on the first N validation routes only (None = all)."""
+    accept_long_routes: str | None = None
+    """Validation routes of ``long``'s shape (``val-long``): when set, a policy is kept only if
+    DeFIX loses on neither these nor ``accept_routes``, each judged by the same rule; ``None``
+    judges on ``accept_routes`` alone."""
+    accept_long_seeds: list[int] = field(default_factory=lambda: [0])
+    accept_long_limit: int | None = None
     accept_margin_se: float = 1.0
     """A policy is rejected when the paired validation ΔDS falls below ``accept_min_gain`` by
     more than this many standard errors."""
@@ -157,6 +165,10 @@ class LoopConfig:
     ``ray``); RL training always runs here, in TorchRL's own collector processes."""
     ray_address: str | None = None
     """The Ray cluster with ``backend: ray`` (``None``: a local Ray instance)."""
+    eval_cache: str = "auto"
+    """Where finished route runs are stored and reused across loop runs
+    (:mod:`defix_sumo.runtime.eval_cache`): ``auto`` is ``$DEFIX_SUMO_EVAL_CACHE`` or
+    ``~/.cache/defix_sumo/evaluations``; ``off`` drives every run; else a folder."""
     episode: EpisodeConfig = field(default_factory=EpisodeConfig)
 
     @classmethod
@@ -182,7 +194,13 @@ class LoopConfig:
                 f"{source}: eval_sets = {self.eval_sets!r}: two sets would be filed under one "
                 f"name ({labels}); give the directories different names"
             )
-        for key in ("train_routes", "classifier_routes", "classifier_held_out", "accept_routes"):
+        for key in (
+            "train_routes",
+            "classifier_routes",
+            "classifier_held_out",
+            "accept_routes",
+            "accept_long_routes",
+        ):
             if getattr(self, key) is not None:
                 refuse_reported_set(source, key, getattr(self, key), tuple(self.eval_sets))
 
@@ -251,6 +269,7 @@ def _evaluate(
     record: bool,
     samples_dir: Path | None = None,
 ) -> dict[str, Any]:
+    from defix_sumo.runtime.eval_cache import resolve_cache_dir
     from defix_sumo.runtime.evaluate import EvalRequest, evaluate
 
     set_name, files = _routes(routes, limit)
@@ -268,6 +287,7 @@ def _evaluate(
             backend=cfg.backend,
             ray_address=cfg.ray_address,
             samples_dir=samples_dir,
+            cache_dir=resolve_cache_dir(cfg.eval_cache),
         )
     )
 
@@ -576,15 +596,29 @@ def _judge(
     name: str,
     new_agent: AgentSpec,
 ) -> dict[str, Any]:
-    """Accept or reject the new policy on the validation routes (``accept.json``)."""
+    """Accept or reject the new policy on the validation routes (``accept.json``).
+
+    With ``accept_long_routes`` the policy is judged on both shapes and kept only if it loses on
+    neither; ``accept.json`` then holds each shape's verdict under ``sets`` and the first
+    failing one's figures at the top.
+    """
     from defix_sumo.stage2.acceptance import accept_policy
 
     cfg = ctx.cfg
-    ctx.say(f"iteration {step.k}: accept or reject {name} on {cfg.accept_routes}")
-    with step.timer.step("evaluate_val"):
-        before = _validate(cfg, state.agent, state.reference)
-        after = _validate(cfg, new_agent, step.it / "eval_val")
-    verdict = accept_policy(before, after, cfg.accept_margin_se, cfg.accept_min_gain)
+    verdicts: dict[str, dict[str, Any]] = {}
+    for check in _validation_sets(cfg):
+        ctx.say(f"iteration {step.k}: accept or reject {name} on {check.routes}")
+        with step.timer.step(f"evaluate_val{check.suffix}"):
+            before = _validate(cfg, state.agent, check.beside(state.reference), check=check)
+            after = _validate(cfg, new_agent, step.it / f"eval_val{check.suffix}", check=check)
+        verdicts[check.routes] = accept_policy(
+            before, after, cfg.accept_margin_se, cfg.accept_min_gain
+        )
+    failing = [v for v in verdicts.values() if not v["accepted"]]
+    verdict = dict((failing or list(verdicts.values()))[0])
+    if len(verdicts) > 1:
+        verdict["why"] = "; ".join(f"{routes}: {v['why']}" for routes, v in verdicts.items())
+        verdict["sets"] = verdicts
     decision = {"kind": kind, "policy": name, **verdict}
     atomic_write_json(step.it / "accept.json", decision)
     ctx.say(f"iteration {step.k}: {name} {decision['why']}")
@@ -700,17 +734,52 @@ def _classifier_data(
     )
 
 
-def _validate(
-    cfg: LoopConfig, agent: AgentSpec, out: Path, samples_dir: Path | None = None
-) -> dict[str, Any]:
-    """An agent's drives of the validation routes (resumed; cheap when they exist)."""
+@dataclass(frozen=True)
+class _ValidationSet:
+    """One shape of validation routes the judge drives."""
+
+    routes: str
+    seeds: list[int]
+    limit: int | None
+    suffix: str
+    """Appended to a drive folder's name (``eval_val`` → ``eval_val_long``)."""
+
+    def beside(self, reference: Path) -> Path:
+        """Where the current agent's drives of this shape are, beside its ``accept_routes`` ones."""
+        return reference.with_name(reference.name + self.suffix)
+
+
+def _validation_sets(cfg: LoopConfig) -> list[_ValidationSet]:
+    """``accept_routes``, then ``accept_long_routes`` when set."""
     assert cfg.accept_routes is not None
+    sets = [_ValidationSet(cfg.accept_routes, cfg.accept_seeds, cfg.accept_limit, "")]
+    if cfg.accept_long_routes is not None:
+        sets.append(
+            _ValidationSet(
+                cfg.accept_long_routes, cfg.accept_long_seeds, cfg.accept_long_limit, "_long"
+            )
+        )
+    return sets
+
+
+def _validate(
+    cfg: LoopConfig,
+    agent: AgentSpec,
+    out: Path,
+    samples_dir: Path | None = None,
+    check: _ValidationSet | None = None,
+) -> dict[str, Any]:
+    """An agent's drives of validation routes (resumed; cheap when they exist).
+
+    ``check`` names the shape (default: ``accept_routes``).
+    """
+    check = check or _validation_sets(cfg)[0]
     return _evaluate(
         cfg,
         agent,
-        cfg.accept_routes,
-        cfg.accept_seeds,
-        cfg.accept_limit,
+        check.routes,
+        check.seeds,
+        check.limit,
         out,
         record=False,
         samples_dir=samples_dir,
@@ -752,7 +821,7 @@ def _baselines(
                 continue
             say(f"baseline {name} on {set_name}")
             with timer.step(f"baseline_{name}_{set_label(set_name)}"):
-                _evaluate(
+                summary = _evaluate(
                     cfg,
                     spec,
                     set_name,
@@ -760,4 +829,9 @@ def _baselines(
                     _eval_limit(cfg, set_name),
                     out,
                     record=False,
+                )
+            if reused := summary.get("runs", {}).get("reused", 0):
+                say(
+                    f"baseline {name} on {set_name}: {reused} of {len(summary['routes'])} "
+                    "runs reused from the evaluation cache"
                 )

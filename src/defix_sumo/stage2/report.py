@@ -138,18 +138,30 @@ WHO_DROVE_TYPES = (
 def _who_drove(run: Path, sets: list[str]) -> list[str]:
     """Infractions per km of each kind while IL and while each policy drove the last DeFIX agent.
 
-    From ``summary.json`` → ``by_policy``: what each part of the agent costs.
+    From ``summary.json`` → ``by_policy``: what each part of the agent costs, and where each
+    policy drove with none of its kind near (``misplaced``).
     """
+    from defix_sumo.runtime.episode import POLICY_REACH_AHEAD_M, POLICY_REACH_BEHIND_M
+
     last = _last_kept(run)
     if last is None:
         return []
-    head = "| set | driven by | km | share of steps | " + " | ".join(WHO_DROVE_TYPES) + " |"
+    head = (
+        "| set | driven by | km | km misplaced | share of steps | "
+        + " | ".join(WHO_DROVE_TYPES)
+        + " |"
+    )
     lines = [
         f"## Who drove the last DeFIX agent ({last.name}): infractions per km",
         "",
+        "km misplaced: what a policy drove with no actor of its kind within reach "
+        f"({POLICY_REACH_AHEAD_M:g} m ahead to {POLICY_REACH_BEHIND_M:g} m behind; ground truth, "
+        "for measurement only).",
+        "",
         head,
-        "|---|---|---|---|" + "---|" * len(WHO_DROVE_TYPES),
+        "|---|---|---|---|---|" + "---|" * len(WHO_DROVE_TYPES),
     ]
+    notes: list[str] = []
     for s in sets:
         summary = read_json(last / f"eval_{s}" / "summary.json")
         by_policy = summary.get("by_policy") if isinstance(summary, dict) else None
@@ -159,11 +171,18 @@ def _who_drove(run: Path, sets: list[str]) -> list[str]:
         for name, v in by_policy.items():
             rates = v.get("per_km") or {}
             cells = [f"{float(rates.get(t, 0.0)):.2f}" for t in WHO_DROVE_TYPES]
+            away = f"{float(v['misplaced_km']):.2f}" if "misplaced_km" in v else "–"
             lines.append(
-                f"| {s} | {name} | {float(v.get('km', 0.0)):.2f} | "
+                f"| {s} | {name} | {float(v.get('km', 0.0)):.2f} | {away} | "
                 f"{int(v.get('steps', 0)) / steps:.2f} | " + " | ".join(cells) + " |"
             )
-    return [*lines, ""] if len(lines) > 4 else []
+        misplaced = summary.get("misplaced") if isinstance(summary, dict) else None
+        if misplaced:
+            notes.append(
+                f"- {s}: policies drove {misplaced['km']:.2f} km where none belonged, "
+                f"{100.0 * misplaced['share_of_km']:.1f} % of all km driven."
+            )
+    return [*lines, "", *notes, *([""] if notes else [])] if len(lines) > 6 else []
 
 
 def _last_kept(run: Path) -> Path | None:
@@ -299,7 +318,27 @@ def _timings(run: Path) -> list[str]:
     if isinstance(baselines, dict):
         spent = sum(float(v) for v in baselines.values()) / 60
         lines += [f"Baselines' evaluations: {spent:.1f} min in all.", ""]
-    return lines
+    return lines + _route_runs(run)
+
+
+def _route_runs(run: Path) -> list[str]:
+    """How many route runs were driven, resumed, or reused from the evaluation cache.
+
+    Summed over every ``summary.json`` of the run (its ``runs`` counts).
+    """
+    total = {"driven": 0, "resumed": 0, "reused": 0}
+    for summary_path in sorted(run.rglob("summary.json")):
+        runs = (read_json(summary_path) or {}).get("runs")
+        if isinstance(runs, dict):
+            for key in total:
+                total[key] += int(runs.get(key, 0))
+    if not any(total.values()):
+        return []
+    return [
+        f"Route runs: {total['driven']} driven, {total['reused']} reused from the evaluation "
+        f"cache, {total['resumed']} resumed from this run folder.",
+        "",
+    ]
 
 
 def plot_infractions(rows: list[tuple[str, dict[str, dict[str, Any]]]], path: Path) -> None:

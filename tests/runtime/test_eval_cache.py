@@ -1,0 +1,178 @@
+"""Route runs stored under the digest of their inputs and reused (runtime/eval_cache.py)."""
+
+from __future__ import annotations
+
+import json
+import shutil
+from dataclasses import replace
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+from defix_sumo.agents.registry import AgentSpec
+from defix_sumo.resources import project_root, resolve_network
+from defix_sumo.runtime import eval_cache, evaluate
+from defix_sumo.runtime.episode import EpisodeConfig
+from defix_sumo.runtime.evaluate import EvalRequest, plan_jobs, reuse_stored
+
+ROOT = project_root()
+ROUTE = ROOT / "routes" / "short" / "short_00.rou.xml"
+EPISODE = EpisodeConfig(max_steps=150)
+
+
+def _request(tmp_path: Path, out: str, **changes: Any) -> EvalRequest:
+    req = EvalRequest(
+        agent=AgentSpec("cruise"),
+        net_file=resolve_network(None),
+        route_set="short",
+        route_files=[ROUTE],
+        out_dir=tmp_path / out,
+        seeds=(0,),
+        episode=EPISODE,
+        record=True,
+        cache_dir=tmp_path / "cache",
+    )
+    return replace(req, **changes)
+
+
+@pytest.fixture
+def stored(tmp_path: Path) -> dict[str, Any]:
+    """One real run, driven and stored in ``tmp_path/cache``; its summary."""
+    summary = evaluate.evaluate(_request(tmp_path, "first"))
+    assert summary["runs"] == {"resumed": 0, "reused": 0, "driven": 1}
+    return summary
+
+
+def _no_driving(job: Any) -> dict[str, Any]:
+    raise AssertionError(f"{job.route_file} seed {job.seed} was driven again")
+
+
+def test_a_second_evaluation_elsewhere_drives_nothing_and_writes_the_same(
+    tmp_path: Path, stored: dict[str, Any], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.setattr(evaluate, "run_eval_job", _no_driving)
+    again = evaluate.evaluate(_request(tmp_path, "second"))
+    assert again["runs"] == {"resumed": 0, "reused": 1, "driven": 0}
+    assert {k: v for k, v in again.items() if k != "runs"} == {
+        k: v for k, v in stored.items() if k != "runs"
+    }
+    log = Path("logs") / "short_00_s0.mcap"
+    assert (tmp_path / "second" / log).read_bytes() == (tmp_path / "first" / log).read_bytes()
+    route = Path("routes") / "short_00_s0.json"
+    assert json.loads((tmp_path / "second" / route).read_text()) == stored["routes"][0]
+
+
+def _changed_route(tmp_path: Path) -> Path:
+    path = tmp_path / "edited" / ROUTE.name
+    path.parent.mkdir()
+    path.write_text(ROUTE.read_text() + "<!-- one more byte -->\n")
+    return path
+
+
+def _changed_network(tmp_path: Path) -> Path:
+    path = tmp_path / "net" / "town.net.xml"
+    path.parent.mkdir()
+    path.write_text(resolve_network(None).read_text() + "<!-- edited -->\n")
+    return path
+
+
+def _checkpoint(tmp_path: Path, data: bytes) -> str:
+    path = tmp_path / "agent.bin"
+    path.write_bytes(data)
+    return str(path)
+
+
+CHANGES = {
+    "agent kind": lambda t: {"agent": AgentSpec("autopilot")},
+    "agent option": lambda t: {"agent": AgentSpec("cruise", None, (("policy", "x"),))},
+    "episode config": lambda t: {"episode": replace(EPISODE, max_steps=151)},
+    "route file bytes": lambda t: {"route_files": [_changed_route(t)]},
+    "network bytes": lambda t: {"net_file": _changed_network(t)},
+    "seed": lambda t: {"seeds": (1,)},
+    "keeps no log": lambda t: {"record": False},
+    "keeps classifier states": lambda t: {"samples_dir": t / "samples"},
+}
+
+
+@pytest.mark.parametrize("change", sorted(CHANGES))
+def test_a_change_to_any_input_drives_again(
+    tmp_path: Path, stored: dict[str, Any], change: str
+) -> None:
+    req = _request(tmp_path, "changed", **CHANGES[change](tmp_path))
+    todo, _ = plan_jobs(req)
+    drive, reused = reuse_stored(req, todo)
+    assert (len(drive), len(reused)) == (1, 0), change
+    unchanged = _request(tmp_path, "unchanged")
+    drive, reused = reuse_stored(unchanged, plan_jobs(unchanged)[0])
+    assert (len(drive), len(reused)) == (0, 1)
+
+
+@pytest.mark.parametrize("part", ["defix_sumo", "world", "sumo", "torch", "onnxruntime"])
+def test_other_code_drives_again(
+    tmp_path: Path, stored: dict[str, Any], part: str, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    other = {**eval_cache.code_version(), part: "something else"}
+    monkeypatch.setattr(eval_cache, "code_version", lambda: other)
+    req = _request(tmp_path, "other_code")
+    drive, reused = reuse_stored(req, plan_jobs(req)[0])
+    assert (len(drive), len(reused)) == (1, 0)
+
+
+def test_a_checkpoint_is_keyed_by_its_bytes_not_its_name(tmp_path: Path) -> None:
+    first = eval_cache.agent_key(AgentSpec("il", _checkpoint(tmp_path, b"weights")))
+    moved = tmp_path / "moved.bin"
+    shutil.move(tmp_path / "agent.bin", moved)
+    assert eval_cache.agent_key(AgentSpec("il", str(moved))) == first
+    edited = eval_cache.agent_key(AgentSpec("il", _checkpoint(tmp_path, b"weightz")))
+    assert edited != first
+    folder = tmp_path / "lib"
+    folder.mkdir()
+    (folder / "manifest.json").write_text("{}")
+    lib = eval_cache.agent_key(AgentSpec("defix", None, (("library", str(folder)),)))
+    (folder / "policy.pt").write_bytes(b"new policy")
+    assert eval_cache.agent_key(AgentSpec("defix", None, (("library", str(folder)),))) != lib
+
+
+def test_the_world_version_follows_the_drive_sources() -> None:
+    """Every module a drive imports is hashed; the CLI and training stages are not."""
+    version = eval_cache.code_version()
+    assert len(str(version["world"])) == 64
+    import defix_sumo.runtime.episode as episode_module
+    import defix_sumo.sim.world as world_module
+
+    for module in (episode_module, world_module):
+        rel = Path(str(module.__file__)).relative_to(Path(eval_cache.__file__).parents[1])
+        assert rel.parts[0] in eval_cache.DRIVE_PACKAGES
+
+
+def test_a_damaged_entry_is_driven_again_not_raised(
+    tmp_path: Path,
+    stored: dict[str, Any],
+    caplog: pytest.LogCaptureFixture,
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    for result in (tmp_path / "cache").rglob("result.json"):
+        result.write_text('{"key": ')
+    again = evaluate.evaluate(_request(tmp_path, "after_damage"))
+    assert again["runs"] == {"resumed": 0, "reused": 0, "driven": 1}
+    assert "unreadable cache entry" in caplog.text
+
+    def drive(entry: dict[str, Any]) -> dict[str, Any]:
+        return {k: v for k, v in entry.items() if k != "wall_s"}
+
+    assert drive(again["routes"][0]) == drive(stored["routes"][0])
+    monkeypatch.setattr(evaluate, "run_eval_job", _no_driving)  # and it was stored again
+    assert evaluate.evaluate(_request(tmp_path, "third"))["runs"]["reused"] == 1
+
+
+def test_auto_follows_the_environment(monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:
+    monkeypatch.setenv(eval_cache.CACHE_ENV, "off")
+    assert eval_cache.resolve_cache_dir("auto") is None
+    monkeypatch.setenv(eval_cache.CACHE_ENV, str(tmp_path))
+    assert eval_cache.resolve_cache_dir("auto") == tmp_path
+    monkeypatch.delenv(eval_cache.CACHE_ENV)
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "xdg"))
+    assert eval_cache.resolve_cache_dir("auto") == tmp_path / "xdg" / "defix_sumo" / "evaluations"
+    assert eval_cache.resolve_cache_dir("off") is None
+    assert eval_cache.resolve_cache_dir("some/dir") == Path("some/dir")
