@@ -271,6 +271,7 @@ def evaluate(
         "episode": to_dict(req.episode),
     }
     previous = read_json(req.out_dir / "request.json")
+    previous_summary = read_json(req.out_dir / "summary.json")
     if done and isinstance(previous, dict):
         changed = [k for k, v in identity.items() if previous.get(k) != v]
         if changed:
@@ -317,9 +318,25 @@ def evaluate(
     entries = [*done, *reused, *results]
     entries.sort(key=lambda e: (str(e["route_id"]), int(e["seed"])))
     summary = build_summary(req.agent.kind, req.route_set, list(req.seeds), entries)
-    summary["runs"] = {"resumed": len(done), "reused": len(reused), "driven": len(results)}
+    summary["runs"] = _run_origins(previous_summary, len(entries), len(reused), len(results))
     atomic_write_json(req.out_dir / "summary.json", summary)
     return summary
+
+
+def _run_origins(previous: Any, total: int, reused: int, driven: int) -> dict[str, int]:
+    """Where a summary's runs came from.
+
+    ``driven`` here, ``reused`` from the evaluation cache, and ``resumed``: finished by an
+    interrupted call whose summary was never written. A call that resumes a finished folder
+    adds to the counts its last summary recorded, so the folder keeps saying how each run was
+    made.
+    """
+    before = previous.get("runs") if isinstance(previous, dict) else None
+    if isinstance(before, dict):
+        driven += int(before.get("driven", 0))
+        reused += int(before.get("reused", 0))
+    driven, reused = min(driven, total), min(reused, max(total - driven, 0))
+    return {"resumed": total - driven - reused, "reused": reused, "driven": driven}
 
 
 def build_summary(
