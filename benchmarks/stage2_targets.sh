@@ -10,6 +10,8 @@
 # EVAL_*: `evaluate` runs of the IL agent ($IL, default models/il/best.pt) with logs, on
 # `train` (seed 0) and on `short` / `long` (seeds 0-2, the Table I runs). Table:
 #   python benchmarks/kind_table.py OUT/ceiling OUT/eval
+# RL_CONFIG=FILE trains with that config instead of configs/rl.yaml; MINIS=DIR and CEILING=DIR
+# share another OUT's minis and ceilings, so two recipes are compared on the same starts.
 set -euo pipefail
 OUT=${1:?usage: stage2_targets.sh OUT EVAL_TRAIN EVAL_SHORT EVAL_LONG}
 declare -A EVALS=([train]=${2:?EVAL_TRAIN} [short]=${3:?EVAL_SHORT} [long]=${4:?EVAL_LONG})
@@ -18,27 +20,30 @@ W=${WORKERS:-2}
 KINDS=${KINDS:-stuck_vehicle static_obstacle red_light_runner jaywalker}
 RL_SEEDS=${RL_SEEDS:-0 1 2}
 MINI_SEEDS=${MINI_SEEDS:-0..9}   # evaluated starts per held-out mini
+MINIS=${MINIS:-$OUT/minis}
+CEILING=${CEILING:-$OUT/ceiling}
 run() { echo "+ $*" >&2; python -m defix_sumo "$@"; }
 
 for kind in $KINDS; do
   for set in train short long; do
-    [ -d $OUT/minis/$set/$kind ] || run mine --runs ${EVALS[$set]} --out $OUT/minis/$set/$kind --scenario-kind $kind
+    [ -d $MINIS/$set/$kind ] || run mine --runs ${EVALS[$set]} --out $MINIS/$set/$kind --scenario-kind $kind
   done
 done
 
 for kind in $KINDS; do
   for s in $RL_SEEDS; do
-    run train-rl --scenarios $OUT/minis/train/$kind --out $OUT/lib/${kind}_s$s --seed $s --il-checkpoint $IL
+    run train-rl --scenarios $MINIS/train/$kind --out $OUT/lib/${kind}_s$s --seed $s --il-checkpoint $IL \
+      ${RL_CONFIG:+--config $RL_CONFIG}
     for set in short long; do
       [ -f $OUT/eval/$set/${kind}_s$s/summary.json ] || run evaluate --agent rl --library $OUT/lib \
-        --policy ${kind}_s$s --routes $OUT/minis/$set/$kind --seeds $MINI_SEEDS --workers $W --no-log \
+        --policy ${kind}_s$s --routes $MINIS/$set/$kind --seeds $MINI_SEEDS --workers $W --no-log \
         --out $OUT/eval/$set/${kind}_s$s
     done
   done
   for set in short long; do
     n=$(python -c "import sys; a, b = sys.argv[1].split('..'); print(int(b) - int(a) + 1)" $MINI_SEEDS)
-    [ -f $OUT/ceiling/${set}_$kind.json ] || python benchmarks/pass_ceiling.py $OUT/minis/$set/$kind \
-      --seeds $n --max-wait 24 --workers $W --out $OUT/ceiling/${set}_$kind.json
+    [ -f $CEILING/${set}_$kind.json ] || python benchmarks/pass_ceiling.py $MINIS/$set/$kind \
+      --seeds $n --max-wait 24 --workers $W --out $CEILING/${set}_$kind.json
   done
 done
-python benchmarks/kind_table.py $OUT/ceiling $OUT/eval --kinds $KINDS --seeds $RL_SEEDS
+python benchmarks/kind_table.py $CEILING $OUT/eval --kinds $KINDS --seeds $RL_SEEDS

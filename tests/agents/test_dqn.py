@@ -249,3 +249,35 @@ def test_the_grid_encoders_fast_path_is_the_plain_convolutions(batch: int) -> No
     out_plain.square().sum().backward()
     for p_fast, p_plain in zip(fast.parameters(), plain.parameters(), strict=True):
         torch.testing.assert_close(p_fast.grad, p_plain.grad, rtol=1e-5, atol=1e-6)
+
+
+def test_grid_channels_stack_one_pooled_plane_per_channel(il_ckpt: Path, tmp_path: Path) -> None:
+    """``grid_channels`` gives the trainable part walkers and lights: each named raster channel
+    is its own pooled plane, in the named order, read by a multi-plane encoder."""
+    from defix_sumo.config import ConfigError
+    from defix_sumo.sensors.raster_config import channel_index
+    from defix_sumo.stage2.rl_config import TrainRLConfig
+
+    channels = ["vehicles", "pedestrians", "light_red"]
+    policy = policy_from_il(
+        il_ckpt, hidden=(8,), dueling=False, vehicle_grid=4, grid_encoder=8, grid_channels=channels
+    )
+    assert policy.features.dim == 704 + 3 * 16
+    assert policy.head.encoder is not None and policy.head.encoder.planes == 3
+    raster = torch.zeros(1, 10, 32, 32, dtype=torch.uint8)
+    raster[0, channel_index("pedestrians"), 24:, 24:] = 255  # a walker in the last cell
+    raster[0, channel_index("light_red"), :8, 8:16] = 255  # a red light in cell (0, 1)
+    with torch.no_grad():
+        f = policy.features(raster, torch.zeros(1, 2), torch.zeros(1, 120))
+    planes = f[0, 704:].reshape(3, 4, 4)
+    assert planes[0].sum() == 0.0  # no vehicle
+    assert planes[1, 3, 3] == 1.0 and planes[1].sum() == 1.0
+    assert planes[2, 0, 1] == 1.0 and planes[2].sum() == 1.0
+    path = save_checkpoint(tmp_path / "p.pt", policy, KIND, policy.init_kwargs)
+    agent = RLAgent(path)  # rebuilt with its channels
+    assert agent.model.features.grid_channels == tuple(channels)
+    assert agent.q_values(_obs(np.random.default_rng(0))).shape == (4,)
+    default = policy_from_il(il_ckpt, hidden=(8,), dueling=False, vehicle_grid=4)
+    assert default.features.grid_channels == ("vehicles",)
+    with pytest.raises(ConfigError, match="grid_channels"):
+        TrainRLConfig(grid_channels=["walkers"])

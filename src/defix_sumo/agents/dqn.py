@@ -31,6 +31,8 @@ KIND = "dqn_policy"
 N_ACTIONS = 4
 FEATURES = 704
 """Width of the frozen IL feature (512 + 64 + 128)."""
+GRID_CHANNELS = ("vehicles",)
+"""The raster channels a policy's grid pools by default: the trainable part of its view."""
 
 
 class GridEncoder(nn.Module):
@@ -44,15 +46,17 @@ class GridEncoder(nn.Module):
     Args:
         grid: side of the pooled plane [cells]; a multiple of 4.
         out_features: width of the code handed to the MLP.
+        planes: pooled raster channels stacked in the grid (``grid_channels``).
     """
 
-    def __init__(self, grid: int, out_features: int = 64) -> None:
+    def __init__(self, grid: int, out_features: int = 64, planes: int = 1) -> None:
         super().__init__()
         if grid < 4 or grid % 4:
             raise ValueError(f"the grid encoder needs vehicle_grid a multiple of 4, got {grid}")
         self.grid = int(grid)
+        self.planes = int(planes)
         self.net = nn.Sequential(
-            nn.Conv2d(1, 16, 3, stride=2, padding=1),
+            nn.Conv2d(self.planes, 16, 3, stride=2, padding=1),
             nn.ReLU(),
             nn.Conv2d(16, 32, 3, stride=2, padding=1),
             nn.ReLU(),
@@ -62,7 +66,7 @@ class GridEncoder(nn.Module):
         )
 
     def forward(self, cells: torch.Tensor) -> torch.Tensor:
-        """``[B, grid²]`` pooled cells → ``[B, out_features]``.
+        """``[B, planes·grid²]`` pooled cells → ``[B, out_features]``.
 
         The one-channel planes are handed over with channels-last strides (the same memory:
         one channel): oneDNN then takes its fast kernel for the first convolution, 0.26 against
@@ -70,7 +74,7 @@ class GridEncoder(nn.Module):
         times an update). Outputs and gradients are the same to float rounding (tested; a
         training's first TD losses agree to 8 digits, then drift like any change of float order).
         """
-        planes = cells.reshape(-1, 1, self.grid, self.grid)
+        planes = cells.reshape(-1, self.planes, self.grid, self.grid)
         return self.net(planes.contiguous(memory_format=torch.channels_last))
 
 
@@ -84,6 +88,7 @@ class QHead(nn.Module):
         dueling: split the last layer into V(s) and A(s, a) − mean A (Wang et al. 2016).
         grid_encoder: > 0: the cells after the first 704 features go through a
             :class:`GridEncoder` with this output width before the MLP (0: straight in).
+        grid_planes: how many pooled channels those cells hold (``grid_channels``).
     """
 
     def __init__(
@@ -93,18 +98,20 @@ class QHead(nn.Module):
         n_actions: int = N_ACTIONS,
         dueling: bool = False,
         grid_encoder: int = 0,
+        grid_planes: int = 1,
     ) -> None:
         super().__init__()
         layers: list[nn.Module] = []
         width = in_features
         self.encoder: GridEncoder | None = None
         if grid_encoder:
-            grid = round(math.sqrt(in_features - FEATURES))
-            if grid * grid != in_features - FEATURES:
+            grid = round(math.sqrt((in_features - FEATURES) / grid_planes))
+            if grid_planes * grid * grid != in_features - FEATURES:
                 raise ValueError(
-                    f"grid_encoder needs {FEATURES} features + a square grid, got {in_features}"
+                    f"grid_encoder needs {FEATURES} features + {grid_planes} square grid(s), "
+                    f"got {in_features}"
                 )
-            self.encoder = GridEncoder(grid, grid_encoder)
+            self.encoder = GridEncoder(grid, grid_encoder, grid_planes)
             width = FEATURES + int(grid_encoder)
         for h in hidden:
             layers += [nn.Linear(width, int(h)), nn.ReLU()]
@@ -141,7 +148,12 @@ class FrozenFeatures(nn.Module):
     the pooled channel at 0.91 (16×16) – 0.98 (32×32) (``benchmarks/probe_features.py``).
     """
 
-    def __init__(self, net: BrakeNet, vehicle_grid: int = 0) -> None:
+    def __init__(
+        self,
+        net: BrakeNet,
+        vehicle_grid: int = 0,
+        grid_channels: Sequence[str] = GRID_CHANNELS,
+    ) -> None:
         super().__init__()
         self.net = net.eval()
         for p in self.net.parameters():
@@ -149,9 +161,13 @@ class FrozenFeatures(nn.Module):
         if vehicle_grid < 0:
             raise ValueError(f"vehicle_grid must be >= 0, got {vehicle_grid}")
         self.vehicle_grid = int(vehicle_grid)
-        from defix_sumo.sensors.raster_config import channel_index
+        from defix_sumo.sensors.raster_config import CHANNELS, channel_index
 
-        self._vehicles = channel_index("vehicles")
+        unknown = [c for c in grid_channels if c not in CHANNELS]
+        if unknown or not grid_channels:
+            raise ValueError(f"grid_channels must name raster channels {CHANNELS}, got {unknown}")
+        self.grid_channels = tuple(str(c) for c in grid_channels)
+        self._grid_index = [channel_index(c) for c in self.grid_channels]
         self._compiled: Any = None
 
     def use_compiled(self, forward: Any) -> None:
@@ -167,7 +183,7 @@ class FrozenFeatures(nn.Module):
     @property
     def dim(self) -> int:
         """Width of the feature vector."""
-        return FEATURES + self.vehicle_grid**2
+        return FEATURES + len(self.grid_channels) * self.vehicle_grid**2
 
     @torch.no_grad()
     def forward(
@@ -194,15 +210,15 @@ class FrozenFeatures(nn.Module):
     def with_grid(self, net_features: torch.Tensor, raster: torch.Tensor) -> torch.Tensor:
         """The policy's state from the IL net's features and the rasters.
 
-        ``net_features`` ``[B, 704]``, ``raster`` ``[B, C, H, W]``: the pooled vehicle cells are
-        appended when ``vehicle_grid`` > 0.
+        ``net_features`` ``[B, 704]``, ``raster`` ``[B, C, H, W]``: the pooled cells of each
+        ``grid_channels`` plane are appended (plane after plane) when ``vehicle_grid`` > 0.
         """
         if not self.vehicle_grid:
             return net_features
-        vehicles = raster[:, self._vehicles : self._vehicles + 1].float()
+        planes = raster[:, self._grid_index].float()
         if raster.dtype == torch.uint8:
-            vehicles = vehicles / 255.0
-        pooled = nn.functional.adaptive_avg_pool2d(vehicles, self.vehicle_grid).flatten(1)
+            planes = planes / 255.0
+        pooled = nn.functional.adaptive_avg_pool2d(planes, self.vehicle_grid).flatten(1)
         return torch.cat([net_features, pooled], dim=1)
 
 
@@ -215,8 +231,9 @@ class DQNPolicyNet(nn.Module):
         hidden: Q-head hidden widths.
         dueling: dueling Q-head.
         n_actions: number of actions.
-        vehicle_grid: also feed the pooled ``vehicles`` channel (:class:`FrozenFeatures`).
+        vehicle_grid: also feed pooled raster channels (:class:`FrozenFeatures`).
         grid_encoder: read that grid with a trainable :class:`GridEncoder` of this width.
+        grid_channels: the raster channels pooled into the grid (default: ``vehicles``).
     """
 
     def __init__(
@@ -227,13 +244,15 @@ class DQNPolicyNet(nn.Module):
         n_actions: int = N_ACTIONS,
         vehicle_grid: int = 0,
         grid_encoder: int = 0,
+        grid_channels: Sequence[str] = GRID_CHANNELS,
     ) -> None:
         super().__init__()
         if grid_encoder and not vehicle_grid:
             raise ValueError("grid_encoder needs vehicle_grid > 0 (a grid to encode)")
         self.il_kwargs = dict(il_kwargs)
-        self.features = FrozenFeatures(BrakeNet(**self.il_kwargs), vehicle_grid)
-        self.head = QHead(self.features.dim, hidden, n_actions, dueling, grid_encoder)
+        self.features = FrozenFeatures(BrakeNet(**self.il_kwargs), vehicle_grid, grid_channels)
+        planes = len(self.features.grid_channels)
+        self.head = QHead(self.features.dim, hidden, n_actions, dueling, grid_encoder, planes)
         self.init_kwargs = {
             "il_kwargs": self.il_kwargs,
             "hidden": [int(h) for h in hidden],
@@ -241,6 +260,7 @@ class DQNPolicyNet(nn.Module):
             "n_actions": int(n_actions),
             "vehicle_grid": int(vehicle_grid),
             "grid_encoder": int(grid_encoder),
+            "grid_channels": list(self.features.grid_channels),
         }
 
     def forward(
@@ -256,6 +276,7 @@ def policy_from_il(
     dueling: bool,
     vehicle_grid: int = 0,
     grid_encoder: int = 0,
+    grid_channels: Sequence[str] = GRID_CHANNELS,
 ) -> DQNPolicyNet:
     """A fresh policy net whose frozen features are the given IL checkpoint's."""
     from defix_sumo.agents.checkpoint import load_model
@@ -269,6 +290,7 @@ def policy_from_il(
         dueling=dueling,
         vehicle_grid=vehicle_grid,
         grid_encoder=grid_encoder,
+        grid_channels=grid_channels,
     )
     policy.features.net.load_state_dict(il.state_dict())
     policy.features.net.eval()

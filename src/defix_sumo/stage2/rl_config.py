@@ -88,6 +88,10 @@ class TrainRLConfig:
     grid_encoder: int = 0
     """> 0: a small trainable CNN (``agents/dqn.GridEncoder``) reads that grid and hands this
     many features to the MLP (``vehicle_grid`` a multiple of 4); 0: the cells go in flat."""
+    grid_channels: list[str] = field(default_factory=lambda: ["vehicles"])
+    """The raster channels pooled into that grid, each its own plane (``sensors.raster_config.
+    CHANNELS``): ``vehicles`` alone shows no walker and no signal; add ``pedestrians`` for
+    jaywalkers and ``light_red`` for runners (docs/results.md, "What the policy sees")."""
     hidden: list[int] = field(default_factory=lambda: [128, 64])
     target_update_every: int = 500
     """Gradient steps between hard target-network copies."""
@@ -145,6 +149,16 @@ class TrainRLConfig:
     """How strongly the TD error shapes sampling (0 = uniform; Schaul et al.'s 0.6)."""
     priority_beta: float = 0.4
     """Importance-weight exponent (1 = full correction; Schaul et al.'s 0.4)."""
+
+    def __post_init__(self) -> None:
+        from defix_sumo.config import ConfigError
+        from defix_sumo.sensors.raster_config import CHANNELS
+
+        unknown = [c for c in self.grid_channels if c not in CHANNELS]
+        if unknown or not self.grid_channels:
+            raise ConfigError(
+                f"grid_channels = {self.grid_channels!r}: expected one or more of {list(CHANNELS)}"
+            )
 
     @classmethod
     def default(cls) -> TrainRLConfig:

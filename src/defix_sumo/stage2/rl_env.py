@@ -76,7 +76,7 @@ class _EnvFactory:
         np.random.seed(self.cfg.seed)
         net = BrakeNet(**self.il_state["kwargs"])
         net.load_state_dict(self.il_state["state_dict"])
-        features = FrozenFeatures(net, self.cfg.vehicle_grid)
+        features = FrozenFeatures(net, self.cfg.vehicle_grid, self.cfg.grid_channels)
         features.use_compiled(inference_forward(net))
         env = GymWrapper(
             MiniScenarioEnv(

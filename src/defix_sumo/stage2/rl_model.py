@@ -35,7 +35,12 @@ class Learner:
 def make_policy_net(il_checkpoint: Path, cfg: TrainRLConfig) -> DQNPolicyNet:
     """The Q-network on the frozen IL net of ``il_checkpoint`` (its initial weights drawn now)."""
     return policy_from_il(
-        il_checkpoint, cfg.hidden, cfg.dueling, cfg.vehicle_grid, cfg.grid_encoder
+        il_checkpoint,
+        cfg.hidden,
+        cfg.dueling,
+        cfg.vehicle_grid,
+        cfg.grid_encoder,
+        cfg.grid_channels,
     )
 
 
