@@ -128,7 +128,7 @@ def test_a_checkpoint_is_keyed_by_its_bytes_not_its_name(tmp_path: Path) -> None
     assert edited != first
     folder = tmp_path / "lib"
     folder.mkdir()
-    (folder / "manifest.json").write_text("{}")
+    (folder / "settings.yaml").write_text("a: 1\n")  # a folder that is no library: by bytes
     lib = eval_cache.agent_key(AgentSpec("defix", None, (("library", str(folder)),)))
     (folder / "policy.pt").write_bytes(b"new policy")
     assert eval_cache.agent_key(AgentSpec("defix", None, (("library", str(folder)),))) != lib
@@ -176,3 +176,42 @@ def test_auto_follows_the_environment(monkeypatch: pytest.MonkeyPatch, tmp_path:
     assert eval_cache.resolve_cache_dir("auto") == tmp_path / "xdg" / "defix_sumo" / "evaluations"
     assert eval_cache.resolve_cache_dir("off") is None
     assert eval_cache.resolve_cache_dir("some/dir") == Path("some/dir")
+
+
+def test_checkpoints_and_libraries_are_keyed_by_what_drives_not_their_records(
+    tmp_path: Path,
+) -> None:
+    """Two trainings that give the same weights record other wall times and scenario paths:
+    their runs are the same runs. One changed weight is another agent."""
+    import torch
+
+    from defix_sumo.agents.checkpoint import save_checkpoint
+    from defix_sumo.agents.il_net import KIND as IL_KIND
+    from defix_sumo.agents.il_net import BrakeNet
+    from defix_sumo.agents.policy_library import PolicyEntry, PolicyLibrary
+
+    torch.manual_seed(0)
+    net = BrakeNet(in_channels=10, image_size=32)
+
+    def save(path: Path, wall_s: float) -> Path:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        return save_checkpoint(path, net, IL_KIND, net.init_kwargs, metrics={"wall_s": wall_s})
+
+    a, b = save(tmp_path / "a.pt", 1.0), save(tmp_path / "b.pt", 2.0)
+    assert a.read_bytes() != b.read_bytes()
+    key = eval_cache.agent_key
+    assert key(AgentSpec("il", str(a))) == key(AgentSpec("il", str(b)))
+
+    def library(root: Path, wall_s: float) -> AgentSpec:
+        save(root / "p" / "best.pt", wall_s)
+        summary = {"wall_s": wall_s, "frames": 10}
+        entry = PolicyEntry.from_training("p", "agent_blocked", "stuck_vehicle", [root], summary)
+        PolicyLibrary(root).add(entry)
+        return AgentSpec("rl", None, (("library", str(root)), ("policy", "p")))
+
+    first, second = library(tmp_path / "run1", 1.0), library(tmp_path / "run2", 2.0)
+    assert key(first) == key(second)
+    with torch.no_grad():
+        next(net.parameters()).add_(1e-3)
+    assert key(library(tmp_path / "run2", 3.0)) != key(first)
+    assert key(AgentSpec("il", str(save(tmp_path / "c.pt", 1.0)))) != key(AgentSpec("il", str(a)))

@@ -262,6 +262,32 @@ def weights_fingerprint(weights: nn.Module | Mapping[str, torch.Tensor]) -> str:
     return digest.hexdigest()
 
 
+def checkpoint_fingerprint(path: str | os.PathLike[str]) -> str:
+    """SHA-256 of what a checkpoint makes a model do: kind, kwargs, config, sensor, weights.
+
+    Not its bytes: a checkpoint also records how its training went (``metrics``: wall times)
+    and how to resume it (``extra``), which differ between two runs that give the same weights.
+    The evaluation cache keys a drive by this (``runtime/eval_cache.py``).
+
+    Raises:
+        CheckpointError: the file is not a readable checkpoint.
+    """
+    import hashlib
+    import json
+
+    ckpt = load_checkpoint(path)
+    decided = {
+        "kind": ckpt.kind,
+        "model_kwargs": ckpt.model_kwargs,
+        "config": ckpt.config,
+        "raster_channels": list(ckpt.raster_channels),
+        "format_version": ckpt.format_version,
+        "weights": weights_fingerprint(ckpt.state_dict),
+    }
+    text = json.dumps(decided, sort_keys=True, default=str)
+    return hashlib.sha256(text.encode()).hexdigest()
+
+
 def _norm(v: Any) -> Any:
     """Compare tuples and lists alike (YAML/JSON round trips turn tuples into lists)."""
     if isinstance(v, tuple | list):

@@ -239,6 +239,18 @@ def defix_from_library(
     The IL agent is ``il_checkpoint`` if given, else the one the library's manifest records (its
     policies' frozen features are that net's), else ``DEFAULT_IL`` (libraries that record none).
     """
+    lib = Path(library)
+    il = il_checkpoint or library_il_checkpoint(lib)
+    clf = classifier_checkpoint or lib / "classifier" / "best.pt"
+    return DefixAgent(il, clf, lib, switch)
+
+
+def library_il_checkpoint(library: str | os.PathLike[str]) -> Path:
+    """The IL checkpoint a library's policies read.
+
+    The one its manifest records, else ``DEFAULT_IL``, found in this project or beside the
+    library in a fetched ``models/``.
+    """
     from defix_sumo.agents.policy_library import PolicyLibrary
     from defix_sumo.resources import project_root
 
@@ -247,6 +259,4 @@ def defix_from_library(
     # a recorded path is the project's (models/il/best.pt): in this project, or beside the
     # library in a fetched models/ folder (DIR/models/defix beside DIR/models/il)
     candidates = [project_root() / recorded, lib.resolve().parent.parent / recorded]
-    il = il_checkpoint or next((c for c in candidates if c.is_file()), candidates[0])
-    clf = classifier_checkpoint or lib / "classifier" / "best.pt"
-    return DefixAgent(il, clf, lib, switch)
+    return next((c for c in candidates if c.is_file()), candidates[0])

@@ -129,6 +129,30 @@ class PolicyLibrary:
             f"{', '.join(self.names()) or 'none'}"
         )
 
+    def fingerprint(self) -> str:
+        """SHA-256 of what the library makes an agent do.
+
+        Each policy's name, kinds and checkpoint
+        (:func:`~defix_sumo.agents.checkpoint.checkpoint_fingerprint`), and the IL checkpoint
+        it records; not the training records (wall times, scenario paths).
+        """
+        import hashlib
+        import json
+
+        from defix_sumo.agents.checkpoint import checkpoint_fingerprint
+
+        policies = [
+            {
+                "name": e.name,
+                "failure_kind": e.failure_kind,
+                "scenario_kind": e.scenario_kind,
+                "checkpoint": checkpoint_fingerprint(self.root / e.checkpoint),
+            }
+            for e in self.entries()
+        ]
+        text = json.dumps({"il": self.il_checkpoint, "policies": policies}, sort_keys=True)
+        return hashlib.sha256(text.encode()).hexdigest()
+
     def checkpoint(self, name: str) -> Path:
         """Absolute path of a policy's checkpoint (checked to exist)."""
         path = self.root / self.get(name).checkpoint

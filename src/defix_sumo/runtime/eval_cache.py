@@ -137,10 +137,51 @@ def path_digest(path: Path) -> str:
     return h.hexdigest()
 
 
+@cache
+def _checkpoint_key(path: str, size: int, mtime_ns: int) -> str:
+    from defix_sumo.agents.checkpoint import checkpoint_fingerprint
+
+    return checkpoint_fingerprint(path)
+
+
+def _library_key(root: Path) -> dict[str, Any]:
+    """A policy library by what drives: its policies and IL, and the classifier inside it."""
+    from defix_sumo.agents.defix_agent import library_il_checkpoint
+    from defix_sumo.agents.policy_library import PolicyLibrary
+
+    il = library_il_checkpoint(root)
+    classifier = root / "classifier" / "best.pt"
+    return {
+        "library": PolicyLibrary(root).fingerprint(),
+        "il": _path_key(il) if il.is_file() else None,
+        "classifier": _path_key(classifier) if classifier.is_file() else None,
+    }
+
+
+def _path_key(path: Path) -> dict[str, Any]:
+    """A file or folder an agent reads, by what in it decides a drive.
+
+    A checkpoint by :func:`~defix_sumo.agents.checkpoint.checkpoint_fingerprint` (its
+    weights and settings, not the training records in it), a policy library by
+    :func:`_library_key`, anything else by its bytes.
+    """
+    if path.is_dir() and (path / "manifest.json").is_file():
+        return _library_key(path)
+    if path.is_file() and path.suffix == ".pt":
+        from defix_sumo.errors import CheckpointError
+
+        st = path.stat()
+        try:
+            return {"checkpoint": _checkpoint_key(str(path.resolve()), st.st_size, st.st_mtime_ns)}
+        except CheckpointError:
+            pass  # not one of ours: its bytes
+    return {"sha256": path_digest(path)}
+
+
 def _value_key(value: object) -> object:
     """An agent option as it enters the key: a path that exists by its contents."""
     if isinstance(value, str | os.PathLike) and str(value) and Path(value).exists():
-        return {"sha256": path_digest(Path(value))}
+        return _path_key(Path(value))
     return value if isinstance(value, int | float | bool | type(None)) else str(value)
 
 
