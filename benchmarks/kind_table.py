@@ -6,6 +6,12 @@ and prints a markdown table: per kind and set, the starts, the ceiling, each see
 their mean ± std and the mean's ratio to the ceiling; ``--json`` writes the same numbers.
 
     python benchmarks/kind_table.py CEILING_DIR EVAL_DIR [--kinds K ...] [--seeds 0 1 2]
+        [--il-eval IL_DIR]
+
+``--il-eval IL_DIR`` (the IL agent's ``evaluate`` runs of the same minis and seeds,
+``IL_DIR/{SET}/{KIND}/``) adds the rules table: red lights and vehicle / pedestrian collisions
+per km while each policy drives (``by_policy``), beside IL's on the same starts. A policy that
+passes its actor and then runs the next red light has traded one failure for another.
 """
 
 from __future__ import annotations
@@ -76,6 +82,45 @@ def markdown(rows: list[dict], seeds: list[int]) -> str:
     return "\n".join(lines)
 
 
+RULE_TYPES = ("red_light", "collision_vehicle", "collision_pedestrian")
+"""The infractions of the rules table, per km."""
+
+
+def _per_km(summary_path: Path, who: str) -> dict[str, float] | None:
+    """Infractions per km of RULE_TYPES while ``who`` (``il`` or ``rl:``) drove."""
+    if not summary_path.is_file():
+        return None
+    parts = json.loads(summary_path.read_text()).get("by_policy") or {}
+    part = next((v for k, v in parts.items() if k == who or k.startswith(who)), None)
+    if part is None:
+        return None
+    return {t: float(part["per_km"].get(t, 0.0)) for t in RULE_TYPES} | {"km": part["km"]}
+
+
+def rules_table(eval_dir: Path, il_dir: Path, kinds: list[str], seeds: list[int]) -> str:
+    """Markdown: per kind and set, the policies' infractions per km (mean over seeds) and IL's."""
+    head = "| kind | set | driver | km | " + " | ".join(f"{t} / km" for t in RULE_TYPES) + " |"
+    lines = [head, "|---|---|---|---|" + "---|" * len(RULE_TYPES)]
+    for kind in kinds:
+        for set_name in ("short", "long"):
+            seeds_found = [
+                r
+                for s in seeds
+                if (r := _per_km(eval_dir / set_name / f"{kind}_s{s}" / "summary.json", "rl:"))
+            ]
+            il = _per_km(il_dir / set_name / kind / "summary.json", "il")
+            for label, found in (
+                (f"RL, {len(seeds_found)} seeds (mean)", seeds_found),
+                ("IL", [il] if il else []),
+            ):
+                if not found:
+                    continue
+                mean = {k: float(np.mean([f[k] for f in found])) for k in found[0]}
+                cells = " | ".join(f"{mean[t]:.2f}" for t in RULE_TYPES)
+                lines.append(f"| {kind} | {set_name} | {label} | {mean['km']:.2f} | {cells} |")
+    return "\n".join(lines)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("ceilings", type=Path)
@@ -83,9 +128,13 @@ def main() -> None:
     parser.add_argument("--kinds", nargs="+", default=list(KINDS))
     parser.add_argument("--seeds", nargs="+", type=int, default=[0, 1, 2])
     parser.add_argument("--json", type=Path, default=None)
+    parser.add_argument("--il-eval", type=Path, default=None)
     args = parser.parse_args()
     rows = table(args.ceilings, args.evals, args.kinds, args.seeds)
     print(markdown(rows, args.seeds))
+    if args.il_eval:
+        print()
+        print(rules_table(args.evals, args.il_eval, args.kinds, args.seeds))
     if args.json:
         args.json.write_text(json.dumps(rows, indent=2) + "\n")
 

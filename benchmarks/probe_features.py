@@ -12,6 +12,11 @@ to 32×32 is fitted on 70 % of the scenarios and scored on the other 30 %.
     python benchmarks/probe_features.py SCEN_DIR [--episodes-per-scenario 4]
 
 Writes benchmarks/results/probe_features.json.
+
+``--target walker_ahead --channel pedestrians`` asks the same of walkers, on jaywalker minis:
+"a pedestrian in the ego's corridor ahead" (within 3.5 m to either side, 0 to 30 m ahead),
+from the frozen features and from the pooled ``pedestrians`` channel (``--il`` names the IL
+checkpoint whose features are probed). Writes ``probe_features_walker_ahead.json``.
 """
 
 from __future__ import annotations
@@ -38,13 +43,37 @@ def _left_lane_occupied(state) -> bool:  # noqa: ANN001
     return False
 
 
-def collect(scen: Path, per_scenario: int, seed: int = 0) -> dict[str, np.ndarray]:
+def _walker_ahead(state) -> bool:  # noqa: ANN001
+    ego = state.ego
+    c, s = math.cos(ego.yaw), math.sin(ego.yaw)
+    for a in state.actors:
+        if a.kind != "pedestrian":
+            continue
+        dx, dy = a.x - ego.x, a.y - ego.y
+        lon, lat = c * dx + s * dy, -s * dx + c * dy
+        if 0.0 <= lon <= 30.0 and abs(lat) <= 3.5:
+            return True
+    return False
+
+
+TARGETS = {"left_lane": _left_lane_occupied, "walker_ahead": _walker_ahead}
+"""Ground-truth labels a probe can be asked for."""
+
+
+def collect(
+    scen: Path,
+    per_scenario: int,
+    seed: int = 0,
+    target: str = "left_lane",
+    channel: str = "vehicles",
+) -> dict[str, np.ndarray]:
     from defix_sumo.envs.driving import EnvConfig, MiniScenarioEnv
     from defix_sumo.sensors.raster_config import channel_index
 
     env = MiniScenarioEnv(scen, config=EnvConfig())
     rng = np.random.default_rng(seed)
-    vch = channel_index("vehicles")
+    vch = channel_index(channel)
+    label_of = TARGETS[target]
     rows: dict[str, list] = {"raster": [], "target": [], "speed": [], "label": [], "scenario": []}
     for i in range(len(env.scenarios)):
         for k in range(per_scenario):
@@ -57,7 +86,7 @@ def collect(scen: Path, per_scenario: int, seed: int = 0) -> dict[str, np.ndarra
                 rows["raster"].append(obs["raster"])
                 rows["target"].append(obs["target"])
                 rows["speed"].append(obs["speed_history"])
-                rows["label"].append(_left_lane_occupied(env._episode.privileged_inputs.state))
+                rows["label"].append(label_of(env._episode.privileged_inputs.state))
                 rows["scenario"].append(i)
                 obs, _, term, trunc, _ = env.step(action)
                 if term or trunc:
@@ -97,11 +126,17 @@ def main() -> None:
     p = argparse.ArgumentParser(description=__doc__)
     p.add_argument("scenarios", type=Path)
     p.add_argument("--episodes-per-scenario", type=int, default=4)
-    p.add_argument("--grid", type=int, default=32, help="vehicles channel pooled to GRID x GRID")
+    p.add_argument("--grid", type=int, default=32, help="the channel pooled to GRID x GRID")
+    p.add_argument("--target", choices=sorted(TARGETS), default="left_lane")
+    p.add_argument("--channel", default="vehicles", help="the raster channel to pool")
+    p.add_argument("--il", type=Path, default=Path("models") / "il_d2" / "best.pt")
     args = p.parse_args()
     torch.set_num_threads(1)
-    data = collect(args.scenarios, args.episodes_per_scenario)
-    net = policy_from_il(project_root() / "models" / "il_d2" / "best.pt", [16], False)
+    data = collect(
+        args.scenarios, args.episodes_per_scenario, target=args.target, channel=args.channel
+    )
+    il = args.il if args.il.is_absolute() else project_root() / args.il
+    net = policy_from_il(il, [16], False)
     feats = FrozenFeatures(net.features.net)
     with torch.no_grad():
         f = torch.cat(
@@ -129,9 +164,18 @@ def main() -> None:
         "occupied_share": float(y.mean()),
         "test_scenarios": sorted(int(s) for s in test_ids),
         "frozen_il_features_704": fit_probe(f[~te], y[~te], f[te], y[te]),
-        f"raster_vehicles_{args.grid}x{args.grid}": fit_probe(raw[~te], y[~te], raw[te], y[te]),
+        f"raster_{args.channel}_{args.grid}x{args.grid}": fit_probe(
+            raw[~te], y[~te], raw[te], y[te]
+        ),
+        "target": args.target,
+        "il_checkpoint": str(args.il),
     }
-    out = Path(__file__).parent / "results" / "probe_features.json"
+    name = (
+        "probe_features.json"
+        if args.target == "left_lane"
+        else f"probe_features_{args.target}.json"
+    )
+    out = Path(__file__).parent / "results" / name
     out.parent.mkdir(exist_ok=True)
     out.write_text(json.dumps(report, indent=1))
     print(json.dumps(report, indent=1))

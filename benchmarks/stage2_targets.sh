@@ -23,6 +23,8 @@ MINI_SEEDS=${MINI_SEEDS:-0..9}   # evaluated starts per held-out mini
 MINIS=${MINIS:-$OUT/minis}
 CEILING=${CEILING:-$OUT/ceiling}
 run() { echo "+ $*" >&2; python -m defix_sumo "$@"; }
+# a held-out set where the IL agent never failed this way has no minis: nothing to score there
+has_minis() { compgen -G "$MINIS/$1/$2/*.rou.xml" > /dev/null || { echo "no $2 minis in $1" >&2; false; }; }
 
 for kind in $KINDS; do
   for set in train short long; do
@@ -35,12 +37,14 @@ for kind in $KINDS; do
     run train-rl --scenarios $MINIS/train/$kind --out $OUT/lib/${kind}_s$s --seed $s --il-checkpoint $IL \
       ${RL_CONFIG:+--config $RL_CONFIG}
     for set in short long; do
+      has_minis $set $kind || continue
       [ -f $OUT/eval/$set/${kind}_s$s/summary.json ] || run evaluate --agent rl --library $OUT/lib \
         --policy ${kind}_s$s --routes $MINIS/$set/$kind --seeds $MINI_SEEDS --workers $W --no-log \
         --out $OUT/eval/$set/${kind}_s$s
     done
   done
   for set in short long; do
+    has_minis $set $kind || continue
     n=$(python -c "import sys; a, b = sys.argv[1].split('..'); print(int(b) - int(a) + 1)" $MINI_SEEDS)
     [ -f $CEILING/${set}_$kind.json ] || python benchmarks/pass_ceiling.py $MINIS/$set/$kind \
       --seeds $n --max-wait 24 --workers $W --out $CEILING/${set}_$kind.json

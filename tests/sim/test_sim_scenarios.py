@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
+import pytest
 import sim_kit as kit
 
 from defix_sumo.agents.autopilot import hazard_flags
@@ -224,6 +225,23 @@ def test_the_reward_weights_come_from_the_episode_config() -> None:
     plain = reward_terms(brake=True, stuck_hazard=False, **common)
     assert plain["collision"] == -1500.0 and plain["brake_hazard"] == 50.0
     assert reward_terms(weights=RewardWeights(), brake=True, stuck_hazard=False, **common) == plain
+
+
+def test_braking_can_be_paid_while_moving_only() -> None:
+    """``brake_hazard_min_speed_mps`` pays reacting to a hazard, not standing behind it."""
+    from defix_sumo.config import ConfigError
+    from defix_sumo.stage2.rl_config import TrainRLConfig, env_config
+
+    moving_only = RewardWeights(brake_hazard_min_speed_mps=0.5)
+    common = dict(progress_m=0.0, stopped_60s=False, collided=False, hazard=True, brake=True)
+    for speed, paid in ((0.0, 0.0), (0.4, 0.0), (0.5, 50.0), (6.0, 50.0)):
+        terms = reward_terms(speed_mps=speed, stuck_hazard=False, weights=moving_only, **common)
+        assert terms["brake_hazard"] == paid, speed
+        assert reward_terms(speed_mps=speed, stuck_hazard=False, **common)["brake_hazard"] == 50.0
+    cfg = TrainRLConfig(reward={"brake_hazard_min_speed_mps": 0.5})
+    assert env_config(cfg, training=True).episode.reward == moving_only
+    with pytest.raises(ConfigError, match="unknown weight"):
+        TrainRLConfig(reward={"brake": 1.0})
 
 
 # ---------------------------------------------------------------------- labels of every kind

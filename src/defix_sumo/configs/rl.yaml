@@ -15,6 +15,7 @@ double_dqn: true
 dueling: false
 vehicle_grid: 32            # the vehicles channel pooled to 32x32 beside the frozen features (docs/results.md); 0 = frozen features alone
 grid_encoder: 64            # a trainable CNN of this width reads the grid (needs vehicle_grid % 4 == 0; 0 = the cells go in flat; docs/results.md: 80.4 vs 76.7 % held out for 16x16 flat)
+reward: {}                  # overrides of the reward's weights in training (sim/reward.py RewardWeights), e.g. {brake_hazard_min_speed_mps: 0.5}
 grid_channels: [vehicles]   # raster channels pooled into the grid, one plane each (+ pedestrians for walkers, + light_red for runners: docs/results.md)
 hidden: [128, 64]
 target_update_every: 500    # gradient steps between hard target copies

@@ -85,12 +85,19 @@ class RewardWeights:
             "red_light",
             "off_route_per_m",
             "off_route_free_m",
+            "brake_hazard_min_speed_mps",
         )
     }
     """The range each numeric field must lie in (checked on load, :mod:`defix_sumo.config`)."""
 
     brake_hazard: float = 50.0
     """Reward for braking while a hazard the expert reacts to is ahead [per step] (paper)."""
+    brake_hazard_min_speed_mps: float = 0.0
+    """Pay ``brake_hazard`` only while the ego moves at least this fast [m/s] (0: the paper's,
+    always). The paper's term pays a stopped ego +50 a step for as long as the expert's rule
+    fires: behind a jaywalker who is still near the lane that is 10 times what driving on pays,
+    so a policy learns to wait past its mini's step limit. Above 0 it pays reacting, not
+    waiting (docs/results.md, "What the policy sees")."""
     blocked: float = 100.0
     """Penalty once the ego stood still 60 s [per step] (paper)."""
     collision: float = 1500.0
@@ -134,7 +141,11 @@ def reward_terms(
     return {
         "progress": float(progress_m),
         "speed_free": (1.0 - xi) * (1.0 - phi) * v,
-        "brake_hazard": (1.0 - xi) * w.brake_hazard * phi * beta,
+        "brake_hazard": (1.0 - xi)
+        * w.brake_hazard
+        * phi
+        * beta
+        * (1.0 if v >= w.brake_hazard_min_speed_mps else 0.0),
         "speed_hazard": -(1.0 - xi) * phi * v,
         "speed_stuck": xi * v,
         "blocked": -w.blocked if stopped_60s else 0.0,

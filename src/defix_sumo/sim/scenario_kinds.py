@@ -35,6 +35,9 @@ class ParamSpec:
     default: float | None
     """None = required."""
     minimum: float = 0.0
+    timing: bool = False
+    """The param sets the actor's speed or timing (not where it stands): a training variation of
+    a mined mini draws it anew (``stage2/mini_variations.py``)."""
 
 
 @dataclass(frozen=True, slots=True)
@@ -129,7 +132,10 @@ SCENARIO_KINDS: dict[str, ScenarioKind] = {
         "junction",
         partial(kind_sites.crossing_traffic_sites, speed_mps="12"),
         authoring_weight=2.0,
-        numeric={"trigger_m": ParamSpec(45.0, 1.0), "speed_mps": ParamSpec(12.0, 0.5)},
+        numeric={
+            "trigger_m": ParamSpec(45.0, 1.0, timing=True),
+            "speed_mps": ParamSpec(12.0, 0.5, timing=True),
+        },
         text=("junction",),
         signalised=True,
     ),
@@ -142,10 +148,10 @@ SCENARIO_KINDS: dict[str, ScenarioKind] = {
         kind_sites.crosswalk_sites,
         authoring_weight=1.5,
         numeric={
-            "trigger_m": ParamSpec(25.0, 1.0),
-            "speed_mps": ParamSpec(1.6, 0.1),
+            "trigger_m": ParamSpec(25.0, 1.0, timing=True),
+            "speed_mps": ParamSpec(1.6, 0.1, timing=True),
             "cross_pos_m": ParamSpec(-1.0, -1.0),
-            "lead_time_s": ParamSpec(4.0, 0.0),
+            "lead_time_s": ParamSpec(4.0, 0.0, timing=True),
         },
         text=("cross_edge",),
     ),
@@ -157,7 +163,10 @@ SCENARIO_KINDS: dict[str, ScenarioKind] = {
         "lane",
         partial(kind_sites.lane_sites, span_edges=4),
         authoring_weight=1.0,
-        numeric={"trigger_m": ParamSpec(20.0, 1.0), "decel_mps2": ParamSpec(7.0, 0.5)},
+        numeric={
+            "trigger_m": ParamSpec(20.0, 1.0, timing=True),
+            "decel_mps2": ParamSpec(7.0, 0.5, timing=True),
+        },
     ),
     "oncoming_left_turn": ScenarioKind(
         "oncoming_left_turn",
@@ -167,7 +176,10 @@ SCENARIO_KINDS: dict[str, ScenarioKind] = {
         "junction",
         partial(kind_sites.oncoming_sites, speed_mps="11"),
         authoring_weight=1.0,
-        numeric={"trigger_m": ParamSpec(40.0, 1.0), "speed_mps": ParamSpec(11.0, 0.5)},
+        numeric={
+            "trigger_m": ParamSpec(40.0, 1.0, timing=True),
+            "speed_mps": ParamSpec(11.0, 0.5, timing=True),
+        },
         text=("junction",),
     ),
 }

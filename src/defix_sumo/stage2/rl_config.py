@@ -7,7 +7,7 @@ type without importing the script that assembles them.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
 from typing import Any, ClassVar
 
@@ -88,6 +88,9 @@ class TrainRLConfig:
     grid_encoder: int = 0
     """> 0: a small trainable CNN (``agents/dqn.GridEncoder``) reads that grid and hands this
     many features to the MLP (``vehicle_grid`` a multiple of 4); 0: the cells go in flat."""
+    reward: dict[str, float] = field(default_factory=dict)
+    """Overrides of the reward's weights in training (``sim/reward.RewardWeights`` fields, e.g.
+    ``{brake_hazard_min_speed_mps: 0.5}``); the greedy evaluations score success, not reward."""
     grid_channels: list[str] = field(default_factory=lambda: ["vehicles"])
     """The raster channels pooled into that grid, each its own plane (``sensors.raster_config.
     CHANNELS``): ``vehicles`` alone shows no walker and no signal; add ``pedestrians`` for
@@ -159,6 +162,11 @@ class TrainRLConfig:
             raise ConfigError(
                 f"grid_channels = {self.grid_channels!r}: expected one or more of {list(CHANNELS)}"
             )
+        from defix_sumo.sim.reward import RewardWeights
+
+        names = [f.name for f in fields(RewardWeights)]
+        if unknown := sorted(set(self.reward) - set(names)):
+            raise ConfigError(f"reward: unknown weight(s) {unknown}: expected keys of {names}")
 
     @classmethod
     def default(cls) -> TrainRLConfig:
@@ -174,6 +182,8 @@ def env_config(cfg: TrainRLConfig, *, training: bool = False) -> Any:
     from defix_sumo.runtime.episode import EpisodeConfig
 
     episode = EpisodeConfig(camera_every_n=0)
+    if cfg.reward:
+        episode.reward = replace(episode.reward, **cfg.reward)
     if cfg.traffic_vehicles is not None:
         episode.traffic.vehicles = cfg.traffic_vehicles
     if cfg.traffic_pedestrians is not None:
