@@ -95,9 +95,9 @@ class RewardWeights:
     brake_hazard_min_speed_mps: float = 0.0
     """Pay ``brake_hazard`` only while the ego moves at least this fast [m/s] (0: the paper's,
     always). The paper's term pays a stopped ego +50 a step for as long as the expert's rule
-    fires: behind a jaywalker who is still near the lane that is 10 times what driving on pays,
-    so a policy learns to wait past its mini's step limit. Above 0 it pays reacting, not
-    waiting (docs/results.md, "What the policy sees")."""
+    fires: behind a jaywalker still near the lane, seven times what driving on at 7 m/s pays.
+    Above 0 it pays reacting, not waiting. Measured as a lever on the jaywalker policies, it did
+    not raise their held-out success (docs/results.md, "What the policy sees")."""
     blocked: float = 100.0
     """Penalty once the ego stood still 60 s [per step] (paper)."""
     collision: float = 1500.0
