@@ -529,3 +529,18 @@ def test_val_long_is_refused_nowhere_but_long_is_refused_as_a_long_judge() -> No
     LoopConfig(accept_long_routes="val-long").validate()
     with pytest.raises(ConfigError, match="accept_long_routes = 'long'"):
         LoopConfig(accept_long_routes="long").validate()
+
+
+def test_one_kind_can_train_with_its_own_rl_overrides() -> None:
+    from defix_sumo.config import ConfigError
+    from defix_sumo.stage2.loop import LoopConfig, rl_config_for
+
+    cfg = LoopConfig(
+        rl={"frames": 512},
+        rl_by_kind={"red_light_runner": {"grid_channels": ["vehicles", "light_red"]}},
+    )
+    runner, walker = rl_config_for(cfg, "red_light_runner"), rl_config_for(cfg, "jaywalker")
+    assert runner.grid_channels == ["vehicles", "light_red"] and runner.frames == 512
+    assert walker.grid_channels == ["vehicles"] and walker.frames == 512
+    with pytest.raises(ConfigError, match="rl_by_kind: unknown scenario kind"):
+        LoopConfig(rl_by_kind={"runner": {}}).validate()

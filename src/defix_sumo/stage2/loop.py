@@ -121,6 +121,10 @@ class LoopConfig:
     fixable_kinds: list[str] = field(default_factory=lambda: list(FIXABLE_KINDS))
     rl: dict[str, Any] = field(default_factory=dict)
     """Overrides of ``configs/rl.yaml`` (e.g. ``frames``)."""
+    rl_by_kind: dict[str, dict[str, Any]] = field(default_factory=dict)
+    """Further overrides for one scenario kind's policy, e.g. ``{red_light_runner:
+    {grid_channels: [vehicles, light_red]}}`` (docs/results.md, "Red lights in the runner
+    policy's grid"); none shipped."""
     classifier: dict[str, Any] = field(default_factory=dict)
     """Overrides of ``configs/classifier.yaml``."""
     classifier_routes: str = "train-fit"
@@ -193,6 +197,13 @@ class LoopConfig:
             raise ConfigError(
                 f"{source}: eval_sets = {self.eval_sets!r}: two sets would be filed under one "
                 f"name ({labels}); give the directories different names"
+            )
+        from defix_sumo.sim.scenario_kinds import SCENARIO_KINDS
+
+        if unknown := sorted(set(self.rl_by_kind) - set(SCENARIO_KINDS)):
+            raise ConfigError(
+                f"{source}: rl_by_kind: unknown scenario kind(s) {unknown}; "
+                f"expected some of {sorted(SCENARIO_KINDS)}"
             )
         for key in (
             "train_routes",
@@ -541,19 +552,14 @@ def _train_policy_and_classifier(
         library_classes,
         train_classifier,
     )
-    from defix_sumo.stage2.train_rl import TrainRLConfig, train_rl
+    from defix_sumo.stage2.train_rl import train_rl
 
     cfg, lib_dir = ctx.cfg, ctx.lib_dir
     # groups that share a situation share a file: train on each drive once
     files = list(
         dict.fromkeys(step.it / "minis" / g.mini_scenario for g in minis.groups if g.mini_scenario)
     )
-    rl_cfg = replace(
-        TrainRLConfig.default(),
-        **cfg.rl,
-        workers=cfg.workers,
-        net_file=str(_network(cfg)) if cfg.net_file else None,
-    )
+    rl_cfg = rl_config_for(cfg, kind)
     failure = minis.groups[0].type
     with step.timer.step("train_rl"):
         summary = train_rl(
@@ -586,6 +592,22 @@ def _train_policy_and_classifier(
             meta={"iteration": step.k},
             il_checkpoint=ctx.il,
         )
+
+
+def rl_config_for(cfg: LoopConfig, kind: str) -> Any:
+    """The train-rl config of ``kind``'s policy.
+
+    ``configs/rl.yaml``, then ``rl``, then ``rl_by_kind[kind]`` (a lever one kind needs, such as
+    ``grid_channels``).
+    """
+    from defix_sumo.stage2.train_rl import TrainRLConfig
+
+    return replace(
+        TrainRLConfig.default(),
+        **{**cfg.rl, **cfg.rl_by_kind.get(kind, {})},
+        workers=cfg.workers,
+        net_file=str(_network(cfg)) if cfg.net_file else None,
+    )
 
 
 def _judge(
