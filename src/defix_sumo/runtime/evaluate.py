@@ -335,7 +335,8 @@ def _run_origins(previous: Any, total: int, reused: int, driven: int) -> dict[st
     if isinstance(before, dict):
         driven += int(before.get("driven", 0))
         reused += int(before.get("reused", 0))
-    driven, reused = min(driven, total), min(reused, max(total - driven, 0))
+    driven = min(driven, total)
+    reused = min(reused, total - driven)
     return {"resumed": total - driven - reused, "reused": reused, "driven": driven}
 
 
