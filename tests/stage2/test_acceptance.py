@@ -6,7 +6,7 @@ import math
 
 import pytest
 
-from defix_sumo.stage2.acceptance import accept_policy, paired_ds_change
+from defix_sumo.stage2.acceptance import accept_policy, paired_change, paired_ds_change
 
 
 def _summary(ds: dict[tuple[str, int], float]) -> dict:
@@ -43,3 +43,13 @@ def test_summaries_with_nothing_in_common_or_no_routes_are_named_errors() -> Non
         paired_ds_change(BEFORE, _summary({("other", 0): 1.0}))
     with pytest.raises(ValueError, match="after: not an evaluation summary"):
         paired_ds_change(BEFORE, {"mean": {}})
+
+
+def test_route_completion_is_paired_the_same_way_and_a_missing_score_is_named() -> None:
+    before = {"routes": [{"route_id": "a", "seed": 0, "rc": 40.0, "ds": 30.0}]}
+    after = {"routes": [{"route_id": "a", "seed": 0, "rc": 100.0, "ds": 20.0}]}
+    rc = paired_change(before, after, "rc")
+    assert (rc["before"], rc["after"], rc["mean_delta"], rc["better"]) == (40.0, 100.0, 60.0, 1)
+    assert paired_change(before, after, "ds")["worse"] == 1
+    with pytest.raises(ValueError, match="per-route IS"):
+        paired_change(before, after, "is")

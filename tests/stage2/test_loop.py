@@ -295,7 +295,10 @@ def test_a_policy_that_makes_validation_worse_is_rejected_and_the_loop_moves_on(
     assert "DeFIX, iteration 1 (+ static_obstacle)" in report and "iteration 0 (" not in report
     assert "`stuck_vehicle_iter0` rejected" in report and "`static_obstacle_iter1` kept" in report
     # the kept agent paired against IL on the same route × seed runs (the fakes drive alike)
-    assert "| short | IL | 3 | 51.00 | 51.00 | +0.00 ± 0.00 | 0 / 0 |" in report
+    assert (
+        "| short | IL | 3 | 50.00 | 50.00 | +0.00 ± 0.00 | 51.00 | 51.00 | +0.00 ± 0.00 | 0 / 0 |"
+        in report
+    )
 
     drives.clear()
     mined_from.clear()
@@ -544,3 +547,14 @@ def test_one_kind_can_train_with_its_own_rl_overrides() -> None:
     assert walker.grid_channels == ["vehicles"] and walker.frames == 512
     with pytest.raises(ConfigError, match="rl_by_kind: unknown scenario kind"):
         LoopConfig(rl_by_kind={"runner": {}}).validate()
+    with pytest.raises(ConfigError, match=r"fixable_kinds: unknown scenario kind\(s\) \['stuck'\]"):
+        LoopConfig(fixable_kinds=["stuck_vehicle", "stuck"]).validate()
+
+
+@pytest.mark.parametrize("name", ["tiny", "demo", "quick", "full"])
+def test_every_shipped_loop_config_loads_and_validates(name: str) -> None:
+    from defix_sumo.resources import configs_dir
+    from defix_sumo.stage2.loop import LoopConfig
+
+    cfg = LoopConfig.load(configs_dir() / f"{name}.yaml")
+    assert cfg.iterations >= 1 and cfg.fixable_kinds

@@ -1,4 +1,4 @@
-# The README's main job: the DeFIX loop from the shipped IL model on a subset, going on until
+# Every kind at a small scale: the DeFIX loop from the shipped IL model on a subset, going on until
 # every failure kind it mines has been tried (at most 6 iterations: one per scenario kind), ending
 # with Table II (docs/defix.md, "The quick loop", for its time). Train failures come from the
 # first 12 `train-fit` routes; DeFIX and the baselines are scored on the first 8 `short` and 2

@@ -19,16 +19,22 @@ import math
 from typing import Any
 
 
-def _ds_by_start(summary: dict[str, Any], label: str) -> dict[tuple[str, int], float]:
+def _by_start(summary: dict[str, Any], label: str, metric: str) -> dict[tuple[str, int], float]:
     try:
-        return {(str(r["route_id"]), int(r["seed"])): float(r["ds"]) for r in summary["routes"]}
+        return {(str(r["route_id"]), int(r["seed"])): float(r[metric]) for r in summary["routes"]}
     except (KeyError, TypeError, ValueError) as exc:
-        raise ValueError(f"{label}: not an evaluation summary with per-route DS ({exc})") from exc
+        raise ValueError(
+            f"{label}: not an evaluation summary with per-route {metric.upper()} ({exc})"
+        ) from exc
 
 
-def paired_ds_change(before: dict[str, Any], after: dict[str, Any]) -> dict[str, Any]:
-    """The DS change from ``before`` to ``after`` over the route × seed starts both drove."""
-    a, b = _ds_by_start(before, "before"), _ds_by_start(after, "after")
+def paired_change(before: dict[str, Any], after: dict[str, Any], metric: str) -> dict[str, Any]:
+    """The change of a per-route score (``rc``, ``is``, ``ds``) from ``before`` to ``after``.
+
+    Over the route × seed starts both drove: ``pairs``, ``before``, ``after`` (their means),
+    ``mean_delta`` ± ``se_delta`` and the starts that got ``better`` / ``worse``.
+    """
+    a, b = _by_start(before, "before", metric), _by_start(after, "after", metric)
     starts = sorted(set(a) & set(b))
     if not starts:
         raise ValueError("before/after: no route × seed start in common to compare on")
@@ -38,12 +44,26 @@ def paired_ds_change(before: dict[str, Any], after: dict[str, Any]) -> dict[str,
     var = sum((d - mean) ** 2 for d in deltas) / (n - 1) if n > 1 else 0.0
     return {
         "pairs": n,
-        "before_ds": sum(a[s] for s in starts) / n,
-        "after_ds": sum(b[s] for s in starts) / n,
-        "mean_delta_ds": mean,
-        "se_delta_ds": math.sqrt(var / n),
-        "worse_starts": sum(d < 0 for d in deltas),
-        "better_starts": sum(d > 0 for d in deltas),
+        "before": sum(a[s] for s in starts) / n,
+        "after": sum(b[s] for s in starts) / n,
+        "mean_delta": mean,
+        "se_delta": math.sqrt(var / n),
+        "worse": sum(d < 0 for d in deltas),
+        "better": sum(d > 0 for d in deltas),
+    }
+
+
+def paired_ds_change(before: dict[str, Any], after: dict[str, Any]) -> dict[str, Any]:
+    """:func:`paired_change` of DS, under the keys ``accept.json`` stores."""
+    c = paired_change(before, after, "ds")
+    return {
+        "pairs": c["pairs"],
+        "before_ds": c["before"],
+        "after_ds": c["after"],
+        "mean_delta_ds": c["mean_delta"],
+        "se_delta_ds": c["se_delta"],
+        "worse_starts": c["worse"],
+        "better_starts": c["better"],
     }
 
 

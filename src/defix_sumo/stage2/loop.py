@@ -200,11 +200,12 @@ class LoopConfig:
             )
         from defix_sumo.sim.scenario_kinds import SCENARIO_KINDS
 
-        if unknown := sorted(set(self.rl_by_kind) - set(SCENARIO_KINDS)):
-            raise ConfigError(
-                f"{source}: rl_by_kind: unknown scenario kind(s) {unknown}; "
-                f"expected some of {sorted(SCENARIO_KINDS)}"
-            )
+        for key, kinds in (("fixable_kinds", self.fixable_kinds), ("rl_by_kind", self.rl_by_kind)):
+            if unknown := sorted(set(kinds) - set(SCENARIO_KINDS)):
+                raise ConfigError(
+                    f"{source}: {key}: unknown scenario kind(s) {unknown}; "
+                    f"expected some of {sorted(SCENARIO_KINDS)}"
+                )
         for key in (
             "train_routes",
             "classifier_routes",

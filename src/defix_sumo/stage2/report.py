@@ -33,7 +33,11 @@ def _iterations(run: Path) -> list[Path]:
     return sorted(run.glob("iter_*"), key=lambda p: int(p.name.split("_")[1]))
 
 
-def _rows(run: Path) -> list[tuple[str, dict[str, dict[str, Any]]]]:
+def table_rows(run: Path) -> list[tuple[str, dict[str, dict[str, Any]]]]:
+    """Table II's rows: (label, evaluation summary per set).
+
+    The baselines, then each kept iteration, in the order the report shows them.
+    """
     cfg = read_json(run / "loop.json") or {}
     sets = [set_label(s) for s in (cfg.get("config") or {}).get("eval_sets") or ["short", "long"]]
     order = (cfg.get("config") or {}).get("baselines") or list(LABELS)
@@ -64,7 +68,7 @@ def _cell(summary: dict[str, Any] | None, key: str) -> str:
 
 def render_report(run: Path) -> str:
     """Table II as markdown; also writes ``report.md`` and ``infractions.png`` into ``run``."""
-    rows = _rows(run)
+    rows = table_rows(run)
     if not rows:
         raise RunDirError(f"{run}: no evaluation summaries (run `loop` first)")
     sets = sorted(
@@ -143,7 +147,7 @@ def _who_drove(run: Path, sets: list[str]) -> list[str]:
     """
     from defix_sumo.runtime.episode import POLICY_REACH_AHEAD_M, POLICY_REACH_BEHIND_M
 
-    last = _last_kept(run)
+    last = last_kept(run)
     if last is None:
         return []
     head = (
@@ -185,7 +189,7 @@ def _who_drove(run: Path, sets: list[str]) -> list[str]:
     return [*lines, "", *notes, *([""] if notes else [])] if len(lines) > 6 else []
 
 
-def _last_kept(run: Path) -> Path | None:
+def last_kept(run: Path) -> Path | None:
     """The last iteration whose policy was kept (its agent is the loop's result)."""
     last = None
     for it in _iterations(run):
@@ -230,20 +234,22 @@ def _against(run: Path, sets: list[str]) -> list[str]:
     With its failures per run by kind beside theirs: the figures the loop's targets are stated
     in (DeFIX above the autopilot; each kind's failures against IL's).
     """
-    from defix_sumo.stage2.acceptance import paired_ds_change
+    from defix_sumo.stage2.acceptance import paired_change
 
-    last = _last_kept(run)
+    last = last_kept(run)
     if last is None:
         return []
     lines = [
         f"## The last DeFIX agent ({last.name}) against IL and the autopilot",
         "",
-        "ΔDS = DeFIX − the baseline over the route × seed runs both drove, ± its standard "
-        "error; failures per run by the scenario kind of the actor involved (route blocks "
-        "included), and the ego's own red lights.",
+        "ΔRC and ΔDS = DeFIX − the baseline over the route × seed runs both drove, ± the "
+        "standard error; better / worse: the runs whose DS rose / fell. Failures per run by the "
+        "scenario kind of the actor involved (route blocks included), and the ego's own red "
+        "lights.",
         "",
-        "| set | against | runs | their DS | DeFIX DS | ΔDS ± SE | DeFIX better / worse |",
-        "|---|---|---|---|---|---|---|",
+        "| set | against | runs | their RC | DeFIX RC | ΔRC ± SE | their DS | DeFIX DS "
+        "| ΔDS ± SE | DeFIX better / worse |",
+        "|---|---|---|---|---|---|---|---|---|---|",
     ]
     failures = [
         "| set | agent | " + " | ".join(c for c, _, _ in FAILURE_COLUMNS) + " |",
@@ -258,11 +264,12 @@ def _against(run: Path, sets: list[str]) -> list[str]:
             theirs = read_json(run / "baselines" / name / s / "summary.json")
             if not isinstance(theirs, dict):
                 continue
-            d = paired_ds_change(theirs, mine)
+            rc, d = paired_change(theirs, mine, "rc"), paired_change(theirs, mine, "ds")
             lines.append(
-                f"| {s} | {LABELS.get(name, name)} | {d['pairs']} | {d['before_ds']:.2f} | "
-                f"{d['after_ds']:.2f} | {d['mean_delta_ds']:+.2f} ± {d['se_delta_ds']:.2f} | "
-                f"{d['better_starts']} / {d['worse_starts']} |"
+                f"| {s} | {LABELS.get(name, name)} | {d['pairs']} | {rc['before']:.2f} | "
+                f"{rc['after']:.2f} | {rc['mean_delta']:+.2f} ± {rc['se_delta']:.2f} | "
+                f"{d['before']:.2f} | {d['after']:.2f} | "
+                f"{d['mean_delta']:+.2f} ± {d['se_delta']:.2f} | {d['better']} / {d['worse']} |"
             )
             per_run = failures_per_run(theirs)
             failures.append(
