@@ -128,6 +128,20 @@ def test_the_defix_agent_decides_from_observations_built_without_a_world(tmp_pat
     policies = [agent.decide(obs).policy for _ in range(5)]
     # three votes for the policy hand it control (the default hysteresis)
     assert policies[:2] == ["il", "il"] and policies[2:] == ["rl:p1"] * 3
+    # the same net at an operating point its 5-logit lead does not pass: IL keeps the wheel
+    save_checkpoint(
+        tmp_path / "clf_margin.pt",
+        net,
+        KIND,
+        net.init_kwargs,
+        raster_channels=list(CHANNELS),
+        extra={"il_margin": 5.5},
+    )
+    cautious = DefixAgent(
+        il, tmp_path / "clf_margin.pt", tmp_path / "lib", SwitchConfig(vote_every=1)
+    )
+    assert cautious.il_margin == 5.5
+    assert {cautious.decide(obs).policy for _ in range(5)} == {"il"}
 
 
 def test_train_classifier_then_evaluate_defix_from_the_cli(tmp_path: Path) -> None:
@@ -418,3 +432,73 @@ def test_an_evaluation_that_keeps_states_gives_the_classifier_datas_own_drive(
         [route], [0], agent, tmp_path / "shared", net_file=net, episode=episode
     ) == [shared]
     assert shared.stat().st_mtime_ns == before  # found, not driven again
+
+
+def test_the_vote_at_margin_zero_is_the_argmax_and_a_margin_keeps_close_calls_with_il() -> None:
+    from defix_sumo.agents.policy_classifier import vote_of
+
+    rng = np.random.default_rng(0)
+    logits = rng.normal(size=(500, 4)).astype(np.float32)
+    logits[::7, 2] = logits[::7, 0]  # ties between IL and a policy go to IL, as argmax's do
+    assert [vote_of(row) for row in logits] == list(logits.argmax(axis=1))
+    assert vote_of(np.array([[0.0, 0.4, 0.1]]), il_margin=0.5) == 0  # a batch of one
+    assert vote_of(np.array([0.0, 0.6, 0.1]), il_margin=0.5) == 1
+
+
+def test_the_il_margin_is_the_smallest_that_keeps_the_target_share_of_il_states() -> None:
+    from defix_sumo.stage2.train_classifier import choose_il_margin
+
+    # IL states whose best policy leads IL by -1, 0.2, 0.5, 0.9 (four), a policy state by 3
+    logits = np.array([[1, 0, 0], [0, 0.2, 0], [0, 0, 0.5], [0, 0.9, 0], [0, 3, 0]], np.float32)
+    labels = np.array([0, 0, 0, 0, 1])
+    assert choose_il_margin(logits, labels, 0.5) == pytest.approx(0.2)  # 2 of 4 at lead ≤ 0.2
+    assert choose_il_margin(logits, labels, 0.75) == pytest.approx(0.5)
+    assert choose_il_margin(logits, labels, 1.0) == pytest.approx(0.9)
+    assert choose_il_margin(logits, labels, 0.25) == 0.0  # never below the plain argmax
+    with pytest.raises(ValueError, match="il_recall_target must be in"):
+        from defix_sumo.stage2.train_classifier import TrainClassifierConfig
+
+        TrainClassifierConfig(il_recall_target=1.5)
+
+
+def test_a_classifier_trained_for_an_il_recall_stores_its_margin_and_the_agent_uses_it(
+    tmp_path: Path,
+) -> None:
+    import dataclasses
+
+    from defix_sumo.agents.checkpoint import load_checkpoint
+    from defix_sumo.stage2.train_classifier import (
+        TrainClassifierConfig,
+        choose_il_margin,
+        train_classifier,
+    )
+
+    rng = np.random.default_rng(0)
+    n = 64
+    c, h, w = RasterConfig().shape
+    label = (np.arange(n) % 4 == 0).astype(np.int64)  # a rare policy class
+    raster = rng.integers(0, 2, (n, c, h, w)).astype(np.uint8) * 255  # noise: no clean split
+    data = {
+        "raster": raster,
+        "target": np.tile(np.array([[6.0, 0.0]], np.float32), (n, 1)),
+        "speed_hist": rng.uniform(0, 5, (n, 120)).astype(np.float32),
+        "label": label,
+    }
+    cfg = dataclasses.replace(
+        TrainClassifierConfig(), epochs=2, widths=[4, 8], il_recall_target=1.0, torch_threads=1
+    )
+    summary = train_classifier(data, data, ["il", "p1"], tmp_path / "clf", cfg)
+    point = summary["operating_point"]
+    assert point["il"]["recall"] == 1.0 and point["il_margin"] >= 0.0
+    ckpt = load_checkpoint(tmp_path / "clf" / "best.pt", "policy_classifier")
+    assert ckpt.extra["il_margin"] == point["il_margin"]
+    assert point["il_margin"] == choose_il_margin(
+        _logits_of_checkpoint(ckpt, data), data["label"], 1.0
+    )
+
+
+def _logits_of_checkpoint(ckpt, data):  # type: ignore[no-untyped-def]
+    from defix_sumo.agents.checkpoint import build_model
+    from defix_sumo.stage2.train_classifier import logits_of
+
+    return logits_of(build_model(ckpt), data)

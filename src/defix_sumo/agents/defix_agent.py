@@ -30,10 +30,10 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-import numpy as np
 import torch
 
 from defix_sumo.agents.base import Decision, SensorObservation
+from defix_sumo.agents.policy_classifier import vote_of
 from defix_sumo.agents.switching import IL_CLASS, PolicySwitch, SwitchConfig
 from defix_sumo.metrics.leaderboard import BLOCKED_SPEED_MPS
 
@@ -95,6 +95,9 @@ class DefixAgent:
             )
         self.shared_features = ckpt.kind == HEAD_KIND
         """One IL forward a step serves the IL decision, the vote and the policies' state."""
+        self.il_margin = float(ckpt.extra.get("il_margin", 0.0))
+        """How far a policy's logit must beat IL's to win a vote (the classifier's operating
+        point, :func:`~defix_sumo.agents.policy_classifier.vote_of`; 0: the plain argmax)."""
         self.il = ILAgent(
             il_checkpoint,
             raster_channels=CHANNELS,
@@ -153,9 +156,9 @@ class DefixAgent:
     def vote(self, obs: SensorObservation) -> int:
         """The classifier's class for this observation."""
         if self.shared_features:
-            return int(np.argmax(self._head(self.il.logits_and_features(obs)[1])))
+            return vote_of(self._head(self.il.logits_and_features(obs)[1]), self.il_margin)
         # the IL agent's checked, contiguous batch-1 inputs: both nets read the same sensor
-        return int(np.argmax(self._vote_forward.logits(*self.il._arrays([obs]))))
+        return vote_of(self._vote_forward.logits(*self.il._arrays([obs])), self.il_margin)
 
     def decide(self, inputs: SensorObservation) -> Decision:
         """Vote (every ``vote_every`` steps), switch, and let the acting policy decide."""
@@ -171,7 +174,7 @@ class DefixAgent:
             logit, features = self.il.logits_and_features(inputs)
         if voting:
             if features is not None:
-                vote = int(np.argmax(self._head(features)))
+                vote = vote_of(self._head(features), self.il_margin)
             else:
                 vote = self.vote(inputs)
             self._switch(vote)

@@ -23,6 +23,22 @@ from defix_sumo.agents.checkpoint import register_model
 from defix_sumo.agents.il_net import BrakeNet
 
 KIND = "policy_classifier"
+
+
+def vote_of(logits: np.ndarray, il_margin: float = 0.0) -> int:
+    """The class a vote picks from one sample's logits ``[N]``: IL (0) unless a policy wins.
+
+    The likeliest policy gets the wheel only when its logit beats IL's by more than
+    ``il_margin``. Why a margin: rare policy classes are trained with heavy class weights, so
+    at the plain argmax (``il_margin`` 0, the same vote) they win states where IL belongs; the
+    margin is the classifier's operating point, chosen on validation drives for a target IL
+    recall (``stage2.train_classifier.choose_il_margin``) and stored in its checkpoint.
+    """
+    flat = np.asarray(logits).reshape(-1)
+    k = int(np.argmax(flat[1:])) + 1
+    return k if float(flat[k] - flat[0]) > il_margin else 0
+
+
 """Checkpoint kind of :class:`PolicyClassifierNet`."""
 
 

@@ -11,3 +11,4 @@ speed_chunk: 10           # trunk own only: speeds per LSTM step, as the IL conf
 class_weighting: true     # loss weight n / (K n_k) per class
 seed: 0
 torch_threads: 2
+il_recall_target: null    # the operating point: a policy wins a vote only by the logit margin over IL that keeps this share of the held-out IL states with IL (e.g. 0.98; stored in the checkpoint); null: the plain argmax (docs/defix.md)

@@ -71,8 +71,16 @@ class TrainClassifierConfig:
     """Weight the loss ``n / (K · n_k)`` per class (False: plain cross-entropy)."""
     seed: int = 0
     torch_threads: int = 2
+    il_recall_target: float | None = None
+    """The classifier's operating point: a policy wins a vote only when its logit beats IL's by
+    the smallest margin that keeps this share of the held-out IL states with IL
+    (:func:`choose_il_margin`, stored in the checkpoint); ``None``: the plain argmax."""
 
     def __post_init__(self) -> None:
+        if self.il_recall_target is not None and not 0.0 < self.il_recall_target <= 1.0:
+            raise ConfigError(
+                f"classifier il_recall_target must be in (0, 1], got {self.il_recall_target}"
+            )
         if self.trunk not in TRUNKS:
             raise ConfigError(f"classifier trunk must be one of {TRUNKS}, got {self.trunk!r}")
 
@@ -169,14 +177,42 @@ def _batches(data: Mapping[str, np.ndarray], idx: np.ndarray, size: int):  # typ
         yield inputs, torch.from_numpy(data["label"][b])
 
 
-def predict(net: nn.Module, data: Mapping[str, np.ndarray], batch_size: int = 256) -> np.ndarray:
-    """The classifier's vote for every sample."""
+def logits_of(net: nn.Module, data: Mapping[str, np.ndarray], batch_size: int = 256) -> np.ndarray:
+    """The classifier's logits ``[n, N]`` for every sample."""
     net.eval()
     out = []
     with torch.no_grad():
         for inputs, _ in _batches(data, np.arange(len(data["label"])), batch_size):
-            out.append(net(*inputs).argmax(-1).numpy())
-    return np.concatenate(out) if out else np.zeros(0, np.int64)
+            out.append(net(*inputs).numpy())
+    return np.concatenate(out) if out else np.zeros((0, 0), np.float32)
+
+
+def predict(
+    net: nn.Module,
+    data: Mapping[str, np.ndarray],
+    batch_size: int = 256,
+    il_margin: float = 0.0,
+) -> np.ndarray:
+    """The classifier's vote for every sample (``policy_classifier.vote_of`` at ``il_margin``)."""
+    from defix_sumo.agents.policy_classifier import vote_of
+
+    logits = logits_of(net, data, batch_size)
+    return np.array([vote_of(row, il_margin) for row in logits], np.int64)
+
+
+def choose_il_margin(logits: np.ndarray, labels: np.ndarray, il_recall_target: float) -> float:
+    """The smallest margin ≥ 0 at which at least ``il_recall_target`` of the IL states vote IL.
+
+    A state votes IL when no policy's logit beats IL's by more than the margin, so the margin
+    is the target quantile of (best policy logit − IL logit) over the IL-labelled states.
+    """
+    il = labels == 0
+    if not il.any() or logits.shape[1] < 2:
+        return 0.0
+    lead = logits[il, 1:].max(axis=1) - logits[il, 0]
+    ranked = np.sort(lead)
+    needed = int(np.ceil(il_recall_target * len(ranked)))  # states that must stay with IL
+    return max(0.0, float(ranked[max(needed, 1) - 1]))
 
 
 def il_features(
@@ -236,7 +272,7 @@ def train_classifier(
     ``il_checkpoint``: the IL net whose frozen features a ``trunk: il_features`` head reads
     (required there; the DeFIX agent must drive with the same checkpoint).
     """
-    from defix_sumo.agents.checkpoint import save_checkpoint
+    from defix_sumo.agents.checkpoint import load_checkpoint, save_checkpoint
     from defix_sumo.agents.policy_classifier import HEAD_KIND, KIND
     from defix_sumo.sensors.raster_config import CHANNELS
 
@@ -306,6 +342,36 @@ def train_classifier(
                 metrics={k: v for k, v in best.items() if k != "confusion"},
                 raster_channels=list(CHANNELS),
             )
+    operating_point = None
+    if cfg.il_recall_target is not None:
+        best_net = _classifier_net(cfg, class_names, train, il_fingerprint)
+        best_net.load_state_dict(load_checkpoint(out_dir / "best.pt").state_dict)
+        margin = choose_il_margin(
+            logits_of(best_net, held_out), held_out["label"], cfg.il_recall_target
+        )
+        votes = predict(best_net, held_out, il_margin=margin)
+        matrix = confusion(held_out["label"], votes, n_classes)
+        operating_point = {
+            "il_margin": margin,
+            "il_recall_target": cfg.il_recall_target,
+            **per_class_metrics(matrix, class_names),
+            "confusion": matrix.tolist(),
+        }
+        save_checkpoint(
+            out_dir / "best.pt",
+            best_net,
+            kind,
+            init_kwargs,
+            config=to_dict(cfg),
+            metrics={k: v for k, v in best.items() if k != "confusion"},
+            raster_channels=list(CHANNELS),
+            extra={"il_margin": margin},
+        )
+        logger.info(
+            "operating point: IL margin %.3f, held-out IL recall %.3f",
+            margin,
+            operating_point["il"]["recall"],
+        )
     summary = {
         **(meta or {}),
         "class_names": list(class_names),
@@ -313,6 +379,7 @@ def train_classifier(
         "held_out_counts": np.bincount(held_out["label"], minlength=n_classes).tolist(),
         "class_weights": weights.tolist() if weights is not None else None,
         "best": best,
+        "operating_point": operating_point,
         "history": history,
         "wall_s": time.perf_counter() - t0,
         "config": to_dict(cfg),
