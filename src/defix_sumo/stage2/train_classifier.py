@@ -303,6 +303,19 @@ def train_classifier(
     loss_fn = nn.CrossEntropyLoss(weight=weights)
     optim = torch.optim.Adam(net.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
     best: dict[str, Any] = {"macro_recall": -1.0}
+
+    def save_best(model: nn.Module, extra: dict[str, Any] | None = None) -> None:
+        save_checkpoint(
+            out_dir / "best.pt",
+            model,
+            kind,
+            init_kwargs,
+            config=to_dict(cfg),
+            metrics={k: v for k, v in best.items() if k != "confusion"},
+            raster_channels=list(CHANNELS),
+            extra=extra,
+        )
+
     history = []
     from tqdm import tqdm
 
@@ -333,15 +346,7 @@ def train_classifier(
         )
         if metrics["macro_recall"] > best["macro_recall"]:
             best = {**row, "confusion": matrix.tolist()}
-            save_checkpoint(
-                out_dir / "best.pt",
-                net,
-                kind,
-                init_kwargs,
-                config=to_dict(cfg),
-                metrics={k: v for k, v in best.items() if k != "confusion"},
-                raster_channels=list(CHANNELS),
-            )
+            save_best(net)
     operating_point = None
     if cfg.il_recall_target is not None:
         best_net = _classifier_net(cfg, class_names, train, il_fingerprint)
@@ -357,16 +362,7 @@ def train_classifier(
             **per_class_metrics(matrix, class_names),
             "confusion": matrix.tolist(),
         }
-        save_checkpoint(
-            out_dir / "best.pt",
-            best_net,
-            kind,
-            init_kwargs,
-            config=to_dict(cfg),
-            metrics={k: v for k, v in best.items() if k != "confusion"},
-            raster_channels=list(CHANNELS),
-            extra={"il_margin": margin},
-        )
+        save_best(best_net, {"il_margin": margin})
         logger.info(
             "operating point: IL margin %.3f, held-out IL recall %.3f",
             margin,
