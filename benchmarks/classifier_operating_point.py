@@ -1,0 +1,83 @@
+"""Policy classifiers on states of a route set they were not trained or chosen on.
+
+The loop picks a classifier's checkpoint, and its operating point (``il_recall_target``), on
+the IL agent's ``val`` drives; its ``metrics.json`` reports those same states. This drives the
+IL agent over another set (``short``: scored, never chosen on), keeps every 10th state with its
+ground-truth label (``stage2/classifier_data``, the loop's own labelling) and prints each
+classifier's precision and recall per class there, at the margin its checkpoint stores and at
+the plain argmax.
+
+``python benchmarks/classifier_operating_point.py --library RUN/lib --routes short
+--data runs/op/short CLASSIFIER.pt [CLASSIFIER.pt ...] [--out benchmarks/results/NAME.json]``
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+import numpy as np
+
+
+def main() -> None:
+    from defix_sumo.agents.checkpoint import build_model, load_checkpoint
+    from defix_sumo.agents.registry import AgentSpec
+    from defix_sumo.resources import project_root, resolve_routes
+    from defix_sumo.stage2.classifier_data import collect_classifier_data, load_labelled
+    from defix_sumo.stage2.train_classifier import (
+        confusion,
+        library_classes,
+        per_class_metrics,
+        predict,
+    )
+
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("classifiers", nargs="+", type=Path, help="policy classifier checkpoints")
+    ap.add_argument("--library", type=Path, required=True, help="their policy library")
+    ap.add_argument("--routes", default="short")
+    ap.add_argument("--seeds", default="0")
+    ap.add_argument("--il", type=Path, default=project_root() / "models" / "il" / "best.pt")
+    ap.add_argument("--data", type=Path, required=True, help="where the IL drives' states go")
+    ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("--out", type=Path, default=None)
+    args = ap.parse_args()
+
+    _, routes = resolve_routes(args.routes)
+    seeds = [int(s) for s in args.seeds.split(",")]
+    files = collect_classifier_data(
+        routes,
+        seeds,
+        AgentSpec("il", str(args.il)),
+        args.data,
+        net_file=project_root() / "networks" / "town05.net.xml",
+        workers=args.workers,
+    )
+    names, class_of_kind = library_classes(args.library)
+    data = load_labelled(files, class_of_kind)
+    counts = np.bincount(data["label"], minlength=len(names)).tolist()
+    per_class = dict(zip(names, counts, strict=True))
+    print(f"{args.routes}: {len(data['label'])} states, per class {per_class}\n")
+    print("| classifier | margin | " + " | ".join(f"{n} precision / recall" for n in names) + " |")
+    print("|---|---|" + "---|" * len(names))
+    results = {}
+    for path in args.classifiers:
+        ckpt = load_checkpoint(path)
+        net = build_model(ckpt)
+        stored = float(ckpt.extra.get("il_margin", 0.0))
+        label = "/".join(path.resolve().parts[-4:-1])  # e.g. RUN/iter_0/classifier
+        for margin in sorted({0.0, stored}):
+            matrix = confusion(data["label"], predict(net, data, il_margin=margin), len(names))
+            metrics = per_class_metrics(matrix, names)
+            results[f"{label}@{margin:.3f}"] = {**metrics, "confusion": matrix.tolist()}
+            cells = [f"{metrics[n]['precision']:.2f} / {metrics[n]['recall']:.2f}" for n in names]
+            print(f"| {label} | {margin:.2f} | " + " | ".join(cells) + " |")
+    if args.out is not None:
+        args.out.write_text(
+            json.dumps({"routes": args.routes, "counts": counts, "results": results}, indent=1)
+            + "\n"
+        )
+
+
+if __name__ == "__main__":
+    main()
