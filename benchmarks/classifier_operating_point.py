@@ -5,10 +5,14 @@ the IL agent's ``val`` drives; its ``metrics.json`` reports those same states. T
 IL agent over another set (``short``: scored, never chosen on), keeps every 10th state with its
 ground-truth label (``stage2/classifier_data``, the loop's own labelling) and prints each
 classifier's precision and recall per class there, at the margin its checkpoint stores and at
-the plain argmax.
+the plain argmax. With ``--choose-on val --il-recall 0.98`` it also picks a margin for each
+classifier on the IL agent's drives of that validation set (``choose_il_margin``, as
+``il_recall_target`` does in training) and scores it on ``--routes``: the lever tried on a
+classifier trained without it, e.g. ``models/defix/classifier/best.pt``; ``--write OUT.pt``
+saves that classifier at its chosen margin, for ``evaluate --agent defix --classifier OUT.pt``.
 
 ``python benchmarks/classifier_operating_point.py --library RUN/lib --routes short
---data runs/op/short CLASSIFIER.pt [CLASSIFIER.pt ...] [--out benchmarks/results/NAME.json]``
+--data runs/op CLASSIFIER.pt [CLASSIFIER.pt ...] [--choose-on val] [--out FILE.json]``
 """
 
 from __future__ import annotations
@@ -21,13 +25,15 @@ import numpy as np
 
 
 def main() -> None:
-    from defix_sumo.agents.checkpoint import build_model, load_checkpoint
+    from defix_sumo.agents.checkpoint import build_model, load_checkpoint, save_checkpoint
     from defix_sumo.agents.registry import AgentSpec
     from defix_sumo.resources import project_root, resolve_routes
     from defix_sumo.stage2.classifier_data import collect_classifier_data, load_labelled
     from defix_sumo.stage2.train_classifier import (
+        choose_il_margin,
         confusion,
         library_classes,
+        logits_of,
         per_class_metrics,
         predict,
     )
@@ -40,21 +46,36 @@ def main() -> None:
     ap.add_argument("--il", type=Path, default=project_root() / "models" / "il" / "best.pt")
     ap.add_argument("--data", type=Path, required=True, help="where the IL drives' states go")
     ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("--choose-on", default=None, help="validation set to pick a margin on")
+    ap.add_argument("--il-recall", type=float, default=0.98, help="with --choose-on")
+    ap.add_argument(
+        "--write",
+        type=Path,
+        default=None,
+        help="with --choose-on: the (one) classifier at its "
+        "chosen margin, as a checkpoint `evaluate --agent defix --classifier` drives with",
+    )
     ap.add_argument("--out", type=Path, default=None)
     args = ap.parse_args()
-
-    _, routes = resolve_routes(args.routes)
+    if args.write is not None and (args.choose_on is None or len(args.classifiers) != 1):
+        ap.error("--write needs --choose-on and exactly one classifier")
     seeds = [int(s) for s in args.seeds.split(",")]
-    files = collect_classifier_data(
-        routes,
-        seeds,
-        AgentSpec("il", str(args.il)),
-        args.data,
-        net_file=project_root() / "networks" / "town05.net.xml",
-        workers=args.workers,
-    )
     names, class_of_kind = library_classes(args.library)
-    data = load_labelled(files, class_of_kind)
+
+    def states(route_set: str, folder: Path) -> dict[str, np.ndarray]:
+        _, routes = resolve_routes(route_set)
+        files = collect_classifier_data(
+            routes,
+            seeds,
+            AgentSpec("il", str(args.il)),
+            folder,
+            net_file=project_root() / "networks" / "town05.net.xml",
+            workers=args.workers,
+        )
+        return load_labelled(files, class_of_kind)
+
+    choose = states(args.choose_on, args.data / args.choose_on) if args.choose_on else None
+    data = states(args.routes, args.data / args.routes)
     counts = np.bincount(data["label"], minlength=len(names)).tolist()
     per_class = dict(zip(names, counts, strict=True))
     print(f"{args.routes}: {len(data['label'])} states, per class {per_class}\n")
@@ -64,9 +85,24 @@ def main() -> None:
     for path in args.classifiers:
         ckpt = load_checkpoint(path)
         net = build_model(ckpt)
-        stored = float(ckpt.extra.get("il_margin", 0.0))
+        margins = {0.0, float(ckpt.extra.get("il_margin", 0.0))}
+        if choose is not None:
+            chosen = choose_il_margin(logits_of(net, choose), choose["label"], args.il_recall)
+            margins.add(chosen)
+            print(f"{path}: margin {chosen:.3f} for IL recall {args.il_recall} on {args.choose_on}")
+            if args.write is not None:
+                save_checkpoint(
+                    args.write,
+                    net,
+                    ckpt.kind,
+                    ckpt.model_kwargs,
+                    config=ckpt.config,
+                    metrics=ckpt.metrics,
+                    raster_channels=ckpt.raster_channels,
+                    extra={**ckpt.extra, "il_margin": chosen},
+                )
         label = "/".join(path.resolve().parts[-4:-1])  # e.g. RUN/iter_0/classifier
-        for margin in sorted({0.0, stored}):
+        for margin in sorted(margins):
             matrix = confusion(data["label"], predict(net, data, il_margin=margin), len(names))
             metrics = per_class_metrics(matrix, names)
             results[f"{label}@{margin:.3f}"] = {**metrics, "confusion": matrix.tolist()}

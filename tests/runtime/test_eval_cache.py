@@ -215,3 +215,28 @@ def test_checkpoints_and_libraries_are_keyed_by_what_drives_not_their_records(
         next(net.parameters()).add_(1e-3)
     assert key(library(tmp_path / "run2", 3.0)) != key(first)
     assert key(AgentSpec("il", str(save(tmp_path / "c.pt", 1.0)))) != key(AgentSpec("il", str(a)))
+
+
+def test_a_classifiers_operating_point_is_part_of_its_key_and_resume_state_is_not(
+    tmp_path: Path,
+) -> None:
+    """The margin a policy must beat IL by changes every vote; an optimizer state does not."""
+    import torch
+
+    from defix_sumo.agents.checkpoint import checkpoint_fingerprint, save_checkpoint
+    from defix_sumo.agents.il_net import KIND as IL_KIND
+    from defix_sumo.agents.il_net import BrakeNet
+
+    torch.manual_seed(0)
+    net = BrakeNet(in_channels=10, image_size=32)
+
+    def save(name: str, extra: dict | None) -> str:
+        save_checkpoint(tmp_path / name, net, IL_KIND, net.init_kwargs, extra=extra)
+        return checkpoint_fingerprint(tmp_path / name)
+
+    plain = save("plain.pt", None)
+    assert save("resume.pt", {"optimizer": [1, 2, 3]}) == plain
+    assert save("margin.pt", {"il_margin": 3.4}) != plain
+    assert save("margin2.pt", {"il_margin": 3.4, "optimizer": [1]}) == save(
+        "m.pt", {"il_margin": 3.4}
+    )

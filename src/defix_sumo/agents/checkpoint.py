@@ -262,12 +262,18 @@ def weights_fingerprint(weights: nn.Module | Mapping[str, torch.Tensor]) -> str:
     return digest.hexdigest()
 
 
+DECIDING_EXTRA = ("il_margin",)
+"""Keys of a checkpoint's ``extra`` that change what its model decides (the policy classifier's
+operating point, ``agents.policy_classifier.vote_of``); the rest of ``extra`` is resume state."""
+
+
 def checkpoint_fingerprint(path: str | os.PathLike[str]) -> str:
     """SHA-256 of what a checkpoint makes a model do: kind, kwargs, config, sensor, weights.
 
     Not its bytes: a checkpoint also records how its training went (``metrics``: wall times)
     and how to resume it (``extra``), which differ between two runs that give the same weights.
-    The evaluation cache keys a drive by this (``runtime/eval_cache.py``).
+    Of ``extra`` only what decides is kept (:data:`DECIDING_EXTRA`: a classifier's operating
+    point). The evaluation cache keys a drive by this (``runtime/eval_cache.py``).
 
     Raises:
         CheckpointError: the file is not a readable checkpoint.
@@ -284,6 +290,7 @@ def checkpoint_fingerprint(path: str | os.PathLike[str]) -> str:
         "format_version": ckpt.format_version,
         "weights": weights_fingerprint(ckpt.state_dict),
     }
+    decided.update({k: ckpt.extra[k] for k in DECIDING_EXTRA if k in ckpt.extra})
     text = json.dumps(decided, sort_keys=True, default=str)
     return hashlib.sha256(text.encode()).hexdigest()
 
