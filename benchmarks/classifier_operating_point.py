@@ -26,6 +26,7 @@ import numpy as np
 
 def main() -> None:
     from defix_sumo.agents.checkpoint import build_model, load_checkpoint, save_checkpoint
+    from defix_sumo.agents.policy_classifier import votes_of
     from defix_sumo.agents.registry import AgentSpec
     from defix_sumo.resources import project_root, resolve_routes
     from defix_sumo.stage2.classifier_data import collect_classifier_data, load_labelled
@@ -35,7 +36,6 @@ def main() -> None:
         library_classes,
         logits_of,
         per_class_metrics,
-        predict,
     )
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -102,8 +102,9 @@ def main() -> None:
                     extra={**ckpt.extra, "il_margin": chosen},
                 )
         label = "/".join(path.resolve().parts[-4:-1])  # e.g. RUN/iter_0/classifier
+        logits = logits_of(net, data)
         for margin in sorted(margins):
-            matrix = confusion(data["label"], predict(net, data, il_margin=margin), len(names))
+            matrix = confusion(data["label"], votes_of(logits, margin), len(names))
             metrics = per_class_metrics(matrix, names)
             results[f"{label}@{margin:.3f}"] = {**metrics, "confusion": matrix.tolist()}
             cells = [f"{metrics[n]['precision']:.2f} / {metrics[n]['recall']:.2f}" for n in names]

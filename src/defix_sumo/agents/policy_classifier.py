@@ -23,10 +23,11 @@ from defix_sumo.agents.checkpoint import register_model
 from defix_sumo.agents.il_net import BrakeNet
 
 KIND = "policy_classifier"
+"""Checkpoint kind of :class:`PolicyClassifierNet`."""
 
 
-def vote_of(logits: np.ndarray, il_margin: float = 0.0) -> int:
-    """The class a vote picks from one sample's logits ``[N]``: IL (0) unless a policy wins.
+def votes_of(logits: np.ndarray, il_margin: float = 0.0) -> np.ndarray:
+    """The class each sample's vote picks from logits ``[n, N]``: IL (0) unless a policy wins.
 
     The likeliest policy gets the wheel only when its logit beats IL's by more than
     ``il_margin``. Why a margin: rare policy classes are trained with heavy class weights, so
@@ -34,12 +35,15 @@ def vote_of(logits: np.ndarray, il_margin: float = 0.0) -> int:
     margin is the classifier's operating point, chosen on validation drives for a target IL
     recall (``stage2.train_classifier.choose_il_margin``) and stored in its checkpoint.
     """
-    flat = np.asarray(logits).reshape(-1)
-    k = int(np.argmax(flat[1:])) + 1
-    return k if float(flat[k] - flat[0]) > il_margin else 0
+    logits = np.asarray(logits)
+    best = np.argmax(logits[:, 1:], axis=1) + 1
+    lead = logits[np.arange(len(logits)), best] - logits[:, 0]
+    return np.where(lead > il_margin, best, 0).astype(np.int64)
 
 
-"""Checkpoint kind of :class:`PolicyClassifierNet`."""
+def vote_of(logits: np.ndarray, il_margin: float = 0.0) -> int:
+    """:func:`votes_of` for one sample (logits ``[N]`` or ``[1, N]``)."""
+    return int(votes_of(np.asarray(logits).reshape(1, -1), il_margin)[0])
 
 
 @register_model(KIND)

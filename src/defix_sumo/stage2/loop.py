@@ -198,8 +198,6 @@ class LoopConfig:
                 f"{source}: eval_sets = {self.eval_sets!r}: two sets would be filed under one "
                 f"name ({labels}); give the directories different names"
             )
-        from defix_sumo.sim.scenario_kinds import SCENARIO_KINDS
-
         for key, kinds in (("fixable_kinds", self.fixable_kinds), ("rl_by_kind", self.rl_by_kind)):
             if unknown := sorted(set(kinds) - set(SCENARIO_KINDS)):
                 raise ConfigError(

@@ -193,11 +193,10 @@ def predict(
     batch_size: int = 256,
     il_margin: float = 0.0,
 ) -> np.ndarray:
-    """The classifier's vote for every sample (``policy_classifier.vote_of`` at ``il_margin``)."""
-    from defix_sumo.agents.policy_classifier import vote_of
+    """The classifier's vote for every sample (``policy_classifier.votes_of`` at ``il_margin``)."""
+    from defix_sumo.agents.policy_classifier import votes_of
 
-    logits = logits_of(net, data, batch_size)
-    return np.array([vote_of(row, il_margin) for row in logits], np.int64)
+    return votes_of(logits_of(net, data, batch_size), il_margin)
 
 
 def choose_il_margin(logits: np.ndarray, labels: np.ndarray, il_recall_target: float) -> float:
@@ -273,7 +272,7 @@ def train_classifier(
     (required there; the DeFIX agent must drive with the same checkpoint).
     """
     from defix_sumo.agents.checkpoint import load_checkpoint, save_checkpoint
-    from defix_sumo.agents.policy_classifier import HEAD_KIND, KIND
+    from defix_sumo.agents.policy_classifier import HEAD_KIND, KIND, votes_of
     from defix_sumo.sensors.raster_config import CHANNELS
 
     out_dir.mkdir(parents=True, exist_ok=True)
@@ -351,11 +350,9 @@ def train_classifier(
     if cfg.il_recall_target is not None:
         best_net = _classifier_net(cfg, class_names, train, il_fingerprint)
         best_net.load_state_dict(load_checkpoint(out_dir / "best.pt").state_dict)
-        margin = choose_il_margin(
-            logits_of(best_net, held_out), held_out["label"], cfg.il_recall_target
-        )
-        votes = predict(best_net, held_out, il_margin=margin)
-        matrix = confusion(held_out["label"], votes, n_classes)
+        logits = logits_of(best_net, held_out)
+        margin = choose_il_margin(logits, held_out["label"], cfg.il_recall_target)
+        matrix = confusion(held_out["label"], votes_of(logits, margin), n_classes)
         operating_point = {
             "il_margin": margin,
             "il_recall_target": cfg.il_recall_target,
