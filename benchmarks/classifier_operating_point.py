@@ -24,12 +24,36 @@ from pathlib import Path
 import numpy as np
 
 
-def main() -> None:
-    from defix_sumo.agents.checkpoint import build_model, load_checkpoint, save_checkpoint
-    from defix_sumo.agents.policy_classifier import votes_of
+def il_states(
+    route_set: str,
+    folder: Path,
+    il: Path,
+    seeds: list[int],
+    class_of_kind: dict[str, int],
+    workers: int,
+) -> dict[str, np.ndarray]:
+    """The IL agent's states of ``route_set`` (every 10th step), labelled as the loop does;
+    drives only what ``folder`` does not hold yet."""
     from defix_sumo.agents.registry import AgentSpec
     from defix_sumo.resources import project_root, resolve_routes
     from defix_sumo.stage2.classifier_data import collect_classifier_data, load_labelled
+
+    _, routes = resolve_routes(route_set)
+    files = collect_classifier_data(
+        routes,
+        seeds,
+        AgentSpec("il", str(il)),
+        folder,
+        net_file=project_root() / "networks" / "town05.net.xml",
+        workers=workers,
+    )
+    return load_labelled(files, class_of_kind)
+
+
+def main() -> None:
+    from defix_sumo.agents.checkpoint import build_model, load_checkpoint, save_checkpoint
+    from defix_sumo.agents.policy_classifier import votes_of
+    from defix_sumo.resources import project_root
     from defix_sumo.stage2.train_classifier import (
         choose_il_margin,
         confusion,
@@ -62,20 +86,13 @@ def main() -> None:
     seeds = [int(s) for s in args.seeds.split(",")]
     names, class_of_kind = library_classes(args.library)
 
-    def states(route_set: str, folder: Path) -> dict[str, np.ndarray]:
-        _, routes = resolve_routes(route_set)
-        files = collect_classifier_data(
-            routes,
-            seeds,
-            AgentSpec("il", str(args.il)),
-            folder,
-            net_file=project_root() / "networks" / "town05.net.xml",
-            workers=args.workers,
+    def states(route_set: str) -> dict[str, np.ndarray]:
+        return il_states(
+            route_set, args.data / route_set, args.il, seeds, class_of_kind, args.workers
         )
-        return load_labelled(files, class_of_kind)
 
-    choose = states(args.choose_on, args.data / args.choose_on) if args.choose_on else None
-    data = states(args.routes, args.data / args.routes)
+    choose = states(args.choose_on) if args.choose_on else None
+    data = states(args.routes)
     counts = np.bincount(data["label"], minlength=len(names)).tolist()
     per_class = dict(zip(names, counts, strict=True))
     print(f"{args.routes}: {len(data['label'])} states, per class {per_class}\n")

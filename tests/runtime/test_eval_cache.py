@@ -240,3 +240,7 @@ def test_a_classifiers_operating_point_is_part_of_its_key_and_resume_state_is_no
     assert save("margin2.pt", {"il_margin": 3.4, "optimizer": [1]}) == save(
         "m.pt", {"il_margin": 3.4}
     )
+    assert save("class.pt", {"class_margins": [0.0, 3.4]}) not in (plain, save("m.pt", None))
+    assert save("class.pt", {"class_margins": [0.0, 3.4]}) != save(
+        "class2.pt", {"class_margins": [0.0, 3.5]}
+    )

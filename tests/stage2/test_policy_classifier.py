@@ -142,6 +142,20 @@ def test_the_defix_agent_decides_from_observations_built_without_a_world(tmp_pat
     )
     assert cautious.il_margin == 5.5
     assert {cautious.decide(obs).policy for _ in range(5)} == {"il"}
+    # a margin per class: the checkpoint's ``class_margins`` decide, not ``il_margin``
+    save_checkpoint(
+        tmp_path / "clf_class.pt",
+        net,
+        KIND,
+        net.init_kwargs,
+        raster_channels=list(CHANNELS),
+        extra={"il_margin": 5.5, "class_margins": [0.0, 0.5]},
+    )
+    per_class = DefixAgent(
+        il, tmp_path / "clf_class.pt", tmp_path / "lib", SwitchConfig(vote_every=1)
+    )
+    assert per_class.il_margin == [0.0, 0.5]
+    assert [per_class.decide(obs).policy for _ in range(5)][2:] == ["rl:p1"] * 3
 
 
 def test_train_classifier_then_evaluate_defix_from_the_cli(tmp_path: Path) -> None:
@@ -445,6 +459,76 @@ def test_the_vote_at_margin_zero_is_the_argmax_and_a_margin_keeps_close_calls_wi
     assert vote_of(np.array([0.0, 0.6, 0.1]), il_margin=0.5) == 1
 
 
+def test_a_margin_per_class_holds_back_only_its_own_class() -> None:
+    from defix_sumo.agents.policy_classifier import votes_of
+
+    rng = np.random.default_rng(1)
+    logits = rng.normal(size=(400, 4))
+    one = votes_of(logits, 0.7)
+    assert np.array_equal(votes_of(logits, [0.0, 0.7, 0.7, 0.7]), one)  # equal: one margin
+    per_class = votes_of(logits, [0.0, 0.0, 5.0, 0.0])  # class 2 held back, 1 and 3 free
+    assert not (per_class == 2).any()
+    lead = logits[:, 1:] - logits[:, :1]
+    free = (lead[:, 0] > 0) & (lead[:, 0] > lead[:, 2])  # class 1 beats IL and class 3
+    assert np.all(per_class[free] == 1)
+    assert np.all(per_class[(lead[:, [0, 2]] <= 0).all(axis=1)] == 0)
+    # the lead above its own margin decides between two policies that both pass theirs
+    assert list(votes_of(np.array([[0.0, 3.0, 2.0]]), [0.0, 2.0, 0.0])) == [2]
+    with pytest.raises(ValueError, match="2 class margins for 4 classes"):
+        votes_of(logits, [0.0, 1.0])
+
+
+def test_class_margins_meet_both_targets_where_one_margin_must_silence_a_class() -> None:
+    from defix_sumo.agents.policy_classifier import votes_of
+    from defix_sumo.stage2.train_classifier import (
+        choose_class_margins,
+        choose_il_margin,
+        confusion,
+    )
+
+    rng = np.random.default_rng(0)
+    # 400 IL states: class 1 leads IL by up to 1, class 2 by up to 4 (its states look alike)
+    il = np.column_stack([np.zeros(400), rng.uniform(-3, 1, 400), rng.uniform(-3, 4, 400)])
+    own1 = np.column_stack([np.zeros(40), rng.uniform(1.5, 3, 40), np.full(40, -3.0)])
+    own2 = np.column_stack([np.zeros(40), np.full(40, -3.0), rng.uniform(0, 4.5, 40)])
+    logits = np.concatenate([il, own1, own2])
+    labels = np.repeat([0, 1, 2], [400, 40, 40])
+    one = choose_il_margin(logits, labels, 0.98)
+    margins = choose_class_margins(logits, labels, 0.98, 0.5)
+    assert margins[0] == 0.0 and margins[1] < one  # class 1 needs no margin that high
+
+    def judged(m):  # type: ignore[no-untyped-def]
+        matrix = confusion(labels, votes_of(logits, m), 3)
+        return matrix[0, 0] / 400, np.diag(matrix) / np.maximum(matrix.sum(axis=0), 1), matrix
+
+    il_recall, precision, matrix = judged(margins)
+    assert il_recall >= 0.98 and (precision[1:] >= 0.5).all()
+    assert matrix[1, 1] / 40 > judged([0.0, one, one])[2][1, 1] / 40  # more of class 1 kept
+    # a class no margin makes precise enough is silenced, not left to take IL's states
+    hopeless = np.concatenate(
+        [il, np.column_stack([np.zeros(4), np.full(4, -3.0), rng.uniform(-3, 4, 4)])]
+    )
+    hopeless_labels = np.repeat([0, 2], [400, 4])
+    m = choose_class_margins(hopeless, hopeless_labels, 0.98, 0.5)
+    assert not (votes_of(hopeless, m) == 2).any()
+
+
+def test_balanced_sampling_draws_every_class_about_equally_often() -> None:
+    from defix_sumo.stage2.train_classifier import TrainClassifierConfig, epoch_order
+
+    labels = np.repeat([0, 1, 2], [900, 90, 10])
+    order = epoch_order(labels, 3, "balanced", np.random.default_rng(0))
+    assert len(order) == 1000
+    drawn = np.bincount(labels[order], minlength=3) / 1000
+    assert np.allclose(drawn, 1 / 3, atol=0.05)
+    shuffled = epoch_order(labels, 3, "shuffle", np.random.default_rng(0))
+    assert sorted(shuffled) == list(range(1000))
+    with pytest.raises(ValueError, match="sampling must be one of"):
+        TrainClassifierConfig(sampling="oversample")
+    with pytest.raises(ValueError, match="needs il_recall_target"):
+        TrainClassifierConfig(policy_precision_target=0.5)
+
+
 def test_the_il_margin_is_the_smallest_that_keeps_the_target_share_of_il_states() -> None:
     from defix_sumo.stage2.train_classifier import choose_il_margin
 
@@ -495,6 +579,13 @@ def test_a_classifier_trained_for_an_il_recall_stores_its_margin_and_the_agent_u
     assert point["il_margin"] == choose_il_margin(
         _logits_of_checkpoint(ckpt, data), data["label"], 1.0
     )
+    # with a precision target too: a margin per class, stored and reported
+    per_class = dataclasses.replace(cfg, policy_precision_target=0.5)
+    summary = train_classifier(data, data, ["il", "p1"], tmp_path / "clf2", per_class)
+    point = summary["operating_point"]
+    ckpt = load_checkpoint(tmp_path / "clf2" / "best.pt", "policy_classifier")
+    assert "il_margin" not in ckpt.extra and ckpt.extra["class_margins"] == point["class_margins"]
+    assert len(point["class_margins"]) == 2 and point["il"]["recall"] == 1.0
 
 
 def _logits_of_checkpoint(ckpt, data):  # type: ignore[no-untyped-def]

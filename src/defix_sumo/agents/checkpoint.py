@@ -262,7 +262,7 @@ def weights_fingerprint(weights: nn.Module | Mapping[str, torch.Tensor]) -> str:
     return digest.hexdigest()
 
 
-DECIDING_EXTRA = ("il_margin",)
+DECIDING_EXTRA = ("il_margin", "class_margins")
 """Keys of a checkpoint's ``extra`` that change what its model decides (the policy classifier's
 operating point, ``agents.policy_classifier.vote_of``); the rest of ``extra`` is resume state."""
 

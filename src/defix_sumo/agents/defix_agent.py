@@ -33,7 +33,7 @@ from pathlib import Path
 import torch
 
 from defix_sumo.agents.base import Decision, SensorObservation
-from defix_sumo.agents.policy_classifier import vote_of
+from defix_sumo.agents.policy_classifier import operating_point_of, vote_of
 from defix_sumo.agents.switching import IL_CLASS, PolicySwitch, SwitchConfig
 from defix_sumo.metrics.leaderboard import BLOCKED_SPEED_MPS
 
@@ -95,9 +95,10 @@ class DefixAgent:
             )
         self.shared_features = ckpt.kind == HEAD_KIND
         """One IL forward a step serves the IL decision, the vote and the policies' state."""
-        self.il_margin = float(ckpt.extra.get("il_margin", 0.0))
-        """How far a policy's logit must beat IL's to win a vote (the classifier's operating
-        point, :func:`~defix_sumo.agents.policy_classifier.vote_of`; 0: the plain argmax)."""
+        self.il_margin = operating_point_of(ckpt.extra)
+        """How far a policy's logit must beat IL's to win a vote, one for all or one per class
+        (the classifier's operating point, :func:`~defix_sumo.agents.policy_classifier.vote_of`;
+        0: the plain argmax)."""
         self.il = ILAgent(
             il_checkpoint,
             raster_channels=CHANNELS,

@@ -13,7 +13,8 @@ with it. Two forms (``TrainClassifierConfig.trunk``):
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
+from typing import Any
 
 import numpy as np
 import torch
@@ -26,24 +27,48 @@ KIND = "policy_classifier"
 """Checkpoint kind of :class:`PolicyClassifierNet`."""
 
 
-def votes_of(logits: np.ndarray, il_margin: float = 0.0) -> np.ndarray:
+Margins = float | Sequence[float] | np.ndarray
+"""A classifier's operating point: one margin for all policies or one per class
+(:func:`votes_of`)."""
+
+
+def votes_of(logits: np.ndarray, il_margin: Margins = 0.0) -> np.ndarray:
     """The class each sample's vote picks from logits ``[n, N]``: IL (0) unless a policy wins.
 
-    The likeliest policy gets the wheel only when its logit beats IL's by more than
-    ``il_margin``. Why a margin: rare policy classes are trained with heavy class weights, so
-    at the plain argmax (``il_margin`` 0, the same vote) they win states where IL belongs; the
-    margin is the classifier's operating point, chosen on validation drives for a target IL
-    recall (``stage2.train_classifier.choose_il_margin``) and stored in its checkpoint.
+    A policy class ``c`` wins only when its logit beats IL's by more than its margin; of the
+    policies that do, the one that beats it by most above its margin gets the wheel. Why a
+    margin: rare policy classes are trained with heavy class weights, so at the plain argmax
+    (``il_margin`` 0, the same vote) they win states where IL belongs. The margin is the
+    classifier's operating point, chosen on validation drives and stored in its checkpoint:
+    one for every policy (a float, ``stage2.train_classifier.choose_il_margin``, for a target IL
+    recall) or one per class (``N`` floats, the first, IL's, unused;
+    ``stage2.train_classifier.choose_class_margins``, also for a target precision per class).
     """
     logits = np.asarray(logits)
-    best = np.argmax(logits[:, 1:], axis=1) + 1
-    lead = logits[np.arange(len(logits)), best] - logits[:, 0]
-    return np.where(lead > il_margin, best, 0).astype(np.int64)
+    margins = np.asarray(il_margin, dtype=np.float64)
+    lead = logits[:, 1:] - logits[:, :1]  # how far each policy beats IL
+    if margins.ndim and margins.shape != (logits.shape[1],):
+        raise ValueError(f"{len(margins)} class margins for {logits.shape[1]} classes")
+    if margins.ndim == 0 or np.all(margins[1:] == margins[1]):
+        best = np.argmax(logits[:, 1:], axis=1)  # one margin: the likeliest policy
+        margin = np.full(len(logits), float(margins.reshape(-1)[-1]))
+    else:
+        best = np.argmax(lead - margins[1:], axis=1)
+        margin = margins[1:][best]
+    won = lead[np.arange(len(logits)), best] > margin
+    return np.where(won, best + 1, 0).astype(np.int64)
 
 
-def vote_of(logits: np.ndarray, il_margin: float = 0.0) -> int:
+def vote_of(logits: np.ndarray, il_margin: Margins = 0.0) -> int:
     """:func:`votes_of` for one sample (logits ``[N]`` or ``[1, N]``)."""
     return int(votes_of(np.asarray(logits).reshape(1, -1), il_margin)[0])
+
+
+def operating_point_of(extra: Mapping[str, Any]) -> float | list[float]:
+    """A classifier checkpoint's margins (``extra``): per class, else one, else 0 (argmax)."""
+    if "class_margins" in extra:
+        return [float(m) for m in extra["class_margins"]]
+    return float(extra.get("il_margin", 0.0))
 
 
 @register_model(KIND)

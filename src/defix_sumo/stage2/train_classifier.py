@@ -36,6 +36,8 @@ logger = logging.getLogger(__name__)
 
 TRUNKS = ("il_features", "own")
 """What the classifier reads (``TrainClassifierConfig.trunk``)."""
+SAMPLINGS = ("shuffle", "balanced")
+"""How an epoch draws its training states (``TrainClassifierConfig.sampling``)."""
 FEATURE_BATCH = 256
 """Samples per forward when the IL features of a data set are computed."""
 
@@ -69,17 +71,36 @@ class TrainClassifierConfig:
     speed_chunk: int = 10
     class_weighting: bool = True
     """Weight the loss ``n / (K · n_k)`` per class (False: plain cross-entropy)."""
+    sampling: str = "shuffle"
+    """``shuffle``: every state once an epoch; ``balanced``: an epoch of as many states drawn
+    with replacement, each class equally often (``SAMPLINGS``; the rare classes' few states are
+    seen many times instead of weighing more)."""
     seed: int = 0
     torch_threads: int = 2
     il_recall_target: float | None = None
     """The classifier's operating point: a policy wins a vote only when its logit beats IL's by
     the smallest margin that keeps this share of the held-out IL states with IL
     (:func:`choose_il_margin`, stored in the checkpoint); ``None``: the plain argmax."""
+    policy_precision_target: float | None = None
+    """With ``il_recall_target``: a margin per class instead, for this held-out precision of
+    every policy class too (:func:`choose_class_margins`); ``None``: one margin for all."""
 
     def __post_init__(self) -> None:
         if self.il_recall_target is not None and not 0.0 < self.il_recall_target <= 1.0:
             raise ConfigError(
                 f"classifier il_recall_target must be in (0, 1], got {self.il_recall_target}"
+            )
+        if self.policy_precision_target is not None and (
+            self.il_recall_target is None or not 0.0 < self.policy_precision_target <= 1.0
+        ):
+            raise ConfigError(
+                "classifier policy_precision_target must be in (0, 1] and needs "
+                f"il_recall_target, got {self.policy_precision_target} with "
+                f"il_recall_target {self.il_recall_target}"
+            )
+        if self.sampling not in SAMPLINGS:
+            raise ConfigError(
+                f"classifier sampling must be one of {SAMPLINGS}, got {self.sampling!r}"
             )
         if self.trunk not in TRUNKS:
             raise ConfigError(f"classifier trunk must be one of {TRUNKS}, got {self.trunk!r}")
@@ -123,6 +144,18 @@ def library_classes(
     if len(set(kinds)) != len(kinds):
         raise LibraryError(f"two chosen policies share a scenario kind: {kinds}")
     return ["il", *(e.name for e in chosen)], {e.scenario_kind: i + 1 for i, e in enumerate(chosen)}
+
+
+def epoch_order(
+    labels: np.ndarray, n_classes: int, sampling: str, rng: np.random.Generator
+) -> np.ndarray:
+    """The training states of one epoch, in order (``TrainClassifierConfig.sampling``)."""
+    if sampling == "shuffle":
+        return rng.permutation(len(labels))
+    counts = np.bincount(labels, minlength=n_classes).astype(np.float64)
+    present = counts > 0
+    p = np.where(present, 1.0 / (present.sum() * np.maximum(counts, 1)), 0.0)[labels]
+    return rng.choice(len(labels), size=len(labels), replace=True, p=p / p.sum())
 
 
 def class_weights(labels: np.ndarray, n_classes: int) -> torch.Tensor:
@@ -214,6 +247,76 @@ def choose_il_margin(logits: np.ndarray, labels: np.ndarray, il_recall_target: f
     return max(0.0, float(ranked[max(needed, 1) - 1]))
 
 
+SILENT_MARGIN_ABOVE = 1.0
+"""How far above its highest held-out lead a class's margin goes when no margin meets the
+targets with it voting: the class then never wins a held-out vote [logit]."""
+
+
+def choose_class_margins(
+    logits: np.ndarray,
+    labels: np.ndarray,
+    il_recall_target: float,
+    precision_target: float,
+    *,
+    sweeps: int = 5,
+    candidates: int = 256,
+) -> list[float]:
+    """A margin per class (``votes_of``'s operating point) for the targets on held-out states.
+
+    Why per class: one margin for all (:func:`choose_il_margin`) must be as high as the
+    noisiest class needs, which silences a class whose states are separable at a lower one.
+    Starting from that one margin, coordinate passes set each policy class's margin, from 0 and
+    the quantiles of its held-out leads over IL, to the value that first meets the targets (IL
+    recall ≥ ``il_recall_target``, precision ≥ ``precision_target`` for every class that wins a
+    vote; least shortfall while none does) and then has the highest mean recall over the policy
+    classes; ties take the smaller margin. A class no margin makes precise enough is silenced
+    (:data:`SILENT_MARGIN_ABOVE`). Index 0 (IL) is 0.
+    """
+    from defix_sumo.agents.policy_classifier import votes_of
+
+    n_classes = logits.shape[1]
+    if n_classes < 2 or not len(labels):
+        return [0.0] * n_classes
+    lead = logits[:, 1:] - logits[:, :1]
+    start = choose_il_margin(logits, labels, il_recall_target)
+    margins = np.array([0.0] + [start] * (n_classes - 1))
+
+    def judged(m: np.ndarray) -> tuple[float, float]:
+        matrix = confusion(labels, votes_of(logits, m), n_classes)
+        voted = matrix.sum(axis=0)
+        support = matrix.sum(axis=1)
+        diag = np.diag(matrix).astype(np.float64)
+        il_recall = diag[0] / support[0] if support[0] else 1.0
+        precision = np.where(voted > 0, diag / np.maximum(voted, 1), 1.0)
+        shortfall = max(0.0, il_recall_target - il_recall) + float(
+            np.clip(precision_target - precision[1:], 0.0, None).sum()
+        )
+        present = support[1:] > 0
+        recall = float((diag[1:][present] / support[1:][present]).mean()) if present.any() else 0.0
+        return round(shortfall, 9), recall
+
+    for _ in range(sweeps):
+        before = margins.copy()
+        for c in range(1, n_classes):
+            above = np.unique(lead[:, c - 1][lead[:, c - 1] > 0])
+            if len(above) > candidates:
+                above = np.quantile(above, np.linspace(0.0, 1.0, candidates))
+            top = float(lead[:, c - 1].max()) + SILENT_MARGIN_ABOVE
+            best: tuple[tuple[float, float, float], float] | None = None
+            for g in np.concatenate([[0.0], above, [max(top, 0.0)]]):
+                trial = margins.copy()
+                trial[c] = g
+                shortfall, recall = judged(trial)
+                key = (-shortfall, recall, -float(g))
+                if best is None or key > best[0]:
+                    best = (key, float(g))
+            assert best is not None
+            margins[c] = best[1]
+        if np.array_equal(margins, before):
+            break
+    return [float(m) for m in margins]
+
+
 def il_features(
     net: BrakeNet, data: Mapping[str, np.ndarray], batch_size: int = FEATURE_BATCH
 ) -> np.ndarray:
@@ -272,7 +375,7 @@ def train_classifier(
     (required there; the DeFIX agent must drive with the same checkpoint).
     """
     from defix_sumo.agents.checkpoint import load_checkpoint, save_checkpoint
-    from defix_sumo.agents.policy_classifier import HEAD_KIND, KIND, votes_of
+    from defix_sumo.agents.policy_classifier import HEAD_KIND, KIND, operating_point_of, votes_of
     from defix_sumo.sensors.raster_config import CHANNELS
 
     out_dir.mkdir(parents=True, exist_ok=True)
@@ -320,7 +423,7 @@ def train_classifier(
 
     for epoch in range(cfg.epochs):
         net.train()
-        idx = rng.permutation(len(train["label"]))
+        idx = epoch_order(train["label"], n_classes, cfg.sampling, rng)
         losses = []
         for inputs, y in tqdm(
             _batches(train, idx, cfg.batch_size),
@@ -351,18 +454,28 @@ def train_classifier(
         best_net = _classifier_net(cfg, class_names, train, il_fingerprint)
         best_net.load_state_dict(load_checkpoint(out_dir / "best.pt").state_dict)
         logits = logits_of(best_net, held_out)
-        margin = choose_il_margin(logits, held_out["label"], cfg.il_recall_target)
-        matrix = confusion(held_out["label"], votes_of(logits, margin), n_classes)
+        point: dict[str, Any]
+        if cfg.policy_precision_target is None:
+            point = {"il_margin": choose_il_margin(logits, held_out["label"], cfg.il_recall_target)}
+        else:
+            point = {
+                "class_margins": choose_class_margins(
+                    logits, held_out["label"], cfg.il_recall_target, cfg.policy_precision_target
+                )
+            }
+        margins = operating_point_of(point)
+        matrix = confusion(held_out["label"], votes_of(logits, margins), n_classes)
         operating_point = {
-            "il_margin": margin,
+            **point,
             "il_recall_target": cfg.il_recall_target,
+            "policy_precision_target": cfg.policy_precision_target,
             **per_class_metrics(matrix, class_names),
             "confusion": matrix.tolist(),
         }
-        save_best(best_net, {"il_margin": margin})
+        save_best(best_net, point)
         logger.info(
-            "operating point: IL margin %.3f, held-out IL recall %.3f",
-            margin,
+            "operating point: margins %s, held-out IL recall %.3f",
+            np.round(margins, 3).tolist(),
             operating_point["il"]["recall"],
         )
     summary = {
