@@ -37,6 +37,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+import torch
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from classifier_operating_point import il_states  # noqa: E402
@@ -54,15 +55,15 @@ PRECISION_TARGET = 0.5
 
 
 def log_softmax(logits: np.ndarray) -> np.ndarray:
-    shifted = logits - logits.max(axis=1, keepdims=True)
-    return shifted - np.log(np.exp(shifted).sum(axis=1, keepdims=True))
+    """Per-row log-probabilities of logits ``[n, K]``."""
+    return torch.log_softmax(torch.from_numpy(logits), dim=1).numpy()
 
 
 def main() -> None:
     from defix_sumo.agents.checkpoint import build_model, load_checkpoint
     from defix_sumo.agents.policy_classifier import votes_of
     from defix_sumo.resources import project_root
-    from defix_sumo.stage2.classifier_data import load_labelled
+    from defix_sumo.stage2.classifier_data import load_data_dir, load_labelled
     from defix_sumo.stage2.train_classifier import (
         TrainClassifierConfig,
         choose_class_margins,
@@ -97,11 +98,8 @@ def main() -> None:
 
     names, class_of_kind = library_classes(args.library)
     base = TrainClassifierConfig.default()
-    d = args.data
-    train_files = [*sorted((d / "train").glob("*.npz")), *sorted((d / "minis").glob("*.npz"))]
-    train_files += sorted((d / "policies").rglob("*.npz"))
-    train = load_labelled(train_files, class_of_kind, base.label_rule)
-    val = load_labelled(sorted((d / "held_out").glob("*.npz")), class_of_kind, base.label_rule)
+    data = load_data_dir(args.data, class_of_kind, base.label_rule)
+    train, val = data["train"], data["held_out"]
     seeds = [int(s) for s in args.seeds.split(",")]
     levers = args.levers.split(",")
     extra = None
@@ -158,8 +156,11 @@ def main() -> None:
             train_classifier(tr, ho, cls, out, cfg, il_checkpoint=args.il)
         return build_model(load_checkpoint(out / "best.pt"))
 
-    def subset(data: dict[str, np.ndarray], keep: np.ndarray, labels: np.ndarray) -> dict:
-        return {**{k: v[keep] for k, v in data.items()}, "label": labels}
+    def subset(data: dict[str, np.ndarray], keep: np.ndarray) -> dict:
+        return {k: v[keep] for k, v in data.items()}
+
+    def policy_or_not(data: dict[str, np.ndarray]) -> dict:
+        return {**data, "label": (data["label"] > 0).astype(np.int64)}
 
     rows = []
     print("| lever | seed | operating point | " + " | ".join(names) + " | targets met |")
@@ -170,22 +171,13 @@ def main() -> None:
             out = args.work / f"{lever}_s{seed}"
             t0 = time.perf_counter()
             if lever == "two_stage":
-                binary = {
-                    k: (v > 0).astype(np.int64)
-                    for k, v in (("t", train["label"]), ("h", val["label"]))
-                }
                 gate = fit(
-                    cfg,
-                    {**train, "label": binary["t"]},
-                    {**val, "label": binary["h"]},
-                    ["il", "policy"],
-                    out / "gate",
+                    cfg, policy_or_not(train), policy_or_not(val), ["il", "policy"], out / "gate"
                 )
-                pt, ph = train["label"] > 0, val["label"] > 0
-                which = fit(
+                which = fit(  # on the policy states: the IL class is empty and weighs 0
                     cfg,
-                    subset(train, pt, train["label"][pt]),  # the IL class empty: weight 0
-                    subset(val, ph, val["label"][ph]),
+                    subset(train, train["label"] > 0),
+                    subset(val, val["label"] > 0),
                     names,
                     out / "which",
                 )

@@ -19,7 +19,7 @@ from dataclasses import replace
 from pathlib import Path
 
 from defix_sumo.resources import project_root
-from defix_sumo.stage2.classifier_data import load_labelled
+from defix_sumo.stage2.classifier_data import load_data_dir
 from defix_sumo.stage2.train_classifier import (
     TrainClassifierConfig,
     library_classes,
@@ -44,11 +44,8 @@ def main() -> None:
     il = args.il or ROOT / run_cfg["il_checkpoint"]
     base = replace(TrainClassifierConfig.default(), **run_cfg.get("classifier", {}))
     names, kinds = library_classes(args.run / "lib")
-    data = args.run / "classifier_data"
-    train_files = [*sorted((data / "train").glob("*.npz")), *sorted((data / "minis").glob("*.npz"))]
-    train_files += sorted((data / "policies").rglob("*.npz"))
-    train = load_labelled(train_files, kinds, base.label_rule)
-    held = load_labelled(sorted((data / "held_out").glob("*.npz")), kinds, base.label_rule)
+    data = load_data_dir(args.run / "classifier_data", kinds, base.label_rule)
+    train, held = data["train"], data["held_out"]
     variants = [("own", base.epochs)] + [
         ("il_features", int(e)) for e in args.head_epochs.split(",")
     ]

@@ -216,6 +216,12 @@ def test_train_classifier_then_evaluate_defix_from_the_cli(tmp_path: Path) -> No
     with np.load(drive) as z:
         assert "stuck_vehicle" in set(z["hazard_role"].tolist())
     assert (lib_dir / "classifier" / "confusion.png").stat().st_size > 0
+    # the folder read back without driving gives the states the classifier trained on
+    from defix_sumo.stage2.classifier_data import load_data_dir
+
+    again = load_data_dir(tmp_path / "data", {"stuck_vehicle": 1})
+    assert np.bincount(again["train"]["label"], minlength=2).tolist() == metrics["train_counts"]
+    assert len(again["held_out"]["label"]) == sum(metrics["held_out_counts"])
     out = tmp_path / "eval"
     assert (
         main(

@@ -340,6 +340,27 @@ def load_labelled(
     return {k: np.concatenate(v) for k, v in parts.items()}
 
 
+def load_data_dir(
+    data_dir: Path, class_of_kind: Mapping[str, int], rule: str = "hazard"
+) -> dict[str, dict[str, np.ndarray]]:
+    """The ``train`` and ``held_out`` samples of a folder :func:`collect_labelled` filled.
+
+    ``train``: the route drives (``train/``), the IL agent through the library's minis
+    (``minis/``) and each policy through its own (``policies/NAME/``); ``held_out``: the
+    held-out route drives. Drives nothing: for work on data already collected.
+    """
+    train = [
+        *sorted((data_dir / "train").glob("*.npz")),
+        *sorted((data_dir / "minis").glob("*.npz")),
+    ]
+    train += sorted((data_dir / "policies").rglob("*.npz"))
+    held_out = sorted((data_dir / "held_out").glob("*.npz"))
+    return {
+        "train": load_labelled(train, class_of_kind, rule),
+        "held_out": load_labelled(held_out, class_of_kind, rule),
+    }
+
+
 def labels_report(data: Mapping[str, np.ndarray], class_names: Sequence[str]) -> dict[str, Any]:
     """Counts per class (how imbalanced the data are)."""
     counts = np.bincount(data["label"], minlength=len(class_names))

@@ -28,6 +28,7 @@ import torch
 from torch import nn
 
 from defix_sumo.agents.il_net import BrakeNet
+from defix_sumo.agents.policy_classifier import Margins, votes_of
 from defix_sumo.config import AT_LEAST_0, AT_LEAST_1, POSITIVE, Bound, ConfigError, to_dict
 from defix_sumo.errors import LibraryError
 from defix_sumo.io_utils import atomic_write_json
@@ -224,11 +225,9 @@ def predict(
     net: nn.Module,
     data: Mapping[str, np.ndarray],
     batch_size: int = 256,
-    il_margin: float = 0.0,
+    il_margin: Margins = 0.0,
 ) -> np.ndarray:
     """The classifier's vote for every sample (``policy_classifier.votes_of`` at ``il_margin``)."""
-    from defix_sumo.agents.policy_classifier import votes_of
-
     return votes_of(logits_of(net, data, batch_size), il_margin)
 
 
@@ -272,8 +271,6 @@ def choose_class_margins(
     classes; ties take the smaller margin. A class no margin makes precise enough is silenced
     (:data:`SILENT_MARGIN_ABOVE`). Index 0 (IL) is 0.
     """
-    from defix_sumo.agents.policy_classifier import votes_of
-
     n_classes = logits.shape[1]
     if n_classes < 2 or not len(labels):
         return [0.0] * n_classes
@@ -375,7 +372,7 @@ def train_classifier(
     (required there; the DeFIX agent must drive with the same checkpoint).
     """
     from defix_sumo.agents.checkpoint import load_checkpoint, save_checkpoint
-    from defix_sumo.agents.policy_classifier import HEAD_KIND, KIND, operating_point_of, votes_of
+    from defix_sumo.agents.policy_classifier import HEAD_KIND, KIND, operating_point_of
     from defix_sumo.sensors.raster_config import CHANNELS
 
     out_dir.mkdir(parents=True, exist_ok=True)
