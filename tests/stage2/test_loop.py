@@ -551,6 +551,27 @@ def test_one_kind_can_train_with_its_own_rl_overrides() -> None:
         LoopConfig(fixable_kinds=["stuck_vehicle", "stuck"]).validate()
 
 
+def test_a_kinds_site_minis_are_written_beside_its_mined_ones(tmp_path: Path) -> None:
+    from defix_sumo.config import ConfigError
+    from defix_sumo.resources import project_root
+    from defix_sumo.runtime.step_timer import StepTimer
+    from defix_sumo.stage2.loop import LoopConfig, _site_minis, _Step
+
+    mined = sorted((project_root() / "models" / "defix" / "minis" / "jaywalker").glob("*.rou.xml"))
+    cfg = LoopConfig(site_minis={"jaywalker": 2})
+    cfg.validate()
+    step = _Step(0, tmp_path / "iteration_0", StepTimer(tmp_path / "timings.json"), 0.0)
+    sites = _site_minis(cfg, mined, step, "jaywalker")
+    assert len(sites) == 2 * len(mined) and not {p.name for p in sites} & {m.name for m in mined}
+    assert all(p.parent == tmp_path / "iteration_0" / "site_minis" and p.is_file() for p in sites)
+    again = _site_minis(cfg, mined, step, "jaywalker")  # a resumed iteration: the same files
+    assert [p.read_text() for p in again] == [p.read_text() for p in sites]
+    with pytest.raises(ConfigError, match="site_minis: unknown scenario kind"):
+        LoopConfig(site_minis={"walker": 2}).validate()
+    with pytest.raises(ConfigError, match="site_minis.jaywalker: a whole number"):
+        LoopConfig(site_minis={"jaywalker": -1}).validate()
+
+
 @pytest.mark.parametrize("name", ["tiny", "demo", "quick", "full"])
 def test_every_shipped_loop_config_loads_and_validates(name: str) -> None:
     from defix_sumo.resources import configs_dir

@@ -6,6 +6,7 @@ import json
 import math
 import sys
 from pathlib import Path
+from typing import Any
 
 import pytest
 
@@ -217,6 +218,41 @@ def test_a_far_start_gets_the_time_to_reach_success() -> None:
     assert episode_limit(65.0, 15.0) == 343
 
 
+def _occurrence(type_: str, actor: str, **fields: object) -> Any:
+    from defix_sumo.stage2.mine import Occurrence
+
+    base: dict[str, Any] = {
+        "log": "x.mcap",
+        "time_s": 10.0,
+        "route_id": "r",
+        "route_file": "r.xml",
+        "net_file": "n.xml",
+        "route_set": "short",
+        "agent": "il",
+        "seed": 0,
+        "x": 0.0,
+        "y": 0.0,
+        "progress_m": 100.0,
+    }
+    kind = actor.rsplit("_", 1)[0]
+    return Occurrence(type=type_, actor=actor, scenario_kind=kind, **{**base, **fields})
+
+
+def test_a_jaywalkers_mini_gives_the_ego_the_walkers_crossing_to_wait_out() -> None:
+    from defix_sumo.sim.scenario_kinds import SCENARIO_KINDS
+    from defix_sumo.stage2.mine import FailureGroup, episode_limit, mini_spec_for
+
+    group = FailureGroup("f000", "collision_pedestrian", "jaywalker", "jaywalker_0")
+    group.occurrences.append(_occurrence("collision_pedestrian", "jaywalker_0", trigger_m=25.0))
+    spec = mini_spec_for(group)
+    # 60 m at 7 m/s with the 1.5 slack is 12.9 s (258 steps); the walker's crossing adds 8 s:
+    # without it the autopilot, which waits for the walker, passed 3 of 50 held-out starts
+    yield_s = SCENARIO_KINDS["jaywalker"].yield_s
+    assert yield_s == 8.0
+    assert spec.max_steps == episode_limit(45.0, 15.0, yield_s) == 418
+    assert episode_limit(45.0, 15.0) == 258
+
+
 def test_a_blocked_ego_standing_against_the_car_starts_far_enough_back_to_pass() -> None:
     from defix_sumo.stage2.mine import (
         CONTACT_STANDOFF_M,
@@ -226,21 +262,9 @@ def test_a_blocked_ego_standing_against_the_car_starts_far_enough_back_to_pass()
     )
 
     def blocked(distance_m: float) -> Occurrence:
-        return Occurrence(
-            type="agent_blocked",
-            log="x.mcap",
-            time_s=10.0,
-            route_id="r",
-            route_file="r.xml",
-            net_file="n.xml",
-            route_set="short",
-            agent="il",
-            seed=0,
-            x=0.0,
-            y=0.0,
-            progress_m=100.0,
-            actor="stuck_vehicle_0",
-            scenario_kind="stuck_vehicle",
+        return _occurrence(
+            "agent_blocked",
+            "stuck_vehicle_0",
             actor_distance_m=distance_m,
             actor_length_m=4.6,
             ego_length_m=4.6,

@@ -72,6 +72,10 @@ class ScenarioKind:
     """Its own ``<vType>`` element, for a vType not among :data:`BUNDLED_VTYPES`."""
     report_label: str = ""
     """Its column in Table II (the name when empty)."""
+    yield_s: float = 0.0
+    """How long its actor may hold the conflict point while the ego rightly waits for it [s].
+    Added to its mined minis' episode limit (``stage2/mine.episode_limit``): a limit of the
+    drive at cruise speed alone times out an ego that yields as the expert does."""
 
     @property
     def trigger_default_m(self) -> float | None:
@@ -154,6 +158,10 @@ SCENARIO_KINDS: dict[str, ScenarioKind] = {
             "lead_time_s": ParamSpec(4.0, 0.0, timing=True),
         },
         text=("cross_edge",),
+        # the walker's crossing: a two-lane street and its walking areas, ~12 m at the default
+        # 1.6 m/s. Without it the privileged autopilot, which waits for the walker, passed 3 of
+        # 50 held-out jaywalker mini starts in time (docs/results.md, "Jaywalkers: time to yield")
+        yield_s=8.0,
     ),
     "leading_brake": ScenarioKind(
         "leading_brake",

@@ -125,6 +125,11 @@ class LoopConfig:
     """Further overrides for one scenario kind's policy, e.g. ``{red_light_runner:
     {grid_channels: [vehicles, light_red]}}`` (docs/results.md, "Red lights in the runner
     policy's grid"); none shipped."""
+    site_minis: dict[str, int] = field(default_factory=dict)
+    """Site minis per mined mini of a kind (``stage2/site_minis.py``), e.g. ``{jaywalker: 12}``:
+    its failures moved to other sites of ``train_routes``, trained on beside the mined minis,
+    and driven for the classifier's data like them (docs/results.md, "Jaywalkers: time to
+    yield"); none shipped."""
     classifier: dict[str, Any] = field(default_factory=dict)
     """Overrides of ``configs/classifier.yaml``."""
     classifier_routes: str = "train-fit"
@@ -198,11 +203,20 @@ class LoopConfig:
                 f"{source}: eval_sets = {self.eval_sets!r}: two sets would be filed under one "
                 f"name ({labels}); give the directories different names"
             )
-        for key, kinds in (("fixable_kinds", self.fixable_kinds), ("rl_by_kind", self.rl_by_kind)):
+        for key, kinds in (
+            ("fixable_kinds", self.fixable_kinds),
+            ("rl_by_kind", self.rl_by_kind),
+            ("site_minis", self.site_minis),
+        ):
             if unknown := sorted(set(kinds) - set(SCENARIO_KINDS)):
                 raise ConfigError(
                     f"{source}: {key}: unknown scenario kind(s) {unknown}; "
                     f"expected some of {sorted(SCENARIO_KINDS)}"
+                )
+        for kind, count in self.site_minis.items():
+            if not isinstance(count, int) or isinstance(count, bool) or count < 0:
+                raise ConfigError(
+                    f"{source}: site_minis.{kind}: a whole number >= 0, got {count!r}"
                 )
         for key in (
             "train_routes",
@@ -558,6 +572,8 @@ def _train_policy_and_classifier(
     files = list(
         dict.fromkeys(step.it / "minis" / g.mini_scenario for g in minis.groups if g.mini_scenario)
     )
+    if cfg.site_minis.get(kind, 0):
+        files += _site_minis(cfg, files, step, kind)
     rl_cfg = rl_config_for(cfg, kind)
     failure = minis.groups[0].type
     with step.timer.step("train_rl"):
@@ -591,6 +607,30 @@ def _train_policy_and_classifier(
             meta={"iteration": step.k},
             il_checkpoint=ctx.il,
         )
+
+
+def _site_minis(cfg: LoopConfig, mined: list[Path], step: _Step, kind: str) -> list[Path]:
+    """The kind's site minis of this iteration's mined minis, in ``ITER/site_minis/``.
+
+    Seeded by the iteration's index, so a resumed run writes the same files.
+    """
+    from defix_sumo.sim.kind_sites import load_town
+    from defix_sumo.sim.network import NetworkMap
+    from defix_sumo.stage2.site_minis import site_minis
+
+    net = _network(cfg)
+    _, routes = _routes(cfg.train_routes, cfg.train_limit)
+    written = site_minis(
+        mined,
+        routes,
+        step.it / "site_minis",
+        cfg.site_minis[kind],
+        step.k,
+        NetworkMap(net),
+        load_town(net),
+    )
+    copies = {m.name for m in mined}
+    return [p for p in written if p.name not in copies]
 
 
 def rl_config_for(cfg: LoopConfig, kind: str) -> Any:

@@ -328,7 +328,7 @@ def mini_spec_for(group: FailureGroup) -> MiniSpec:
         half = 0.5 * occ.actor_length_m if math.isfinite(occ.actor_length_m) else 0.0
         passed = spot + ahead + half + PASS_MARGIN_M
     return MiniSpec(
-        max_steps=episode_limit(start_max, passed - spot),
+        max_steps=episode_limit(start_max, passed - spot, _yield_s(group.scenario_kind)),
         failure=group.type,
         spot_progress_m=round(spot, 2),
         pass_progress_m=round(passed, 2),
@@ -346,16 +346,23 @@ def mini_spec_for(group: FailureGroup) -> MiniSpec:
     )
 
 
-def episode_limit(start_max_m: float, past_spot_m: float) -> int:
+def episode_limit(start_max_m: float, past_spot_m: float, yield_s: float = 0.0) -> int:
     """The paper's 250 steps, or more when the drive to success needs more at cruise speed.
 
     A triggered actor's mini-scenario starts up to 65 m before the spot at 7 m/s and succeeds
     15 m past it: 80 m, 11.4 s of the 12.5 s the paper's limit gives, so one brake for the
     red-light runner timed the episode out (66 of 80 held-out RL episodes ended so). The limit
-    is ``LIMIT_SLACK`` times the time to cover the distance at cruise speed, at least 250.
+    is ``LIMIT_SLACK`` times the time to cover the distance at cruise speed, plus ``yield_s``
+    (the kind's :attr:`~defix_sumo.sim.scenario_kinds.ScenarioKind.yield_s`: the time its actor
+    may rightly hold the ego up), at least 250.
     """
-    needed_s = (start_max_m + past_spot_m) / TRIGGERED_START_SPEED_MPS
-    return max(DEFAULT_MAX_STEPS, math.ceil(LIMIT_SLACK * needed_s / STEP_S))
+    needed_s = LIMIT_SLACK * (start_max_m + past_spot_m) / TRIGGERED_START_SPEED_MPS + yield_s
+    return max(DEFAULT_MAX_STEPS, math.ceil(round(needed_s / STEP_S, 6)))
+
+
+def _yield_s(scenario_kind: str) -> float:
+    kind = SCENARIO_KINDS.get(scenario_kind)
+    return kind.yield_s if kind is not None else 0.0
 
 
 def write_mini_scenario(

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import random
 import xml.etree.ElementTree as ET
+from collections.abc import Callable
 from pathlib import Path
 
 from defix_sumo.sim.mini_scenario import MINI_PREFIX
@@ -121,6 +122,28 @@ def vary_minis(
     The sources themselves are copied beside them, so ``out`` is a training set of its own.
     One seeded ``random.Random`` draws them all: the same call writes the same files.
     """
+    return derived_set(
+        sources,
+        out,
+        seed,
+        network,
+        lambda source, rng: [vary_mini(source, out, rng, k) for k in range(per_mini)],
+    )
+
+
+def derived_set(
+    sources: list[Path],
+    out: Path,
+    seed: int,
+    network: NetworkMap,
+    derive: Callable[[Path, random.Random], list[Path]],
+) -> list[Path]:
+    """A training set in ``out``: each source copied, then the minis ``derive`` writes from it.
+
+    ``derive(source, rng)`` writes into ``out`` and returns the paths; each is read back
+    against ``network`` (a derived mini that does not read is a bug: it raises here). One
+    ``random.Random(seed)`` is passed to every call, sources in sorted order.
+    """
     out.mkdir(parents=True, exist_ok=True)
     rng = random.Random(seed)
     written: list[Path] = []
@@ -128,8 +151,7 @@ def vary_minis(
         copy = out / source.name
         copy.write_text(source.read_text())
         written.append(copy)
-        for k in range(per_mini):
-            path = vary_mini(source, out, rng, k)
-            load_scenario(path, network)  # a variation that does not read is a bug: raise here
+        for path in derive(source, rng):
+            load_scenario(path, network)
             written.append(path)
     return written
