@@ -49,7 +49,7 @@ def test_every_actor_of_the_bundled_sets_is_found_at_its_finders_site(town: Town
             assert len(placements(path, town)) == len(_actors(path)), path.name
 
 
-@pytest.mark.parametrize("kind", ["jaywalker", "red_light_runner"])
+@pytest.mark.parametrize("kind", ["jaywalker", "red_light_runner", "stuck_vehicle"])
 def test_site_minis_move_the_failure_to_unseen_sites_and_say_where_from(
     tmp_path: Path, network: NetworkMap, town: Town, kind: str
 ) -> None:
@@ -58,7 +58,11 @@ def test_site_minis_move_the_failure_to_unseen_sites_and_say_where_from(
     held = held_out_placements(town)
     written = site_minis(sources, routes, tmp_path / "a", 3, 0, network, town, held)
     # the evaluation sets hold most signalised straight-through placements: runners find fewer
-    assert len(written) == len(sources) * 4 if kind == "jaywalker" else len(written) > len(sources)
+    assert (
+        len(written) == len(sources) * 4
+        if kind != "red_light_runner"
+        else len(written) > len(sources)
+    )
     again = site_minis(sources, routes, tmp_path / "b", 3, 0, network, town, held)
     assert [p.read_text() for p in written] == [p.read_text() for p in again]  # seeded
     other = site_minis(sources, routes, tmp_path / "c", 3, 1, network, town, held)

@@ -157,13 +157,15 @@ def candidate_sites(
     for path in routes:
         route = _route_of(town, _ego(ET.parse(path).getroot(), path))
         geometry = network.route_geometry(route.ids)
+        # the scenario reader bounds a mini's success line by the sum of the route's edges
+        end = min(geometry.length_m, network.route_length(route.ids)) - END_CLEARANCE_M
         for site in kind.sites(town, route):
             spot = episode_s(route, site.s, geometry) + offset_m
             if placement_of(site) in avoid:
                 continue
             if spot - spec.start_max_m < START_CLEARANCE_M:
                 continue
-            if spot + past > geometry.length_m - END_CLEARANCE_M:
+            if spot + past > end:
                 continue
             out.setdefault((path.name, site.key, round(site.s, 1)), (path, site, spot))
     return [out[k] for k in sorted(out)]
