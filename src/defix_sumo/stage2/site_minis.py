@@ -9,8 +9,8 @@ actor. Placements that an evaluation or validation set uses (``short``, ``long``
 ``val-long``) are never drawn, nor the source's own. A placement is the kind, its site's key
 (junction or edge) and the actor's own edges: which crosswalk a walker takes, which arm a
 runner comes from, which edge a car stands on. The key alone is too coarse on the bundled town:
-the evaluation sets hold 19 of its 21 unsignalised crosswalk junctions, and the mined training
-minis themselves stand at such junctions.
+the evaluation and validation sets hold 19 of its 21 unsignalised crosswalk junctions, and the
+mined training minis themselves stand at such junctions.
 
 Each site mini records what it was derived from (``defix.mini.variation_of``: the source file
 and failure group) and where it was put (``defix.mini.variation``: route, site key and arc
