@@ -46,6 +46,23 @@ def _set_param(elem: ET.Element, key: str, value: str) -> None:
     found.set("value", value)
 
 
+def ego_of(root: ET.Element) -> ET.Element | None:
+    """The ``<vehicle>`` of a scenario tree whose ``defix.role`` is ``ego`` (``None``: none)."""
+    for v in root.iter("vehicle"):
+        role = _params(v).get("defix.role")
+        if role is not None and role.get("value") == "ego":
+            return v
+    return None
+
+
+def actor_of(root: ET.Element, actor_id: str) -> ET.Element | None:
+    """The scenario actor (``<vehicle>`` or ``<person>``) with this id (``None``: none)."""
+    return next(
+        (a for a in [*root.iter("vehicle"), *root.iter("person")] if a.get("id") == actor_id),
+        None,
+    )
+
+
 def vary_mini(source: Path, out: Path, rng: random.Random, index: int) -> Path:
     """Write one variation of the mini ``source`` to ``out``; returns its path.
 
@@ -54,29 +71,14 @@ def vary_mini(source: Path, out: Path, rng: random.Random, index: int) -> Path:
     """
     tree = ET.parse(source)
     root = tree.getroot()
-    ego = next(
-        (
-            v
-            for v in root.iter("vehicle")
-            if _params(v).get("defix.role") is not None
-            and _params(v)["defix.role"].get("value") == "ego"
-        ),
-        None,
-    )
+    ego = ego_of(root)
     if ego is None:
         raise ScenarioError(source, "<vehicle> ego", "an ego vehicle (a mini-scenario)")
     ego_params = _params(ego)
     actor_id = ego_params.get(MINI_PREFIX + "actor")
     if actor_id is None:
         raise ScenarioError(source, f"{MINI_PREFIX}actor", "the failure actor of a mined mini")
-    actor = next(
-        (
-            a
-            for a in [*root.iter("vehicle"), *root.iter("person")]
-            if a.get("id") == actor_id.get("value")
-        ),
-        None,
-    )
+    actor = actor_of(root, str(actor_id.get("value")))
     if actor is None:
         raise ScenarioError(
             source, f"{MINI_PREFIX}actor {actor_id.get('value')!r}", "an actor of this file"

@@ -25,7 +25,7 @@ import bisect
 import math
 import random
 import xml.etree.ElementTree as ET
-from dataclasses import replace
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 from defix_sumo.sim.kind_sites import Route, Site, Town, make_route
@@ -34,7 +34,7 @@ from defix_sumo.sim.network import NetworkMap, RouteGeometry
 from defix_sumo.sim.scenario_file import load_scenario
 from defix_sumo.sim.scenario_kinds import SCENARIO_KINDS
 from defix_sumo.sim.scenario_xml import ScenarioError, write_scenario_file
-from defix_sumo.stage2.mini_variations import derived_set
+from defix_sumo.stage2.mini_variations import actor_of, derived_set, ego_of
 
 HELD_OUT_SETS = ("short", "long", "val", "val-long")
 """Sets whose placements a site mini never takes: the reported sets and the loop's judges."""
@@ -86,18 +86,19 @@ def same_placement(site_xml: str, actor: ET.Element) -> bool:
     )
 
 
-def _actor(root: ET.Element, actor_id: str) -> ET.Element | None:
-    return next(
-        (a for a in [*root.iter("vehicle"), *root.iter("person")] if a.get("id") == actor_id),
-        None,
-    )
-
-
 def _ego(root: ET.Element, path: Path) -> ET.Element:
-    for v in root.iter("vehicle"):
-        if _params(v).get("defix.role") == "ego":
-            return v
-    raise ScenarioError(path, "<vehicle>", 'a <vehicle> with defix.role "ego"')
+    ego = ego_of(root)
+    if ego is None:
+        raise ScenarioError(path, "<vehicle>", 'a <vehicle> with defix.role "ego"')
+    return ego
+
+
+def _site_of(actor: ET.Element, town: Town, route: Route) -> Site | None:
+    """The finder's site ``actor`` stands at on ``route`` (``None``: no finder lists it)."""
+    kind = SCENARIO_KINDS.get(_params(actor).get("defix.kind", ""))
+    if kind is None:
+        return None
+    return next((s for s in kind.sites(town, route) if same_placement(s.xml, actor)), None)
 
 
 def _route_of(town: Town, ego: ET.Element):  # noqa: ANN202 - a kind_sites.Route
@@ -121,15 +122,8 @@ def placements(route_file: Path, town: Town) -> list[Placement]:
     """The placement of every scenario actor of ``route_file`` (one no finder lists: left out)."""
     root = ET.parse(route_file).getroot()
     route = _route_of(town, _ego(root, route_file))
-    found = []
-    for actor in [*root.iter("vehicle"), *root.iter("person")]:
-        kind = SCENARIO_KINDS.get(_params(actor).get("defix.kind", ""))
-        if kind is None:
-            continue
-        site = next((s for s in kind.sites(town, route) if same_placement(s.xml, actor)), None)
-        if site is not None:
-            found.append(placement_of(site))
-    return found
+    sites = [_site_of(a, town, route) for a in [*root.iter("vehicle"), *root.iter("person")]]
+    return [placement_of(site) for site in sites if site is not None]
 
 
 def held_out_placements(town: Town, sets: tuple[str, ...] = HELD_OUT_SETS) -> set[Placement]:
@@ -139,11 +133,42 @@ def held_out_placements(town: Town, sets: tuple[str, ...] = HELD_OUT_SETS) -> se
     return {p for name in sets for path in resolve_routes(name)[1] for p in placements(path, town)}
 
 
+@dataclass
+class TrainingRoute:
+    """A route site minis are drawn on, with what every draw on it needs, computed once."""
+
+    path: Path
+    route: Route
+    geometry: RouteGeometry
+    end_m: float
+    """The farthest a success line may lie [m]: the scenario reader bounds it by the sum of
+    the route's edges, the episode's arc length by the polyline; the shorter, less
+    :data:`END_CLEARANCE_M`."""
+    sites: dict[str, list[tuple[Site, Placement, float]]] = field(default_factory=dict)
+    """Per kind: each site, its placement and its episode arc length [m] (filled on demand)."""
+
+    @classmethod
+    def read(cls, path: Path, town: Town, network: NetworkMap) -> TrainingRoute:
+        """The route of a scenario file."""
+        route = _route_of(town, _ego(ET.parse(path).getroot(), path))
+        geometry = network.route_geometry(route.ids)
+        end = min(geometry.length_m, network.route_length(route.ids)) - END_CLEARANCE_M
+        return cls(path, route, geometry, end)
+
+    def sites_of(self, kind: str, town: Town) -> list[tuple[Site, Placement, float]]:
+        """The kind's sites here (computed at the first call for the kind)."""
+        if kind not in self.sites:
+            self.sites[kind] = [
+                (site, placement_of(site), episode_s(self.route, site.s, self.geometry))
+                for site in SCENARIO_KINDS[kind].sites(town, self.route)
+            ]
+        return self.sites[kind]
+
+
 def candidate_sites(
     spec: MiniSpec,
-    routes: list[Path],
+    routes: list[TrainingRoute],
     town: Town,
-    network: NetworkMap,
     avoid: set[Placement],
     offset_m: float,
 ) -> list[tuple[Path, Site, float]]:
@@ -151,23 +176,18 @@ def candidate_sites(
 
     Each with the episode arc length [m] of its spot (the site's plus ``offset_m``).
     """
-    kind = SCENARIO_KINDS[spec.scenario_kind]
     past = spec.pass_progress_m - spec.spot_progress_m
     out: dict[tuple[str, str, float], tuple[Path, Site, float]] = {}
-    for path in routes:
-        route = _route_of(town, _ego(ET.parse(path).getroot(), path))
-        geometry = network.route_geometry(route.ids)
-        # the scenario reader bounds a mini's success line by the sum of the route's edges
-        end = min(geometry.length_m, network.route_length(route.ids)) - END_CLEARANCE_M
-        for site in kind.sites(town, route):
-            spot = episode_s(route, site.s, geometry) + offset_m
-            if placement_of(site) in avoid:
+    for view in routes:
+        for site, placement, site_s in view.sites_of(spec.scenario_kind, town):
+            spot = site_s + offset_m
+            if placement in avoid:
                 continue
             if spot - spec.start_max_m < START_CLEARANCE_M:
                 continue
-            if spot + past > end:
+            if spot + past > view.end_m:
                 continue
-            out.setdefault((path.name, site.key, round(site.s, 1)), (path, site, spot))
+            out.setdefault((view.path.name, site.key, round(site.s, 1)), (view.path, site, spot))
     return [out[k] for k in sorted(out)]
 
 
@@ -182,7 +202,7 @@ def site_mini(
     src_ego = _ego(src_root, source)
     src_params = _params(src_ego)
     spec = MiniSpec.from_params(source, src_params)
-    actor_src = _actor(src_root, spec.actor)
+    actor_src = actor_of(src_root, spec.actor)
     if actor_src is None:
         raise ScenarioError(source, f"{MINI_PREFIX}actor {spec.actor!r}", "an actor of this file")
     kind = SCENARIO_KINDS[spec.scenario_kind]
@@ -251,12 +271,11 @@ def failure_site(
     if spec is None or not spec.actor:
         raise ScenarioError(source, f"{MINI_PREFIX}actor", "the failure actor of a mined mini")
     root = ET.parse(source).getroot()
-    actor = _actor(root, spec.actor)
+    actor = actor_of(root, spec.actor)
     if actor is None:
         return spec, None, 0.0
     route = _route_of(town, _ego(root, source))
-    kind = SCENARIO_KINDS[spec.scenario_kind]
-    site = next((s for s in kind.sites(town, route) if same_placement(s.xml, actor)), None)
+    site = _site_of(actor, town, route)
     if site is None:
         return spec, None, 0.0
     geometry = network.route_geometry(route.ids)
@@ -284,11 +303,12 @@ def site_minis(
             read back.
     """
     held = held_out_placements(town) if avoid is None else avoid
+    views = [TrainingRoute.read(path, town, network) for path in routes]
 
     def at_other_sites(source: Path, rng: random.Random) -> list[Path]:
         spec, own, offset = failure_site(source, town, network)
         mine = set() if own is None else {placement_of(own)}
-        sites = candidate_sites(spec, routes, town, network, held | mine, offset)
+        sites = candidate_sites(spec, views, town, held | mine, offset)
         drawn = rng.sample(sites, min(per_mini, len(sites)))
         return [site_mini(source, f, site, spot, out, k) for k, (f, site, spot) in enumerate(drawn)]
 
