@@ -579,3 +579,15 @@ def test_every_shipped_loop_config_loads_and_validates(name: str) -> None:
 
     cfg = LoopConfig.load(configs_dir() / f"{name}.yaml")
     assert cfg.iterations >= 1 and cfg.fixable_kinds
+
+
+@pytest.mark.parametrize("name", ["quick", "full"])
+def test_the_loops_that_go_on_over_kinds_judge_each_policy_on_at_least_16_starts(name: str) -> None:
+    """A verdict on 4 starts is one route's noise: a 4-start judge kept one at −11.94 ± 27.01."""
+    from defix_sumo.resources import configs_dir, resolve_routes
+    from defix_sumo.stage2.loop import LoopConfig, _validation_sets
+
+    cfg = LoopConfig.load(configs_dir() / f"{name}.yaml")
+    for shape in _validation_sets(cfg):
+        routes = resolve_routes(shape.routes)[1][: shape.limit]
+        assert len(routes) * len(shape.seeds) >= 16, shape

@@ -35,12 +35,14 @@ MIN_START_M = 5.0
 """...but starts no closer to the failure spot than this [m]."""
 
 
-def _params(elem: ET.Element) -> dict[str, ET.Element]:
+def param_elements(elem: ET.Element) -> dict[str, ET.Element]:
+    """An element's ``<param>`` children by key."""
     return {str(p.get("key")): p for p in elem.findall("param")}
 
 
-def _set_param(elem: ET.Element, key: str, value: str) -> None:
-    found = _params(elem).get(key)
+def set_param(elem: ET.Element, key: str, value: str) -> None:
+    """Set (or add) the ``<param>`` ``key`` of ``elem``."""
+    found = param_elements(elem).get(key)
     if found is None:
         found = ET.SubElement(elem, "param", {"key": key})
     found.set("value", value)
@@ -49,7 +51,7 @@ def _set_param(elem: ET.Element, key: str, value: str) -> None:
 def ego_of(root: ET.Element) -> ET.Element | None:
     """The ``<vehicle>`` of a scenario tree whose ``defix.role`` is ``ego`` (``None``: none)."""
     for v in root.iter("vehicle"):
-        role = _params(v).get("defix.role")
+        role = param_elements(v).get("defix.role")
         if role is not None and role.get("value") == "ego":
             return v
     return None
@@ -74,7 +76,7 @@ def vary_mini(source: Path, out: Path, rng: random.Random, index: int) -> Path:
     ego = ego_of(root)
     if ego is None:
         raise ScenarioError(source, "<vehicle> ego", "an ego vehicle (a mini-scenario)")
-    ego_params = _params(ego)
+    ego_params = param_elements(ego)
     actor_id = ego_params.get(MINI_PREFIX + "actor")
     if actor_id is None:
         raise ScenarioError(source, f"{MINI_PREFIX}actor", "the failure actor of a mined mini")
@@ -83,30 +85,30 @@ def vary_mini(source: Path, out: Path, rng: random.Random, index: int) -> Path:
         raise ScenarioError(
             source, f"{MINI_PREFIX}actor {actor_id.get('value')!r}", "an actor of this file"
         )
-    kind = SCENARIO_KINDS[str(_params(actor)["defix.kind"].get("value"))]
+    kind = SCENARIO_KINDS[str(param_elements(actor)["defix.kind"].get("value"))]
     drawn: list[str] = []
     for name, spec in kind.numeric.items():
         if not spec.timing:
             continue
         key = f"defix.{name}"
-        current = _params(actor).get(key)
+        current = param_elements(actor).get(key)
         base = float(current.get("value", "0")) if current is not None else spec.default
         if base is None:
             continue
         value = max(spec.minimum, base * rng.uniform(*TIMING_SCALE))
-        _set_param(actor, key, f"{value:.3g}")
+        set_param(actor, key, f"{value:.3g}")
         drawn.append(f"{name}={value:.3g}")
     lo = float(ego_params[MINI_PREFIX + "start_min_m"].get("value", "3"))
     hi = float(ego_params[MINI_PREFIX + "start_max_m"].get("value", "10"))
     shift = rng.uniform(-START_SHIFT_M, START_SHIFT_M)
     lo, hi = max(MIN_START_M, lo + shift), max(MIN_START_M, hi + shift)
-    _set_param(ego, MINI_PREFIX + "start_min_m", f"{lo:.1f}")
-    _set_param(ego, MINI_PREFIX + "start_max_m", f"{hi:.1f}")
+    set_param(ego, MINI_PREFIX + "start_min_m", f"{lo:.1f}")
+    set_param(ego, MINI_PREFIX + "start_max_m", f"{hi:.1f}")
     drawn.append(f"start={lo:.1f}-{hi:.1f}m")
     group = ego_params.get(MINI_PREFIX + "group")
     origin = f"{source.name} ({group.get('value')})" if group is not None else source.name
-    _set_param(ego, MINI_PREFIX + "variation_of", origin)
-    _set_param(ego, MINI_PREFIX + "variation", " ".join(drawn))
+    set_param(ego, MINI_PREFIX + "variation_of", origin)
+    set_param(ego, MINI_PREFIX + "variation", " ".join(drawn))
     route_id = ego_params.get("defix.route_id")
     if route_id is not None:
         route_id.set("value", f"{route_id.get('value')}_v{index}")

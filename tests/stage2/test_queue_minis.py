@@ -1,0 +1,117 @@
+"""Training minis of a stuck car with cars queued behind it (stage2/queue_minis.py)."""
+
+from __future__ import annotations
+
+import math
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import libsumo
+import pytest
+
+from defix_sumo.agents.baselines import CruiseAgent
+from defix_sumo.resources import project_root, resolve_network
+from defix_sumo.runtime.episode import EgoStart, Episode, EpisodeConfig
+from defix_sumo.sim.mini_scenario import mini_spec
+from defix_sumo.sim.network import NetworkMap
+from defix_sumo.sim.scenario_file import load_scenario
+from defix_sumo.sim.scenario_xml import ScenarioError
+from defix_sumo.sim.surroundings import SNAPSHOT_PREFIX
+from defix_sumo.sim.world import EGO_ID
+from defix_sumo.stage2.queue_minis import QUEUE_CAR_LENGTH_M, QUEUE_GAP_M, queue_minis
+
+MINIS = project_root() / "models" / "defix" / "minis"
+
+
+@pytest.fixture(scope="module")
+def network() -> NetworkMap:
+    return NetworkMap(resolve_network(None))
+
+
+def _actor(path: Path) -> ET.Element:
+    root = ET.parse(path).getroot()
+    ego = next(v for v in root.iter("vehicle") if v.get("id") == "ego")
+    actor_id = next(
+        p.get("value") for p in ego.findall("param") if p.get("key") == "defix.mini.actor"
+    )
+    return next(v for v in root.iter("vehicle") if v.get("id") == actor_id)
+
+
+def test_a_queue_mini_stands_cars_behind_the_actor_and_the_ego_behind_them(
+    network: NetworkMap, tmp_path: Path
+) -> None:
+    sources = sorted((MINIS / "stuck_vehicle").glob("*.rou.xml"))[:4]
+    written = queue_minis(sources, tmp_path / "q", 2, 0, network)
+    queues = [p for p in written if "_q" in p.name]
+    assert len(queues) == 2 * len(sources)
+    for path in queues:
+        source = next(s for s in sources if path.name.startswith(s.name.removesuffix(".rou.xml")))
+        scenario, before = load_scenario(path, network), load_scenario(source, network)
+        spec, was = mini_spec(scenario), mini_spec(before)
+        assert spec is not None and was is not None and scenario.surroundings is not None
+        actor = _actor(path)
+        lane = f"{actor.find('route').get('edges').split()[0]}_{actor.get('departLane')}"
+        cars = sorted(
+            (v for v in scenario.surroundings.vehicles if v.id.startswith("queue_")),
+            key=lambda v: v.id,
+        )
+        assert 1 <= len(cars) <= 3 and all(v.lane == lane and v.speed_mps == 0 for v in cars)
+        fronts = [float(actor.get("departPos"))] + [v.lane_pos_m for v in cars]
+        gaps = [a - b for a, b in zip(fronts, fronts[1:], strict=False)]
+        assert all(g >= QUEUE_CAR_LENGTH_M + QUEUE_GAP_M - 2.6 for g in gaps)  # actor: 4.6 m
+        slot_m = QUEUE_CAR_LENGTH_M + QUEUE_GAP_M
+        assert spec.spot_progress_m == pytest.approx(was.spot_progress_m - len(cars) * slot_m)
+        assert spec.pass_progress_m == was.pass_progress_m and spec.max_steps >= was.max_steps
+        assert source.name in scenario.ego_params["defix.mini.variation_of"]
+        assert scenario.ego_params["defix.mini.variation"].startswith(f"queue={len(cars)} ")
+    again = queue_minis(sources, tmp_path / "again", 2, 0, network)
+    assert [p.read_text() for p in again] == [p.read_text() for p in written]
+
+
+def test_in_sumo_the_queue_stands_between_the_ego_and_the_stuck_car(
+    network: NetworkMap, tmp_path: Path
+) -> None:
+    source = sorted((MINIS / "stuck_vehicle").glob("*.rou.xml"))[0]
+    path = next(p for p in queue_minis([source], tmp_path, 3, 0, network) if "_q" in p.name)
+    scenario = load_scenario(path, network)
+    spec = mini_spec(scenario)
+    assert spec is not None
+    actor = _actor(path)
+    episode = Episode(
+        network,
+        scenario,
+        0,
+        EpisodeConfig(camera_every_n=0),
+        needs_raster=False,
+        start=EgoStart.for_mini(spec, 0),
+        mini=spec,
+    )
+    episode.reset()
+    agent = CruiseAgent()
+    try:
+        for _ in range(20):  # 1 s
+            episode.step(agent.decide(episode.inputs_for(agent)))
+        prefix = SNAPSHOT_PREFIX + "queue_"
+        queued = [v for v in libsumo.vehicle.getIDList() if v.startswith(prefix)]
+        assert queued
+        lane = libsumo.vehicle.getLaneID(actor.get("id"))
+        stuck_at = libsumo.vehicle.getLanePosition(actor.get("id"))
+        for vid in queued:
+            assert libsumo.vehicle.getLaneID(vid) == lane
+            assert libsumo.vehicle.getSpeed(vid) < 0.1
+            assert libsumo.vehicle.getLanePosition(vid) < stuck_at
+        last = min(queued, key=libsumo.vehicle.getLanePosition)
+        ego_xy = libsumo.vehicle.getPosition(EGO_ID)
+        assert math.dist(ego_xy, libsumo.vehicle.getPosition(last)) < math.dist(
+            ego_xy, libsumo.vehicle.getPosition(actor.get("id"))
+        )
+        if libsumo.vehicle.getLaneID(EGO_ID) == lane:  # else still in the junction before it
+            assert libsumo.vehicle.getLanePosition(EGO_ID) < libsumo.vehicle.getLanePosition(last)
+    finally:
+        episode.close()
+
+
+def test_only_a_car_or_box_in_the_lane_gets_a_queue(network: NetworkMap, tmp_path: Path) -> None:
+    walker = sorted((MINIS / "jaywalker").glob("*.rou.xml"))[0]
+    with pytest.raises(ScenarioError, match="an actor of stuck_vehicle or static_obstacle"):
+        queue_minis([walker], tmp_path, 1, 0, network)
