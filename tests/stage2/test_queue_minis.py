@@ -115,3 +115,41 @@ def test_only_a_car_or_box_in_the_lane_gets_a_queue(network: NetworkMap, tmp_pat
     walker = sorted((MINIS / "jaywalker").glob("*.rou.xml"))[0]
     with pytest.raises(ScenarioError, match="an actor of stuck_vehicle or static_obstacle"):
         queue_minis([walker], tmp_path, 1, 0, network)
+
+
+def test_the_cars_that_stood_behind_the_ego_give_way_where_it_now_starts(
+    network: NetworkMap, tmp_path: Path
+) -> None:
+    """The ego moves back by the queue's length: cars logged there would spawn inside it."""
+    from sumolib import geomhelper
+
+    from defix_sumo.stage2.queue_minis import SAME_LANE_M
+
+    source = sorted((MINIS / "stuck_vehicle").glob("*.rou.xml"))[0]
+    root = ET.parse(source).getroot()
+    ego = next(v for v in root.iter("vehicle") if v.get("id") == "ego")
+    params = {p.get("key"): p.get("value") for p in ego.findall("param")}
+    spot = float(params["defix.mini.spot_progress_m"])
+    edges = tuple(ego.find("route").get("edges").split())
+    line = [tuple(p) for p in network.route_geometry(edges, int(ego.get("departLane"))).xy]
+    for i in range(6):  # a car every 7.5 m behind the ego's logged start
+        x, y = geomhelper.positionAtShapeOffset(line, spot - 10.0 - 7.5 * i)
+        car = ET.SubElement(root, "vehicle", {"id": f"behind_{i}", "type": "DEFAULT_VEHTYPE"})
+        car.attrib.update(depart="0", departLane="0", departPos="0", departSpeed="0")
+        ET.SubElement(car, "route", {"edges": edges[0]})
+        for key, value in (("defix.role", "surrounding"), ("defix.pose", f"{x} {y} 0")):
+            ET.SubElement(car, "param", {"key": key, "value": value})
+    crowded = tmp_path / source.name
+    ET.ElementTree(root).write(crowded, encoding="unicode")
+    path = next(p for p in queue_minis([crowded], tmp_path / "q", 1, 0, network) if "_q" in p.name)
+    spec = mini_spec(load_scenario(path, network))
+    assert spec is not None
+    lo, hi = spec.spot_progress_m - spec.start_max_m, spec.spot_progress_m - spec.start_min_m
+    left = [
+        v for v in ET.parse(path).getroot().iter("vehicle") if v.get("id", "").startswith("behind_")
+    ]
+    assert 0 < len(left) < 6
+    for car in left:
+        x, y, _ = (float(v) for v in car.find("param[@key='defix.pose']").get("value").split())
+        s_m, off_m = geomhelper.polygonOffsetAndDistanceToPoint((x, y), line)
+        assert off_m <= SAME_LANE_M and not lo - 10.0 <= s_m <= hi + 2.0

@@ -23,6 +23,8 @@ import random
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
+from sumolib import geomhelper
+
 from defix_sumo.sim.mini_scenario import MINI_PREFIX
 from defix_sumo.sim.network import NetworkMap
 from defix_sumo.sim.scenario_kinds import SCENARIO_KINDS
@@ -46,6 +48,8 @@ QUEUE_CAR_LENGTH_M = 5.0
 """SUMO's default passenger car [m]."""
 QUEUE_GAP_M = 2.5
 """SUMO's default ``minGap``: the gap a queued car leaves to the one ahead [m]."""
+SAME_LANE_M = 1.6
+"""A car's centre this near the ego's route line stands in the ego's lane [m] (half a lane)."""
 DEFAULT_ACTOR_LENGTH_M = 5.0
 """An actor whose ``<vType>`` gives no length [m] (SUMO's default)."""
 
@@ -60,6 +64,28 @@ def _actor_length_m(root: ET.Element, actor: ET.Element) -> float:
         if vtype.get("id") == actor.get("type"):
             return float(vtype.get("length", DEFAULT_ACTOR_LENGTH_M))
     return DEFAULT_ACTOR_LENGTH_M
+
+
+def _clear_start(
+    root: ET.Element, ego: ET.Element, network: NetworkMap, span_m: tuple[float, float]
+) -> None:
+    """Drop the logged cars in the ego's lane over ``span_m`` of its route: where it now starts.
+
+    The ego moved back by the queue's length, onto cars that stood behind it in the log.
+    """
+    route = ego.find("route")
+    edges = tuple((route.get("edges", "") if route is not None else "").split())
+    lane = ego.get("departLane", "0")
+    geometry = network.route_geometry(edges, int(lane) if lane.isdigit() else None)
+    line = [(float(x), float(y)) for x, y in geometry.xy]
+    for vehicle in list(root.findall("vehicle")):
+        pose = _value(vehicle, POSE_PARAM)
+        if _value(vehicle, "defix.role") != SURROUNDING_ROLE or pose is None:
+            continue
+        x, y, _ = (float(v) for v in pose.split())
+        s_m, off_m = geomhelper.polygonOffsetAndDistanceToPoint((x, y), line)
+        if off_m <= SAME_LANE_M and span_m[0] - QUEUE_CAR_LENGTH_M <= s_m <= span_m[1]:
+            root.remove(vehicle)
 
 
 def queue_mini(
@@ -113,6 +139,10 @@ def queue_mini(
         if _value(vehicle, LANE_PARAM) == lane_id:
             if front_m < float(vehicle.get("departPos", "0")) <= actor_front_m:
                 root.remove(vehicle)
+    queue_m = len(fronts) * slot_m
+    new_spot_m = spot_m - queue_m
+    start_span_m = (new_spot_m - start_max_m - slot_m, new_spot_m - start_min_m + slot_m)
+    _clear_start(root, ego, network, start_span_m)
     line = network.lane_line(lane_id)
     for i, car_front_m in enumerate(fronts):
         x, y, yaw = line.point_at(car_front_m - QUEUE_CAR_LENGTH_M / 2)
@@ -135,8 +165,6 @@ def queue_mini(
             (POSE_PARAM, f"{x:.3f} {y:.3f} {yaw:.4f}"),
         ):
             ET.SubElement(car, "param", {"key": key, "value": value})
-    queue_m = len(fronts) * slot_m
-    new_spot_m = spot_m - queue_m
     set_param(ego, MINI_PREFIX + "spot_progress_m", f"{new_spot_m:.2f}")
     for axis in ("spot_x", "spot_y"):  # the spot moved: no longer the logged point
         set_param(ego, MINI_PREFIX + axis, "nan")
