@@ -4,8 +4,9 @@ Where traffic is dense, cars queue behind a stuck car before the ego arrives, an
 meets the failure from the back of the queue: the car ahead of it is an ordinary car standing
 in traffic, the stuck one two or five cars on. Three of the seven stuck-car minis mined from
 the IL agent's `long` drives start so, and no policy trained on the mined `train-fit` minis
-passes them (0-1 of 30 starts each, docs/results.md), although a plain pass solves each at
-once in hindsight; only 4 of the 22 training minis have any queue.
+passes them (0-1 of 30 starts each), although most of their starts are passable in
+hindsight; only 4 of the 22 training minis have any queue. Measured in docs/results.md ("Stuck
+vehicles at other sites and behind queues"), these minis did not teach the pass either.
 
 A queue mini keeps the mined mini's site, actor, surroundings, success line and start offsets,
 stands 1 to :data:`MAX_QUEUE_CARS` ordinary cars behind the actor in its lane (re-inserted
