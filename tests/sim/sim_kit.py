@@ -15,9 +15,17 @@ from typing import Any
 import numpy as np
 
 from defix_sumo.agents.base import Decision, PrivilegedInputs
-from defix_sumo.runtime.episode import EpisodeConfig, RouteResult, StepRecord, run_route
+from defix_sumo.runtime.episode import (
+    EgoStart,
+    Episode,
+    EpisodeConfig,
+    RouteResult,
+    StepRecord,
+    run_route,
+)
+from defix_sumo.sim.mini_scenario import mini_spec
 from defix_sumo.sim.network import NetworkMap
-from defix_sumo.sim.scenario_file import load_scenario
+from defix_sumo.sim.scenario_file import Scenario, load_scenario
 from defix_sumo.sim.state import ActorState, EgoState
 from defix_sumo.sim.traffic import TrafficConfig
 from defix_sumo.sim.world import WorldConfig
@@ -250,3 +258,20 @@ def run_scenario(
         network, scenario, agent, seed, config or quiet_config(), observers=(observer,)
     )
     return run
+
+
+def start_mini(network: NetworkMap, scenario: Scenario, seed: int) -> Episode:
+    """The episode ``evaluate`` drives for a mini-scenario and seed, reset."""
+    spec = mini_spec(scenario)
+    assert spec is not None
+    episode = Episode(
+        network,
+        scenario,
+        seed,
+        EpisodeConfig(camera_every_n=0),
+        needs_raster=False,
+        start=EgoStart.for_mini(spec, seed),
+        mini=spec,
+    )
+    episode.reset()
+    return episode

@@ -16,10 +16,10 @@ import sim_kit as kit  # noqa: E402
 from defix_sumo.agents.autopilot import Autopilot  # noqa: E402
 from defix_sumo.agents.baselines import CruiseAgent  # noqa: E402
 from defix_sumo.record.reader import read_log  # noqa: E402
-from defix_sumo.runtime.episode import EgoStart, Episode, EpisodeConfig, run_route  # noqa: E402
+from defix_sumo.runtime.episode import Episode, EpisodeConfig, run_route  # noqa: E402
 from defix_sumo.sim.mini_scenario import mini_spec  # noqa: E402
 from defix_sumo.sim.network import NetworkMap  # noqa: E402
-from defix_sumo.sim.scenario_file import Scenario, ScenarioError, load_scenario  # noqa: E402
+from defix_sumo.sim.scenario_file import ScenarioError, load_scenario  # noqa: E402
 from defix_sumo.sim.surroundings import SNAPSHOT_PREFIX, actor_pose  # noqa: E402
 from defix_sumo.stage2.mine import mine  # noqa: E402
 
@@ -97,7 +97,7 @@ def test_a_mined_mini_starts_as_its_log_was(town: NetworkMap, mined: Path) -> No
         speeds = {a["id"]: a["speed_mps"] for a in (*logged["vehicles"], *logged["walkers"])}
         next_t = around.time_s + STEP_S
         scene = next(m for t, m in log.topic("/actors") if abs(t - next_t) < 1e-6)
-        episode = _start_mini(town, scenario, 0)
+        episode = kit.start_mini(town, scenario, 0)
         try:
             for entity in scene["entities"]:
                 if not entity["id"].startswith("bg_"):
@@ -123,30 +123,13 @@ def test_a_mined_mini_starts_as_its_log_was(town: NetworkMap, mined: Path) -> No
     assert compared >= 3
 
 
-def _start_mini(town: NetworkMap, scenario: Scenario, seed: int) -> Episode:
-    """The episode ``evaluate`` drives for a mini-scenario and seed, reset."""
-    spec = mini_spec(scenario)
-    assert spec is not None
-    episode = Episode(
-        town,
-        scenario,
-        seed,
-        EpisodeConfig(camera_every_n=0),
-        needs_raster=False,
-        start=EgoStart.for_mini(spec, seed),
-        mini=spec,
-    )
-    episode.reset()
-    return episode
-
-
 def test_a_mini_with_surroundings_runs_the_same_twice(town: NetworkMap, mined: Path) -> None:
     report = json.loads((mined / "mined" / "failures.json").read_text())
     name = next(g["mini_scenario"] for g in report["groups"] if g["mini_scenario"])
     scenario = load_scenario(mined / "mined" / name, town)
     runs = []
     for _ in range(2):
-        episode = _start_mini(town, scenario, 3)
+        episode = kit.start_mini(town, scenario, 3)
         agent = CruiseAgent()
         poses = []
         while not episode.done and episode.steps < 120:

@@ -3,15 +3,18 @@
 from __future__ import annotations
 
 import math
+import sys
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import libsumo
 import pytest
 
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "sim"))
+import sim_kit as kit  # noqa: E402
+
 from defix_sumo.agents.baselines import CruiseAgent
 from defix_sumo.resources import project_root, resolve_network
-from defix_sumo.runtime.episode import EgoStart, Episode, EpisodeConfig
 from defix_sumo.sim.mini_scenario import mini_spec
 from defix_sumo.sim.network import NetworkMap
 from defix_sumo.sim.scenario_file import load_scenario
@@ -77,16 +80,7 @@ def test_in_sumo_the_queue_stands_between_the_ego_and_the_stuck_car(
     spec = mini_spec(scenario)
     assert spec is not None
     actor = _actor(path)
-    episode = Episode(
-        network,
-        scenario,
-        0,
-        EpisodeConfig(camera_every_n=0),
-        needs_raster=False,
-        start=EgoStart.for_mini(spec, 0),
-        mini=spec,
-    )
-    episode.reset()
+    episode = kit.start_mini(network, scenario, 0)
     agent = CruiseAgent()
     try:
         for _ in range(20):  # 1 s

@@ -71,8 +71,7 @@ def vary_mini(source: Path, out: Path, rng: random.Random, index: int) -> Path:
     Raises:
         ScenarioError: ``source`` is not a mini-scenario with a failure actor.
     """
-    tree = ET.parse(source)
-    root = tree.getroot()
+    root = ET.parse(source).getroot()
     ego = ego_of(root)
     if ego is None:
         raise ScenarioError(source, "<vehicle> ego", "an ego vehicle (a mini-scenario)")
@@ -105,16 +104,30 @@ def vary_mini(source: Path, out: Path, rng: random.Random, index: int) -> Path:
     set_param(ego, MINI_PREFIX + "start_min_m", f"{lo:.1f}")
     set_param(ego, MINI_PREFIX + "start_max_m", f"{hi:.1f}")
     drawn.append(f"start={lo:.1f}-{hi:.1f}m")
+    return write_derived(root, source, out, f"v{index}", " ".join(drawn))
+
+
+def write_derived(root: ET.Element, source: Path, out: Path, tag: str, drawn: str) -> Path:
+    """Write a mini derived from ``source`` as ``out/SOURCE_TAG.rou.xml``, saying so in its ego.
+
+    The ego records its source and failure group (``defix.mini.variation_of``) and what was
+    drawn (``defix.mini.variation``); its route id gets ``_TAG``, so each derived mini is a
+    route of its own in a summary.
+    """
+    ego = ego_of(root)
+    if ego is None:
+        raise ScenarioError(source, "<vehicle> ego", "an ego vehicle (a mini-scenario)")
+    ego_params = param_elements(ego)
     group = ego_params.get(MINI_PREFIX + "group")
     origin = f"{source.name} ({group.get('value')})" if group is not None else source.name
     set_param(ego, MINI_PREFIX + "variation_of", origin)
-    set_param(ego, MINI_PREFIX + "variation", " ".join(drawn))
+    set_param(ego, MINI_PREFIX + "variation", drawn)
     route_id = ego_params.get("defix.route_id")
     if route_id is not None:
-        route_id.set("value", f"{route_id.get('value')}_v{index}")
-    path = out / f"{source.stem.removesuffix('.rou')}_v{index}.rou.xml"
-    ET.indent(tree)
-    tree.write(path, encoding="unicode", xml_declaration=False)
+        route_id.set("value", f"{route_id.get('value')}_{tag}")
+    path = out / f"{source.stem.removesuffix('.rou')}_{tag}.rou.xml"
+    ET.indent(root)
+    ET.ElementTree(root).write(path, encoding="unicode", xml_declaration=False)
     return path
 
 

@@ -38,6 +38,7 @@ from defix_sumo.stage2.mini_variations import (
     ego_of,
     param_elements,
     set_param,
+    write_derived,
 )
 
 QUEUE_KINDS = ("stuck_vehicle", "static_obstacle")
@@ -100,8 +101,7 @@ def queue_mini(
     Raises:
         ScenarioError: ``source`` is not a mined mini of a kind in :data:`QUEUE_KINDS`.
     """
-    tree = ET.parse(source)
-    root = tree.getroot()
+    root = ET.parse(source).getroot()
     ego = ego_of(root)
     actor_id = None if ego is None else _value(ego, MINI_PREFIX + "actor")
     actor = None if actor_id is None else actor_of(root, actor_id)
@@ -172,22 +172,8 @@ def queue_mini(
     limit = int(_value(ego, MINI_PREFIX + "max_steps") or "0")
     needed = episode_limit(start_max_m, pass_m - new_spot_m, SCENARIO_KINDS[kind].yield_s)
     set_param(ego, MINI_PREFIX + "max_steps", str(max(limit, needed)))
-    group = _value(ego, MINI_PREFIX + "group")
-    set_param(
-        ego, MINI_PREFIX + "variation_of", f"{source.name} ({group})" if group else source.name
-    )
-    set_param(
-        ego,
-        MINI_PREFIX + "variation",
-        f"queue={len(fronts)} ({queue_m:.1f} m) on {lane_id}",
-    )
-    route_id = param_elements(ego).get("defix.route_id")
-    if route_id is not None:
-        route_id.set("value", f"{route_id.get('value')}_q{index}")
-    path = out / f"{source.stem.removesuffix('.rou')}_q{index}.rou.xml"
-    ET.indent(tree)
-    tree.write(path, encoding="unicode", xml_declaration=False)
-    return path
+    drawn = f"queue={len(fronts)} ({queue_m:.1f} m) on {lane_id}"
+    return write_derived(root, source, out, f"q{index}", drawn)
 
 
 def queue_minis(
