@@ -50,6 +50,29 @@ def _param(parent: ET.Element, key: str, value: str) -> None:
     ET.SubElement(parent, "param", {"key": key, "value": value})
 
 
+def vehicle_element(v: VehicleSnapshot) -> ET.Element:
+    """The ``<vehicle>`` that re-inserts ``v`` (also a car a derived mini adds, as if logged)."""
+    inside = v.lane.startswith(":")
+    el = ET.Element(
+        "vehicle",
+        {
+            "id": v.id,
+            "type": v.type,
+            "depart": "0",
+            "departLane": "best" if inside else str(v.lane_index),
+            "departPos": "0" if inside else _f(v.lane_pos_m),
+            "departSpeed": _f(v.speed_mps),
+        },
+    )
+    ET.SubElement(el, "route", {"edges": " ".join(v.route)})
+    _param(el, "defix.role", SURROUNDING_ROLE)
+    _param(el, LANE_PARAM, v.lane)
+    if inside:
+        _param(el, LANE_POS_PARAM, _f(v.lane_pos_m))
+    _param(el, POSE_PARAM, f"{_f(v.x)} {_f(v.y)} {_f(v.yaw, 4)}")
+    return el
+
+
 def to_elements(s: Surroundings) -> list[ET.Element]:
     """The top-level elements (params, vehicles, persons) that write ``s`` into a route file."""
     out: list[ET.Element] = []
@@ -64,26 +87,7 @@ def to_elements(s: Surroundings) -> list[ET.Element]:
     for sig in s.signals:
         text = f"{sig.program} {sig.phase} {_f(sig.remaining_s)} {sig.state}"
         out.append(ET.Element("param", {"key": SIGNAL_PARAM_PREFIX + sig.id, "value": text}))
-    for v in s.vehicles:
-        inside = v.lane.startswith(":")
-        el = ET.Element(
-            "vehicle",
-            {
-                "id": v.id,
-                "type": v.type,
-                "depart": "0",
-                "departLane": "best" if inside else str(v.lane_index),
-                "departPos": "0" if inside else _f(v.lane_pos_m),
-                "departSpeed": _f(v.speed_mps),
-            },
-        )
-        ET.SubElement(el, "route", {"edges": " ".join(v.route)})
-        _param(el, "defix.role", SURROUNDING_ROLE)
-        _param(el, LANE_PARAM, v.lane)
-        if inside:
-            _param(el, LANE_POS_PARAM, _f(v.lane_pos_m))
-        _param(el, POSE_PARAM, f"{_f(v.x)} {_f(v.y)} {_f(v.yaw, 4)}")
-        out.append(el)
+    out += [vehicle_element(v) for v in s.vehicles]
     for w in s.walkers:
         el = ET.Element(
             "person", {"id": w.id, "type": w.type, "depart": "0", "departPos": _f(w.pos_m)}

@@ -30,7 +30,13 @@ from defix_sumo.sim.mini_scenario import MINI_PREFIX
 from defix_sumo.sim.network import NetworkMap
 from defix_sumo.sim.scenario_kinds import SCENARIO_KINDS
 from defix_sumo.sim.scenario_xml import ScenarioError
-from defix_sumo.sim.surroundings_file import LANE_PARAM, POSE_PARAM, SURROUNDING_ROLE
+from defix_sumo.sim.surroundings import VehicleSnapshot
+from defix_sumo.sim.surroundings_file import (
+    LANE_PARAM,
+    POSE_PARAM,
+    SURROUNDING_ROLE,
+    vehicle_element,
+)
 from defix_sumo.stage2.mine import episode_limit
 from defix_sumo.stage2.mini_variations import (
     actor_of,
@@ -147,25 +153,18 @@ def queue_mini(
     line = network.lane_line(lane_id)
     for i, car_front_m in enumerate(fronts):
         x, y, yaw = line.point_at(car_front_m - QUEUE_CAR_LENGTH_M / 2)
-        car = ET.SubElement(
-            root,
-            "vehicle",
-            {
-                "id": f"queue_{i}",
-                "type": QUEUE_CAR_TYPE,
-                "depart": "0",
-                "departLane": actor.get("departLane", "0"),
-                "departPos": f"{car_front_m:.3f}",
-                "departSpeed": "0.000",
-            },
+        car = VehicleSnapshot(
+            id=f"queue_{i}",
+            type=QUEUE_CAR_TYPE,
+            lane=lane_id,
+            lane_pos_m=car_front_m,
+            speed_mps=0.0,
+            route=tuple(edges),
+            x=x,
+            y=y,
+            yaw=yaw,
         )
-        ET.SubElement(car, "route", {"edges": " ".join(edges)})
-        for key, value in (
-            ("defix.role", SURROUNDING_ROLE),
-            (LANE_PARAM, lane_id),
-            (POSE_PARAM, f"{x:.3f} {y:.3f} {yaw:.4f}"),
-        ):
-            ET.SubElement(car, "param", {"key": key, "value": value})
+        root.append(vehicle_element(car))
     set_param(ego, MINI_PREFIX + "spot_progress_m", f"{new_spot_m:.2f}")
     for axis in ("spot_x", "spot_y"):  # the spot moved: no longer the logged point
         set_param(ego, MINI_PREFIX + axis, "nan")
