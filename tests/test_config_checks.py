@@ -3,6 +3,7 @@ unknown key, each with one message naming the key (``docs/configuration.md``).""
 
 from __future__ import annotations
 
+from pathlib import Path
 from typing import Any
 
 import pytest
@@ -73,3 +74,23 @@ def test_an_int_is_a_float_but_a_bool_is_not_an_int() -> None:
     assert from_dict(TrafficConfig, {"warmup_s": 20}).warmup_s == 20
     with pytest.raises(ConfigError, match="vehicles: expected int, got True"):
         from_dict(TrafficConfig, {"vehicles": True})
+
+
+def test_a_train_rl_config_of_a_few_keys_changes_only_those_of_the_shipped_one(
+    tmp_path: Path,
+) -> None:
+    """``train-rl --config`` layers a file over ``configs/rl.yaml``, as the loop's ``rl`` does."""
+    import dataclasses
+
+    shipped = TrainRLConfig.default()
+    assert shipped != TrainRLConfig()  # the dataclass's own defaults are not the recipe
+    few = tmp_path / "few.yaml"
+    few.write_text("frames: 60000\nreward: {xi_covers_stuck_queue: true}\n")
+    loaded = TrainRLConfig.load(few)
+    changed = {f.name for f in dataclasses.fields(shipped)}
+    changed = {n for n in changed if getattr(loaded, n) != getattr(shipped, n)}
+    assert changed == {"frames", "reward"} and loaded.frames == 60000
+    assert TrainRLConfig.load(None) == shipped
+    few.write_text("reward: {xi_covers_stuck_queue: 1}\n")
+    with pytest.raises(ConfigError, match=r"reward\.xi_covers_stuck_queue: expected bool"):
+        TrainRLConfig.load(few)

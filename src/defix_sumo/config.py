@@ -189,10 +189,14 @@ def to_dict(obj: Any) -> dict[str, Any]:
     return clean(dataclasses.asdict(obj))
 
 
-def load_yaml(cls: type[T], path: Path | str | None) -> T:
-    """Load ``cls`` from a YAML file (``None`` = defaults)."""
+def load_yaml(cls: type[T], path: Path | str | None, base: T | None = None) -> T:
+    """Load ``cls`` from a YAML file (``None`` = defaults).
+
+    ``base``: the values of the keys the file leaves out (default: the dataclass's own). A file
+    that names a few keys is then "``base`` with these changed", as the loop's ``rl`` section is.
+    """
     if path is None:
-        return cls()
+        return base if base is not None else cls()
     path = Path(path)
     try:
         data = yaml.safe_load(path.read_text()) or {}
@@ -200,6 +204,8 @@ def load_yaml(cls: type[T], path: Path | str | None) -> T:
         raise ConfigError(f"{path}: not a readable YAML file ({exc})") from exc
     if not isinstance(data, dict):
         raise ConfigError(f"{path}: expected a mapping at the top level")
+    if base is not None:
+        data = {**to_dict(base), **data}
     return from_dict(cls, data, str(path))
 
 

@@ -52,6 +52,26 @@ def test_stopped_car_8m_ahead_in_lane():
     assert not flags["is_stuck_vehicle_hazard"]
 
 
+def test_a_standing_queue_behind_a_stuck_car_is_told_apart_from_one_at_a_light():
+    """The expert brakes for the queue's last car; the flag says whether a stuck car heads it."""
+    queue = [_car(8.0, 0.0, aid="q1"), _car(15.3, 0.2, aid="q2")]  # 2.5 m gaps
+    stuck = _car(22.6, 0.0, role="stuck_vehicle", aid="stuck")
+    flags = hazard_flags(_state([*queue, stuck]))
+    assert flags["vehicle_id"] == "q1" and not flags["is_stuck_vehicle_hazard"]
+    assert flags["is_stuck_queue_hazard"]
+    box = _car(22.6, 0.0, yaw=1.2, role="static_obstacle", kind="static", aid="box")
+    assert hazard_flags(_state([*queue, box]))["is_stuck_queue_hazard"]
+    at_light = _car(22.6, 0.0, aid="first")  # an ordinary car heads it
+    assert not hazard_flags(_state([*queue, at_light]))["is_stuck_queue_hazard"]
+    gap = _car(22.6 + 8.0, 0.0, role="stuck_vehicle", aid="far")  # 10.5 m gap: not one queue
+    assert not hazard_flags(_state([*queue, gap]))["is_stuck_queue_hazard"]
+    beside = _car(22.6, 3.2, role="stuck_vehicle", aid="beside")  # in the next lane
+    assert not hazard_flags(_state([*queue, beside]))["is_stuck_queue_hazard"]
+    rolling = [_car(8.0, 0.0, speed=2.0, aid="q1"), queue[1]]  # the queue moves off
+    assert not hazard_flags(_state([*rolling, stuck]))["is_stuck_queue_hazard"]
+    assert not hazard_flags(_state([stuck]))["is_stuck_queue_hazard"]  # ξ's own case
+
+
 def test_stuck_vehicle_role_sets_xi_flag():
     state = _state([_car(8.0, 0.0, role="stuck_vehicle", aid="stuck")])
     brake, flags = _decide(state)

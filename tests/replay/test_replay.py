@@ -527,3 +527,17 @@ def test_a_strip_shows_start_each_infraction_the_policy_switches_and_end() -> No
     # a standing drive with nothing in it: evenly spaced, as many as asked
     quiet = Replay(log=EpisodeLog(path=Path("y.mcap")), policy=[(0.0, {"name": "il"})])
     assert key_moments(quiet, 0.0, 9.0, 4) == [0.0, 3.0, 6.0, 9.0]
+
+
+def test_hud_notes_go_where_the_rows_text_leaves_room() -> None:
+    """A narrow frame (``--scale 2``) moves the light and BRAKE off the text onto the bars' row."""
+    from defix_sumo.replay.render import hud_note_places
+
+    brake, light = (46, (38, 60)), (70, (18, 60))
+    wide = hud_note_places({18: 250, 38: 200, 60: 260}, 512, [brake, light])
+    assert wide == [(512 - 8 - 46, 38), (512 - 8 - 70, 18)]
+    narrow = hud_note_places({18: 250, 38: 200, 60: 108}, 256, [brake, light])
+    assert narrow == [(256 - 8 - 46, 60), (256 - 8 - 46 - 8 - 70, 60)]
+    for (x, y), (text_w, _) in zip(narrow, [brake, light], strict=True):
+        assert x >= {18: 250, 38: 200, 60: 108}[y] + 8 and x + text_w <= 256 - 8
+    assert hud_note_places({18: 10, 38: 10, 60: 10}, 256, [(0, (38, 60)), light])[1] == (178, 18)

@@ -244,6 +244,23 @@ def test_braking_can_be_paid_while_moving_only() -> None:
         TrainRLConfig(reward={"brake": 1.0})
 
 
+def test_xi_can_cover_a_queue_behind_a_stuck_car() -> None:
+    """With ``xi_covers_stuck_queue`` driving on behind such a queue is paid as behind the car."""
+    from defix_sumo.stage2.rl_config import TrainRLConfig, env_config
+
+    common = dict(progress_m=0.0, speed_mps=5.0, stopped_60s=False, collided=False, hazard=True)
+    common.update(brake=False, stuck_hazard=False, stuck_queue_hazard=True)
+    paper = reward_terms(**common)
+    assert paper["speed_hazard"] == -5.0 and paper["speed_stuck"] == 0.0
+    covered = RewardWeights(xi_covers_stuck_queue=True)
+    terms = reward_terms(weights=covered, **common)
+    assert terms["speed_hazard"] == 0.0 and terms["speed_stuck"] == 5.0
+    at_red = reward_terms(weights=covered, **common | {"red_light_hazard": True})
+    assert at_red["speed_stuck"] == 0.0 and at_red["speed_hazard"] == -5.0
+    cfg = TrainRLConfig(reward={"xi_covers_stuck_queue": True})
+    assert env_config(cfg, training=True).episode.reward == covered
+
+
 # ---------------------------------------------------------------------- labels of every kind
 
 

@@ -105,6 +105,31 @@ def test_in_sumo_the_queue_stands_between_the_ego_and_the_stuck_car(
         episode.close()
 
 
+def test_the_expert_waiting_behind_the_queue_sees_a_stuck_car_at_its_head(
+    network: NetworkMap, tmp_path: Path
+) -> None:
+    """Its rule fires for the queue's last car, not the stuck one: the reward's ξ needs this."""
+    from defix_sumo.agents.autopilot import Autopilot, hazard_flags
+
+    source = sorted((MINIS / "stuck_vehicle").glob("*.rou.xml"))[0]
+    path = next(p for p in queue_minis([source], tmp_path, 3, 0, network) if "_q" in p.name)
+    episode = kit.start_mini(network, load_scenario(path, network), 0)
+    agent = Autopilot()
+    flags: list[dict[str, object]] = []
+    try:
+        done = False
+        while not done:  # drive up to the queue and wait behind it until the mini's time is up
+            inputs = episode.inputs_for(agent)
+            flags.append(hazard_flags(inputs.state))
+            done = episode.step(agent.decide(inputs)).done
+    finally:
+        episode.close()
+    queued = [f for f in flags if f["is_stuck_queue_hazard"]]
+    assert len(queued) >= 40  # 2 s of the 12.5 s
+    assert all(f["vehicle"] and not f["is_stuck_vehicle_hazard"] for f in queued)
+    assert all(str(f["vehicle_id"]).startswith(SNAPSHOT_PREFIX + "queue_") for f in queued)
+
+
 def test_only_a_car_or_box_in_the_lane_gets_a_queue(network: NetworkMap, tmp_path: Path) -> None:
     walker = sorted((MINIS / "jaywalker").glob("*.rou.xml"))[0]
     with pytest.raises(ScenarioError, match="an actor of stuck_vehicle or static_obstacle"):

@@ -25,7 +25,9 @@ Honest consequences, kept on purpose because the paper's expert had them:
   does not yield to them).
 * The expert never changes lanes: behind a stuck vehicle it waits forever. That is the failure
   DeFIX's RL agents later fix; :func:`hazard_flags` reports it (``is_stuck_vehicle_hazard``) for
-  the reward's ξ term and for labels.
+  the reward's ξ term and for labels. Behind ordinary cars queued behind a stuck one it waits
+  too; :func:`hazard_flags` says so apart (``is_stuck_queue_hazard``), because the expert's rule
+  fired for a background car there, not for the stuck one.
 """
 
 from __future__ import annotations
@@ -97,6 +99,18 @@ class AutopilotConfig:
     """Not in CARLA: when set, ignore vehicles farther than this from the ego's axis [m]."""
 
 
+QUEUE_STANDING_MPS = 0.5
+"""A queued vehicle moves slower than this [m/s] (SUMO's drivers creep at ~0.1 m/s in a queue)."""
+QUEUE_MAX_GAP_M = 6.0
+"""Largest bumper-to-bumper gap between two cars of one queue [m]: SUMO's ``minGap`` is 2.5 m and
+a car stopping behind a standing one keeps 2.5-4 m."""
+QUEUE_MAX_LATERAL_M = 1.6
+"""Largest offset of a queue's next car from the axis of the car behind it [m] (half a 3.2 m
+lane: a car in the next lane is not in the queue)."""
+QUEUE_MAX_CARS = 8
+"""Longest queue followed to its head [vehicles]."""
+
+
 def hazard_flags(state: PrivilegedState, config: AutopilotConfig | None = None) -> dict[str, Any]:
     """Evaluate every brake rule and say which fired and for whom.
 
@@ -110,7 +124,8 @@ def hazard_flags(state: PrivilegedState, config: AutopilotConfig | None = None) 
         triggered the rule, ``""`` if none), ``pedestrian_role``, ``vehicle_role`` (their roles) and
         ``is_stuck_vehicle_hazard`` (the vehicle rule fired for an actor whose role is in
         :func:`~defix_sumo.sim.scenario_kinds.stuck_kinds`; a background car queued behind a
-        stuck one does not count).
+        stuck one does not count) and ``is_stuck_queue_hazard`` (it fired for a standing car at
+        the back of a standing queue whose head is such an actor, :func:`_queued_behind_stuck`).
     """
     c = config or AutopilotConfig()
     ego = state.ego
@@ -158,6 +173,7 @@ def hazard_flags(state: PrivilegedState, config: AutopilotConfig | None = None) 
     ped_id = walker.actor_id if walker is not None else ""
     veh_id = ""
     veh_role = ""
+    veh_actor: ActorState | None = None
     best_eff = math.inf
     max_bearing = math.radians(c.vehicle_max_bearing_deg)
     max_hdiff = math.radians(c.vehicle_max_heading_diff_deg)
@@ -182,7 +198,12 @@ def hazard_flags(state: PrivilegedState, config: AutopilotConfig | None = None) 
             best_eff = eff
             veh_id = a.actor_id
             veh_role = a.role
+            veh_actor = a
 
+    stuck = bool(veh_id) and veh_role in stuck_kinds()
+    queued = False
+    if veh_actor is not None and not stuck and veh_actor.speed < QUEUE_STANDING_MPS:
+        queued = _queued_behind_stuck(veh_actor, state.actors)
     return {
         "brake": bool(red_id or ped_id or veh_id),
         "red_light": bool(red_id),
@@ -193,8 +214,41 @@ def hazard_flags(state: PrivilegedState, config: AutopilotConfig | None = None) 
         "pedestrian_role": walker.role if walker is not None else "",
         "vehicle_id": veh_id,
         "vehicle_role": veh_role,
-        "is_stuck_vehicle_hazard": bool(veh_id) and veh_role in stuck_kinds(),
+        "is_stuck_vehicle_hazard": stuck,
+        "is_stuck_queue_hazard": queued,
     }
+
+
+def _queued_behind_stuck(back: ActorState, actors: tuple[ActorState, ...]) -> bool:
+    """Whether standing ``back`` waits in a queue whose first car is a stuck vehicle or obstacle.
+
+    Follows the nearest vehicle or obstacle ahead of each standing car (along that car's own
+    heading, within ``QUEUE_MAX_LATERAL_M`` of its axis and ``QUEUE_MAX_GAP_M`` of its front
+    bumper) until none is near or one moves. Geometry, not lane ids: a queue reaches across a
+    junction's internal lanes. Only the state's actors near the ego are seen (the world's
+    ``context_radius_m``), so a queue longer than that has no head here.
+    """
+    cur = back
+    for _ in range(QUEUE_MAX_CARS):
+        ch, sh = math.cos(cur.yaw), math.sin(cur.yaw)
+        ahead: ActorState | None = None
+        best_lon = math.inf
+        for a in actors:
+            if a is cur or a.kind == "pedestrian":
+                continue
+            rx, ry = a.x - cur.x, a.y - cur.y
+            lon = ch * rx + sh * ry
+            if lon <= 0.0 or lon >= best_lon:
+                continue
+            gap = lon - 0.5 * (a.length + cur.length)
+            if gap <= QUEUE_MAX_GAP_M and abs(-sh * rx + ch * ry) <= QUEUE_MAX_LATERAL_M:
+                ahead, best_lon = a, lon
+        if ahead is None or ahead.speed >= QUEUE_STANDING_MPS:
+            return False
+        if ahead.role in stuck_kinds():
+            return True
+        cur = ahead
+    return False
 
 
 def _walker_hazard(

@@ -21,7 +21,11 @@ def cmd_train_rl(argv: list[str]) -> int:
     p.add_argument(
         "--out", required=True, type=Path, help="LIB_DIR/NAME: the policy's folder in a library"
     )
-    p.add_argument("--config", default=None, help="YAML (default: configs/rl.yaml)")
+    p.add_argument(
+        "--config",
+        default=None,
+        help="YAML of the keys to change in configs/rl.yaml (default: configs/rl.yaml as shipped)",
+    )
     p.add_argument("--frames", type=int, default=None, help="decisions to collect")
     p.add_argument("--workers", type=int, default=None, help="collector processes")
     p.add_argument("--seed", type=int, default=None, help="the run's seed (default: the config's)")
@@ -38,13 +42,12 @@ def cmd_train_rl(argv: list[str]) -> int:
     from dataclasses import replace
 
     from defix_sumo.agents.policy_library import PolicyEntry, PolicyLibrary
-    from defix_sumo.config import load_yaml
     from defix_sumo.resources import project_root, resolve_routes
     from defix_sumo.sim.mini_scenario import mini_spec
     from defix_sumo.sim.scenario_file import load_scenario
     from defix_sumo.stage2.train_rl import TrainRLConfig, train_rl
 
-    cfg = TrainRLConfig.default() if args.config is None else load_yaml(TrainRLConfig, args.config)
+    cfg = TrainRLConfig.load(args.config)
     overrides = {k: getattr(args, k) for k in ("frames", "workers", "seed")}
     cfg = replace(cfg, **{k: v for k, v in overrides.items() if v is not None})
     if args.net is not None:

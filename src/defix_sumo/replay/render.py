@@ -184,17 +184,26 @@ def _draw_overlays(
     cv2.putText(hud, line1, (8, 18), font, 0.45, _WHITE, 1, cv2.LINE_AA)
     shift = pol.get("lane_shift")
     shift_txt = f"  shift {_num(shift, 0.0):+.1f}" if isinstance(shift, (int, float)) else ""
-    cv2.putText(hud, f"policy: {name}{shift_txt}", (8, 38), font, 0.45, _YELLOW, 1, cv2.LINE_AA)
-    if braking:
-        cv2.putText(hud, "BRAKE", (w - 70, 38), font, 0.5, _RED, 2, cv2.LINE_AA)
+    line2 = f"policy: {name}{shift_txt}"
+    cv2.putText(hud, line2, (8, 38), font, 0.45, _YELLOW, 1, cv2.LINE_AA)
+    bar_w = max(w // 2 - 60, 20)
+    # Where each HUD row's left text ends and its free right part begins [px]; a narrow frame
+    # (--scale 2) puts the light and BRAKE on the bars' row rather than over the text.
+    left_end = {
+        18: 8 + cv2.getTextSize(line1, font, 0.45, 1)[0][0],
+        38: 8 + cv2.getTextSize(line2, font, 0.45, 1)[0][0],
+        60: 40 + bar_w,
+    }
+    notes = (
+        ("BRAKE" if braking else "", 0.5, _RED, 2, (38, 60)),
+        (_light_text(ego.next_tls) if ego is not None else "", 0.4, _GREY, 1, (18, 60)),
+    )
+    widths = [cv2.getTextSize(t, font, size, th)[0][0] for t, size, _, th, _ in notes]
+    places = hud_note_places(left_end, w, [(wd, n[4]) for wd, n in zip(widths, notes, strict=True)])
+    for (txt, size, color, thick, _), (x, y) in zip(notes, places, strict=True):
+        if txt:
+            cv2.putText(hud, txt, (x, y), font, size, color, thick, cv2.LINE_AA)
     if ego is not None:
-        tls = ego.next_tls
-        if tls is not None:
-            txt = (
-                f"light {_str(tls.get('state'), '?')} in {_fmt_num(tls.get('distance_m'), '.0f')} m"
-            )
-            cv2.putText(hud, txt, (w - 150, 18), font, 0.4, _GREY, 1, cv2.LINE_AA)
-        bar_w = max(w // 2 - 60, 20)
         for row, (label, value, color) in enumerate(
             (("thr", ego.throttle, (80, 200, 80)), ("brk", ego.brake, _RED))
         ):
@@ -206,6 +215,34 @@ def _draw_overlays(
             if fill > 0:
                 cv2.rectangle(hud, (x0, y0), (x0 + fill, y0 + 6), color, -1)
     return np.vstack([img, hud])
+
+
+def hud_note_places(
+    left_end: dict[int, int], width: int, notes: list[tuple[int, tuple[int, ...]]]
+) -> list[tuple[int, int]]:
+    """Where right-aligned HUD notes go: ``(x, y)`` of each ``(text width, rows it may use)``.
+
+    Each note takes the first of its rows whose free right part (from ``left_end[row]``, where
+    that row's left text ends, to the frame's edge less what notes placed before took) holds it,
+    else its last row. A note of width 0 (nothing to say) takes no room.
+    """
+    right_end = dict.fromkeys(left_end, width - 8)
+    places = []
+    for text_w, rows in notes:
+        y = next((r for r in rows if right_end[r] - text_w >= left_end[r] + 8), rows[-1])
+        if text_w > 0:
+            right_end[y] -= text_w
+        places.append((right_end[y], y))
+        if text_w > 0:
+            right_end[y] -= 8
+    return places
+
+
+def _light_text(tls: dict[str, Any] | None) -> str:
+    """The HUD's note of the next light on the route, ``""`` when there is none."""
+    if tls is None:
+        return ""
+    return f"light {_str(tls.get('state'), '?')} in {_fmt_num(tls.get('distance_m'), '.0f')} m"
 
 
 def _frames_raster(

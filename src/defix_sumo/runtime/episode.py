@@ -790,6 +790,7 @@ class Episode:
             left_road=self._left_road,
             red_light_hazard=bool(hazard["red_light"]),
             ran_red_light=self._ran_red_light,
+            stuck_queue_hazard=bool(hazard["is_stuck_queue_hazard"]),
             weights=self.config.reward,
         )
 

@@ -14,7 +14,11 @@
   hazard is a stuck vehicle or static obstacle", the one situation in which driving on (around
   it) is the right thing, so speed is rewarded despite φ — unless a red or yellow light the
   expert stops for is a hazard too: then ξ = 0 and the light's terms apply (without that, a
-  policy behind a stuck car at a junction was paid for driving on over a red light);
+  policy behind a stuck car at a junction was paid for driving on over a red light). With
+  ``RewardWeights.xi_covers_stuck_queue`` ξ also holds behind ordinary cars standing in a queue
+  whose head is such an actor (the expert's ``is_stuck_queue_hazard``): without it, pulling out
+  from behind a queue is charged −φ·V where the same pull-out behind the stuck car is paid +V
+  (docs/results.md, "Stuck vehicles at other sites and behind queues");
 * τ — standing still (< 0.1 m/s) for 60 consecutive seconds; ζ — any collision this step;
 * leaving the road (ours): −1500 on the step the ego's centre leaves every vehicle lane and
   junction (a sidewalk, a verge), ``OFF_ROAD_PENALTY``;
@@ -110,6 +114,9 @@ class RewardWeights:
     """Penalty per metre off the route beyond ``off_route_free_m`` [per m per step] (ours)."""
     off_route_free_m: float = OFF_ROUTE_FREE_M
     """Distance from the route the reward tolerates [m]."""
+    xi_covers_stuck_queue: bool = False
+    """ξ = 1 also while the hazard ahead is a standing car queued behind a stuck vehicle or
+    obstacle (ours; ``False``: the paper's reading, ξ for the stuck actor alone)."""
 
 
 def reward_terms(
@@ -125,16 +132,20 @@ def reward_terms(
     left_road: bool = False,
     red_light_hazard: bool = False,
     ran_red_light: bool = False,
+    stuck_queue_hazard: bool = False,
     weights: RewardWeights | None = None,
 ) -> dict[str, float]:
     """Every term of the reward for one step; the reward is their sum.
 
     ``red_light_hazard``: the expert's red-light rule fires (it also counts in ``hazard``);
-    ``ran_red_light``: the leaderboard's red-light infraction happened this step; ``weights``:
-    the terms' weights (``None`` = :class:`RewardWeights`'s defaults).
+    ``ran_red_light``: the leaderboard's red-light infraction happened this step;
+    ``stuck_queue_hazard``: the hazard is a car queued behind a stuck one (in ξ when
+    ``weights.xi_covers_stuck_queue``); ``weights``: the terms' weights (``None`` =
+    :class:`RewardWeights`'s defaults).
     """
     w = weights if weights is not None else _DEFAULT_WEIGHTS
-    xi = 1.0 if stuck_hazard and not red_light_hazard else 0.0
+    stuck = stuck_hazard or (w.xi_covers_stuck_queue and stuck_queue_hazard)
+    xi = 1.0 if stuck and not red_light_hazard else 0.0
     phi = 1.0 if hazard else 0.0
     beta = 1.0 if brake else 0.0
     v = float(speed_mps)

@@ -88,7 +88,7 @@ class TrainRLConfig:
     grid_encoder: int = 0
     """> 0: a small trainable CNN (``agents/dqn.GridEncoder``) reads that grid and hands this
     many features to the MLP (``vehicle_grid`` a multiple of 4); 0: the cells go in flat."""
-    reward: dict[str, float] = field(default_factory=dict)
+    reward: dict[str, float | bool] = field(default_factory=dict)
     """Overrides of the reward's weights in training (``sim/reward.RewardWeights`` fields, e.g.
     ``{brake_hazard_min_speed_mps: 0.5}``); the greedy evaluations score success, not reward."""
     grid_channels: list[str] = field(default_factory=lambda: ["vehicles"])
@@ -154,7 +154,7 @@ class TrainRLConfig:
     """Importance-weight exponent (1 = full correction; Schaul et al.'s 0.4)."""
 
     def __post_init__(self) -> None:
-        from defix_sumo.config import ConfigError
+        from defix_sumo.config import ConfigError, check_values
         from defix_sumo.sensors.raster_config import CHANNELS
 
         unknown = [c for c in self.grid_channels if c not in CHANNELS]
@@ -167,6 +167,7 @@ class TrainRLConfig:
         names = [f.name for f in fields(RewardWeights)]
         if unknown := sorted(set(self.reward) - set(names)):
             raise ConfigError(f"reward: unknown weight(s) {unknown}: expected keys of {names}")
+        check_values(RewardWeights, self.reward, "reward")
 
     @classmethod
     def default(cls) -> TrainRLConfig:
@@ -174,6 +175,17 @@ class TrainRLConfig:
         from defix_sumo.config import load_yaml
 
         return load_yaml(cls, Path(__file__).resolve().parents[1] / "configs" / "rl.yaml")
+
+    @classmethod
+    def load(cls, path: Path | str | None) -> TrainRLConfig:
+        """A ``train-rl --config`` file: ``configs/rl.yaml`` with the keys the file gives.
+
+        A file of a few keys (``frames: 60000``) changes only those, as the loop's ``rl``
+        section does; the dataclass's own defaults (no grid, one worker) are not a recipe.
+        """
+        from defix_sumo.config import load_yaml
+
+        return load_yaml(cls, path, base=cls.default())
 
 
 def env_config(cfg: TrainRLConfig, *, training: bool = False) -> Any:
@@ -183,7 +195,8 @@ def env_config(cfg: TrainRLConfig, *, training: bool = False) -> Any:
 
     episode = EpisodeConfig(camera_every_n=0)
     if cfg.reward:
-        episode.reward = replace(episode.reward, **cfg.reward)
+        overrides: dict[str, Any] = dict(cfg.reward)  # types checked on load (__post_init__)
+        episode.reward = replace(episode.reward, **overrides)
     if cfg.traffic_vehicles is not None:
         episode.traffic.vehicles = cfg.traffic_vehicles
     if cfg.traffic_pedestrians is not None:
