@@ -230,11 +230,10 @@ def hud_note_places(
     places = []
     for text_w, rows in notes:
         y = next((r for r in rows if right_end[r] - text_w >= left_end[r] + 8), rows[-1])
+        x = right_end[y] - text_w
+        places.append((x, y))
         if text_w > 0:
-            right_end[y] -= text_w
-        places.append((right_end[y], y))
-        if text_w > 0:
-            right_end[y] -= 8
+            right_end[y] = x - 8
     return places
 
 
