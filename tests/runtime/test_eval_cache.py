@@ -48,6 +48,19 @@ def _no_driving(job: Any) -> dict[str, Any]:
     raise AssertionError(f"{job.route_file} seed {job.seed} was driven again")
 
 
+def test_a_run_that_failed_is_driven_again_on_resume(
+    tmp_path: Path, stored: dict[str, Any]
+) -> None:
+    """A resumed folder keeps its finished runs but drives a simulation error again."""
+    route = tmp_path / "first" / "routes" / "short_00_s0.json"
+    entry = json.loads(route.read_text())
+    route.write_text(json.dumps({**entry, "failed": "SUMO error: x", "steps": 0}))
+    again = evaluate.evaluate(_request(tmp_path, "first", cache_dir=None))
+    assert again["runs"]["driven"] == 1
+    assert json.loads(route.read_text())["steps"] == entry["steps"] > 0
+    assert not json.loads(route.read_text())["failed"]
+
+
 def test_a_second_evaluation_elsewhere_drives_nothing_and_writes_the_same(
     tmp_path: Path, stored: dict[str, Any], monkeypatch: pytest.MonkeyPatch
 ) -> None:

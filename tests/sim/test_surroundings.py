@@ -140,6 +140,64 @@ def test_a_mini_with_surroundings_runs_the_same_twice(town: NetworkMap, mined: P
     assert runs[0] == runs[1]
 
 
+# A mini whose logged car comes up behind the ego's depart position at 7.7 m/s: SUMO's
+# follower gap refuses a standing ego there (short_24's stuck-vehicle failure, trimmed).
+QUEUED_BEHIND_MINI = """<?xml version="1.0" encoding="UTF-8"?>
+<routes>
+    <vType id="ego_car" vClass="passenger" length="4.6" width="1.9" sigma="0" />
+    <vType id="adversary_car" vClass="passenger" length="4.6" width="1.9" sigma="0" />
+    <vehicle id="ego" type="ego_car" depart="0" departPos="10.0" departLane="1">
+        <route edges="c3r1_c2r1 c2r1_c2r2" />
+        <param key="defix.role" value="ego" />
+        <param key="defix.route_id" value="mini_queued_behind" />
+        <param key="defix.mini.failure" value="agent_blocked" />
+        <param key="defix.mini.spot_progress_m" value="38.49" />
+        <param key="defix.mini.pass_progress_m" value="65" />
+        <param key="defix.mini.scenario_kind" value="stuck_vehicle" />
+        <param key="defix.mini.actor" value="stuck_vehicle_0" />
+        <param key="defix.mini.start_min_m" value="3.39" />
+        <param key="defix.mini.start_max_m" value="10.39" />
+        <param key="defix.mini.start_speed_mps" value="0" />
+        <param key="defix.mini.max_steps" value="250" />
+        <param key="defix.mini.spot_x" value="484.01" />
+        <param key="defix.mini.spot_y" value="171.75" />
+    </vehicle>
+    <vehicle id="stuck_vehicle_0" type="adversary_car" depart="0" departPos="50.0" departLane="1">
+        <route edges="c3r1_c2r1" />
+        <param key="defix.kind" value="stuck_vehicle" />
+    </vehicle>
+    <param key="defix.surroundings.time_s" value="5.550" />
+    <param key="defix.surroundings.ego_x" value="491.713" />
+    <param key="defix.surroundings.ego_y" value="171.750" />
+    <param key="defix.surroundings.ego_progress_m" value="30.787" />
+    <vehicle id="bg_v21" type="DEFAULT_VEHTYPE" depart="0" departLane="1" departPos="16.010"
+             departSpeed="7.720">
+        <route edges="c3r1_c2r1 c2r1_c1r1 c1r1_c1r2" />
+        <param key="defix.role" value="surrounding" />
+        <param key="defix.lane" value="c3r1_c2r1_1" />
+        <param key="defix.pose" value="508.990 171.750 -3.1416" />
+    </vehicle>
+</routes>
+"""
+
+
+def test_a_mini_starts_when_its_logged_traffic_blocks_the_depart_position(
+    town: NetworkMap, tmp_path: Path
+) -> None:
+    """The ego takes a free place on its first lane, is moved to its start, the car is kept."""
+    path = tmp_path / "queued_behind.rou.xml"
+    path.write_text(QUEUED_BEHIND_MINI)
+    scenario = load_scenario(path, town)
+    for seed in (0, 1):
+        episode = kit.start_mini(town, scenario, seed)
+        assert episode.termination != "simulation_error", episode.result().failed
+        assert episode.start is not None
+        assert episode._planner.progress_m == pytest.approx(episode.start.progress_m, abs=1.0)
+        ids = {a.actor_id for a in episode._state.actors}
+        assert SNAPSHOT_PREFIX + "bg_v21" in ids
+        episode.close()
+
+
 # ---------------------------------------------------------------------- bad input
 def _mini_text(mined: Path) -> tuple[str, str]:
     report = json.loads((mined / "mined" / "failures.json").read_text())

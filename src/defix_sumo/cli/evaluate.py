@@ -135,7 +135,7 @@ def cmd_evaluate(argv: list[str]) -> int:
         default=None,
         metavar="DIR",
         help="reuse the runs stored in DIR whose inputs (agent files, config, route, network, "
-        "seed, code) are the same, and store the new ones there (docs/evaluation.md)",
+        "seed, code) are the same, and store the new ones there (docs/defix.md: Runs driven once)",
     )
     _add_run_args(p)
     args = p.parse_args(argv)

@@ -445,6 +445,7 @@ class Episode:
                 extra_xml=vehicles_route_xml(around, ego_time_s, self.network)
                 if around is not None
                 else (),
+                moved_to_start=self.start is not None,
             )
             self._controller = LowLevelController(cfg.control)
             self._model = KinematicBicycle()

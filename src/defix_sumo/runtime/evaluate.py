@@ -166,7 +166,11 @@ class EvalRequest:
 
 
 def plan_jobs(req: EvalRequest) -> tuple[list[EvalJob], list[dict[str, Any]]]:
-    """Validate every scenario up front, and split jobs into to-do and already done."""
+    """Validate every scenario up front, and split jobs into to-do and already done.
+
+    A stored run that ended in a simulation error is to do again: the error may be one that
+    code since fixed (such runs are never put in the evaluation cache either).
+    """
     network = network_for(str(req.net_file))
     todo: list[EvalJob] = []
     done: list[dict[str, Any]] = []
@@ -174,7 +178,11 @@ def plan_jobs(req: EvalRequest) -> tuple[list[EvalJob], list[dict[str, Any]]]:
         scenario = load_scenario(route_file, network)  # bad input stops before any simulation
         for seed in req.seeds:
             prev = read_json(req.out_dir / "routes" / f"{job_key(scenario.route_id, seed)}.json")
-            if isinstance(prev, dict) and prev.get("route_id") == scenario.route_id:
+            if (
+                isinstance(prev, dict)
+                and prev.get("route_id") == scenario.route_id
+                and not prev.get("failed")
+            ):
                 done.append(prev)
                 continue
             todo.append(

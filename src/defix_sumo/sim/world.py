@@ -253,6 +253,7 @@ class World:
         ego_time_s: float = 0.0,
         extra_xml: tuple[str, ...] = (),
         state_file: Path | None = None,
+        moved_to_start: bool = False,
     ) -> PrivilegedState:
         """Start SUMO, insert the ego at its depart position and return the first state.
 
@@ -267,7 +268,12 @@ class World:
         re-inserted vehicles). ``state_file``: SUMO starts from this saved state
         (``--load-state``: its vehicles, walkers, signals, RNGs and time; the route file then
         holds nothing, the state brings it all) and ``before_ego`` finds the town warmed up
-        (``runtime/warm_start.py``).
+        (``runtime/warm_start.py``). ``moved_to_start``: the caller moves the ego to its start
+        straight after (a mini), so where SUMO still refuses the depart position after
+        ``make_room`` it takes any free place on the ego's first lane instead (SUMO's
+        ``departPos="free"``). That happens when the failure's own logged traffic, which
+        ``make_room`` must keep, comes up behind the depart position too fast for SUMO's
+        follower gap to a standing car.
         """
         if self._running:
             self.close()
@@ -304,21 +310,13 @@ class World:
         libsumo.route.add("__ego_route", list(ego.edges))
         vtype = ego.vtype if ego.vtype in self.scenario.vtypes else "DEFAULT_VEHTYPE"
         lane = str(ego.depart_lane) if ego.depart_lane is not None else "best"
-        libsumo.vehicle.add(
-            EGO_ID,
-            "__ego_route",
-            typeID=vtype,
-            depart="now",
-            departPos=str(ego.depart_pos_m),
-            departLane=lane,
-        )
-        if vtype == "DEFAULT_VEHTYPE":
-            libsumo.vehicle.setLength(EGO_ID, self.ego_length_m)
-            libsumo.vehicle.setWidth(EGO_ID, self.ego_width_m)
-        libsumo.simulationStep()
+        self._add_ego(str(ego.depart_pos_m), vtype, lane)
         if EGO_ID not in libsumo.vehicle.getIDList() and make_room is not None:
             make_room()
             libsumo.simulationStep()
+        if EGO_ID not in libsumo.vehicle.getIDList() and moved_to_start:
+            libsumo.vehicle.remove(EGO_ID)
+            self._add_ego("free", vtype, lane)
         if EGO_ID not in libsumo.vehicle.getIDList():
             raise SimulationError(
                 f"{self.scenario.path}: the ego could not be inserted at its depart position"
@@ -337,6 +335,16 @@ class World:
         self._setup_signals()
         self._read_ego_subscription()
         return self.state()
+
+    def _add_ego(self, depart_pos: str, vtype: str, lane: str) -> None:
+        """Ask SUMO to insert the ego now at ``depart_pos`` and step once (it may refuse)."""
+        libsumo.vehicle.add(
+            EGO_ID, "__ego_route", typeID=vtype, depart="now", departPos=depart_pos, departLane=lane
+        )
+        if vtype == "DEFAULT_VEHTYPE":
+            libsumo.vehicle.setLength(EGO_ID, self.ego_length_m)
+            libsumo.vehicle.setWidth(EGO_ID, self.ego_width_m)
+        libsumo.simulationStep()
 
     def _launch(self, cmd: list[str]) -> None:
         try:
