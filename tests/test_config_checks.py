@@ -94,3 +94,40 @@ def test_a_train_rl_config_of_a_few_keys_changes_only_those_of_the_shipped_one(
     few.write_text("reward: {xi_covers_stuck_queue: 1}\n")
     with pytest.raises(ConfigError, match=r"reward\.xi_covers_stuck_queue: expected bool"):
         TrainRLConfig.load(few)
+
+
+def test_one_reward_weight_changed_keeps_the_others_below_it(tmp_path: Path) -> None:
+    """``reward`` is layered key by key: ``rl_by_kind`` over ``rl``, a file over its base."""
+    from defix_sumo.config import load_yaml
+    from defix_sumo.stage2.loop import rl_config_for
+
+    loop = LoopConfig(
+        rl={"reward": {"xi_covers_stuck_queue": True}},
+        rl_by_kind={"static_obstacle": {"reward": {"red_light": 500.0}}},
+    )
+    both = {"xi_covers_stuck_queue": True, "red_light": 500.0}
+    assert rl_config_for(loop, "static_obstacle").reward == both
+    assert rl_config_for(loop, "stuck_vehicle").reward == {"xi_covers_stuck_queue": True}
+    one = tmp_path / "one.yaml"
+    one.write_text("reward: {red_light: 500.0}\n")
+    base = TrainRLConfig.layered({"reward": {"xi_covers_stuck_queue": True}})
+    assert load_yaml(TrainRLConfig, one, base=base).reward == both
+
+
+def test_a_loop_config_with_a_bad_rl_or_classifier_key_is_refused_on_load(
+    tmp_path: Path,
+) -> None:
+    """Named by file and section when the config loads, not when iteration 0 trains."""
+    path = tmp_path / "loop.yaml"
+    for section, message in (
+        ("rl: {frame: 100}", r"loop\.yaml: rl: unknown key\(s\) \['frame'\]"),
+        ("rl: {reward: {xi_covers_stuck_queue: 1}}", r"loop\.yaml: rl: reward\.xi_covers"),
+        ("classifier: {epochs: many}", r"loop\.yaml: classifier\.epochs: expected int"),
+        (
+            "rl_by_kind: {jaywalker: {grid_channels: [walkers]}}",
+            r"loop\.yaml: rl \+ rl_by_kind\.jaywalker: grid_channels",
+        ),
+    ):
+        path.write_text(section + "\n")
+        with pytest.raises(ConfigError, match=message):
+            LoopConfig.load(path)

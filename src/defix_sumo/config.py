@@ -170,7 +170,7 @@ def from_dict(cls: type[T], data: dict[str, Any] | None, where: str = "config") 
             kwargs[name] = value
     try:
         return cls(**kwargs)
-    except TypeError as exc:
+    except (TypeError, ConfigError) as exc:  # ConfigError: the class's own checks
         raise ConfigError(f"{where}: {exc}") from exc
 
 
@@ -189,11 +189,38 @@ def to_dict(obj: Any) -> dict[str, Any]:
     return clean(dataclasses.asdict(obj))
 
 
+def layered(base: Mapping[str, Any], *overrides: Mapping[str, Any]) -> dict[str, Any]:
+    """``base`` with each override's keys on top of it, in order.
+
+    A mapping inside a mapping is layered the same way, key by key: a file that changes one
+    reward weight (``reward: {red_light: 500.0}``) keeps the others its base sets.
+    """
+    out = dict(base)
+    for over in overrides:
+        for key, value in over.items():
+            below = out.get(key)
+            if isinstance(value, Mapping) and isinstance(below, Mapping):
+                out[key] = layered(below, value)
+            else:
+                out[key] = value
+    return out
+
+
+def with_overrides(base: T, *overrides: Mapping[str, Any], where: str = "config") -> T:
+    """``base`` (a config dataclass) with ``overrides`` layered on it, checked as a file is.
+
+    What a loop config's ``rl`` and ``classifier`` sections are to ``configs/rl.yaml`` and
+    ``configs/classifier.yaml``; ``where`` names them in an error.
+    """
+    return from_dict(type(base), layered(to_dict(base), *overrides), where)
+
+
 def load_yaml(cls: type[T], path: Path | str | None, base: T | None = None) -> T:
     """Load ``cls`` from a YAML file (``None`` = defaults).
 
-    ``base``: the values of the keys the file leaves out (default: the dataclass's own). A file
-    that names a few keys is then "``base`` with these changed", as the loop's ``rl`` section is.
+    ``base``: the values of the keys the file leaves out (default: the dataclass's own), layered
+    key by key (:func:`layered`). A file that names a few keys is then "``base`` with these
+    changed", as the loop's ``rl`` section is.
     """
     if path is None:
         return base if base is not None else cls()
@@ -205,7 +232,7 @@ def load_yaml(cls: type[T], path: Path | str | None, base: T | None = None) -> T
     if not isinstance(data, dict):
         raise ConfigError(f"{path}: expected a mapping at the top level")
     if base is not None:
-        data = {**to_dict(base), **data}
+        return with_overrides(base, data, where=str(path))
     return from_dict(cls, data, str(path))
 
 

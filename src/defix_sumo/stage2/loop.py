@@ -213,6 +213,9 @@ class LoopConfig:
                     f"{source}: {key}: unknown scenario kind(s) {unknown}; "
                     f"expected some of {sorted(SCENARIO_KINDS)}"
                 )
+        for kind in dict.fromkeys([*self.fixable_kinds, *self.rl_by_kind]):
+            rl_config_for(self, kind, source)  # a bad rl key stops here, not at iteration 0
+        classifier_config_for(self, source)
         for kind, count in self.site_minis.items():
             if not isinstance(count, int) or isinstance(count, bool) or count < 0:
                 raise ConfigError(
@@ -560,11 +563,7 @@ def _train_policy_and_classifier(
 ) -> None:
     """Train the kind's RL policy on its minis, add it to the library, retrain the switch."""
     from defix_sumo.agents.policy_library import PolicyEntry
-    from defix_sumo.stage2.train_classifier import (
-        TrainClassifierConfig,
-        library_classes,
-        train_classifier,
-    )
+    from defix_sumo.stage2.train_classifier import library_classes, train_classifier
     from defix_sumo.stage2.train_rl import train_rl
 
     cfg, lib_dir = ctx.cfg, ctx.lib_dir
@@ -594,7 +593,7 @@ def _train_policy_and_classifier(
         with step.timer.step("evaluate_val"):
             _validate(cfg, state.agent, state.reference, samples_dir=held_out)
     names, class_of_kind = library_classes(lib_dir)
-    ccfg = replace(TrainClassifierConfig.default(), **cfg.classifier)
+    ccfg = classifier_config_for(cfg)
     with step.timer.step("classifier_data"):
         data = _classifier_data(cfg, ctx.run_dir, ctx.il, lib_dir, class_of_kind, ccfg.label_rule)
     with step.timer.step("train_classifier"):
@@ -633,19 +632,30 @@ def _site_minis(cfg: LoopConfig, mined: list[Path], step: _Step, kind: str) -> l
     return [p for p in written if p.name not in copies]
 
 
-def rl_config_for(cfg: LoopConfig, kind: str) -> Any:
+def classifier_config_for(cfg: LoopConfig, source: str = "LoopConfig") -> Any:
+    """``configs/classifier.yaml`` with the ``classifier`` section layered on it, checked."""
+    from defix_sumo.config import with_overrides
+    from defix_sumo.stage2.train_classifier import TrainClassifierConfig
+
+    return with_overrides(
+        TrainClassifierConfig.default(), cfg.classifier, where=f"{source}: classifier"
+    )
+
+
+def rl_config_for(cfg: LoopConfig, kind: str, source: str = "LoopConfig") -> Any:
     """The train-rl config of ``kind``'s policy.
 
     ``configs/rl.yaml``, then ``rl``, then ``rl_by_kind[kind]`` (a lever one kind needs, such as
-    ``grid_channels``).
+    ``grid_channels``), layered as ``train-rl --config`` layers a file (``TrainRLConfig.layered``)
+    and checked as it is; ``source`` names the loop config in an error.
     """
-    from defix_sumo.stage2.train_rl import TrainRLConfig
+    from defix_sumo.stage2.rl_config import TrainRLConfig
 
-    return replace(
-        TrainRLConfig.default(),
-        **{**cfg.rl, **cfg.rl_by_kind.get(kind, {})},
-        workers=cfg.workers,
-        net_file=str(_network(cfg)) if cfg.net_file else None,
+    return TrainRLConfig.layered(
+        cfg.rl,
+        cfg.rl_by_kind.get(kind, {}),
+        {"workers": cfg.workers, "net_file": str(_network(cfg)) if cfg.net_file else None},
+        where=f"{source}: rl" + (f" + rl_by_kind.{kind}" if kind in cfg.rl_by_kind else ""),
     )
 
 
