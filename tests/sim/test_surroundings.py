@@ -142,25 +142,28 @@ def test_a_mini_with_surroundings_runs_the_same_twice(town: NetworkMap, mined: P
 
 # A mini whose logged car comes up behind the ego's depart position at 7.7 m/s: SUMO's
 # follower gap refuses a standing ego there (short_24's stuck-vehicle failure, trimmed).
+EGO_PARAMS = {
+    "defix.role": "ego",
+    "defix.route_id": "mini_queued_behind",
+    "defix.mini.failure": "agent_blocked",
+    "defix.mini.spot_progress_m": "38.49",
+    "defix.mini.pass_progress_m": "65",
+    "defix.mini.scenario_kind": "stuck_vehicle",
+    "defix.mini.actor": "stuck_vehicle_0",
+    "defix.mini.start_min_m": "3.39",
+    "defix.mini.start_max_m": "10.39",
+    "defix.mini.start_speed_mps": "0",
+    "defix.mini.max_steps": "250",
+    "defix.mini.spot_x": "484.01",
+    "defix.mini.spot_y": "171.75",
+}
 QUEUED_BEHIND_MINI = """<?xml version="1.0" encoding="UTF-8"?>
 <routes>
     <vType id="ego_car" vClass="passenger" length="4.6" width="1.9" sigma="0" />
     <vType id="adversary_car" vClass="passenger" length="4.6" width="1.9" sigma="0" />
     <vehicle id="ego" type="ego_car" depart="0" departPos="10.0" departLane="1">
         <route edges="c3r1_c2r1 c2r1_c2r2" />
-        <param key="defix.role" value="ego" />
-        <param key="defix.route_id" value="mini_queued_behind" />
-        <param key="defix.mini.failure" value="agent_blocked" />
-        <param key="defix.mini.spot_progress_m" value="38.49" />
-        <param key="defix.mini.pass_progress_m" value="65" />
-        <param key="defix.mini.scenario_kind" value="stuck_vehicle" />
-        <param key="defix.mini.actor" value="stuck_vehicle_0" />
-        <param key="defix.mini.start_min_m" value="3.39" />
-        <param key="defix.mini.start_max_m" value="10.39" />
-        <param key="defix.mini.start_speed_mps" value="0" />
-        <param key="defix.mini.max_steps" value="250" />
-        <param key="defix.mini.spot_x" value="484.01" />
-        <param key="defix.mini.spot_y" value="171.75" />
+        EGO_PARAMS
     </vehicle>
     <vehicle id="stuck_vehicle_0" type="adversary_car" depart="0" departPos="50.0" departLane="1">
         <route edges="c3r1_c2r1" />
@@ -178,7 +181,10 @@ QUEUED_BEHIND_MINI = """<?xml version="1.0" encoding="UTF-8"?>
         <param key="defix.pose" value="508.990 171.750 -3.1416" />
     </vehicle>
 </routes>
-"""
+""".replace(
+    "EGO_PARAMS",
+    "\n        ".join(f'<param key="{k}" value="{v}" />' for k, v in EGO_PARAMS.items()),
+)
 
 
 def test_a_mini_starts_when_its_logged_traffic_blocks_the_depart_position(
