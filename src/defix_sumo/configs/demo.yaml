@@ -21,7 +21,7 @@ classifier_routes: train-fit
 classifier_held_out: val  # picks the classifier checkpoint: never an evaluation set
 classifier_limit: 8
 accept_routes: val  # keep the new policy only if DeFIX is not worse here (stage2/acceptance.py)
-accept_seeds: [0]
+accept_seeds: [0, 1, 2]  # all 8 `val` routes x 3 seeds, 24 paired starts: with 8 a verdict flipped on noise (docs/defix.md)
 baselines: [autopilot, il]
 workers: 2
 episode: {camera_every_n: 0}
