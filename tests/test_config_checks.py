@@ -98,7 +98,7 @@ def test_a_train_rl_config_of_a_few_keys_changes_only_those_of_the_shipped_one(
 
 def test_one_reward_weight_changed_keeps_the_others_below_it(tmp_path: Path) -> None:
     """``reward`` is layered key by key: ``rl_by_kind`` over ``rl``, a file over its base."""
-    from defix_sumo.config import load_yaml
+    from defix_sumo.config import load_yaml, with_overrides
     from defix_sumo.stage2.loop import rl_config_for
 
     loop = LoopConfig(
@@ -110,7 +110,7 @@ def test_one_reward_weight_changed_keeps_the_others_below_it(tmp_path: Path) -> 
     assert rl_config_for(loop, "stuck_vehicle").reward == {"xi_covers_stuck_queue": True}
     one = tmp_path / "one.yaml"
     one.write_text("reward: {red_light: 500.0}\n")
-    base = TrainRLConfig.layered({"reward": {"xi_covers_stuck_queue": True}})
+    base = with_overrides(TrainRLConfig.default(), {"reward": {"xi_covers_stuck_queue": True}})
     assert load_yaml(TrainRLConfig, one, base=base).reward == both
 
 

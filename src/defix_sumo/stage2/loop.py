@@ -646,12 +646,15 @@ def rl_config_for(cfg: LoopConfig, kind: str, source: str = "LoopConfig") -> Any
     """The train-rl config of ``kind``'s policy.
 
     ``configs/rl.yaml``, then ``rl``, then ``rl_by_kind[kind]`` (a lever one kind needs, such as
-    ``grid_channels``), layered as ``train-rl --config`` layers a file (``TrainRLConfig.layered``)
-    and checked as it is; ``source`` names the loop config in an error.
+    ``grid_channels``), layered as ``train-rl --config`` layers a file
+    (:func:`~defix_sumo.config.with_overrides`) and checked as it is; ``source`` names the loop
+    config in an error.
     """
+    from defix_sumo.config import with_overrides
     from defix_sumo.stage2.rl_config import TrainRLConfig
 
-    return TrainRLConfig.layered(
+    return with_overrides(
+        TrainRLConfig.default(),
         cfg.rl,
         cfg.rl_by_kind.get(kind, {}),
         {"workers": cfg.workers, "net_file": str(_network(cfg)) if cfg.net_file else None},

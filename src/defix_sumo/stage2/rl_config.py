@@ -7,7 +7,6 @@ type without importing the script that assembles them.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
 from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
 from typing import Any, ClassVar
@@ -176,17 +175,6 @@ class TrainRLConfig:
         from defix_sumo.config import load_yaml
 
         return load_yaml(cls, Path(__file__).resolve().parents[1] / "configs" / "rl.yaml")
-
-    @classmethod
-    def layered(cls, *overrides: Mapping[str, Any], where: str = "rl") -> TrainRLConfig:
-        """``configs/rl.yaml`` with ``overrides`` on top, in order, checked as a file is.
-
-        The loop's ``rl`` and ``rl_by_kind`` sections are such overrides; ``reward`` is layered
-        key by key (:func:`defix_sumo.config.layered`), so one weight changed keeps the rest.
-        """
-        from defix_sumo.config import with_overrides
-
-        return with_overrides(cls.default(), *overrides, where=where)
 
     @classmethod
     def load(cls, path: Path | str | None) -> TrainRLConfig:
