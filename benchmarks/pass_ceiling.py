@@ -12,7 +12,7 @@ it differ. The plans follow the mini's scenario kind:
   decisions, then lane left until the actor (and any car queued ahead of it in the ego's lane)
   is 7 m behind, then keep lane", then the same after first closing up to 5 m of bumper gap (a
   shorter stretch against the traffic), each also with an early cut-in (back to the lane once
-  the ego's centre is past the actor's);
+  the ego's centre is past the actor's); back in the lane, each brakes for a red light ahead;
 - an actor that crosses the ego's path (``red_light_runner``, ``jaywalker``,
   ``oncoming_left_turn``, a background car): "brake for k decisions, then keep lane", then the
   same after first keeping the lane for 1 s and for 2 s (the wait taken closer to the conflict).
@@ -72,6 +72,17 @@ def _queue_ahead(ego, stuck_id: str) -> bool:  # noqa: ANN001
     return False
 
 
+LIGHT_BRAKE_M = 20.0
+"""Back in its lane, a plan brakes for a red or yellow light whose stop line is this close [m]
+(a mini may hold the light just past its success line, ``stage2/mini_stop_line.py``): from the
+7-8 m/s a pass leaves at, braking stops within about 10 m, with one 0.25 s decision of delay."""
+
+
+def _stop_for_light(state) -> bool:  # noqa: ANN001
+    light = state.next_tls
+    return light is not None and light.is_red_or_yellow and light.distance_m <= LIGHT_BRAKE_M
+
+
 class WaitThenPass:
     """Privileged plan: [close up to ``approach_gap_m``], brake ``wait`` decisions, pass, keep.
 
@@ -121,6 +132,8 @@ class WaitThenPass:
                 self._action = 1 if behind else 2
             else:
                 self._action = 2
+            if self._action == 2 and not self._approaching and _stop_for_light(state):
+                self._action = 0
         self._step += 1
         return action_decision(self._action, self.name)
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
@@ -76,7 +77,12 @@ def test_site_minis_move_the_failure_to_unseen_sites_and_say_where_from(
         for path in moved:
             spec = mini_spec(load_scenario(path, network))  # reads back
             assert spec is not None
-            assert spec.failure == original.failure and spec.max_steps == original.max_steps
+            assert spec.failure == original.failure
+            # more time only to drive on to a red light the new site has just past the pass
+            light_ahead = math.isfinite(spec.stop_line_progress_m)
+            assert spec.max_steps == original.max_steps or (
+                light_ahead and spec.max_steps > original.max_steps
+            )
             assert spec.start_max_m == original.start_max_m
             assert spec.pass_progress_m - spec.spot_progress_m == pytest.approx(
                 original.pass_progress_m - original.spot_progress_m

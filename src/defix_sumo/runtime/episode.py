@@ -250,6 +250,16 @@ ROOM_RADIUS_M = 60.0
 background within this distance of the depart position is moved elsewhere [m]."""
 
 
+STANDING_MPS = 0.5
+"""Slower than this the ego stands [m/s] (a mini's stop line: held at red counts as passed)."""
+
+
+def _standing_at_red(state: PrivilegedState) -> bool:
+    """Whether the ego stands before its next light while it shows red or yellow."""
+    light = state.next_tls
+    return light is not None and light.is_red_or_yellow and state.ego.speed < STANDING_MPS
+
+
 @dataclass(frozen=True, slots=True)
 class EgoStart:
     """Where an episode puts the ego instead of its scenario's depart position."""
@@ -864,6 +874,8 @@ class Episode:
                 mon.collided,
                 [e.type for e in mon.events],
                 off_road=not on_road,
+                front_m=progress + 0.5 * state.ego.length,
+                standing_at_red=_standing_at_red(state),
             )
             if self.mini is not None
             else ""

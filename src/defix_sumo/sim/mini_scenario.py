@@ -8,23 +8,26 @@ means a person can open, edit and re-run the situation an agent failed in.
 
 Params on the ego (all optional except the first three; units in the names):
 
-=============================== ================================================================
-``defix.mini.failure``          the infraction type that was mined (``agent_blocked``, ...)
-``defix.mini.spot_progress_m``  route arc length of the ego at the failure [m]
-``defix.mini.pass_progress_m``  success: the ego's centre reaches this arc length [m]
-``defix.mini.scenario_kind``    the scenario actor's kind (``stuck_vehicle``, ...; ``background``)
-``defix.mini.actor``            the scenario actor's id (``""``: none caused it)
-``defix.mini.start_min_m``      the ego starts this far before the spot at least [m] (3)
-``defix.mini.start_max_m``      ... and at most [m] (10)
-``defix.mini.start_speed_mps``  initial speed [m/s] (0)
-``defix.mini.max_steps``        episode limit [simulation steps] (250, the paper's)
-``defix.mini.back_on_route_m``  success also needs the ego this close to the route [m] (1.0)
-``defix.mini.forbid``           infractions that fail the episode besides collisions (``""``)
-``defix.mini.spot_x``/``_y``    the failure spot [m] (for people and plots)
-``defix.mini.source_log``       the MCAP log it was mined from
-``defix.mini.source_time_s``    the failure's time in that log [s]
-``defix.mini.group``            the failure group id in ``failures.json``
-=============================== ================================================================
+==================================== ===============================================================
+``defix.mini.failure``               the infraction type that was mined (``agent_blocked``, ...)
+``defix.mini.spot_progress_m``       route arc length of the ego at the failure [m]
+``defix.mini.pass_progress_m``       success: the ego's centre reaches this arc length [m]
+``defix.mini.scenario_kind``         the actor's kind (``stuck_vehicle``, ...; ``background``)
+``defix.mini.actor``                 the scenario actor's id (``""``: none caused it)
+``defix.mini.start_min_m``           the ego starts this far before the spot at least [m] (3)
+``defix.mini.start_max_m``           ... and at most [m] (10)
+``defix.mini.start_speed_mps``       initial speed [m/s] (0)
+``defix.mini.max_steps``             episode limit [simulation steps] (250, the paper's)
+``defix.mini.back_on_route_m``       success also needs the ego this close to the route [m] (1.0)
+``defix.mini.forbid``                infractions that fail the episode besides collisions (``""``)
+``defix.mini.stop_line_progress_m``  a stop line just past the success line [m]: success also
+                                     needs the ego's front over it, or the ego standing before it
+                                     at red or yellow (absent: none)
+``defix.mini.spot_x``/``_y``         the failure spot [m] (for people and plots)
+``defix.mini.source_log``            the MCAP log it was mined from
+``defix.mini.source_time_s``         the failure's time in that log [s]
+``defix.mini.group``                 the failure group id in ``failures.json``
+==================================== ===============================================================
 """
 
 from __future__ import annotations
@@ -57,6 +60,11 @@ class MiniSpec:
     max_steps: int = DEFAULT_MAX_STEPS
     back_on_route_m: float = 1.0
     forbid: tuple[str, ...] = ()
+    stop_line_progress_m: float = math.nan
+    """Route arc length of the first stop line past the success line, when it lies close
+    enough that the ego meets its light while still fixing (``stage2/mine.py``,
+    ``STOP_LINE_REACH_M``): a pass that then runs that red light has traded one failure for
+    another, so the episode goes on to the line (``nan``: no such line)."""
     spot_x: float = math.nan
     spot_y: float = math.nan
     source_log: str = ""
@@ -160,6 +168,13 @@ class MiniSpec:
                 where,
                 f"{MINI_PREFIX}pass_progress_m ahead of the start, got {spec.pass_progress_m}",
             )
+        if spec.stop_line_progress_m <= spec.pass_progress_m:  # False for nan (none)
+            raise ScenarioError(
+                path,
+                where,
+                f"{MINI_PREFIX}stop_line_progress_m past {MINI_PREFIX}pass_progress_m "
+                f"({spec.pass_progress_m}), got {spec.stop_line_progress_m}",
+            )
         return spec
 
 
@@ -218,13 +233,17 @@ def mini_outcome(
     collided: bool,
     new_events: list[str],
     off_road: bool = False,
+    front_m: float = math.inf,
+    standing_at_red: bool = False,
 ) -> str:
     """How a mini-scenario episode ends at this step: ``""`` (goes on) or the termination.
 
     A collision of any kind ends it (its infraction type, a failure); so does leaving the road
     (``off_road``: over a sidewalk or verge, which a pass through the opposite lane never needs)
     and an infraction the spec forbids; ``"success"`` once the ego's centre is past
-    ``pass_progress_m`` and within ``back_on_route_m`` of its route.
+    ``pass_progress_m`` and within ``back_on_route_m`` of its route, and, where the spec has a
+    stop line just past that, once the ego's front (``front_m``, route arc length) is over it
+    too or the ego stands before it at red or yellow (``standing_at_red``).
     """
     for event in new_events:
         if event.startswith("collision") or event in spec.forbid:
@@ -234,6 +253,8 @@ def mini_outcome(
     if off_road:
         return "off_road"
     if progress_m >= spec.pass_progress_m and distance_to_route_m <= spec.back_on_route_m:
+        if front_m < spec.stop_line_progress_m and not standing_at_red:
+            return ""  # past the actor, not yet past (or held at) the light after it
         return "success"
     return ""
 

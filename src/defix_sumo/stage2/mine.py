@@ -512,22 +512,25 @@ def _network_for(occ: Occurrence, cache: dict[str, NetworkMap | None]) -> Networ
     return cache[occ.net_file]
 
 
-def _success_line_on_route(spec: MiniSpec, route_file: Path, network: NetworkMap) -> MiniSpec:
-    """The spec with its success line moved back to the route's end if it lies past it.
+def _lines_on_route(spec: MiniSpec, route_file: Path, network: NetworkMap) -> MiniSpec:
+    """The spec with its success line on the route, and the stop line just past it if any.
 
     A stuck car within ``PASS_MARGIN_M`` of the route's end put the line beyond it, and the
     mini was refused (one of the 12 quick-loop training routes' five stuck cars, 2026-12-18):
-    the route ends there, so reaching its end past the car is the pass.
+    the route ends there, so reaching its end past the car is the pass. A red light just past
+    the line is part of the mini (``stage2/mini_stop_line.py``).
     """
     from defix_sumo.sim.scenario_file import load_scenario
+    from defix_sumo.stage2.mini_stop_line import spec_through_stop_line
 
     try:
-        length = network.route_length(load_scenario(route_file, network).ego.edges)
+        ego = load_scenario(route_file, network).ego
     except ScenarioError:
         return spec  # _check_mini names what is wrong with the file
-    if spec.pass_progress_m <= length:
-        return spec
-    return replace(spec, pass_progress_m=math.floor(length * 100.0) / 100.0)
+    length = network.route_length(ego.edges)
+    if spec.pass_progress_m > length:
+        spec = replace(spec, pass_progress_m=math.floor(length * 100.0) / 100.0)
+    return spec_through_stop_line(spec, ego, network)
 
 
 def _check_mini(path: Path, network: NetworkMap | None) -> str:
@@ -613,7 +616,7 @@ def mine(
         spec = replace(mini_spec_for(g), source_log=relative_within(occ.log, source_root))
         network = _network_for(occ, networks)
         if network is not None:
-            spec = _success_line_on_route(spec, route_file, network)
+            spec = _lines_on_route(spec, route_file, network)
         twin = next((w for w, ws, wr in written if same_situation(ws, spec, wr, route_file)), None)
         if twin is not None:
             # the same drive as a more frequent group's file: one mini-scenario, two groups

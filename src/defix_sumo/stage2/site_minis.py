@@ -34,6 +34,7 @@ from defix_sumo.sim.network import NetworkMap, RouteGeometry
 from defix_sumo.sim.scenario_file import load_scenario
 from defix_sumo.sim.scenario_kinds import SCENARIO_KINDS
 from defix_sumo.sim.scenario_xml import ScenarioError, write_scenario_file
+from defix_sumo.stage2.mini_stop_line import spec_through_stop_line
 from defix_sumo.stage2.mini_variations import actor_of, derived_set, ego_of
 
 HELD_OUT_SETS = ("short", "long", "val", "val-long")
@@ -192,11 +193,19 @@ def candidate_sites(
 
 
 def site_mini(
-    source: Path, route_file: Path, site: Site, spot_m: float, out: Path, index: int
+    source: Path,
+    route_file: Path,
+    site: Site,
+    spot_m: float,
+    out: Path,
+    index: int,
+    network: NetworkMap,
 ) -> Path:
     """Write the source mini's failure at ``site`` of ``route_file``; returns the path.
 
     ``spot_m``: the episode arc length of the failure spot there (:func:`candidate_sites`).
+    The red light just past the success line, if any, is that route's
+    (``stage2/mini_stop_line.py``).
     """
     src_root = ET.parse(source).getroot()
     src_ego = _ego(src_root, source)
@@ -243,6 +252,7 @@ def site_mini(
             "variation": f"site={route_file.name.split('.')[0]}:{site.key} s={site.s:.1f}m",
         },
     )
+    moved = spec_through_stop_line(moved, load_scenario(route_file, network).ego, network)
     route_id = f"{source.stem.removesuffix('.rou')}_site{index}"
     ET.SubElement(ego, "param", {"key": "defix.route_id", "value": route_id})
     for key, value in moved.to_params().items():
@@ -310,6 +320,9 @@ def site_minis(
         mine = set() if own is None else {placement_of(own)}
         sites = candidate_sites(spec, views, town, held | mine, offset)
         drawn = rng.sample(sites, min(per_mini, len(sites)))
-        return [site_mini(source, f, site, spot, out, k) for k, (f, site, spot) in enumerate(drawn)]
+        return [
+            site_mini(source, f, site, spot, out, k, network)
+            for k, (f, site, spot) in enumerate(drawn)
+        ]
 
     return derived_set(sources, out, seed, network, at_other_sites)
