@@ -7,7 +7,8 @@ lanes needs, to stay behind an ego that brakes as hard as it can, about what SUM
 driver keeps: a reaction time's travel plus the difference of the two braking distances plus
 the minimum gap. Where the start furthest back leaves it less, some seeds start
 the ego in front of a car that runs into it (``short``'s stuck-vehicle ``f022``: 3 of IL's 10
-starts end so, and 4 of 10 no plan passes).
+starts end so, and 4 of 10 no plan passes). ``mine`` now moves such a mini's far start forward
+(``stage2/follower_room.py``); this script finds the minis mined before it that start so.
 
     python benchmarks/follower_gaps.py MINIS_DIR [MINIS_DIR ...]
 
@@ -17,29 +18,14 @@ Prints each such mini with the car, its gap and what it needs; the count per dir
 from __future__ import annotations
 
 import argparse
+import glob
 from pathlib import Path
 
 from defix_sumo.resources import resolve_network
 from defix_sumo.sim.mini_scenario import mini_spec
 from defix_sumo.sim.network import NetworkMap
 from defix_sumo.sim.scenario_file import load_scenario
-
-DECEL_MPS2 = 4.5
-"""SUMO's default passenger-car deceleration [m/s²]."""
-REACTION_S = 1.0
-"""SUMO's default driver reaction time ``tau`` [s]."""
-MIN_GAP_M = 2.5
-"""SUMO's default minimum gap to the car ahead [m]."""
-LOOK_BEHIND_M = 60.0
-"""Cars further behind the start than this are not counted [m]."""
-MOVING_MPS = 0.5
-"""A car slower than this is standing [m/s]."""
-
-
-def stopping_gap_m(speed_mps: float, leader_mps: float = 0.0) -> float:
-    """What a follower at ``speed_mps`` needs behind a car at ``leader_mps`` that brakes [m]."""
-    braking = max(0.0, speed_mps**2 - leader_mps**2) / (2.0 * DECEL_MPS2)
-    return speed_mps * REACTION_S + braking + MIN_GAP_M
+from defix_sumo.stage2.follower_room import followers
 
 
 def short_gaps(path: Path, network: NetworkMap) -> list[tuple[str, float, float, float]]:
@@ -48,17 +34,14 @@ def short_gaps(path: Path, network: NetworkMap) -> list[tuple[str, float, float,
     spec = mini_spec(scenario)
     if spec is None or scenario.surroundings is None:
         return []
-    route = network.route_geometry(scenario.ego.edges)
-    lanes = set(route.lanes)
-    ego_back_s = spec.spot_progress_m - spec.start_max_m - 0.5 * scenario.ego.length_m
+    route = network.route_geometry(scenario.ego.edges, scenario.ego.depart_lane)
+    length = scenario.ego.length_m
+    far_back_m = spec.start_range_m()[0] - 0.5 * length
     found = []
-    for car in scenario.surroundings.vehicles:
-        if car.lane not in lanes or car.edge not in route.edge_start_s:
-            continue
-        gap = ego_back_s - (route.edge_start_s[car.edge] + car.lane_pos_m)
-        need = stopping_gap_m(car.speed_mps, spec.start_speed_mps)
-        if 0.0 <= gap <= LOOK_BEHIND_M and car.speed_mps > MOVING_MPS and gap < need:
-            found.append((car.id, gap, car.speed_mps, need))
+    for f in followers(spec, scenario.surroundings, route, length):
+        gap = far_back_m - f.front_s_m
+        if gap < f.needed_m:
+            found.append((f.car, gap, f.speed_mps, f.needed_m))
     return found
 
 
@@ -68,7 +51,7 @@ def main() -> None:
     args = parser.parse_args()
     network = NetworkMap(resolve_network(None))
     for folder in args.dirs:
-        files = sorted(folder.rglob("*.rou.xml"))
+        files = sorted(Path(f) for f in glob.glob(f"{folder}/**/*.rou.xml", recursive=True))
         hits = 0
         for path in files:
             cars = short_gaps(path, network)

@@ -140,59 +140,12 @@ def test_a_mini_with_surroundings_runs_the_same_twice(town: NetworkMap, mined: P
     assert runs[0] == runs[1]
 
 
-# A mini whose logged car comes up behind the ego's depart position at 7.7 m/s: SUMO's
-# follower gap refuses a standing ego there (short_24's stuck-vehicle failure, trimmed).
-EGO_PARAMS = {
-    "defix.role": "ego",
-    "defix.route_id": "mini_queued_behind",
-    "defix.mini.failure": "agent_blocked",
-    "defix.mini.spot_progress_m": "38.49",
-    "defix.mini.pass_progress_m": "65",
-    "defix.mini.scenario_kind": "stuck_vehicle",
-    "defix.mini.actor": "stuck_vehicle_0",
-    "defix.mini.start_min_m": "3.39",
-    "defix.mini.start_max_m": "10.39",
-    "defix.mini.start_speed_mps": "0",
-    "defix.mini.max_steps": "250",
-    "defix.mini.spot_x": "484.01",
-    "defix.mini.spot_y": "171.75",
-}
-QUEUED_BEHIND_MINI = """<?xml version="1.0" encoding="UTF-8"?>
-<routes>
-    <vType id="ego_car" vClass="passenger" length="4.6" width="1.9" sigma="0" />
-    <vType id="adversary_car" vClass="passenger" length="4.6" width="1.9" sigma="0" />
-    <vehicle id="ego" type="ego_car" depart="0" departPos="10.0" departLane="1">
-        <route edges="c3r1_c2r1 c2r1_c2r2" />
-        EGO_PARAMS
-    </vehicle>
-    <vehicle id="stuck_vehicle_0" type="adversary_car" depart="0" departPos="50.0" departLane="1">
-        <route edges="c3r1_c2r1" />
-        <param key="defix.kind" value="stuck_vehicle" />
-    </vehicle>
-    <param key="defix.surroundings.time_s" value="5.550" />
-    <param key="defix.surroundings.ego_x" value="491.713" />
-    <param key="defix.surroundings.ego_y" value="171.750" />
-    <param key="defix.surroundings.ego_progress_m" value="30.787" />
-    <vehicle id="bg_v21" type="DEFAULT_VEHTYPE" depart="0" departLane="1" departPos="16.010"
-             departSpeed="7.720">
-        <route edges="c3r1_c2r1 c2r1_c1r1 c1r1_c1r2" />
-        <param key="defix.role" value="surrounding" />
-        <param key="defix.lane" value="c3r1_c2r1_1" />
-        <param key="defix.pose" value="508.990 171.750 -3.1416" />
-    </vehicle>
-</routes>
-""".replace(
-    "EGO_PARAMS",
-    "\n        ".join(f'<param key="{k}" value="{v}" />' for k, v in EGO_PARAMS.items()),
-)
-
-
 def test_a_mini_starts_when_its_logged_traffic_blocks_the_depart_position(
     town: NetworkMap, tmp_path: Path
 ) -> None:
     """The ego takes a free place on its first lane, is moved to its start, the car is kept."""
     path = tmp_path / "queued_behind.rou.xml"
-    path.write_text(QUEUED_BEHIND_MINI)
+    path.write_text(kit.QUEUED_BEHIND_MINI)
     scenario = load_scenario(path, town)
     for seed in (0, 1):
         episode = kit.start_mini(town, scenario, seed)

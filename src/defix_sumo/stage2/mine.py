@@ -533,6 +533,24 @@ def _lines_on_route(spec: MiniSpec, route_file: Path, network: NetworkMap) -> Mi
     return spec_through_stop_line(spec, ego, network)
 
 
+def _room_for_followers(
+    spec: MiniSpec, around: Surroundings, route_file: Path, network: NetworkMap
+) -> tuple[MiniSpec, list[str]]:
+    """The spec with starts that leave logged cars behind them room to stop, and notes.
+
+    ``stage2/follower_room.py``; a note per car the nearest start still crowds.
+    """
+    from defix_sumo.sim.scenario_file import load_scenario
+    from defix_sumo.stage2.follower_room import start_with_follower_room
+
+    try:
+        ego = load_scenario(route_file, network).ego
+    except ScenarioError:
+        return spec, []  # _check_mini names what is wrong with the file
+    route = network.route_geometry(ego.edges, ego.depart_lane)
+    return start_with_follower_room(spec, around, route, ego.length_m)
+
+
 def _check_mini(path: Path, network: NetworkMap | None) -> str:
     """Why a written mini cannot run (``""``: it can), read as every consumer reads it."""
     from defix_sumo.sim.mini_scenario import mini_spec
@@ -623,6 +641,7 @@ def mine(
             g.mini_scenario, g.shares_mini_with = twin.mini_scenario, twin.group
             continue
         target = out_dir / f"{g.group}.rou.xml"
+        situation = spec  # what the next groups are matched against (before any narrowing)
         around = start_snapshot(Path(occ.log), spec, occ.time_s)
         if around is None:
             skipped.append(f"{g.group}: its log has no /surroundings; the mini draws fresh traffic")
@@ -630,6 +649,8 @@ def mine(
             around, misfits = fit_to_network(around, network, f"{target.name}")
             skipped.extend(misfits)
             skipped.extend(f"{target.name}: {why}" for why in around.skipped)
+            spec, tight = _room_for_followers(spec, around, route_file, network)
+            skipped.extend(f"{target.name}: {why}" for why in tight)
         write_mini_scenario(route_file, spec, target, f"mini_{g.group}", around)
         problem = _check_mini(target, network)
         if problem:
@@ -639,7 +660,7 @@ def mine(
             target.unlink(missing_ok=True)
             continue
         g.mini_scenario = target.name
-        written.append((g, spec, route_file))
+        written.append((g, situation, route_file))
     atomic_write_json(
         out_dir / "failures.json",
         {
