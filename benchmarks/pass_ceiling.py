@@ -72,15 +72,26 @@ def _queue_ahead(ego, stuck_id: str) -> bool:  # noqa: ANN001
     return False
 
 
-LIGHT_BRAKE_M = 20.0
-"""Back in its lane, a plan brakes for a red or yellow light whose stop line is this close [m]
-(a mini may hold the light just past its success line, ``stage2/mini_stop_line.py``): from the
-7-8 m/s a pass leaves at, braking stops within about 10 m, with one 0.25 s decision of delay."""
+LIGHT_DECEL_MPS2 = 4.0
+"""The deceleration a plan counts on when it brakes for a light [m/s²]."""
+LIGHT_MARGIN_M = 3.0
+"""...and the gap to the stop line it keeps [m]."""
 
 
 def _stop_for_light(state) -> bool:  # noqa: ANN001
+    """A red or yellow light ahead, its stop line within the distance braking now needs.
+
+    A mini may hold the light just past its success line (``stage2/mini_stop_line.py``). Braking
+    only that late leaves the ego the stretch before it to get back into its lane: braked at
+    once after a pass, it stood half in the opposite lane, which is not a success. Braking
+    distance plus one decision period's travel (0.25 s at 4 Hz, as the plans decide) plus the
+    margin.
+    """
     light = state.next_tls
-    return light is not None and light.is_red_or_yellow and light.distance_m <= LIGHT_BRAKE_M
+    if light is None or not light.is_red_or_yellow:
+        return False
+    v = state.ego.speed
+    return light.distance_m <= v * v / (2.0 * LIGHT_DECEL_MPS2) + 0.25 * v + LIGHT_MARGIN_M
 
 
 class WaitThenPass:

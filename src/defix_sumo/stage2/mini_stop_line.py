@@ -30,7 +30,8 @@ from defix_sumo.stage2.mini_variations import ego_of, param_elements, set_param
 STOP_LINE_REACH_M = 30.0
 """A stop line at most this far past the success line belongs to the mini [m]: about 4 s at the
 7 m/s the ego drives off at, while its actor is still in the raster and the classifier still
-hands the policy the wheel; the training minis' other lights lie 41-86 m on."""
+hands the policy the wheel (`short`'s `f006`: 11 m, `f023` and `f044`: 26 m; the static-obstacle
+training minis' next lights lie 41-86 m on)."""
 
 
 def through_stop_line(
