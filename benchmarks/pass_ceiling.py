@@ -81,7 +81,7 @@ LIGHT_MARGIN_M = 3.0
 def _stop_for_light(state) -> bool:  # noqa: ANN001
     """A red or yellow light ahead, its stop line within the distance braking now needs.
 
-    A mini may hold the light just past its success line (``stage2/mini_stop_line.py``). Braking
+    A mini may hold the light just past its success line (``mine.through_stop_line``). Braking
     only that late leaves the ego the stretch before it to get back into its lane: braked at
     once after a pass, it stood half in the opposite lane, which is not a success. Braking
     distance plus one decision period's travel (0.25 s at 4 Hz, as the plans decide) plus the

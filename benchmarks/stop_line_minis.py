@@ -1,6 +1,6 @@
 """Copy a folder of minis, giving each the red light just past its success line, if any.
 
-``mine`` and the site minis now write that light into a mini (``stage2/mini_stop_line.py``);
+``mine`` and the site minis now write that light into a mini (``stage2/mine.through_stop_line``);
 minis mined before it have none. This copies a tree of them (``MINIS/SET/KIND/*.rou.xml``, as
 ``benchmarks/stage2_targets.sh`` reads it) so the same failures can be trained and evaluated
 with and without the light:

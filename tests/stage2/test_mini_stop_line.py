@@ -1,4 +1,4 @@
-"""A red light just past a mini's success line is part of the mini (stage2/mini_stop_line.py)."""
+"""A red light just past a mini's success line is part of the mini (mine.through_stop_line)."""
 
 from __future__ import annotations
 
@@ -20,11 +20,8 @@ from defix_sumo.sim.mini_scenario import MiniSpec, mini_spec  # noqa: E402
 from defix_sumo.sim.network import NetworkMap  # noqa: E402
 from defix_sumo.sim.scenario_file import load_scenario  # noqa: E402
 from defix_sumo.sim.scenario_xml import ScenarioError  # noqa: E402
-from defix_sumo.stage2.mini_stop_line import (  # noqa: E402
-    STOP_LINE_REACH_M,
-    add_stop_line,
-    through_stop_line,
-)
+from defix_sumo.stage2.mine import STOP_LINE_REACH_M, through_stop_line  # noqa: E402
+from defix_sumo.stage2.mini_stop_line import add_stop_line  # noqa: E402
 
 ARTERIAL_STOP_LINE_M = 161.5
 """The arterial's signal on the route ``ARTERIAL c1r2_c2r2``: the end of its first edge [m]."""

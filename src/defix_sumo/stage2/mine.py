@@ -49,6 +49,7 @@ from defix_sumo.sim.surroundings_file import (
 
 if TYPE_CHECKING:
     from defix_sumo.sim.network import NetworkMap
+    from defix_sumo.sim.scenario_model import EgoSpec
 
 logger = logging.getLogger(__name__)
 
@@ -360,6 +361,50 @@ def episode_limit(start_max_m: float, past_spot_m: float, yield_s: float = 0.0) 
     return max(DEFAULT_MAX_STEPS, math.ceil(round(needed_s / STEP_S, 6)))
 
 
+STOP_LINE_REACH_M = 30.0
+"""A stop line at most this far past the success line belongs to the mini [m]: about 4 s at the
+7 m/s the ego drives off at, while its actor is still in the raster and the classifier still
+hands the policy the wheel (`short`'s `f006`: 11 m, `f023` and `f044`: 26 m; the static-obstacle
+training minis' next lights lie 41-86 m on)."""
+
+
+def through_stop_line(
+    spec: MiniSpec, stop_lines_m: Iterable[float], yield_s: float = 0.0
+) -> MiniSpec:
+    """``spec`` with the first stop line within reach past its success line, if there is one.
+
+    A pass that then runs the red light there has traded one failure for another (docs/results.md,
+    "Red lights just past the success line"), so the mini holds that light
+    (``defix.mini.stop_line_progress_m``): it forbids red lights and succeeds once the ego's front
+    is over the line or the ego stands before it at red or yellow
+    (:func:`defix_sumo.sim.mini_scenario.mini_outcome`).
+
+    ``stop_lines_m``: the route's stop lines (arc lengths [m], as the world's route geometry
+    gives them). The episode limit grows to cover the drive to that line
+    (:func:`episode_limit`, ``yield_s`` as there). A spec whose route has
+    no line in reach gets none (a site mini copies its source's params from another route).
+    """
+    reach = (spec.pass_progress_m, spec.pass_progress_m + STOP_LINE_REACH_M)
+    ahead = [s for s in stop_lines_m if reach[0] < s <= reach[1]]
+    if not ahead:
+        return replace(spec, stop_line_progress_m=math.nan)
+    line = round(min(ahead), 2)
+    needed = episode_limit(spec.start_max_m, line - spec.spot_progress_m, yield_s)
+    forbid = spec.forbid if "red_light" in spec.forbid else (*spec.forbid, "red_light")
+    return replace(
+        spec, stop_line_progress_m=line, forbid=forbid, max_steps=max(spec.max_steps, needed)
+    )
+
+
+def spec_through_stop_line(spec: MiniSpec, ego: EgoSpec, network: NetworkMap) -> MiniSpec:
+    """:func:`through_stop_line` on the stop lines of ``ego``'s route, as the world sees them."""
+    geometry = network.route_geometry(ego.edges, ego.depart_lane)
+    kind = SCENARIO_KINDS.get(spec.scenario_kind)
+    return through_stop_line(
+        spec, (s.s_m for s in geometry.stop_lines), kind.yield_s if kind else 0.0
+    )
+
+
 def _yield_s(scenario_kind: str) -> float:
     kind = SCENARIO_KINDS.get(scenario_kind)
     return kind.yield_s if kind is not None else 0.0
@@ -518,10 +563,9 @@ def _lines_on_route(spec: MiniSpec, route_file: Path, network: NetworkMap) -> Mi
     A stuck car within ``PASS_MARGIN_M`` of the route's end put the line beyond it, and the
     mini was refused (one of the 12 quick-loop training routes' five stuck cars, 2026-12-18):
     the route ends there, so reaching its end past the car is the pass. A red light just past
-    the line is part of the mini (``stage2/mini_stop_line.py``).
+    the line is part of the mini (:func:`through_stop_line`).
     """
     from defix_sumo.sim.scenario_file import load_scenario
-    from defix_sumo.stage2.mini_stop_line import spec_through_stop_line
 
     try:
         ego = load_scenario(route_file, network).ego

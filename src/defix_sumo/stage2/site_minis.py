@@ -34,7 +34,7 @@ from defix_sumo.sim.network import NetworkMap, RouteGeometry
 from defix_sumo.sim.scenario_file import load_scenario
 from defix_sumo.sim.scenario_kinds import SCENARIO_KINDS
 from defix_sumo.sim.scenario_xml import ScenarioError, write_scenario_file
-from defix_sumo.stage2.mini_stop_line import spec_through_stop_line
+from defix_sumo.stage2.mine import spec_through_stop_line
 from defix_sumo.stage2.mini_variations import actor_of, derived_set, ego_of
 
 HELD_OUT_SETS = ("short", "long", "val", "val-long")
@@ -205,7 +205,7 @@ def site_mini(
 
     ``spot_m``: the episode arc length of the failure spot there (:func:`candidate_sites`).
     The red light just past the success line, if any, is that route's
-    (``stage2/mini_stop_line.py``).
+    (:func:`defix_sumo.stage2.mine.through_stop_line`).
     """
     src_root = ET.parse(source).getroot()
     src_ego = _ego(src_root, source)
