@@ -302,13 +302,15 @@ def test_a_success_line_past_the_routes_end_is_moved_to_it(town: NetworkMap) -> 
     from dataclasses import replace
 
     from defix_sumo.resources import project_root
-    from defix_sumo.stage2.mine import _lines_on_route
+    from defix_sumo.stage2.mine import _lines_on_route, _route_of
 
     path = project_root() / "routes" / "mini" / "stuck_arterial.rou.xml"
     scenario = load_scenario(path, town)
     spec = mini_spec(scenario)
     assert spec is not None
     length = town.route_length(scenario.ego.edges)
-    assert _lines_on_route(spec, path, town) == spec
-    beyond = _lines_on_route(replace(spec, pass_progress_m=length + 4.1), path, town)
+    route = _route_of(path, town)
+    assert route is not None
+    assert _lines_on_route(spec, route, town) == spec
+    beyond = _lines_on_route(replace(spec, pass_progress_m=length + 4.1), route, town)
     assert length - 0.01 <= beyond.pass_progress_m <= length

@@ -46,9 +46,10 @@ from defix_sumo.sim.surroundings_file import (
     fit_to_network,
     to_elements,
 )
+from defix_sumo.stage2.follower_room import start_with_follower_room
 
 if TYPE_CHECKING:
-    from defix_sumo.sim.network import NetworkMap
+    from defix_sumo.sim.network import NetworkMap, RouteGeometry
     from defix_sumo.sim.scenario_model import EgoSpec
 
 logger = logging.getLogger(__name__)
@@ -398,11 +399,12 @@ def through_stop_line(
 
 def spec_through_stop_line(spec: MiniSpec, ego: EgoSpec, network: NetworkMap) -> MiniSpec:
     """:func:`through_stop_line` on the stop lines of ``ego``'s route, as the world sees them."""
-    geometry = network.route_geometry(ego.edges, ego.depart_lane)
-    kind = SCENARIO_KINDS.get(spec.scenario_kind)
-    return through_stop_line(
-        spec, (s.s_m for s in geometry.stop_lines), kind.yield_s if kind else 0.0
-    )
+    return _through_route_stop_line(spec, network.route_geometry(ego.edges, ego.depart_lane))
+
+
+def _through_route_stop_line(spec: MiniSpec, route: RouteGeometry) -> MiniSpec:
+    stop_lines = (s.s_m for s in route.stop_lines)
+    return through_stop_line(spec, stop_lines, _yield_s(spec.scenario_kind))
 
 
 def _yield_s(scenario_kind: str) -> float:
@@ -557,7 +559,24 @@ def _network_for(occ: Occurrence, cache: dict[str, NetworkMap | None]) -> Networ
     return cache[occ.net_file]
 
 
-def _lines_on_route(spec: MiniSpec, route_file: Path, network: NetworkMap) -> MiniSpec:
+def _route_of(route_file: Path, network: NetworkMap) -> tuple[EgoSpec, RouteGeometry] | None:
+    """The ego of a mined drive's route file and its route as the world lays it out.
+
+    Read once per mini for its success line, its light and its starts; ``None`` when the file
+    does not read (``_check_mini`` names what is wrong with it).
+    """
+    from defix_sumo.sim.scenario_file import load_scenario
+
+    try:
+        ego = load_scenario(route_file, network).ego
+    except ScenarioError:
+        return None
+    return ego, network.route_geometry(ego.edges, ego.depart_lane)
+
+
+def _lines_on_route(
+    spec: MiniSpec, route: tuple[EgoSpec, RouteGeometry], network: NetworkMap
+) -> MiniSpec:
     """The spec with its success line on the route, and the stop line just past it if any.
 
     A stuck car within ``PASS_MARGIN_M`` of the route's end put the line beyond it, and the
@@ -565,34 +584,11 @@ def _lines_on_route(spec: MiniSpec, route_file: Path, network: NetworkMap) -> Mi
     the route ends there, so reaching its end past the car is the pass. A red light just past
     the line is part of the mini (:func:`through_stop_line`).
     """
-    from defix_sumo.sim.scenario_file import load_scenario
-
-    try:
-        ego = load_scenario(route_file, network).ego
-    except ScenarioError:
-        return spec  # _check_mini names what is wrong with the file
+    ego, geometry = route
     length = network.route_length(ego.edges)
     if spec.pass_progress_m > length:
         spec = replace(spec, pass_progress_m=math.floor(length * 100.0) / 100.0)
-    return spec_through_stop_line(spec, ego, network)
-
-
-def _room_for_followers(
-    spec: MiniSpec, around: Surroundings, route_file: Path, network: NetworkMap
-) -> tuple[MiniSpec, list[str]]:
-    """The spec with starts that leave logged cars behind them room to stop, and notes.
-
-    ``stage2/follower_room.py``; a note per car the nearest start still crowds.
-    """
-    from defix_sumo.sim.scenario_file import load_scenario
-    from defix_sumo.stage2.follower_room import start_with_follower_room
-
-    try:
-        ego = load_scenario(route_file, network).ego
-    except ScenarioError:
-        return spec, []  # _check_mini names what is wrong with the file
-    route = network.route_geometry(ego.edges, ego.depart_lane)
-    return start_with_follower_room(spec, around, route, ego.length_m)
+    return _through_route_stop_line(spec, geometry)
 
 
 def _check_mini(path: Path, network: NetworkMap | None) -> str:
@@ -677,8 +673,9 @@ def mine(
             continue
         spec = replace(mini_spec_for(g), source_log=relative_within(occ.log, source_root))
         network = _network_for(occ, networks)
-        if network is not None:
-            spec = _lines_on_route(spec, route_file, network)
+        route = _route_of(route_file, network) if network is not None else None
+        if route is not None and network is not None:
+            spec = _lines_on_route(spec, route, network)
         twin = next((w for w, ws, wr in written if same_situation(ws, spec, wr, route_file)), None)
         if twin is not None:
             # the same drive as a more frequent group's file: one mini-scenario, two groups
@@ -693,7 +690,9 @@ def mine(
             around, misfits = fit_to_network(around, network, f"{target.name}")
             skipped.extend(misfits)
             skipped.extend(f"{target.name}: {why}" for why in around.skipped)
-            spec, tight = _room_for_followers(spec, around, route_file, network)
+        if around is not None and route is not None:
+            # starts that leave the logged cars behind them room to stop (stage2/follower_room)
+            spec, tight = start_with_follower_room(spec, around, route[1], route[0].length_m)
             skipped.extend(f"{target.name}: {why}" for why in tight)
         write_mini_scenario(route_file, spec, target, f"mini_{g.group}", around)
         problem = _check_mini(target, network)
