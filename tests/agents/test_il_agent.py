@@ -180,17 +180,25 @@ def test_every_runtime_applies_the_speed_window(tmp_path: Path, runtime: str) ->
 
 
 @pytest.mark.parametrize("runtime", RUNTIMES)
-def test_every_runtime_with_features_gives_the_eager_nets_logits_and_features(
+def test_every_runtime_gives_the_eager_nets_logits_and_features_in_one_forward(
     ckpt: tuple[Path, BrakeNet], runtime: str
 ) -> None:
-    """The DeFIX agent's one forward a step: the same logit as the plain graph, and the fused
-    features the classifier head and the RL policies read."""
+    """The IL agent's one graph: the logit a graph without features gives, to the bit (so IL's
+    decisions are those of the plain net), and the fused features the classifier head and the RL
+    policies read."""
     path, net = ckpt
-    agent = ILAgent(path, runtime=runtime, with_features=True)
-    plain = ILAgent(path, runtime=runtime)
-    assert agent.runtime == plain.runtime == runtime
-    inp = _inputs(np.random.default_rng(11))
-    logit, features = agent.logits_and_features(inp)
+    agent = ILAgent(path, runtime=runtime)
+    assert agent.runtime == runtime
+    plain = il_runtime.compile_forward(
+        net.for_inference(), agent._raster_shape, torch.device("cpu"), runtime
+    )
+    assert plain.runtime == runtime
+    rng = np.random.default_rng(11)
+    for _ in range(20):
+        inp = _inputs(rng)
+        logit, features = agent.logits_and_features(inp)
+        assert np.array_equal(np.float32([logit]), plain.logits(*agent._arrays([inp])))
+        assert agent.decide_from_logit(logit) == agent.decide(inp)
     with torch.no_grad():
         want = net.features(
             torch.from_numpy(inp.raster[None]),
@@ -199,9 +207,8 @@ def test_every_runtime_with_features_gives_the_eager_nets_logits_and_features(
         )[0].numpy()
     assert features.shape == (704,)
     np.testing.assert_allclose(features, want, atol=1e-5)
-    assert agent.decide_from_logit(logit) == plain.decide(inp)
     assert float(il_runtime.sigmoid(np.array([logit]))[0]) == pytest.approx(
         _expected_proba(net, inp), abs=1e-5
     )
     with pytest.raises(RuntimeError, match="with_features"):
-        plain.logits_and_features(inp)
+        plain.logits_and_features(*agent._arrays([inp]))

@@ -257,3 +257,40 @@ def test_a_classifiers_operating_point_is_part_of_its_key_and_resume_state_is_no
     assert save("class.pt", {"class_margins": [0.0, 3.4]}) != save(
         "class2.pt", {"class_margins": [0.0, 3.5]}
     )
+
+
+DEFIX = AgentSpec("defix", "models/il/best.pt", (("library", str(ROOT / "models" / "defix")),))
+
+
+def test_a_defix_run_that_il_drove_throughout_is_the_il_agents_run(tmp_path: Path) -> None:
+    """The IL row of Table II reuses the DeFIX runs in which IL decided every step
+    (``evaluate.il_stand_in``), and what it reuses is what driving IL gives, to the digit."""
+    il = AgentSpec("il", "models/il/best.pt")
+    defix = evaluate.evaluate(_request(tmp_path, "defix", agent=DEFIX, record=False))
+    assert set(defix["routes"][0]["driven_by_policy"]) == {"il"}  # the switch never handed over
+    reused = evaluate.evaluate(_request(tmp_path, "il", agent=il, record=False))
+    assert reused["runs"] == {"resumed": 0, "reused": 1, "driven": 0}
+    driven = evaluate.evaluate(
+        _request(tmp_path, "il_driven", agent=il, record=False, cache_dir=None)
+    )
+    assert driven["runs"]["driven"] == 1
+
+    def without_wall_time(entry: dict[str, Any]) -> dict[str, Any]:
+        return {k: v for k, v in entry.items() if k != "wall_s"}
+
+    assert without_wall_time(reused["routes"][0]) == without_wall_time(driven["routes"][0])
+
+
+def test_only_a_defix_run_without_a_policy_or_kept_files_stands_in_for_il() -> None:
+    inputs = evaluate.RunInputs({}, {}, "r", "n", "short", 0, ())
+    il_alone = {"driven_by_policy": {"il": {"m": 10.0, "steps": 100}}}
+    handed_over = {
+        "driven_by_policy": {"il": {"m": 9.0, "steps": 90}, "rl:x": {"m": 1.0, "steps": 10}}
+    }
+    stand_in = evaluate.il_stand_in(DEFIX, inputs, il_alone)
+    assert stand_in is not None
+    assert stand_in.agent == eval_cache.agent_key(AgentSpec("il", "models/il/best.pt"))
+    assert replace(stand_in, agent={}) == inputs
+    assert evaluate.il_stand_in(DEFIX, inputs, handed_over) is None
+    assert evaluate.il_stand_in(DEFIX, replace(inputs, keeps=("log",)), il_alone) is None
+    assert evaluate.il_stand_in(AgentSpec("il", "models/il/best.pt"), inputs, il_alone) is None

@@ -336,9 +336,7 @@ def test_a_feature_head_classifier_drives_on_one_il_forward_a_step(tmp_path: Pat
     for o, d in zip(steps[2:], got[2:], strict=True):
         assert alone.decide(o) == d
     np.testing.assert_allclose(
-        alone.q_values_from_features(
-            steps[0], ILAgent(il, with_features=True).logits_and_features(steps[0])[1]
-        ),
+        alone.q_values_from_features(steps[0], ILAgent(il).logits_and_features(steps[0])[1]),
         alone.q_values(steps[0]),
         atol=1e-4,
     )

@@ -76,7 +76,7 @@ class DefixAgent:
         )
         from defix_sumo.agents.dqn import RLAgent
         from defix_sumo.agents.il_agent import ILAgent
-        from defix_sumo.agents.il_runtime import compile_forward
+        from defix_sumo.agents.il_runtime import cached_forward
         from defix_sumo.agents.policy_classifier import (
             HEAD_KIND,
             KIND,
@@ -103,7 +103,6 @@ class DefixAgent:
             il_checkpoint,
             raster_channels=CHANNELS,
             raster_shape=RasterConfig().shape,
-            with_features=self.shared_features,
         )
         lib = PolicyLibrary(Path(library))
         il_fingerprint = ""
@@ -121,9 +120,11 @@ class DefixAgent:
         else:
             model = build_model(ckpt, expected_raster_channels=CHANNELS)
             assert isinstance(model, PolicyClassifierNet)
-            # the IL agent's runtime (ONNX Runtime when it works) for the classifier too
-            self._vote_forward = compile_forward(
-                model.eval().for_inference(), RasterConfig().shape, torch.device("cpu")
+            # the IL agent's runtime (ONNX Runtime when it works) for the classifier too,
+            # compiled once per process and file version (~0.35 s of every route's agent)
+            net = model.eval()
+            self._vote_forward = cached_forward(
+                classifier_checkpoint, net.for_inference, RasterConfig().shape, torch.device("cpu")
             )
         self.class_names = list(model.class_names)
         self.policies = [

@@ -297,6 +297,31 @@ def policy_from_il(
     return policy
 
 
+_LOADED: dict[tuple[str, int, int], tuple[DQNPolicyNet, Any]] = {}
+"""Policy nets a process has loaded, by checkpoint file version (:func:`_loaded_policy`)."""
+_LOADED_SIZE = 16
+
+
+def _loaded_policy(checkpoint_path: str | os.PathLike[str]) -> tuple[DQNPolicyNet, Any]:
+    """A ``dqn_policy`` checkpoint's net in eval mode, loaded once per process and file version.
+
+    ``evaluate`` builds a fresh DeFIX agent, and so every library policy, for each route it
+    drives (~0.08 s a policy). The agents share the net: its decisions read it, nothing trains
+    it here (the compiled IL features it is given are the same for every agent of the file).
+    """
+    from defix_sumo.agents.checkpoint import load_model
+
+    stat = os.stat(checkpoint_path)
+    key = (str(Path(checkpoint_path).resolve()), stat.st_mtime_ns, stat.st_size)
+    if key not in _LOADED:
+        model, ckpt = load_model(checkpoint_path, KIND)
+        assert isinstance(model, DQNPolicyNet)
+        if len(_LOADED) >= _LOADED_SIZE:
+            _LOADED.pop(next(iter(_LOADED)))
+        _LOADED[key] = (model.eval(), ckpt)
+    return _LOADED[key]
+
+
 class RLAgent:
     """A trained DQN policy driving from sensors alone; each action held ``decision_period`` steps.
 
@@ -319,12 +344,9 @@ class RLAgent:
         kind: str | None = None,
     ) -> None:
         from defix_sumo.agents.base import ACTION_DECISIONS
-        from defix_sumo.agents.checkpoint import load_model
 
-        model, ckpt = load_model(checkpoint_path, KIND)
-        assert isinstance(model, DQNPolicyNet)
-        self.model = model.eval()
-        self.checkpoint = ckpt
+        self.model, self.checkpoint = _loaded_policy(checkpoint_path)
+        ckpt = self.checkpoint
         self.policy_name = name
         self.name = f"rl:{name}"
         self.kind = kind

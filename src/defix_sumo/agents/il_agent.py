@@ -10,20 +10,69 @@ from __future__ import annotations
 import logging
 import os
 from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
 
 import numpy as np
 import torch
 
 from defix_sumo.agents.base import Decision, SensorObservation
-from defix_sumo.agents.checkpoint import load_model
+from defix_sumo.agents.checkpoint import Checkpoint, load_model
 from defix_sumo.agents.il_net import KIND, BrakeNet
 from defix_sumo.agents.il_runtime import cached_forward, sigmoid
 
 logger = logging.getLogger(__name__)
 
+_LOADED: dict[tuple[object, ...], tuple[BrakeNet, Checkpoint]] = {}
+"""Inference nets a process has loaded, by checkpoint file version (see :func:`_inference_net`)."""
+_LOADED_SIZE = 4
+
+
+def _inference_net(
+    checkpoint_path: str | os.PathLike[str],
+    device: torch.device,
+    expected_kwargs: dict[str, Any] | None,
+    raster_channels: Sequence[str] | None,
+) -> tuple[BrakeNet, Checkpoint]:
+    """The checkpoint's net, BatchNorm folded, loaded once per process and file version.
+
+    ``evaluate`` builds a fresh agent for every route it drives; loading and folding the net
+    took ~0.15 s of each (the compiled forward is cached apart, ``il_runtime.cached_forward``).
+    The net is never trained or changed in place here, so the agents of one process share it.
+    A checkpoint rewritten in place (new mtime or size) is loaded afresh.
+    """
+    stat = os.stat(checkpoint_path)
+    key = (
+        str(Path(checkpoint_path).resolve()),
+        stat.st_mtime_ns,
+        stat.st_size,
+        str(device),
+        repr(expected_kwargs),
+        tuple(raster_channels) if raster_channels is not None else None,
+    )
+    if key not in _LOADED:
+        model, ckpt = load_model(
+            checkpoint_path,
+            KIND,
+            expected_kwargs=expected_kwargs,
+            expected_raster_channels=raster_channels,
+            map_location=device,
+        )
+        assert isinstance(model, BrakeNet)
+        if len(_LOADED) >= _LOADED_SIZE:
+            _LOADED.pop(next(iter(_LOADED)))
+        _LOADED[key] = (model.to(device).eval().for_inference(), ckpt)
+    return _LOADED[key]
+
 
 class ILAgent:
     """Brake decisions from a :class:`~defix_sumo.agents.il_net.BrakeNet` checkpoint.
+
+    The net runs as one graph with two outputs, the brake logit and the fused features
+    (:meth:`logits_and_features`), wherever it runs: alone, inside the DeFIX agent (whose
+    classifier and policies read the features) or under an RL policy. So a DeFIX drive in which
+    IL decided every step *is* this agent's drive, by construction, and the evaluation cache
+    keeps it as one (``runtime/evaluate.il_stand_in``).
 
     Args:
         checkpoint_path: a checkpoint of kind ``"il_brake_net"`` (e.g. ``train_il``'s best.pt).
@@ -35,8 +84,6 @@ class ILAgent:
         raster_shape: ``(C, H, W)`` of that sensor, checked the same way.
         runtime: ``auto`` (ONNX Runtime, else TorchScript, else eager; ``$DEFIX_SUMO_IL_RUNTIME``
             pins one) or one of :data:`~defix_sumo.agents.il_runtime.RUNTIMES`; see that module.
-        with_features: compile the graph with the fused features as a second output
-            (:meth:`logits_and_features`; the DeFIX agent's classifier and policies read them).
     """
 
     name = "il"
@@ -53,7 +100,6 @@ class ILAgent:
         raster_channels: Sequence[str] | None = None,
         raster_shape: Sequence[int] | None = None,
         runtime: str = "auto",
-        with_features: bool = False,
     ) -> None:
         if not 0.0 <= threshold <= 1.0:
             raise ValueError(f"threshold must be in [0, 1], got {threshold}")
@@ -63,16 +109,10 @@ class ILAgent:
         if raster_shape is not None:
             c, h, w = (int(v) for v in raster_shape)
             expected = {"in_channels": c, "image_size": [h, w]}
-        model, ckpt = load_model(
-            checkpoint_path,
-            KIND,
-            expected_kwargs=expected,
-            expected_raster_channels=raster_channels,
-            map_location=self.device,
+        self.model, self.checkpoint = _inference_net(
+            checkpoint_path, self.device, expected, raster_channels
         )
-        assert isinstance(model, BrakeNet)
-        self.model: BrakeNet = model.to(self.device).eval().for_inference()
-        self.checkpoint = ckpt
+        ckpt = self.checkpoint
         self.raster_channels = ckpt.raster_channels
         self._raster_shape = (self.model.in_channels, *self.model.image_size)
         forward = cached_forward(
@@ -81,7 +121,7 @@ class ILAgent:
             self._raster_shape,
             self.device,
             runtime,
-            with_features=with_features,
+            with_features=True,
         )
         self._forward = forward
         self.runtime = forward.runtime
@@ -129,7 +169,7 @@ class ILAgent:
         return sigmoid(self._forward.logits(*self._arrays(batch)))
 
     def logits_and_features(self, inputs: SensorObservation) -> tuple[float, np.ndarray]:
-        """One forward: the brake logit and the fused features ``[704]`` (``with_features``)."""
+        """One forward: the brake logit and the fused features ``[704]``."""
         logits, features = self._forward.logits_and_features(*self._arrays([inputs]))
         return float(logits[0]), features[0]
 

@@ -137,10 +137,35 @@ def run_eval_job(job: EvalJob) -> dict[str, Any]:
     entry = result.to_json()
     atomic_write_json(out / "routes" / f"{key}.json", entry)
     if job.cache_dir and job.run_inputs is not None and not entry.get("failed"):
-        EvalCache(Path(job.cache_dir)).store(
-            job_digest(job.run_inputs), job.run_inputs, entry, job.files
-        )
+        cache = EvalCache(Path(job.cache_dir))
+        cache.store(job_digest(job.run_inputs), job.run_inputs, entry, job.files)
+        if (il_run := il_stand_in(job.agent, job.run_inputs, entry)) is not None:
+            cache.store(job_digest(il_run), il_run, entry, job.files)
     return entry
+
+
+def il_stand_in(agent: AgentSpec, inputs: RunInputs, entry: dict[str, Any]) -> RunInputs | None:
+    """The IL agent's run that a DeFIX run was, when IL decided every one of its steps.
+
+    Until the switch first hands over, the DeFIX agent *is* its IL agent: the same net on the
+    same graph (``ILAgent``), deciding from the same sensor inputs in the same simulation, and
+    the classifier's votes move nothing. A DeFIX run whose ``driven_by_policy`` holds IL alone is
+    therefore the IL agent's run of that route and seed, to the digit (result for result the
+    same: ``tests/runtime/test_eval_cache.py``), and is kept under the IL agent's key too, so the
+    IL row of Table II does not drive it again. Only runs that keep no files stand in: a DeFIX
+    log records the switch's votes and names the DeFIX agent.
+    """
+    if agent.kind != "defix" or inputs.keeps:
+        return None
+    if set(entry.get("driven_by_policy") or {}) != {"il"}:
+        return None
+    from defix_sumo.agents.defix_agent import library_il_checkpoint
+
+    library = dict(agent.options).get("library")
+    il = agent.checkpoint or (library_il_checkpoint(str(library)) if library else None)
+    if il is None:
+        return None
+    return replace(inputs, agent=agent_key(AgentSpec("il", str(il))))
 
 
 @dataclass(slots=True)
