@@ -230,3 +230,31 @@ def test_other_size_and_resolution(grid_net) -> None:
     assert out.shape == (len(CHANNELS), 64, 64)
     row, col = centroid(out[VEH])
     assert (row, col) == pytest.approx((32 - 20, 32), abs=0.6)
+
+
+def test_a_standing_ego_gets_the_frame_a_fresh_rasterizer_draws(grid_net) -> None:
+    """Frames of an ego that has not moved reuse its layers (``BevRasterizer._pose``): the other
+    actors, lights and a moved ego still come out pixel for pixel as a fresh rasterizer draws
+    them."""
+    smap = load_static_map(grid_net, CFG.m_per_px)
+    reused = BevRasterizer.from_static_map(smap, CFG)
+    ego, moved = make_ego(), make_ego(x=51.0, yaw=0.35)
+    route = _straight_route(ego)
+    lane = next(iter(reused._stop_index))
+    along = {"route_progress_m": 30.0, "route_length_m": 110.0}
+    frames = [
+        state(ego, [actor_at(ego, 10.0, 0.0)], **along),
+        state(ego, [actor_at(ego, 8.0, 3.5, actor_id="b")], {lane: "r"}, **along),
+        state(ego, [actor_at(ego, 5.0, -2.0, kind="pedestrian")], **along),
+        state(moved, [actor_at(moved, 10.0, 0.0)], **along),
+        state(moved, [], **{**along, "route_progress_m": 31.0}),
+        state(ego, [actor_at(ego, 10.0, 0.0)]),
+    ]
+    warps = []
+    draw_static = reused._draw_static
+    reused._draw_static = lambda out, m: (warps.append(1), draw_static(out, m))  # type: ignore[method-assign]
+    for k, s in enumerate(frames):
+        want = BevRasterizer.from_static_map(smap, CFG).render(s, route)
+        np.testing.assert_array_equal(reused.render(s, route), want, err_msg=f"frame {k}")
+    assert len(warps) == 4  # frames 1 and 2 reused frame 0's layers
+    assert not reused.render(state(ego), None)[channel_index("route")].any()

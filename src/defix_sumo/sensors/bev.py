@@ -37,6 +37,12 @@ _YELLOW = channel_index("light_yellow")
 _GREEN = channel_index("light_green")
 _EGO = channel_index("ego")
 _ACTOR_FIELDS = attrgetter("x", "y", "yaw", "length", "width")
+if not (_ROUTE + 1 == _VEHICLES < _PEDESTRIANS < _RED < _EGO == len(CHANNELS) - 1):
+    # render() keeps the layers that follow the ego's pose (channels below the vehicles, and
+    # the ego's) apart from those that follow the other actors and the lights (the ones between)
+    raise ImportError(
+        f"bev.py expects the channel order road..route, actors, lights, ego: {CHANNELS}"
+    )
 
 SIGNAL_CHANNELS: dict[str, tuple[int, ...]] = {
     "r": (_RED,),
@@ -105,6 +111,13 @@ class BevRasterizer:
         self._route_cum = np.zeros(0)
         self._route_nearest: NearestSegment | None = None
         self._view_radius_m = math.hypot(self._size, self._size) * config.m_per_px
+        self._pose: tuple[object, ...] | None = None
+        """The last frame's ego pose and route position (its view matrix' bytes, the route
+        array's identity, progress and length, the ego's size): an ego standing behind a stuck
+        car keeps it for up to the 180 s blocked timer, half of an IL evaluation's steps, and its
+        static, route and ego layers are then the last frame's, pixel for pixel."""
+        self._pose_layers = np.zeros((_VEHICLES, self._size, self._size), np.uint8)
+        self._pose_ego = np.zeros((self._size, self._size), np.uint8)
 
     @property
     def channel_names(self) -> tuple[str, ...]:
@@ -164,17 +177,33 @@ class BevRasterizer:
             raise ValueError(f"out must be uint8 {(len(CHANNELS), size, size)}, got {out.shape}")
         elif not out.flags.c_contiguous:
             raise ValueError("out must be C-contiguous (OpenCV draws into its channel views)")
-        out[3:] = 0  # the static channels 0..2 are fully overwritten by the warp
         ego = state.ego
         m = self._world_to_px_matrix(ego)
-        self._draw_static(out, m)
-        if route_xy is not None and len(route_xy) >= 2:
-            self._draw_route(out[_ROUTE], state, route_xy, m)
+        pose = (
+            m.tobytes(),
+            None if route_xy is None else (id(route_xy), len(route_xy)),
+            state.route_progress_m,
+            state.route_length_m,
+            ego.length,
+            ego.width,
+        )
+        if pose == self._pose:  # the ego has not moved: its layers are the last frame's
+            out[:_VEHICLES] = self._pose_layers
+            out[_VEHICLES:_EGO] = 0
+            out[_EGO] = self._pose_ego
+        else:
+            out[3:] = 0  # the static channels 0..2 are fully overwritten by the warp
+            self._draw_static(out, m)
+            if route_xy is not None and len(route_xy) >= 2:
+                self._draw_route(out[_ROUTE], state, route_xy, m)
+            self._draw_box(out[_EGO], m, ego.x, ego.y, ego.yaw, ego.length, ego.width)
+            self._pose = pose
+            self._pose_layers = out[:_VEHICLES].copy()
+            self._pose_ego = out[_EGO].copy()
         if state.signal_states:
             self._draw_lights(out, state.signal_states, m)
         if state.actors:
             self._draw_actors(out, state, m)
-        self._draw_box(out[_EGO], m, ego.x, ego.y, ego.yaw, ego.length, ego.width)
         return out
 
     def _draw_static(self, out: np.ndarray, m: np.ndarray) -> None:
