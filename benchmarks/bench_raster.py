@@ -8,6 +8,7 @@ Writes benchmarks/results/raster.json.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import math
 import os
@@ -194,6 +195,25 @@ def main() -> None:
         dense_runs = [
             time_frames(lambda s: raster.render(s, route), dense) for _ in range(args.repeats)
         ]
+        # an ego standing (behind a stuck car) while the others move: its layers are reused
+        first = states[0]
+        standing = [
+            dataclasses.replace(
+                st,
+                ego=first.ego,
+                route_progress_m=first.route_progress_m,
+                actors=tuple(
+                    dataclasses.replace(
+                        a, x=a.x - st.ego.x + first.ego.x, y=a.y - st.ego.y + first.ego.y
+                    )
+                    for a in st.actors
+                ),
+            )
+            for st in states
+        ]
+        standing_runs = [
+            time_frames(lambda s: raster.render(s, route), standing) for _ in range(args.repeats)
+        ]
         deg = SensorDegradation(["mixed"], seed=0)
         deg_runs = [
             time_frames(
@@ -241,6 +261,7 @@ def main() -> None:
             "load_average_at_end": [round(x, 2) for x in os.getloadavg()],
             "ms_per_frame_median": round(float(np.median(runs)), 4),
             "ms_per_frame_all_in_view_best": round(min(dense_runs), 4),
+            "ms_per_frame_ego_standing_best": round(min(standing_runs), 4),
             "ms_per_frame_with_mixed_degradation_best": round(min(deg_runs), 4),
             "repeats": args.repeats,
             "python": platform.python_version(),
@@ -250,6 +271,7 @@ def main() -> None:
     args.out.write_text(json.dumps(result, indent=2) + "\n")
     print(json.dumps(result, indent=2))
     print(f"render: {result['ms_per_frame_best']:.3f} ms/frame (best of {args.repeats})")
+    print(f"ego standing: {result['ms_per_frame_ego_standing_best']:.3f} ms/frame")
 
 
 if __name__ == "__main__":

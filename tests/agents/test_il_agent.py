@@ -212,3 +212,30 @@ def test_every_runtime_gives_the_eager_nets_logits_and_features_in_one_forward(
     )
     with pytest.raises(RuntimeError, match="with_features"):
         plain.logits_and_features(*agent._arrays([inp]))
+
+
+def test_a_repeated_input_gets_the_last_answer_without_a_forward() -> None:
+    """``il_runtime._repeating_last``: the same batch-1 inputs as the last call give its outputs
+    (copies) without running the net; any other input, or a batch, runs it."""
+    calls = []
+
+    def net(raster: np.ndarray, target: np.ndarray, speed: np.ndarray) -> list[np.ndarray]:
+        calls.append(len(raster))
+        return [raster.reshape(len(raster), -1).sum(axis=1).astype(np.float32) + speed[:, -1]]
+
+    forward = il_runtime._repeating_last(net)
+    rng = np.random.default_rng(0)
+    inp = _inputs(rng)
+    raster, target, speed = inp.raster[None], inp.target_ego[None], inp.speed_history[None]
+    first = forward(raster, target, speed)
+    again = forward(raster.copy(), target.copy(), speed.copy())
+    assert calls == [1] and np.array_equal(first[0], again[0])
+    again[0][:] = -1  # the caller's copy: the remembered answer stays
+    assert np.array_equal(forward(raster, target, speed)[0], first[0]) and calls == [1]
+    raster[0, 0, 0, 0] ^= 1  # one pixel
+    forward(raster, target, speed)
+    other_speed = speed.copy()
+    other_speed[0, -1] += 1.0
+    forward(raster, target, other_speed)
+    forward(np.concatenate([raster, raster]), np.r_[target, target], np.r_[speed, speed])
+    assert calls == [1, 1, 1, 2]

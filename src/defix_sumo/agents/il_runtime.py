@@ -109,10 +109,43 @@ def compile_forward(
     for name in order:
         try:
             built = builders[name](module, raster_shape, device)
-            return CompiledForward(name, built, with_features)
+            return CompiledForward(name, _repeating_last(built), with_features)
         except Exception as exc:  # noqa: BLE001 - any failure of a faster runtime: try the next
             logger.warning("IL runtime %s unavailable (%s); trying the next", name, exc)
     raise RuntimeError("no IL runtime works")  # eager cannot fail to build; kept for mypy
+
+
+def _repeating_last(run: OutputsFn) -> OutputsFn:
+    """``run``, answering a batch-1 call whose inputs equal the last one's with its outputs.
+
+    Why: an ego standing behind a stuck car for the 180 s blocked timer sees the very same
+    sensor input step after step (the stuck car does not move, its speed history is all zeros),
+    and on the IL agent's `short` drives 60-73 % of the steps repeat the previous step's inputs
+    to the bit. The net is a pure function of them, so the answer is the one it gave: not an
+    approximation, the same floats. The comparison costs microseconds (the speeds first: they
+    differ at once while the ego moves); the copies kept are of the last batch-1 call only.
+    """
+    last_in: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
+    last_out: list[np.ndarray] = []
+
+    def outputs(raster: np.ndarray, target: np.ndarray, speed: np.ndarray) -> list[np.ndarray]:
+        nonlocal last_in, last_out
+        batch_one = raster.shape[0] == 1
+        if (
+            batch_one
+            and last_in is not None
+            and np.array_equal(speed, last_in[2])
+            and np.array_equal(target, last_in[1])
+            and np.array_equal(raster, last_in[0])
+        ):
+            return [o.copy() for o in last_out]
+        out = run(raster, target, speed)
+        if batch_one:
+            last_in = (raster.copy(), target.copy(), speed.copy())
+            last_out = [np.array(o, copy=True) for o in out]
+        return out
+
+    return outputs
 
 
 _CACHE: dict[tuple[str, int, int, str, str, bool], CompiledForward] = {}
