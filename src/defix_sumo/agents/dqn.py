@@ -24,6 +24,7 @@ from torch import nn
 
 from defix_sumo.agents.base import Decision, SensorObservation
 from defix_sumo.agents.checkpoint import register_model
+from defix_sumo.agents.file_cache import FileVersionCache
 from defix_sumo.agents.il_net import BrakeNet
 
 KIND = "dqn_policy"
@@ -297,9 +298,8 @@ def policy_from_il(
     return policy
 
 
-_LOADED: dict[tuple[str, int, int], tuple[DQNPolicyNet, Any]] = {}
-"""Policy nets a process has loaded, by checkpoint file version (:func:`_loaded_policy`)."""
-_LOADED_SIZE = 16
+_POLICIES: FileVersionCache[tuple[DQNPolicyNet, Any]] = FileVersionCache(16)
+"""Policy nets a process has loaded (:func:`_loaded_policy`)."""
 
 
 def _loaded_policy(checkpoint_path: str | os.PathLike[str]) -> tuple[DQNPolicyNet, Any]:
@@ -311,15 +311,12 @@ def _loaded_policy(checkpoint_path: str | os.PathLike[str]) -> tuple[DQNPolicyNe
     """
     from defix_sumo.agents.checkpoint import load_model
 
-    stat = os.stat(checkpoint_path)
-    key = (str(Path(checkpoint_path).resolve()), stat.st_mtime_ns, stat.st_size)
-    if key not in _LOADED:
+    def load() -> tuple[DQNPolicyNet, Any]:
         model, ckpt = load_model(checkpoint_path, KIND)
         assert isinstance(model, DQNPolicyNet)
-        if len(_LOADED) >= _LOADED_SIZE:
-            _LOADED.pop(next(iter(_LOADED)))
-        _LOADED[key] = (model.eval(), ckpt)
-    return _LOADED[key]
+        return model.eval(), ckpt
+
+    return _POLICIES.get(checkpoint_path, load)
 
 
 class RLAgent:

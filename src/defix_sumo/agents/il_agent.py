@@ -10,7 +10,6 @@ from __future__ import annotations
 import logging
 import os
 from collections.abc import Sequence
-from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -18,14 +17,14 @@ import torch
 
 from defix_sumo.agents.base import Decision, SensorObservation
 from defix_sumo.agents.checkpoint import Checkpoint, load_model
+from defix_sumo.agents.file_cache import FileVersionCache
 from defix_sumo.agents.il_net import KIND, BrakeNet
 from defix_sumo.agents.il_runtime import cached_forward, sigmoid
 
 logger = logging.getLogger(__name__)
 
-_LOADED: dict[tuple[object, ...], tuple[BrakeNet, Checkpoint]] = {}
-"""Inference nets a process has loaded, by checkpoint file version (see :func:`_inference_net`)."""
-_LOADED_SIZE = 4
+_NETS: FileVersionCache[tuple[BrakeNet, Checkpoint]] = FileVersionCache(4)
+"""Inference nets a process has loaded (:func:`_inference_net`)."""
 
 
 def _inference_net(
@@ -39,18 +38,9 @@ def _inference_net(
     ``evaluate`` builds a fresh agent for every route it drives; loading and folding the net
     took ~0.15 s of each (the compiled forward is cached apart, ``il_runtime.cached_forward``).
     The net is never trained or changed in place here, so the agents of one process share it.
-    A checkpoint rewritten in place (new mtime or size) is loaded afresh.
     """
-    stat = os.stat(checkpoint_path)
-    key = (
-        str(Path(checkpoint_path).resolve()),
-        stat.st_mtime_ns,
-        stat.st_size,
-        str(device),
-        repr(expected_kwargs),
-        tuple(raster_channels) if raster_channels is not None else None,
-    )
-    if key not in _LOADED:
+
+    def load() -> tuple[BrakeNet, Checkpoint]:
         model, ckpt = load_model(
             checkpoint_path,
             KIND,
@@ -59,10 +49,10 @@ def _inference_net(
             map_location=device,
         )
         assert isinstance(model, BrakeNet)
-        if len(_LOADED) >= _LOADED_SIZE:
-            _LOADED.pop(next(iter(_LOADED)))
-        _LOADED[key] = (model.to(device).eval().for_inference(), ckpt)
-    return _LOADED[key]
+        return model.to(device).eval().for_inference(), ckpt
+
+    channels = tuple(raster_channels) if raster_channels is not None else None
+    return _NETS.get(checkpoint_path, load, str(device), repr(expected_kwargs), channels)
 
 
 class ILAgent:

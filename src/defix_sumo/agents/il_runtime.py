@@ -28,6 +28,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from defix_sumo.agents.file_cache import FileVersionCache
 from defix_sumo.agents.il_net import BrakeNet
 
 logger = logging.getLogger(__name__)
@@ -148,11 +149,11 @@ def _repeating_last(run: OutputsFn) -> OutputsFn:
     return outputs
 
 
-_CACHE: dict[tuple[str, int, int, str, str, bool], CompiledForward] = {}
-"""Compiled forwards by (checkpoint path, mtime, size, device, runtime, with features):
-exporting a graph takes ~1 s and evaluate builds fresh agents for every route it drives."""
 CACHE_SIZE = 8
 """Forwards a process keeps (the IL net and a DeFIX library's policies), oldest dropped."""
+_FORWARDS: FileVersionCache[CompiledForward] = FileVersionCache(CACHE_SIZE)
+"""Compiled forwards by checkpoint file version, device, runtime and outputs: exporting a
+graph takes ~1 s and evaluate builds fresh agents for every route it drives."""
 
 
 def cached_forward(
@@ -169,25 +170,16 @@ def cached_forward(
     ``build_model`` makes the inference net (BatchNorm folded) when it has to be compiled; a
     checkpoint rewritten in place (new mtime or size) is compiled afresh.
     """
-    stat = os.stat(checkpoint_path)
     wanted = requested_runtime(runtime)
-    key = (
-        str(Path(checkpoint_path).resolve()),
-        stat.st_mtime_ns,
-        stat.st_size,
+    return _FORWARDS.get(
+        checkpoint_path,
+        lambda: compile_forward(
+            build_model(), raster_shape, device, wanted, with_features=with_features
+        ),
         str(device),
         wanted,
         bool(with_features),
     )
-    forward = _CACHE.get(key)
-    if forward is None:
-        forward = compile_forward(
-            build_model(), raster_shape, device, wanted, with_features=with_features
-        )
-        if len(_CACHE) >= CACHE_SIZE:
-            _CACHE.pop(next(iter(_CACHE)))
-        _CACHE[key] = forward
-    return forward
 
 
 def _example(
