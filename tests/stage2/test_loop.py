@@ -176,6 +176,29 @@ def test_tiny_loop_killed_then_resumed_then_reported(tmp_path: Path) -> None:
     assert {k: kept[k] for k in REPRODUCED_KEYS} == {k: mine[k] for k in REPRODUCED_KEYS}
     assert kept["route_file"] in (shipped / "README.md").read_text()
 
+    # a run that goes on from the shipped agent makes the iteration the unbroken run makes next
+    went_on = tmp_path / "went_on"
+    loop = ["loop", "--config", "tiny.yaml", "--iterations", "2"]
+    assert main([*loop, "--run", str(went_on), "--from", str(shipped)]) == 0
+    assert main([*loop, "--run", str(run)]) == 0
+    start = json.loads((went_on / "start.json").read_text())
+    assert start["reproduced"]["short"]["same"] is True and start["config_differences"] == {}
+    (again_0,) = json.loads((went_on / "iter_0" / "eval_short" / "summary.json").read_text())[
+        "routes"
+    ]
+    assert {k: again_0[k] for k in REPRODUCED_KEYS} == {k: mine[k] for k in REPRODUCED_KEYS}
+    # the shipped agent on the training routes: the drives iteration 1 mines, step for step
+    theirs_1, mine_1 = (
+        json.loads((r / "iter_1" / "eval_train" / "summary.json").read_text())["routes"]
+        for r in (went_on, run)
+    )
+    assert [{k: t[k] for k in REPRODUCED_KEYS} for t in theirs_1] == [
+        {k: m[k] for k in REPRODUCED_KEYS} for m in mine_1
+    ]
+    picks = [json.loads((r / "iter_1" / "pick.json").read_text()) for r in (went_on, run)]
+    assert picks[0] == picks[1] and picks[0]["covered"] == ["stuck_vehicle"]
+    assert "Started from the shipped agent" in (went_on / "report.md").read_text()
+
 
 def test_a_run_resumed_with_another_il_checkpoint_is_refused(tmp_path: Path) -> None:
     """The library records the loop's IL net; a resume naming another one is refused, since

@@ -15,6 +15,13 @@ def cmd_loop(argv: list[str]) -> int:
     p.add_argument("--config", required=True, help="loop YAML (configs/tiny|quick|full.yaml)")
     p.add_argument("--run", required=True, type=Path, help="run directory (resumed when it exists)")
     p.add_argument("--iterations", type=int, default=None, help="override the config's")
+    p.add_argument(
+        "--from",
+        dest="start_from",
+        type=Path,
+        default=None,
+        help="a shipped DeFIX agent (ship --out DIR) whose iterations this run goes on from",
+    )
     p.add_argument("--workers", type=int, default=None, help="parallel SUMO processes")
     p.add_argument(
         "--backend",
@@ -41,7 +48,13 @@ def cmd_loop(argv: list[str]) -> int:
         cfg = replace(cfg, backend=args.backend)
     if args.address is not None:
         cfg = replace(cfg, ray_address=args.address)
-    out = run_loop(cfg, args.run, iterations=args.iterations, say=lambda m: print(f"[loop] {m}"))
+    out = run_loop(
+        cfg,
+        args.run,
+        iterations=args.iterations,
+        say=lambda m: print(f"[loop] {m}"),
+        start_from=args.start_from,
+    )
     print(f"[loop] stopped: {out['stopped']}")
     if not out["iterations"]:
         print("[loop] no iteration finished: nothing to report")

@@ -386,17 +386,27 @@ def run_loop(
     *,
     iterations: int | None = None,
     say: Callable[[str], None] | None = None,
+    start_from: Path | None = None,
 ) -> dict[str, Any]:
-    """Run (or resume) the loop; returns ``{"iterations": [...], "stopped": why}``."""
+    """Run (or resume) the loop; returns ``{"iterations": [...], "stopped": why}``.
+
+    ``start_from``: a shipped agent (``ship``) whose iterations become this run's first ones
+    (:mod:`defix_sumo.stage2.loop_start`); ``iterations`` counts them too.
+    """
     from defix_sumo.agents.policy_library import PolicyLibrary
+    from defix_sumo.stage2.loop_start import shipped_card
 
     say = say or (lambda msg: logger.info("%s", msg))
     cfg.validate()
+    if start_from is not None:
+        shipped_card(Path(start_from))  # a folder that is not a shipped agent: before any file
     run_dir.mkdir(parents=True, exist_ok=True)
-    dump_yaml(cfg, run_dir / "config.yaml")
     il = str(_project_path(cfg.il_checkpoint))
     if not Path(il).is_file():
         raise CheckpointError(f"{il}: the IL checkpoint the loop starts from is missing")
+    if start_from is not None:
+        _start_from(cfg, run_dir, il, Path(start_from), say)
+    dump_yaml(cfg, run_dir / "config.yaml")
     library = PolicyLibrary(run_dir / "lib")
     _record_il(library, il)
     ctx = _LoopRun(cfg, run_dir, il, library, say)
@@ -413,6 +423,59 @@ def run_loop(
     out = {"iterations": state.done, "stopped": stopped, "config": to_dict(cfg)}
     atomic_write_json(run_dir / "loop.json", out)
     return out
+
+
+def _start_from(
+    cfg: LoopConfig, run_dir: Path, il: str, shipped: Path, say: Callable[[str], None]
+) -> None:
+    """Lay out the shipped agent's iterations, then drive its evaluation as the loop would.
+
+    The drives give the shipped iteration its rows in Table II and its pairs against the next
+    one, and test the start: ``start.json`` records the card's DS and the driven one per set.
+    """
+    from defix_sumo.io_utils import relative_within
+    from defix_sumo.resources import project_root
+    from defix_sumo.stage2.loop_start import START_RECORD, start_from_shipped
+
+    record = start_from_shipped(shipped, run_dir, to_dict(cfg), relative_within(il, project_root()))
+    k = int(record["iterations"]) - 1
+    it = run_dir / f"iter_{k}"
+    say(f"started from {record['from']}: its iterations 0..{k} ({', '.join(record['policies'])})")
+    for key, change in record["config_differences"].items():
+        say(f"  config {key}: {change['shipped']!r} there, {change['now']!r} here")
+    spec = _defix_spec(il, run_dir / "lib", it)
+    scores = read_json(it / "scores.json") or {}
+    for set_name in cfg.eval_sets:
+        label = set_label(set_name)
+        if label in scores.get("sets", {}):
+            continue
+        say(f"iteration {k} (shipped): evaluate DeFIX on {set_name}")
+        with StepTimer(it / "timings.json", say).step(f"evaluate_{label}"):
+            s = _evaluate(
+                cfg,
+                spec,
+                set_name,
+                cfg.eval_seeds,
+                _eval_limit(cfg, set_name),
+                it / f"eval_{label}",
+                record=False,
+            )
+        card = (record["card_evaluation"].get(label) or {}).get("mean") or {}
+        same = card.get("ds") == s["mean"]["ds"] if card else None
+        record.setdefault("reproduced", {})[label] = {
+            "card_ds": card.get("ds"),
+            "driven_ds": s["mean"]["ds"],
+            "same": same,
+        }
+        if same is False:
+            say(f"  {set_name}: DS {s['mean']['ds']:.2f} driven here, {card['ds']:.2f} on the card")
+        scores.setdefault("sets", {})[label] = {
+            "mean": s["mean"],
+            "std": s["std"],
+            "per_seed_mean": s["per_seed_mean"],
+        }
+        atomic_write_json(it / "scores.json", scores)
+        atomic_write_json(run_dir / START_RECORD, record)
 
 
 @dataclass(frozen=True)

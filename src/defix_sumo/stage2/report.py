@@ -51,6 +51,8 @@ def table_rows(run: Path) -> list[tuple[str, dict[str, dict[str, Any]]]]:
         if not isinstance(scores, dict) or not scores.get("accepted", True):
             continue
         found = {s: read_json(it / f"eval_{s}" / "summary.json") for s in sets}
+        if "from_shipped" in scores and not any(found.values()):
+            continue  # a shipped agent's earlier iteration: its card has its figures
         label = f"DeFIX, iteration {scores['iteration']} (+ {scores['fixed']})"
         rows.append((label, {k: v for k, v in found.items() if v}))
     return rows
@@ -96,6 +98,7 @@ def render_report(run: Path) -> str:
         ),
         "",
     ]
+    lines += _started_from(run)
     lines += _picks(run)
     lines += _verdicts(run)
     lines += _who_drove(run, sets)
@@ -107,6 +110,29 @@ def render_report(run: Path) -> str:
     text = "\n".join(lines)
     (run / "report.md").write_text(text)
     return text
+
+
+def _started_from(run: Path) -> list[str]:
+    """Where a run that went on from a shipped agent started, and whether it reproduced it."""
+    from defix_sumo.stage2.loop_start import START_RECORD
+
+    record = read_json(run / START_RECORD)
+    if not isinstance(record, dict) or record.get("state") != "done":
+        return []
+    k = int(record["iterations"]) - 1
+    line = (
+        f"Started from the shipped agent `{record['from']}` (commit {record.get('commit')}): "
+        f"its iterations 0–{k} are this run's, their drives made again here."
+    )
+    for label, seen in (record.get("reproduced") or {}).items():
+        if seen.get("card_ds") is None:
+            continue
+        verdict = "as on its card" if seen["same"] else f"against {seen['card_ds']:.2f} on its card"
+        line += f" {label}: DS {seen['driven_ds']:.2f} driven, {verdict}."
+    changed = ", ".join(record.get("config_differences") or {})
+    if changed:
+        line += f" Config keys changed since: {changed}."
+    return ["## Where the run started", "", line, ""]
 
 
 def _picks(run: Path) -> list[str]:

@@ -113,6 +113,8 @@ def _ship_minis(entry: PolicyEntry, run: Path, out: Path) -> dict[str, str]:
     for raw in entry.scenarios:
         # a path as train-rl recorded it: absolute, or relative to where the loop ran
         src = Path(raw)
+        if not src.is_file() and (run / "lib" / raw).is_file():
+            src = run / "lib" / raw  # a run started from a shipped agent: its library's minis
         if not src.is_file():
             src = _need(run / raw, f"training mini of {entry.name}")
         dst = Path("minis") / entry.scenario_kind / src.name
@@ -248,6 +250,7 @@ def model_card(
         "machine": machine_description(),
         "command": [
             f"python -m defix_sumo loop --config {config_name} --run {run_name}"
+            + _start_flag(run)
             + _iterations_flag(run, cfg),
             f"python -m defix_sumo ship {run_name} --iteration {iteration} --out {out_name}",
         ],
@@ -272,6 +275,14 @@ def model_card(
         "evaluation": evaluation,
         "reproduce": _reproduce(it, cfg),
     }
+
+
+def _start_flag(run: Path) -> str:
+    """`` --from SHIPPED`` when the run started from a shipped agent (``start.json``)."""
+    from defix_sumo.stage2.loop_start import START_RECORD
+
+    record = read_json(run / START_RECORD)
+    return f" --from {record['from']}" if isinstance(record, dict) and "from" in record else ""
 
 
 def _iterations_flag(run: Path, cfg: dict[str, Any]) -> str:
