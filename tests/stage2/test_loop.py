@@ -322,6 +322,8 @@ def test_a_policy_that_makes_validation_worse_is_rejected_and_the_loop_moves_on(
         "| short | IL | 3 | 50.00 | 50.00 | +0.00 ± 0.00 | 51.00 | 51.00 | +0.00 ± 0.00 | 0 / 0 |"
         in report
     )
+    # ... and each kept iteration against the agent it replaced (the first: IL)
+    assert "| short | iter_1 | IL | 3 | 51.00 | 51.00 | +0.00 ± 0.00 | yes |" in report
 
     drives.clear()
     mined_from.clear()
@@ -614,3 +616,43 @@ def test_the_loops_that_go_on_over_kinds_judge_each_policy_on_at_least_16_starts
     for shape in _validation_sets(cfg):
         routes = resolve_routes(shape.routes)[1][: shape.limit]
         assert len(routes) * len(shape.seeds) >= 16, shape
+
+
+def test_the_report_pairs_each_kept_iteration_with_the_agent_it_replaced(tmp_path: Path) -> None:
+    """IL → iteration 0 (kept, +10) → iteration 1 (rejected) → iteration 2 (kept, −6 ± 0.58):
+    iteration 2 is paired with iteration 0, and it is not level."""
+    from defix_sumo.io_utils import atomic_write_json
+    from defix_sumo.stage2.report import render_report
+
+    def summary(ds: list[float]) -> dict:
+        routes = [
+            {"route_id": f"r{i}", "seed": 0, "ds": d, "rc": d, "length_m": 100.0}
+            for i, d in enumerate(ds)
+        ]
+        mean = sum(ds) / len(ds)
+        return {
+            "routes": routes,
+            "mean": {"rc": mean, "is": 1.0, "ds": mean},
+            "std": {"rc": 0.0, "is": 0.0, "ds": 0.0},
+            "seeds": [0],
+            "per_seed_mean": {"0": {"rc": mean, "is": 1.0, "ds": mean}},
+        }
+
+    atomic_write_json(
+        tmp_path / "baselines" / "il" / "short" / "summary.json", summary([40.0, 50.0, 60.0])
+    )
+    for k, accepted, ds in (
+        (0, True, [50.0, 60.0, 70.0]),
+        (1, False, None),
+        (2, True, [45.0, 53.0, 64.0]),
+    ):
+        kind = ["stuck_vehicle", "static_obstacle", "jaywalker"][k]
+        atomic_write_json(
+            tmp_path / f"iter_{k}" / "scores.json",
+            {"iteration": k, "fixed": kind, "accepted": accepted},
+        )
+        if ds:
+            atomic_write_json(tmp_path / f"iter_{k}" / "eval_short" / "summary.json", summary(ds))
+    report = render_report(tmp_path)
+    assert "| short | iter_0 | IL | 3 | 50.00 | 60.00 | +10.00 ± 0.00 | yes |" in report
+    assert "| short | iter_2 | iter_0 | 3 | 60.00 | 54.00 | -6.00 ± 0.58 | **no** |" in report

@@ -103,6 +103,7 @@ def render_report(run: Path) -> str:
     lines += _verdicts(run)
     lines += _who_drove(run, sets)
     lines += _against(run, sets)
+    lines += _each_against_the_one_before(run, sets)
     png = run / "infractions.png"
     plot_infractions(rows, png)
     lines += [f"![infractions per km by kind]({png.name})", ""]
@@ -312,6 +313,49 @@ def _against(run: Path, sets: list[str]) -> list[str]:
     if len(lines) == header:  # no baseline to pair against
         return []
     return [*lines, "", "Failures per run:", "", *failures, ""]
+
+
+def _each_against_the_one_before(run: Path, sets: list[str]) -> list[str]:
+    """Every kept iteration's agent against the agent it replaced, paired on the reported sets.
+
+    The loop's promise is that a kept policy makes the agent no worse: this is that check on
+    the sets the judge never saw (the first kept iteration against the IL baseline). Iterations
+    without drives of a set (a shipped agent's earlier ones) are left out of its pairs.
+    """
+    from defix_sumo.stage2.acceptance import paired_change
+
+    kept = []
+    for it in _iterations(run):
+        scores = read_json(it / "scores.json")
+        if isinstance(scores, dict) and scores.get("accepted", True):
+            kept.append(it)
+    lines = []
+    for s in sets:
+        before: tuple[str, Any] = ("IL", read_json(run / "baselines" / "il" / s / "summary.json"))
+        for it in kept:
+            after = read_json(it / f"eval_{s}" / "summary.json")
+            if not isinstance(after, dict):
+                continue
+            if isinstance(before[1], dict):
+                d = paired_change(before[1], after, "ds")
+                level = "yes" if d["mean_delta"] >= -d["se_delta"] else "**no**"
+                lines.append(
+                    f"| {s} | {it.name} | {before[0]} | {d['pairs']} | {d['before']:.2f} | "
+                    f"{d['after']:.2f} | {d['mean_delta']:+.2f} ± {d['se_delta']:.2f} | {level} |"
+                )
+            before = (it.name, after)
+    if not lines:
+        return []
+    return [
+        "## Each kept iteration against the agent before it",
+        "",
+        "Paired over the route × seed runs both drove; level = ΔDS ≥ −1 SE.",
+        "",
+        "| set | iteration | against | runs | DS before | DS after | ΔDS ± SE | level |",
+        "|---|---|---|---|---|---|---|---|",
+        *lines,
+        "",
+    ]
 
 
 def _verdicts(run: Path) -> list[str]:
