@@ -13,19 +13,25 @@ import pytest
 from defix_sumo.resources import project_root
 
 MODEL_DIR = project_root() / "models" / "defix"
+SHIPPED_DIRS = sorted(
+    p for p in (project_root() / "models").glob("defix*") if (p / "model.json").is_file()
+)
+"""Every shipped DeFIX agent: ``models/defix`` and, while a full loop goes on over sessions,
+the iteration it goes on from (docs/defix.md, "Going on from a shipped agent")."""
 
 
-def test_the_shipped_defix_agent_is_documented_and_intact() -> None:
-    card = json.loads((MODEL_DIR / "model.json").read_text())
+@pytest.mark.parametrize("model_dir", SHIPPED_DIRS, ids=lambda p: p.name)
+def test_the_shipped_defix_agent_is_documented_and_intact(model_dir: Path) -> None:
+    card = json.loads((model_dir / "model.json").read_text())
     for key in ("command", "commit", "machine", "classifier", "policies", "evaluation", "sha256"):
         assert card.get(key), key
     for rel, digest in card["sha256"].items():
-        data = (MODEL_DIR / rel).read_bytes()
+        data = (model_dir / rel).read_bytes()
         assert hashlib.sha256(data).hexdigest() == digest, (
             f"{rel} is not the file model.json describes"
         )
         assert len(data) < 8 * 2**20  # a few MB each
-    assert (MODEL_DIR / "README.md").is_file()
+    assert (model_dir / "README.md").is_file()
 
 
 def test_the_shipped_library_lists_its_policies_and_their_minis() -> None:
@@ -282,7 +288,10 @@ def test_a_raster_drawn_only_when_read_changes_no_decision(kind: str) -> None:
     assert counts[1] >= results[1]["steps"]
 
 
-def test_the_shipped_defix_agent_drives_its_card_runs_as_the_loop_did(tmp_path: Path) -> None:
+@pytest.mark.parametrize("model_dir", SHIPPED_DIRS, ids=lambda p: p.name)
+def test_the_shipped_defix_agent_drives_its_card_runs_as_the_loop_did(
+    model_dir: Path, tmp_path: Path
+) -> None:
     """``evaluate --agent defix --library models/defix`` on the runs the card keeps from the
     loop's own evaluation gives what the loop recorded: on the CPU model that recorded them,
     step for step and infraction for infraction. Torch and ONNX Runtime choose kernels by CPU
@@ -292,14 +301,14 @@ def test_the_shipped_defix_agent_drives_its_card_runs_as_the_loop_did(tmp_path: 
     from defix_sumo.provenance import cpu_model
     from defix_sumo.stage2.ship import REPRODUCE_RUNS, REPRODUCED_KEYS
 
-    card = json.loads((MODEL_DIR / "model.json").read_text())
+    card = json.loads((model_dir / "model.json").read_text())
     kept = card["reproduce"]["runs"]
     assert len(kept) == REPRODUCE_RUNS
     assert any(set(r["driven_by_policy"]) - {"il"} for r in kept), "no run where a policy drove"
     exact = card["reproduce"]["cpu"] == cpu_model()
     for n, run in enumerate(kept):
         out = tmp_path / str(n)
-        argv = ["evaluate", "--agent", "defix", "--library", str(MODEL_DIR), "--no-log"]
+        argv = ["evaluate", "--agent", "defix", "--library", str(model_dir), "--no-log"]
         route = str(project_root() / run["route_file"])
         assert main([*argv, "--routes", route, "--seeds", str(run["seed"]), "--out", str(out)]) == 0
         (again,) = json.loads((out / "summary.json").read_text())["routes"]

@@ -407,6 +407,7 @@ def run_loop(
     if start_from is not None:
         _start_from(cfg, run_dir, il, Path(start_from), say)
     dump_yaml(cfg, run_dir / "config.yaml")
+    _drive_shipped_evaluation(cfg, run_dir, il, say)
     library = PolicyLibrary(run_dir / "lib")
     _record_il(library, il)
     ctx = _LoopRun(cfg, run_dir, il, library, say)
@@ -428,22 +429,35 @@ def run_loop(
 def _start_from(
     cfg: LoopConfig, run_dir: Path, il: str, shipped: Path, say: Callable[[str], None]
 ) -> None:
-    """Lay out the shipped agent's iterations, then drive its evaluation as the loop would.
-
-    The drives give the shipped iteration its rows in Table II and its pairs against the next
-    one, and test the start: ``start.json`` records the card's DS and the driven one per set.
-    """
+    """Lay out the shipped agent's iterations as this run's first ones (``loop_start``)."""
     from defix_sumo.io_utils import relative_within
     from defix_sumo.resources import project_root
-    from defix_sumo.stage2.loop_start import START_RECORD, start_from_shipped
+    from defix_sumo.stage2.loop_start import start_from_shipped
 
     record = start_from_shipped(shipped, run_dir, to_dict(cfg), relative_within(il, project_root()))
     k = int(record["iterations"]) - 1
-    it = run_dir / f"iter_{k}"
     say(f"started from {record['from']}: its iterations 0..{k} ({', '.join(record['policies'])})")
     for key, change in record["config_differences"].items():
         say(f"  config {key}: {change['shipped']!r} there, {change['now']!r} here")
-    spec = _defix_spec(il, run_dir / "lib", it)
+
+
+def _drive_shipped_evaluation(
+    cfg: LoopConfig, run_dir: Path, il: str, say: Callable[[str], None]
+) -> None:
+    """The shipped iteration's agent on the evaluation sets, as the loop evaluates a kept one.
+
+    The drives give the shipped iteration its rows in Table II and its pairs against the next
+    one, and test the start: ``start.json`` records the card's DS beside the driven one for
+    each set the card evaluated on as many runs. Resumed like every step (also without
+    ``--from``: the run's ``start.json`` says it started so).
+    """
+    from defix_sumo.stage2.loop_start import START_RECORD
+
+    record = read_json(run_dir / START_RECORD)
+    if not isinstance(record, dict) or record.get("state") != "done":
+        return
+    k = int(record["iterations"]) - 1
+    it = run_dir / f"iter_{k}"
     scores = read_json(it / "scores.json") or {}
     for set_name in cfg.eval_sets:
         label = set_label(set_name)
@@ -453,22 +467,24 @@ def _start_from(
         with StepTimer(it / "timings.json", say).step(f"evaluate_{label}"):
             s = _evaluate(
                 cfg,
-                spec,
+                _defix_spec(il, run_dir / "lib", it),
                 set_name,
                 cfg.eval_seeds,
                 _eval_limit(cfg, set_name),
                 it / f"eval_{label}",
                 record=False,
             )
-        card = (record["card_evaluation"].get(label) or {}).get("mean") or {}
-        same = card.get("ds") == s["mean"]["ds"] if card else None
+        card = record["card_evaluation"].get(label) or {}
+        comparable = card.get("runs") == len(s["routes"]) and "ds" in (card.get("mean") or {})
+        card_ds = card["mean"]["ds"] if comparable else None
+        same = card_ds == s["mean"]["ds"] if comparable else None
         record.setdefault("reproduced", {})[label] = {
-            "card_ds": card.get("ds"),
+            "card_ds": card_ds,
             "driven_ds": s["mean"]["ds"],
             "same": same,
         }
         if same is False:
-            say(f"  {set_name}: DS {s['mean']['ds']:.2f} driven here, {card['ds']:.2f} on the card")
+            say(f"  {set_name}: DS {s['mean']['ds']:.2f} driven here, {card_ds:.2f} on the card")
         scores.setdefault("sets", {})[label] = {
             "mean": s["mean"],
             "std": s["std"],
