@@ -254,7 +254,7 @@ def model_card(
             + _iterations_flag(run, cfg),
             f"python -m defix_sumo ship {run_name} --iteration {iteration} --out {out_name}",
         ],
-        "loop": {"config": cfg, "picks": picks},
+        "loop": {"config": _shown_config(cfg), "picks": picks},
         "policies": policies,
         "classifier": {
             "classes": names,
@@ -275,6 +275,18 @@ def model_card(
         "evaluation": evaluation,
         "reproduce": _reproduce(it, cfg),
     }
+
+
+def _shown_config(cfg: dict[str, Any]) -> dict[str, Any]:
+    """The loop config as a card shows it: an evaluation cache folder by its name only.
+
+    The cache decides no figure (a run reused from it is the run driven again), and its folder
+    is a directory of the machine that made the agent.
+    """
+    cache = cfg.get("eval_cache")
+    if isinstance(cache, str) and cache not in ("auto", "off"):
+        return {**cfg, "eval_cache": shown_path(Path(cache))}
+    return cfg
 
 
 def _start_flag(run: Path) -> str:
