@@ -123,13 +123,14 @@ def _started_from(run: Path) -> list[str]:
     k = int(record["iterations"]) - 1
     line = (
         f"Started from the shipped agent `{record['from']}` (commit {record.get('commit')}): "
-        f"its iterations 0–{k} are this run's, their drives made again here."
+        f"its iterations 0–{k} are this run's first ones. Its evaluation in this run (driven, or "
+        "reused from the evaluation cache under the same inputs):"
     )
     for label, seen in (record.get("reproduced") or {}).items():
         if seen.get("card_ds") is None:
             continue
         verdict = "as on its card" if seen["same"] else f"against {seen['card_ds']:.2f} on its card"
-        line += f" {label}: DS {seen['driven_ds']:.2f} driven, {verdict}."
+        line += f" {label} DS {seen['driven_ds']:.2f}, {verdict}."
     changed = ", ".join(record.get("config_differences") or {})
     if changed:
         line += f" Config keys changed since: {changed}."
