@@ -1,0 +1,47 @@
+frames: 30000
+decision_period: 5
+frames_per_batch: 64
+init_random_frames: 1000
+buffer_size: 40000
+batch_size: 64
+updates_per_batch: 16
+lr: 0.0005
+reward_scale: 0.01
+gamma: 0.99
+n_steps: 5
+double_dqn: true
+dueling: false
+vehicle_grid: 32
+grid_encoder: 64
+reward:
+  brake_hazard_min_speed_mps: 0.5
+grid_channels:
+- vehicles
+- light_red
+hidden:
+- 128
+- 64
+target_update_every: 500
+eps_init: 1.0
+eps_end: 0.05
+eps_anneal_frames: 15000
+explore_hold_max: 20
+eval_every_frames: 5000
+eval_episodes: 60
+eval_from_frames: 15000
+eval_in_background: true
+eval_workers: 2
+eval_seed: 10000
+seed: 0
+workers: 2
+pipelined: true
+checkpoint_every_s: 10.0
+net_file: null
+traffic_vehicles: null
+traffic_pedestrians: null
+torch_threads: 1
+approach_share: 0.0
+warm_pool: 0
+prioritized_replay: false
+priority_alpha: 0.6
+priority_beta: 0.4
