@@ -1,7 +1,7 @@
 """Start a loop run from a shipped DeFIX agent: its iterations become the run's first ones.
 
 Why: the loop is endless by design (each iteration adds a policy), but one run of it is bounded
-by the machine that runs it: the full-scale loop takes longer than a 2-core session lasts. A
+by the time a machine is free for it: the full-scale loop takes about 2 h 20 min on 2 cores. A
 shipped agent (``ship RUN --iteration K``) carries what the next iteration needs — the policy
 library, the minis each policy trained on, the classifier and the card's picks (which kind each
 iteration tried, and whether it was kept) — so ``loop --from SHIPPED`` lays these out as the
