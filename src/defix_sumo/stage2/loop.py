@@ -485,11 +485,7 @@ def _drive_shipped_evaluation(
         }
         if same is False:
             say(f"  {set_name}: DS {s['mean']['ds']:.2f} driven here, {card_ds:.2f} on the card")
-        scores.setdefault("sets", {})[label] = {
-            "mean": s["mean"],
-            "std": s["std"],
-            "per_seed_mean": s["per_seed_mean"],
-        }
+        scores.setdefault("sets", {})[label] = _set_scores(s)
         atomic_write_json(it / "scores.json", scores)
         atomic_write_json(run_dir / START_RECORD, record)
 
@@ -829,12 +825,13 @@ def _evaluate_accepted(
                 step.it / f"eval_{set_label(set_name)}",
                 record=False,
             )
-        scores["sets"][set_label(set_name)] = {
-            "mean": s["mean"],
-            "std": s["std"],
-            "per_seed_mean": s["per_seed_mean"],
-        }
+        scores["sets"][set_label(set_name)] = _set_scores(s)
     _finish(state, step, scores)
+
+
+def _set_scores(summary: dict[str, Any]) -> dict[str, Any]:
+    """What ``scores.json`` keeps of one evaluation set's ``summary.json``."""
+    return {k: summary[k] for k in ("mean", "std", "per_seed_mean")}
 
 
 def _finish(

@@ -217,14 +217,20 @@ def _who_drove(run: Path, sets: list[str]) -> list[str]:
     return [*lines, "", *notes, *([""] if notes else [])] if len(lines) > 6 else []
 
 
-def last_kept(run: Path) -> Path | None:
-    """The last iteration whose policy was kept (its agent is the loop's result)."""
-    last = None
+def kept_iterations(run: Path) -> list[Path]:
+    """The iterations whose policy was kept, in order."""
+    kept = []
     for it in _iterations(run):
         scores = read_json(it / "scores.json")
         if isinstance(scores, dict) and scores.get("accepted", True):
-            last = it
-    return last
+            kept.append(it)
+    return kept
+
+
+def last_kept(run: Path) -> Path | None:
+    """The last iteration whose policy was kept (its agent is the loop's result)."""
+    kept = kept_iterations(run)
+    return kept[-1] if kept else None
 
 
 AGAINST = ("il", "autopilot")
@@ -325,11 +331,7 @@ def _each_against_the_one_before(run: Path, sets: list[str]) -> list[str]:
     """
     from defix_sumo.stage2.acceptance import paired_change
 
-    kept = []
-    for it in _iterations(run):
-        scores = read_json(it / "scores.json")
-        if isinstance(scores, dict) and scores.get("accepted", True):
-            kept.append(it)
+    kept = kept_iterations(run)
     lines = []
     for s in sets:
         before: tuple[str, Any] = ("IL", read_json(run / "baselines" / "il" / s / "summary.json"))
