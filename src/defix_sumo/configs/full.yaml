@@ -1,9 +1,10 @@
 # The paper's scale: full route sets, 3 evaluation seeds, up to 6 iterations (one failure kind
 # tried per iteration; the loop stops when every mined kind has been tried), every baseline row
-# of Table II. Each new policy is kept only if DeFIX loses on neither validation shape: `val`
-# (8 routes x 12 seeds, 96 paired starts) and `val-long` (9 routes of `long`'s shape x 8
-# seeds, 72 starts), enough that a policy costing 5 DS falls 2 standard errors below level on
-# either (docs/defix.md, "The loop": "Both shapes of validation route"). A run takes about
+# of Table II. Each new policy is kept only if its paired mean DS change is not negative on
+# either validation shape: `val` (8 routes x 12 seeds, 96 paired starts) and `val-long` (9
+# routes of `long`'s shape x 8 seeds, 72 starts), enough that a policy costing 5 DS falls 2
+# standard errors below level on either (docs/defix.md, "The loop": "Both shapes of
+# validation route"). A run takes about
 # 2 h 20 min on 2 cores; `loop --from SHIPPED` goes on from a shipped iteration
 # (docs/defix.md, "Full-scale run and the shipped agent").
 iterations: 6
@@ -24,6 +25,7 @@ accept_routes: val  # keep each new policy only if DeFIX is not worse here (stag
 accept_seeds: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11]
 accept_long_routes: val-long
 accept_long_seeds: [0, 1, 2, 3, 4, 5, 6, 7]
+accept_margin_se: 0  # no slack: a policy that brings no gain on validation is not kept (docs/defix.md)
 baselines: [autopilot, cruise, sumo, overtaker, il, rl]
 workers: 2
 episode: {camera_every_n: 0}
