@@ -224,10 +224,47 @@ def test_checkpoints_and_libraries_are_keyed_by_what_drives_not_their_records(
 
     first, second = library(tmp_path / "run1", 1.0), library(tmp_path / "run2", 2.0)
     assert key(first) == key(second)
+    # the IL net the library records, by another path (a shipped copy of a run's library)
+    defix = AgentSpec("defix", None, (("library", str(tmp_path / "run1")),))
+    PolicyLibrary(tmp_path / "run1").set_il_checkpoint("models/il/best.pt")
+    before = key(defix)
+    PolicyLibrary(tmp_path / "run1").set_il_checkpoint(str(ROOT / "models" / "il" / "best.pt"))
+    assert key(defix) == before
     with torch.no_grad():
         next(net.parameters()).add_(1e-3)
     assert key(library(tmp_path / "run2", 3.0)) != key(first)
     assert key(AgentSpec("il", str(save(tmp_path / "c.pt", 1.0)))) != key(AgentSpec("il", str(a)))
+
+
+def test_an_rl_agent_from_a_library_is_keyed_by_its_one_policy(tmp_path: Path) -> None:
+    """The ``rl`` baseline drives the library's first policy alone: a policy added to the
+    library after it (or taken out) leaves its runs the same runs; its own weights do not."""
+    import torch
+
+    from defix_sumo.agents.checkpoint import save_checkpoint
+    from defix_sumo.agents.il_net import KIND as IL_KIND
+    from defix_sumo.agents.il_net import BrakeNet
+    from defix_sumo.agents.policy_library import PolicyEntry, PolicyLibrary
+
+    torch.manual_seed(0)
+    net = BrakeNet(in_channels=10, image_size=32)
+    root = tmp_path / "lib"
+    library = PolicyLibrary(root)
+
+    def add(name: str, kind: str) -> None:
+        save_checkpoint(root / name / "best.pt", net, IL_KIND, net.init_kwargs)
+        entry = PolicyEntry.from_training(name, "agent_blocked", kind, [root], {"frames": 10})
+        library.add(entry)
+
+    add("first", "stuck_vehicle")
+    spec = AgentSpec("rl", None, (("library", str(root)), ("policy", "first")))
+    alone = eval_cache.agent_key(spec)
+    add("second", "static_obstacle")
+    assert eval_cache.agent_key(spec) == alone
+    with torch.no_grad():
+        next(net.parameters()).add_(1e-3)
+    save_checkpoint(root / "first" / "best.pt", net, IL_KIND, net.init_kwargs)
+    assert eval_cache.agent_key(spec) != alone
 
 
 def test_a_classifiers_operating_point_is_part_of_its_key_and_resume_state_is_not(

@@ -656,3 +656,20 @@ def test_the_report_pairs_each_kept_iteration_with_the_agent_it_replaced(tmp_pat
     report = render_report(tmp_path)
     assert "| short | iter_0 | IL | 3 | 50.00 | 60.00 | +10.00 ± 0.00 | yes |" in report
     assert "| short | iter_2 | iter_0 | 3 | 60.00 | 54.00 | -6.00 ± 0.58 | **no** |" in report
+
+
+def test_a_shipped_card_holds_the_iterations_rejected_after_its_agent(tmp_path: Path) -> None:
+    """``ship --iteration K`` keeps the rejected iterations after K, up to the next kept one or
+    the first not finished: each tried a kind on K's agent."""
+    from defix_sumo.stage2.ship import _rejected_after
+
+    run = tmp_path / "run"
+    for k, accepted in enumerate([True, True, False, False, True, False]):
+        (run / f"iter_{k}").mkdir(parents=True)
+        (run / f"iter_{k}" / "pick.json").write_text(json.dumps({"kind": f"kind{k}"}))
+        (run / f"iter_{k}" / "scores.json").write_text(json.dumps({"accepted": accepted}))
+    (run / "iter_6").mkdir()
+    (run / "iter_6" / "pick.json").write_text(json.dumps({"kind": "kind6"}))
+    assert _rejected_after(run, 1) == [2, 3]
+    assert _rejected_after(run, 0) == []
+    assert _rejected_after(run, 4) == [5]  # iteration 6 has not finished

@@ -100,3 +100,28 @@ def test_only_keys_that_change_what_is_computed_count_as_config_differences() ->
     now = {"iterations": 8, "workers": 1, "eval_seeds": [0, 1, 2], "rl": {"frames": 9}}
     assert config_differences(shipped, now) == {"rl": {"shipped": {}, "now": {"frames": 9}}}
     assert config_differences(shipped, shipped) == {}
+
+
+def test_rejected_iterations_after_the_shipped_one_are_laid_out_as_tried(tmp_path: Path) -> None:
+    """A card that goes on past its agent's iteration with rejected picks (``ship``) starts a
+    run whose next iteration tries none of them again, from the shipped agent's classifier."""
+    folder = tmp_path / "shipped"
+    shutil.copytree(project_root() / "models" / "defix_next", folder)
+    card = json.loads((folder / "model.json").read_text())
+    picks = card["loop"]["picks"]
+    k_agent = card["loop"]["iteration"]
+    k_last = max(int(name.split("_")[1]) for name in picks)
+    assert k_last > k_agent, "models/defix_next's card holds the iterations rejected after it"
+    run = tmp_path / "run"
+    record = start_from_shipped(folder, run, card["loop"]["config"], "models/il/best.pt")
+    assert record["shipped_iteration"] == k_agent and record["iterations"] == k_last + 1
+    clf = run / f"iter_{k_agent}" / "classifier" / "best.pt"
+    assert clf.read_bytes() == (folder / "classifier" / "best.pt").read_bytes()
+    for k in range(k_agent + 1, k_last + 1):
+        scores = json.loads((run / f"iter_{k}" / "scores.json").read_text())
+        assert not scores["accepted"] and scores["tried"] == picks[f"iter_{k}"]["kind"]
+        assert not (run / f"iter_{k}" / "classifier").exists()
+    card["loop"]["iteration"] = k_last + 1
+    (folder / "model.json").write_text(json.dumps(card))
+    with pytest.raises(RunDirError, match=r"loop\.iteration .* is not one of its picks"):
+        start_from_shipped(folder, tmp_path / "run2", {}, "models/il/best.pt")

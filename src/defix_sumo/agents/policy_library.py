@@ -133,8 +133,10 @@ class PolicyLibrary:
         """SHA-256 of what the library makes an agent do.
 
         Each policy's name, kinds and checkpoint
-        (:func:`~defix_sumo.agents.checkpoint.checkpoint_fingerprint`), and the IL checkpoint
-        it records; not the training records (wall times, scenario paths).
+        (:func:`~defix_sumo.agents.checkpoint.checkpoint_fingerprint`); not the training
+        records (wall times, scenario paths), nor the path of the IL checkpoint it records: a
+        run's library and the same library shipped name it by other paths, and the evaluation
+        cache keys the IL net by its weights beside this (``eval_cache._library_key``).
         """
         import hashlib
         import json
@@ -150,7 +152,7 @@ class PolicyLibrary:
             }
             for e in self.entries()
         ]
-        text = json.dumps({"il": self.il_checkpoint, "policies": policies}, sort_keys=True)
+        text = json.dumps({"policies": policies}, sort_keys=True)
         return hashlib.sha256(text.encode()).hexdigest()
 
     def checkpoint(self, name: str) -> Path:

@@ -4,9 +4,9 @@
 # either validation shape: `val` (8 routes x 12 seeds, 96 paired starts) and `val-long` (9
 # routes of `long`'s shape x 8 seeds, 72 starts), enough that a policy costing 5 DS falls 2
 # standard errors below level on either (docs/defix.md, "The loop": "Both shapes of
-# validation route"). A run takes about
-# 2 h 20 min on 2 cores; `loop --from SHIPPED` goes on from a shipped iteration
-# (docs/defix.md, "Full-scale run and the shipped agent").
+# validation route"). A run that tries every mined kind takes about 2 h 35 min on 2 cores;
+# `loop --from SHIPPED` goes on from a shipped iteration (docs/defix.md, "Today's
+# `full.yaml`").
 iterations: 6
 il_checkpoint: models/il/best.pt  # the IL agent that brakes (docs/results.md, Table I)
 train_routes: train-fit  # train less its validation routes

@@ -456,7 +456,7 @@ def _drive_shipped_evaluation(
     record = read_json(run_dir / START_RECORD)
     if not isinstance(record, dict) or record.get("state") != "done":
         return
-    k = int(record["iterations"]) - 1
+    k = int(record.get("shipped_iteration", int(record["iterations"]) - 1))
     it = run_dir / f"iter_{k}"
     scores = read_json(it / "scores.json") or {}
     for set_name in cfg.eval_sets:

@@ -1,7 +1,7 @@
 """Start a loop run from a shipped DeFIX agent: its iterations become the run's first ones.
 
 Why: the loop is endless by design (each iteration adds a policy), but one run of it is bounded
-by the time a machine is free for it: the full-scale loop takes about 2 h 20 min on 2 cores. A
+by the time a machine is free for it: the full-scale loop takes about 2 h 35 min on 2 cores. A
 shipped agent (``ship RUN --iteration K``) carries what the next iteration needs — the policy
 library, the minis each policy trained on, the classifier and the card's picks (which kind each
 iteration tried, and whether it was kept) — so ``loop --from SHIPPED`` lays these out as the
@@ -46,8 +46,17 @@ def shipped_card(shipped: Path) -> dict[str, Any]:
 
 
 def last_iteration(card: dict[str, Any]) -> int:
-    """K of a card whose picks are ``iter_0`` .. ``iter_K``."""
+    """N of a card whose picks are ``iter_0`` .. ``iter_N``."""
     return max(int(name.split("_")[1]) for name in card["loop"]["picks"])
+
+
+def shipped_iteration(card: dict[str, Any]) -> int:
+    """K, the iteration whose agent the card ships.
+
+    Its picks may go on past K with the iterations after it that were rejected (``ship``); a
+    card without ``loop.iteration`` ends at K.
+    """
+    return int(card["loop"].get("iteration", last_iteration(card)))
 
 
 def config_differences(shipped: dict[str, Any], now: dict[str, Any]) -> dict[str, Any]:
@@ -90,7 +99,11 @@ def start_from_shipped(
             f"{shipped / 'manifest.json'}: its policies read {recorded_il}, but the loop's "
             f"config names il_checkpoint {il_shown}"
         )
-    k_last = last_iteration(card)
+    k_last, k_agent = last_iteration(card), shipped_iteration(card)
+    if not 0 <= k_agent <= k_last:
+        raise RunDirError(
+            f"{shown}/model.json: loop.iteration {k_agent} is not one of its picks (0..{k_last})"
+        )
     atomic_write_json(record_path, {"from": shown, "state": "copying"})
     for stale in [run_dir / "lib", *run_dir.glob("iter_*")]:  # an interrupted copy: again
         if stale.exists():
@@ -99,12 +112,13 @@ def start_from_shipped(
     kept = set(PolicyLibrary(run_dir / "lib").names())
     for k in range(k_last + 1):
         _lay_out_iteration(card, k, run_dir / f"iter_{k}", kept, shown)
-    shutil.copytree(shipped / "classifier", run_dir / f"iter_{k_last}" / "classifier")
+    shutil.copytree(shipped / "classifier", run_dir / f"iter_{k_agent}" / "classifier")
     record = {
         "from": shown,
         "state": "done",
         "commit": card.get("commit"),
         "iterations": k_last + 1,
+        "shipped_iteration": k_agent,
         "policies": sorted(kept),
         "config_differences": config_differences(card["loop"].get("config") or {}, config),
         "card_evaluation": {

@@ -121,10 +121,16 @@ def _started_from(run: Path) -> list[str]:
     if not isinstance(record, dict) or record.get("state") != "done":
         return []
     k = int(record["iterations"]) - 1
+    k_agent = int(record.get("shipped_iteration", k))
+    after = (
+        f" (its agent is iteration {k_agent}'s; those after it were rejected)"
+        if k_agent < k
+        else ""
+    )
     line = (
         f"Started from the shipped agent `{record['from']}` (commit {record.get('commit')}): "
-        f"its iterations 0–{k} are this run's first ones. Its evaluation in this run (driven, or "
-        "reused from the evaluation cache under the same inputs):"
+        f"its iterations 0–{k} are this run's first ones{after}. Its evaluation in this run "
+        "(driven, or reused from the evaluation cache under the same inputs):"
     )
     for label, seen in (record.get("reproduced") or {}).items():
         if seen.get("card_ds") is None:

@@ -235,7 +235,7 @@ def model_card(
             "source": f"iter_{iteration}/eval_{label}/summary.json",
         }
     picks = {}
-    for k in range(iteration + 1):
+    for k in range(iteration + 1 + len(_rejected_after(run, iteration))):
         pick = _json(run / f"iter_{k}" / "pick.json", f"iteration {k}'s pick")
         picks[f"iter_{k}"] = {key: pick.get(key) for key in ("kind", "occurrences", "candidates")}
         verdict = run / f"iter_{k}" / "accept.json"
@@ -254,7 +254,7 @@ def model_card(
             + _iterations_flag(run, cfg),
             f"python -m defix_sumo ship {run_name} --iteration {iteration} --out {out_name}",
         ],
-        "loop": {"config": _shown_config(cfg), "picks": picks},
+        "loop": {"config": _shown_config(cfg), "iteration": iteration, "picks": picks},
         "policies": policies,
         "classifier": {
             "classes": names,
@@ -275,6 +275,24 @@ def model_card(
         "evaluation": evaluation,
         "reproduce": _reproduce(it, cfg),
     }
+
+
+def _rejected_after(run: Path, iteration: int) -> list[int]:
+    """The iterations after ``iteration`` that were rejected, up to the next kept or unfinished one.
+
+    Why on the card: each tried a kind on this very agent and lost, so a loop that goes on from
+    it (``loop --from``) must not try them again, as the unbroken run does not.
+    """
+    rejected: list[int] = []
+    k = iteration + 1
+    while True:
+        scores = read_json(run / f"iter_{k}" / "scores.json")
+        if not (isinstance(scores, dict) and scores.get("accepted") is False):
+            return rejected
+        if not (run / f"iter_{k}" / "pick.json").is_file():
+            return rejected
+        rejected.append(k)
+        k += 1
 
 
 def _shown_config(cfg: dict[str, Any]) -> dict[str, Any]:
@@ -380,7 +398,7 @@ def render_card(card: dict[str, Any], out: Path) -> str:
         *[f"{i + 1}. `{c}`" for i, c in enumerate(card["command"])],
         "",
         f"Commit `{card['commit']}`; machine: {card['machine']}. Loop picks (the failure kind each "
-        "iteration fixed):",
+        "iteration tried, and its verdict; those after this agent's iteration were rejected):",
         "",
         *[
             f"- {k}: {v.get('kind') or 'none'} ({v.get('occurrences') or 0} occurrences)"
