@@ -121,6 +121,13 @@ def test_rejected_iterations_after_the_shipped_one_are_laid_out_as_tried(tmp_pat
         scores = json.loads((run / f"iter_{k}" / "scores.json").read_text())
         assert not scores["accepted"] and scores["tried"] == picks[f"iter_{k}"]["kind"]
         assert not (run / f"iter_{k}" / "classifier").exists()
+    # under another config those verdicts do not bind: the kinds are tried again
+    changed = {**card["loop"]["config"], "rl": {"frames": 9}}
+    again = start_from_shipped(folder, tmp_path / "run3", changed, "models/il/best.pt")
+    assert (
+        again["iterations"] == k_agent + 1 and not (tmp_path / "run3" / f"iter_{k_last}").exists()
+    )
+    assert again["retried"] == [picks[f"iter_{k}"]["kind"] for k in range(k_agent + 1, k_last + 1)]
     card["loop"]["iteration"] = k_last + 1
     (folder / "model.json").write_text(json.dumps(card))
     with pytest.raises(RunDirError, match=r"loop\.iteration .* is not one of its picks"):

@@ -110,17 +110,24 @@ def start_from_shipped(
             shutil.rmtree(stale)
     _copy_library(shipped, run_dir / "lib")
     kept = set(PolicyLibrary(run_dir / "lib").names())
-    for k in range(k_last + 1):
+    differences = config_differences(card["loop"].get("config") or {}, config)
+    # the verdicts after the agent bind only under the config they were made with: under
+    # another one (a new recipe for a kind, say) those kinds are tried again
+    k_laid = k_agent if differences else k_last
+    for k in range(k_laid + 1):
         _lay_out_iteration(card, k, run_dir / f"iter_{k}", kept, shown)
     shutil.copytree(shipped / "classifier", run_dir / f"iter_{k_agent}" / "classifier")
     record = {
         "from": shown,
         "state": "done",
         "commit": card.get("commit"),
-        "iterations": k_last + 1,
+        "iterations": k_laid + 1,
         "shipped_iteration": k_agent,
+        "retried": [
+            card["loop"]["picks"][f"iter_{k}"].get("kind") for k in range(k_laid + 1, k_last + 1)
+        ],
         "policies": sorted(kept),
-        "config_differences": config_differences(card["loop"].get("config") or {}, config),
+        "config_differences": differences,
         "card_evaluation": {
             label: {"runs": ev.get("runs"), "mean": ev.get("mean")}
             for label, ev in (card.get("evaluation") or {}).items()

@@ -140,6 +140,11 @@ def _started_from(run: Path) -> list[str]:
     changed = ", ".join(record.get("config_differences") or {})
     if changed:
         line += f" Config keys changed since: {changed}."
+    if record.get("retried"):
+        line += (
+            " The kinds its card rejected after its agent are tried again under the changed "
+            f"config: {', '.join(map(str, record['retried']))}."
+        )
     return ["## Where the run started", "", line, ""]
 
 
