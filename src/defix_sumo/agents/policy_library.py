@@ -129,29 +129,36 @@ class PolicyLibrary:
             f"{', '.join(self.names()) or 'none'}"
         )
 
-    def fingerprint(self) -> str:
-        """SHA-256 of what the library makes an agent do.
+    def policy_key(self, name: str) -> dict[str, str]:
+        """What one policy makes an agent do, as the evaluation cache keys it.
 
-        Each policy's name, kinds and checkpoint
-        (:func:`~defix_sumo.agents.checkpoint.checkpoint_fingerprint`); not the training
-        records (wall times, scenario paths), nor the path of the IL checkpoint it records: a
-        run's library and the same library shipped name it by other paths, and the evaluation
-        cache keys the IL net by its weights beside this (``eval_cache._library_key``).
+        Its name, kinds and checkpoint
+        (:func:`~defix_sumo.agents.checkpoint.checkpoint_fingerprint`); not its training
+        records (wall times, scenario paths). The ``rl`` agent of a library drives this alone.
+        """
+        return self._entry_key(self.get(name))
+
+    def _entry_key(self, entry: PolicyEntry) -> dict[str, str]:
+        from defix_sumo.agents.checkpoint import checkpoint_fingerprint
+
+        return {
+            "name": entry.name,
+            "failure_kind": entry.failure_kind,
+            "scenario_kind": entry.scenario_kind,
+            "checkpoint": checkpoint_fingerprint(self.root / entry.checkpoint),
+        }
+
+    def fingerprint(self) -> str:
+        """SHA-256 of what the library makes an agent do: each policy's :meth:`policy_key`.
+
+        Not the path of the IL checkpoint it records: a run's library and the same library
+        shipped name it by other paths, and the evaluation cache keys the IL net by its weights
+        beside this (``eval_cache._library_key``).
         """
         import hashlib
         import json
 
-        from defix_sumo.agents.checkpoint import checkpoint_fingerprint
-
-        policies = [
-            {
-                "name": e.name,
-                "failure_kind": e.failure_kind,
-                "scenario_kind": e.scenario_kind,
-                "checkpoint": checkpoint_fingerprint(self.root / e.checkpoint),
-            }
-            for e in self.entries()
-        ]
+        policies = [self._entry_key(e) for e in self.entries()]
         text = json.dumps({"policies": policies}, sort_keys=True)
         return hashlib.sha256(text.encode()).hexdigest()
 

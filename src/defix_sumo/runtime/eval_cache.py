@@ -185,25 +185,6 @@ def _value_key(value: object) -> object:
     return value if isinstance(value, int | float | bool | type(None)) else str(value)
 
 
-def _library_policy_key(root: Path, name: str) -> dict[str, Any]:
-    """One policy of a library, as the ``rl`` agent drives it: its name, kind and weights.
-
-    Why not the library's key: the ``rl`` agent reads nothing else of the library, and a loop
-    run's library changes with every policy kept or rejected after the first, which would key
-    the ``rl`` baseline row (the first policy driving alone) anew each time it is driven.
-    """
-    from defix_sumo.agents.checkpoint import checkpoint_fingerprint
-    from defix_sumo.agents.policy_library import PolicyLibrary
-
-    library = PolicyLibrary(root)
-    entry = library.get(name)
-    return {
-        "policy": entry.name,
-        "scenario_kind": entry.scenario_kind,
-        "checkpoint": checkpoint_fingerprint(library.checkpoint(name)),
-    }
-
-
 def agent_key(spec: Any) -> dict[str, Any]:
     """An :class:`~defix_sumo.agents.registry.AgentSpec` with every file it names as a digest.
 
@@ -212,10 +193,14 @@ def agent_key(spec: Any) -> dict[str, Any]:
     options = dict(spec.options)
     library, policy = options.get("library"), options.get("policy")
     if spec.kind == "rl" and not spec.checkpoint and library and policy:
+        from defix_sumo.agents.policy_library import PolicyLibrary
+
         return {
             "kind": spec.kind,
             "checkpoint": None,
-            "policy": _library_policy_key(Path(str(library)), str(policy)),
+            # the one policy it drives: the library's others change as the loop keeps and
+            # rejects, the ``rl`` baseline row (the first policy alone) does not
+            "policy": PolicyLibrary(str(library)).policy_key(str(policy)),
             "options": [
                 [str(k), _value_key(v)] for k, v in spec.options if k not in ("library", "policy")
             ],

@@ -451,12 +451,12 @@ def _drive_shipped_evaluation(
     each set the card evaluated on as many runs. Resumed like every step (also without
     ``--from``: the run's ``start.json`` says it started so).
     """
-    from defix_sumo.stage2.loop_start import START_RECORD
+    from defix_sumo.stage2.loop_start import START_RECORD, agent_iteration
 
     record = read_json(run_dir / START_RECORD)
     if not isinstance(record, dict) or record.get("state") != "done":
         return
-    k = int(record.get("shipped_iteration", int(record["iterations"]) - 1))
+    k = agent_iteration(record)
     it = run_dir / f"iter_{k}"
     scores = read_json(it / "scores.json") or {}
     for set_name in cfg.eval_sets:

@@ -59,6 +59,14 @@ def shipped_iteration(card: dict[str, Any]) -> int:
     return int(card["loop"].get("iteration", last_iteration(card)))
 
 
+def agent_iteration(record: dict[str, Any]) -> int:
+    """The shipped agent's iteration in a run's ``start.json``.
+
+    A record without ``shipped_iteration`` laid out no iteration after the agent's: its last.
+    """
+    return int(record.get("shipped_iteration", int(record["iterations"]) - 1))
+
+
 def config_differences(shipped: dict[str, Any], now: dict[str, Any]) -> dict[str, Any]:
     """Keys (not :data:`RUN_ONLY_KEYS`) whose value the continuing config changes."""
     return {

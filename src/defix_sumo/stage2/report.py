@@ -115,13 +115,13 @@ def render_report(run: Path) -> str:
 
 def _started_from(run: Path) -> list[str]:
     """Where a run that went on from a shipped agent started, and whether it reproduced it."""
-    from defix_sumo.stage2.loop_start import START_RECORD
+    from defix_sumo.stage2.loop_start import START_RECORD, agent_iteration
 
     record = read_json(run / START_RECORD)
     if not isinstance(record, dict) or record.get("state") != "done":
         return []
     k = int(record["iterations"]) - 1
-    k_agent = int(record.get("shipped_iteration", k))
+    k_agent = agent_iteration(record)
     after = (
         f" (its agent is iteration {k_agent}'s; those after it were rejected)"
         if k_agent < k
